@@ -1,0 +1,5 @@
+# One executable per program of INTERFACES.md; all land in build/bin/.
+function(nhms_add_app name)
+  add_executable(${name} ${ARGN})
+  target_compile_definitions(${name} PRIVATE NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endfunction()

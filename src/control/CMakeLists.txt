@@ -1,0 +1,1 @@
+# nhms_control: see ../CMakeLists.txt

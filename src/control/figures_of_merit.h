@@ -1,0 +1,36 @@
+#pragma once
+// Figures of merit of CONTROL.md over time windows of the tracking error e_k = y_k - y_r,k:
+// MPA = mean |e|, APA = |mean e|, RMS, max |e|.
+
+#include <string>
+#include <vector>
+
+namespace nhms {
+
+struct WindowMetrics {
+  double mpa = 0, apa = 0, rms = 0, max = 0;  // m
+  long samples = 0;
+};
+
+struct TimeWindow {
+  std::string label;  // "0-9"
+  double begin_s = 0, end_s = 0;  // [begin, end)
+};
+
+// The two windows of the seed's Table 2.
+std::vector<TimeWindow> PaperWindows();
+
+// Accumulates samples; cheap enough to run online.
+class FiguresOfMerit {
+ public:
+  explicit FiguresOfMerit(std::vector<TimeWindow> windows);
+  void Add(double t, double error);
+  std::vector<std::pair<TimeWindow, WindowMetrics>> Result() const;
+
+ private:
+  struct Sums { double abs = 0, sum = 0, sq = 0, max = 0; long n = 0; };
+  std::vector<TimeWindow> windows_;
+  std::vector<Sums> sums_;
+};
+
+}  // namespace nhms

@@ -1,0 +1,36 @@
+#pragma once
+// Trajectory initialisation (CONTROL.md): the raw reference through a 12th-order analog Bessel
+// low-pass (phase-normalised, 150 rad/s), discretised exactly over the control period with the
+// raw reference held. y_r and its first two derivatives are linear outputs of the filter state.
+
+#include <Eigen/Dense>
+
+namespace nhms {
+
+struct Reference {
+  double y = 0;    // y_r, m
+  double dy = 0;   // dy_r/dt, m/s
+  double ddy = 0;  // d2y_r/dt2, m/s^2
+};
+
+class BesselTrajectory {
+ public:
+  static constexpr int kOrder = 12;
+  BesselTrajectory(double cutoff_rad_s, double period_s);
+
+  Reference output() const;  // at the current sample, from the state
+  void Step(double raw_reference);  // advances one period with the raw reference held
+  void Reset();
+
+  // |H(j w)| of the analog filter, for tests and documentation.
+  double AnalogMagnitude(double omega_rad_s) const;
+
+ private:
+  using Matrix = Eigen::Matrix<double, kOrder, kOrder>;
+  using Vector = Eigen::Matrix<double, kOrder, 1>;
+  Matrix a_, ad_;                    // continuous and discrete state matrices
+  Vector b_, bd_, x_;                // input vectors and state
+  Eigen::Matrix<double, 3, kOrder> c_;  // rows: C, C A, C A^2
+};
+
+}  // namespace nhms

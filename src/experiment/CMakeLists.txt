@@ -1,0 +1,1 @@
+# nhms_experiment: see ../CMakeLists.txt

@@ -1,0 +1,1 @@
+# nhms_plant: see ../CMakeLists.txt

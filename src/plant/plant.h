@@ -1,0 +1,71 @@
+#pragma once
+// The plant: an MJCF load stepped by MuJoCo's RK4 with the HydraulicActuator and LuGreFriction
+// plugins applying their forces inside the step. One Plant owns one mjModel and one mjData;
+// several may live in one process.
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+
+#include "core/signals.h"
+#include "plant/plant_parameters.h"
+
+namespace nhms {
+
+// The whole 7-state truth (MODEL.md "States") plus the two forces on the load.
+struct PlantState {
+  double t = 0;
+  double y = 0, v = 0;      // m, m/s
+  double z = 0;             // bristle deflection, m
+  double x_v = 0, w_v = 0;  // spool position (normalised), rate (1/s)
+  double p_a = 0, p_b = 0;  // Pa
+  double f_friction = 0;    // N, LuGre force opposing motion
+  double f_hydraulic = 0;   // N, A p_L
+};
+
+// Optional sensor imperfections, off by default; seeded so runs repeat.
+struct SensorNoise {
+  double position_std = 0, velocity_std = 0, pressure_std = 0;                 // SI
+  double position_quantum = 0, velocity_quantum = 0, pressure_quantum = 0;     // SI, 0 = none
+  unsigned seed = 1;
+};
+
+class Plant {
+ public:
+  // Loads and validates the model; throws InputError naming the file and the problem.
+  static std::unique_ptr<Plant> FromFile(const std::string& path);
+  ~Plant();
+  Plant(const Plant&) = delete;
+  Plant& operator=(const Plant&) = delete;
+
+  // Back to the initial state of MODEL.md: everything at rest, p_A = p_B = p_S / 2.
+  void Reset();
+
+  // Holds the valve voltage over `duration` s (a whole number of MuJoCo timesteps).
+  // Non-finite u is refused with InputError; a state that stops being finite raises
+  // RuntimeFault with the time and the last finite state.
+  void AdvanceVoltage(double u_volts, double duration);
+
+  // Ideal inner loop: the load pressure is held at p_l (Pa) over `duration`, valve and
+  // chambers bypassed (their states frozen), to measure an outer loop alone.
+  void AdvanceLoadPressure(double p_l, double duration);
+
+  SensorSample Sense();  // at the current time, with SensorNoise applied
+  PlantState Truth() const;
+
+  void SetSensorNoise(const SensorNoise& noise);
+  const PlantParameters& parameters() const { return params_; }
+  double timestep() const;
+  const mjModel* model() const { return model_; }
+
+ private:
+  Plant(mjModel* model, const std::string& source);
+  struct Impl;
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  PlantParameters params_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace nhms

@@ -1,0 +1,1 @@
+# nhms_transport: see ../CMakeLists.txt
