@@ -1,0 +1,24 @@
+#pragma once
+// The in-process closed loop: plant and control node in one process, the command held over each
+// control period (zero-order hold), exactly the protocol the two processes follow in lockstep.
+
+#include <functional>
+
+#include "control/control_node.h"
+#include "experiment/trace.h"
+#include "plant/plant.h"
+
+namespace nhms {
+
+struct ClosedLoopOptions {
+  double duration_s = 0;          // whole control periods are run: [0, duration)
+  bool ideal_inner_loop = false;  // the plant takes p_Ld directly (valve and chambers bypassed)
+  // Called after each sample with the fraction done, e.g. for a progress bar.
+  std::function<void(double fraction)> on_progress;
+};
+
+// Resets both, runs, and returns the trace. Throws RuntimeFault when the plant diverges or the
+// controller asks for a non-finite command.
+RunTrace RunClosedLoop(Plant& plant, ControlNode& node, const ClosedLoopOptions& options);
+
+}  // namespace nhms

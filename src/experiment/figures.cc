@@ -1,0 +1,48 @@
+#include "experiment/figures.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/errors.h"
+
+extern char** environ;
+
+namespace nhms {
+namespace {
+
+std::string PlotScript() {
+  if (const char* env = std::getenv("NHMS_PLOT_SCRIPT")) return env;
+  for (const std::filesystem::path dir : {std::filesystem::path("."),
+                                          std::filesystem::path(NHMS_SOURCE_DIR)}) {
+    const auto script = dir / "scripts" / "plot_run.py";
+    if (std::filesystem::exists(script)) return script.string();
+  }
+  throw InputError("scripts/plot_run.py not found (set NHMS_PLOT_SCRIPT)");
+}
+
+}  // namespace
+
+void PlotFigures(const std::string& trace_csv, const std::string& out_dir) {
+  std::filesystem::create_directories(out_dir);
+  const std::string script = PlotScript();
+  std::vector<std::string> args = {"python3", script, trace_csv, out_dir};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, "python3", nullptr, nullptr, argv.data(), environ) != 0) {
+    throw RuntimeFault("cannot start python3 for " + script);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw RuntimeFault(script + " failed on " + trace_csv);
+  }
+}
+
+}  // namespace nhms

@@ -1,0 +1,32 @@
+#pragma once
+// The figures of merit of a run and the JSON summary of INTERFACES.md.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "control/figures_of_merit.h"
+#include "experiment/trace.h"
+
+namespace nhms {
+
+struct RunSummary {
+  std::string controller;
+  std::string transport;
+  bool ideal_inner_loop = false;
+  std::vector<std::pair<TimeWindow, WindowMetrics>> windows;
+  double u_max_abs = 0;          // V, largest |u| commanded
+  double saturated_share = 0;    // share of samples with |u| >= u_max
+  bool stable = false;           // finite throughout and |u| < u_max in >= 99 % of samples
+  double sim_time_s = 0;
+  double wall_time_s = 0;
+  double realtime_factor = 0;    // sim time / wall time
+};
+
+// u_max: the valve's input limit, V (saturation is judged against it).
+RunSummary Summarize(const RunTrace& trace, double u_max);
+
+nlohmann::json ToJson(const std::string& scenario, const std::vector<RunSummary>& runs);
+
+}  // namespace nhms
