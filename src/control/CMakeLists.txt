@@ -1,1 +1,15 @@
-# nhms_control: see ../CMakeLists.txt
+# nhms_control: trajectory initialisation, scenarios, the controllers and their configs, the
+# control node and the figures of merit. No plant, no transport.
+add_library(nhms_control STATIC
+  backstepping_controller.cc
+  cascade_controller.cc
+  control_node.cc
+  controller_config.cc
+  controller_factory.cc
+  figures_of_merit.cc
+  pi_position_controller.cc
+  pressure_pid.cc
+  scenario.cc
+  trajectory.cc)
+target_link_libraries(nhms_control PUBLIC nhms_core Eigen3::Eigen yaml-cpp)
+target_compile_definitions(nhms_control PRIVATE NHMS_SOURCE_DIR="${NHMS_SOURCE_DIR}")

@@ -3,8 +3,10 @@
 // trajectory initialisation and control law, advanced once per control period.
 
 #include <memory>
+#include <string>
 
 #include "control/controller.h"
+#include "control/controller_config.h"
 #include "control/scenario.h"
 #include "control/trajectory.h"
 
@@ -16,7 +18,8 @@ class ControlNode {
               double period_s, double bessel_cutoff_rad_s);
 
   // One period: reference at t_k from the filter state, control law, then the filter advances
-  // with r(t_k) held. Call exactly once per sample k.
+  // with r(t_k) held. Call exactly once per sample k. A sample that is not finite is refused
+  // with InputError (it can only come from a message that should not have been sent).
   ControlOutput Step(const SensorSample& sensor);
   void Reset();
 
@@ -31,5 +34,11 @@ class ControlNode {
   BesselTrajectory trajectory_;
   double period_;
 };
+
+// The node of `nhms-ctrl --controller NAME --scenario NAME`, built from a config; InputError
+// naming an unknown controller or scenario.
+std::unique_ptr<ControlNode> MakeControlNode(const std::string& controller,
+                                             const std::string& scenario,
+                                             const ControllerConfig& config);
 
 }  // namespace nhms

@@ -5,6 +5,8 @@
 
 #include <Eigen/Dense>
 
+#include <array>
+
 namespace nhms {
 
 struct Reference {
@@ -25,9 +27,13 @@ class BesselTrajectory {
   // |H(j w)| of the analog filter, for tests and documentation.
   double AnalogMagnitude(double omega_rad_s) const;
 
+  double cutoff() const { return cutoff_; }
+
  private:
   using Matrix = Eigen::Matrix<double, kOrder, kOrder>;
   using Vector = Eigen::Matrix<double, kOrder, 1>;
+  double cutoff_;                            // w0, rad/s
+  std::array<double, kOrder + 1> polynomial_;  // denominator in s / w0, ascending powers
   Matrix a_, ad_;                    // continuous and discrete state matrices
   Vector b_, bd_, x_;                // input vectors and state
   Eigen::Matrix<double, 3, kOrder> c_;  // rows: C, C A, C A^2

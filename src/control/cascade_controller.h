@@ -1,0 +1,31 @@
+#pragma once
+// CASC (seed Fig. 2): the adaptive backstepping outer loop asks for a load pressure, the PID
+// inner loop turns it into a valve voltage. "casc-lugre" with LuGre friction compensation,
+// "casc" without.
+
+#include <string>
+
+#include "control/backstepping_controller.h"
+#include "control/controller.h"
+#include "control/pressure_pid.h"
+
+namespace nhms {
+
+class CascadeController : public Controller {
+ public:
+  CascadeController(std::string name, const BacksteppingController& outer,
+                    const PressurePid& inner);
+
+  const std::string& name() const override { return name_; }
+  void Reset() override;
+  ControlOutput Update(const SensorSample& sensor, const Reference& reference) override;
+  const ControllerState& state() const override { return state_; }
+
+ private:
+  std::string name_;
+  BacksteppingController outer_;
+  PressurePid inner_;
+  ControllerState state_;
+};
+
+}  // namespace nhms

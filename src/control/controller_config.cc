@@ -1,0 +1,231 @@
+#include "control/controller_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <array>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "core/errors.h"
+
+namespace nhms {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string LineOf(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? " (line " + std::to_string(mark.line + 1) + ")" : "";
+}
+
+// Reads one YAML mapping whose keys must be exactly the ones asked for.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string path, const std::string& source)
+      : node_(node), path_(std::move(path)), source_(source) {
+    if (!node_.IsMap()) {
+      Fail(path_.empty() ? "the top level" : "key '" + path_ + "'", "must be a mapping", node_);
+    }
+    std::set<std::string> keys;
+    for (const auto& item : node_) {
+      if (!item.first.IsScalar()) Fail(Where(""), "has a key that is not a scalar", item.first);
+      const std::string key = item.first.Scalar();
+      if (!keys.insert(key).second) Fail("key '" + Path(key) + "'", "appears twice", item.first);
+    }
+  }
+
+  // Call after the last read: every key present must have been read.
+  void Finish() const {
+    for (const auto& item : node_) {
+      const std::string key = item.first.Scalar();
+      if (!read_.count(key)) {
+        Fail("key '" + Path(key) + "'", "is not a known key" + Expected(), item.first);
+      }
+    }
+  }
+
+  MapReader Map(const std::string& key) { return MapReader(Get(key), Path(key), source_); }
+
+  // A finite number with lo < x (or lo <= x with lo_inclusive), and x <= hi.
+  double Number(const std::string& key, double lo, bool lo_inclusive,
+                double hi = std::numeric_limits<double>::infinity()) {
+    return CheckNumber(Get(key), Path(key), lo, lo_inclusive, hi);
+  }
+
+  std::array<double, 2> Pair(const std::string& key, double lo, bool lo_inclusive) {
+    const YAML::Node node = Get(key);
+    if (!node.IsSequence() || node.size() != 2) {
+      Fail("key '" + Path(key) + "'", "must be a list of 2 numbers", node);
+    }
+    return {CheckNumber(node[0], Path(key) + "[0]", lo, lo_inclusive, kInf),
+            CheckNumber(node[1], Path(key) + "[1]", lo, lo_inclusive, kInf)};
+  }
+
+  [[noreturn]] void Fail(const std::string& what, const std::string& problem,
+                         const YAML::Node& at) const {
+    throw InputError(source_ + ": " + what + " " + problem + LineOf(at));
+  }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string Where(const std::string& key) const {
+    return path_.empty() && key.empty() ? "the top level" : "key '" + Path(key) + "'";
+  }
+  std::string Expected() const {
+    std::string list;
+    for (const std::string& k : asked_) list += (list.empty() ? "" : ", ") + k;
+    return " (expected: " + list + ")";
+  }
+
+  YAML::Node Get(const std::string& key) {
+    read_.insert(key);
+    asked_.push_back(key);
+    const YAML::Node child = node_[key];
+    if (!child.IsDefined()) Fail("key '" + Path(key) + "'", "is missing", node_);
+    return child;
+  }
+
+  double CheckNumber(const YAML::Node& node, const std::string& path, double lo,
+                     bool lo_inclusive, double hi) const {
+    double x = 0;
+    if (!node.IsScalar() || !YAML::convert<double>::decode(node, x)) {
+      const std::string got = node.IsScalar() ? " (got '" + node.Scalar() + "')" : "";
+      Fail("key '" + path + "'", "must be a number" + got, node);
+    }
+    std::ostringstream got;
+    got << " (got " << x << ")";
+    if (!std::isfinite(x)) Fail("key '" + path + "'", "must be finite" + got.str(), node);
+    const bool above = lo_inclusive ? x >= lo : x > lo;
+    if (!above || x > hi) {
+      std::ostringstream range;
+      range << "must be " << (lo_inclusive ? ">= " : "> ") << lo;
+      if (std::isfinite(hi)) range << " and <= " << hi;
+      Fail("key '" + path + "'", range.str() + got.str(), node);
+    }
+    return x;
+  }
+
+  YAML::Node node_;
+  std::string path_;
+  const std::string& source_;
+  std::set<std::string> read_;
+  std::vector<std::string> asked_;
+};
+
+constexpr bool kInclusive = true, kExclusive = false;
+
+LoadModel ReadNominal(MapReader map, double* u_max) {
+  LoadModel m;
+  m.mass = map.Number("mass", 0, kExclusive);
+  m.area = map.Number("area", 0, kExclusive);
+  m.stiffness = map.Number("stiffness", 0, kInclusive);
+  m.damping = map.Number("damping", 0, kInclusive);
+  m.sigma0 = map.Number("sigma0", 0, kExclusive);
+  m.sigma1 = map.Number("sigma1", 0, kInclusive);
+  m.sigma2 = map.Number("sigma2", 0, kInclusive);
+  m.f_coulomb = map.Number("f_coulomb", 0, kExclusive);
+  m.f_static = map.Number("f_static", 0, kExclusive);
+  m.v_stribeck = map.Number("v_stribeck", 0, kExclusive);
+  *u_max = map.Number("u_max", 0, kExclusive);
+  map.Finish();
+  return m;
+}
+
+ModelErrorFactors ReadFactors(MapReader map) {
+  ModelErrorFactors f;
+  f.mass = map.Number("mass", 0, kExclusive);
+  f.area = map.Number("area", 0, kExclusive);
+  f.stiffness = map.Number("stiffness", 0, kExclusive);
+  f.damping = map.Number("damping", 0, kExclusive);
+  f.sigma0 = map.Number("sigma0", 0, kExclusive);
+  f.sigma1 = map.Number("sigma1", 0, kExclusive);
+  f.sigma2 = map.Number("sigma2", 0, kExclusive);
+  map.Finish();
+  return f;
+}
+
+BacksteppingGains ReadBackstepping(MapReader map) {
+  BacksteppingGains g;
+  g.l1 = map.Number("l1", 0, kExclusive);
+  g.l2 = map.Number("l2", 0, kExclusive);
+  g.gamma_theta = map.Pair("gamma_theta", 0, kInclusive);
+  g.gamma_rho = map.Number("gamma_rho", 0, kInclusive);
+  g.gamma_beta0 = map.Number("gamma_beta0", 0, kInclusive);
+  g.gamma_beta1 = map.Number("gamma_beta1", 0, kInclusive);
+  map.Finish();
+  return g;
+}
+
+PressurePidGains ReadPressurePid(MapReader map) {
+  PressurePidGains g;
+  g.kp = map.Number("kp", 0, kInclusive);
+  g.ki = map.Number("ki", 0, kInclusive);
+  g.kd = map.Number("kd", 0, kInclusive);
+  g.derivative_filter = map.Number("derivative_filter", 0, kInclusive);
+  g.velocity_feedforward = map.Number("velocity_feedforward", 0, kInclusive);
+  map.Finish();
+  return g;
+}
+
+PiGains ReadPi(MapReader map) {
+  PiGains g;
+  g.kp = map.Number("kp", 0, kInclusive);
+  g.ki = map.Number("ki", 0, kInclusive);
+  map.Finish();
+  return g;
+}
+
+}  // namespace
+
+ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream what;
+    what << source << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
+         << ": malformed YAML: " << e.msg;
+    throw InputError(what.str());
+  }
+  if (root.IsNull()) throw InputError(source + ": empty controller config");
+
+  ControllerConfig c;
+  c.source = source;
+  MapReader top(root, "", source);
+  c.period = top.Number("control_period", 0, kExclusive, 1.0);
+  const double nyquist = kPi / c.period;
+  c.bessel_cutoff = top.Number("bessel_cutoff", 0, kExclusive, nyquist);
+  c.nominal = ReadNominal(top.Map("nominal_plant"), &c.u_max);
+  c.model_error = ReadFactors(top.Map("model_error"));
+  MapReader casc = top.Map("casc");
+  c.backstepping = ReadBackstepping(casc.Map("backstepping"));
+  c.pressure_pid = ReadPressurePid(casc.Map("pid"));
+  casc.Finish();
+  c.pi = ReadPi(top.Map("pi"));
+  top.Finish();
+  c.pressure_pid.u_max = c.u_max;
+  c.pi.u_max = c.u_max;
+  return c;
+}
+
+ControllerConfig LoadControllerConfig(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open controller config");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseControllerConfig(text.str(), path);
+}
+
+std::string DefaultControllerConfigPath() {
+  const std::string relative = "config/controllers.yaml";
+  if (std::ifstream(relative)) return relative;
+  return std::string(NHMS_SOURCE_DIR) + "/" + relative;
+}
+
+}  // namespace nhms

@@ -1,0 +1,39 @@
+#pragma once
+// Everything a controller is built from, read from YAML (config/controllers.yaml). Strict:
+// every key is required, unknown keys are refused, values are checked for type, finiteness
+// and range; any problem is one InputError line naming the file and the key.
+
+#include <string>
+
+#include "control/backstepping_controller.h"
+#include "control/load_model.h"
+#include "control/pi_position_controller.h"
+#include "control/pressure_pid.h"
+
+namespace nhms {
+
+struct ControllerConfig {
+  std::string source;              // where it was read from, for messages
+  double period = 0;               // control period T, s
+  double bessel_cutoff = 0;        // trajectory initialisation, rad/s
+  LoadModel nominal;               // what the designer knows of the plant (MODEL.md defaults)
+  double u_max = 0;                // valve input limit, V
+  ModelErrorFactors model_error;   // the controller's model = model_error.Apply(nominal)
+  BacksteppingGains backstepping;
+  PressurePidGains pressure_pid;   // u_max is copied from u_max above
+  PiGains pi;                      // u_max is copied from u_max above
+
+  LoadModel DesignModel() const { return model_error.Apply(nominal); }
+};
+
+// Parses YAML text; `source` names it in messages (a file path, or "<test>").
+ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::string& source);
+
+// Reads and parses a file; InputError if it cannot be read.
+ControllerConfig LoadControllerConfig(const std::string& path);
+
+// config/controllers.yaml relative to the working directory if it exists there, else under the
+// source tree this library was built from.
+std::string DefaultControllerConfigPath();
+
+}  // namespace nhms

@@ -1,0 +1,19 @@
+#pragma once
+// Builds a controller by its name on the command line (INTERFACES.md: casc-lugre, casc, pi).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "control/controller.h"
+#include "control/controller_config.h"
+
+namespace nhms {
+
+// The names MakeController accepts, in the order they are listed in messages.
+const std::vector<std::string>& ControllerNames();
+
+// Throws InputError naming `name` and the valid names if it is not one of them.
+std::unique_ptr<Controller> MakeController(const std::string& name, const ControllerConfig& config);
+
+}  // namespace nhms
