@@ -12,23 +12,69 @@ target_link_libraries(lcm::lcm INTERFACE ${LCM_LIBRARY} PkgConfig::GLIB)
 find_file(LCM_JAR lcm.jar PATHS /usr/share/java NO_DEFAULT_PATH)
 find_package(Java COMPONENTS Development)
 
-# nhms_lcm_gen_cpp(TARGET <name> TYPES <file.lcm>...): an INTERFACE library whose include
-# directory holds the lcm-gen C++ headers, regenerated whenever a .lcm file changes.
+# The generators below expect one struct per .lcm file, named like the file (sensor_t.lcm holds
+# struct sensor_t), so the generated file names are known at configure time and Ninja sees them.
+
+# nhms_lcm_gen_cpp(TARGET <name> PACKAGE <pkg> TYPES <file.lcm>...): an INTERFACE library whose
+# include directory holds the lcm-gen C++ headers (#include "<pkg>/<type>.hpp"), regenerated
+# whenever a .lcm file changes.
 function(nhms_lcm_gen_cpp)
-  cmake_parse_arguments(ARG "" "TARGET" "TYPES" ${ARGN})
+  cmake_parse_arguments(ARG "" "TARGET;PACKAGE" "TYPES" ${ARGN})
   set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/cpp)
-  set(stamp ${out_dir}/lcm-gen.stamp)
+  set(types "")
+  set(headers "")
+  foreach(type_file IN LISTS ARG_TYPES)
+    get_filename_component(type_file ${type_file} ABSOLUTE)
+    get_filename_component(type_name ${type_file} NAME_WE)
+    list(APPEND types ${type_file})
+    list(APPEND headers ${out_dir}/${ARG_PACKAGE}/${type_name}.hpp)
+  endforeach()
   add_custom_command(
-    OUTPUT ${stamp}
+    OUTPUT ${headers}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${out_dir}
-    COMMAND ${LCM_GEN} --cpp --cpp-hpath ${out_dir} ${ARG_TYPES}
-    COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
-    DEPENDS ${ARG_TYPES}
-    COMMENT "lcm-gen --cpp"
+    COMMAND ${LCM_GEN} --cpp --cpp-std c++11 --cpp-hpath ${out_dir} ${types}
+    DEPENDS ${types}
+    COMMENT "lcm-gen --cpp: ${ARG_TARGET}"
     VERBATIM)
-  add_custom_target(${ARG_TARGET}_gen DEPENDS ${stamp})
+  add_custom_target(${ARG_TARGET}_gen DEPENDS ${headers})
   add_library(${ARG_TARGET} INTERFACE)
   add_dependencies(${ARG_TARGET} ${ARG_TARGET}_gen)
   target_include_directories(${ARG_TARGET} INTERFACE ${out_dir})
   target_link_libraries(${ARG_TARGET} INTERFACE lcm::lcm)
+endfunction()
+
+# nhms_lcm_gen_java(TARGET <name> PACKAGE <pkg> JAR <path.jar> TYPES <file.lcm>...): a target in
+# ALL that generates the Java classes, compiles them against Debian's lcm.jar and packs JAR, for
+# the stock lcm-spy to decode the types. Needs LCM_JAR and Java_FOUND.
+function(nhms_lcm_gen_java)
+  cmake_parse_arguments(ARG "" "TARGET;PACKAGE;JAR" "TYPES" ${ARGN})
+  set(src_dir ${CMAKE_CURRENT_BINARY_DIR}/java)
+  set(class_dir ${CMAKE_CURRENT_BINARY_DIR}/java-classes)
+  set(types "")
+  set(sources "")
+  foreach(type_file IN LISTS ARG_TYPES)
+    get_filename_component(type_file ${type_file} ABSOLUTE)
+    get_filename_component(type_name ${type_file} NAME_WE)
+    list(APPEND types ${type_file})
+    list(APPEND sources ${src_dir}/${ARG_PACKAGE}/${type_name}.java)
+  endforeach()
+  get_filename_component(jar_dir ${ARG_JAR} DIRECTORY)
+  add_custom_command(
+    OUTPUT ${sources}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${src_dir}
+    COMMAND ${LCM_GEN} --java --jpath ${src_dir} ${types}
+    DEPENDS ${types}
+    COMMENT "lcm-gen --java: ${ARG_TARGET}"
+    VERBATIM)
+  # A fresh class directory each time, so a type removed from TYPES leaves no class behind.
+  add_custom_command(
+    OUTPUT ${ARG_JAR}
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${class_dir}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${class_dir} ${jar_dir}
+    COMMAND ${Java_JAVAC_EXECUTABLE} -nowarn -encoding UTF-8 -cp ${LCM_JAR} -d ${class_dir} ${sources}
+    COMMAND ${Java_JAR_EXECUTABLE} cf ${ARG_JAR} -C ${class_dir} .
+    DEPENDS ${sources} ${LCM_JAR}
+    COMMENT "javac + jar: ${ARG_JAR}"
+    VERBATIM)
+  add_custom_target(${ARG_TARGET} ALL DEPENDS ${ARG_JAR})
 endfunction()

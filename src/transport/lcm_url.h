@@ -1,0 +1,27 @@
+#pragma once
+// LCM URLs as nhms accepts them. LCM traffic never leaves this machine: udpm only with ttl=0 on a
+// multicast group routed through loopback (multicast_route.h), memq:// in process, file:// logs.
+
+#include <string>
+
+namespace nhms {
+
+// What the nhms programs pass when the user gives no --lcm-url; also LCM's own built-in default.
+inline constexpr char kDefaultLcmUrl[] = "udpm://239.255.76.67:7667?ttl=0";
+
+struct LcmUrl {
+  std::string text;      // the URL as LCM gets it
+  std::string provider;  // "udpm", "memq" or "file"
+  std::string group;     // udpm: IPv4 multicast group, e.g. "239.255.76.67"
+  int port = 0;          // udpm
+  int ttl = 0;           // udpm; LCM's default when the URL has no ttl option is 0
+};
+
+// "" resolves as LCM resolves it: $LCM_DEFAULT_URL, else kDefaultLcmUrl.
+std::string ResolveLcmUrl(const std::string& url);
+
+// Parses and applies the stay-on-this-machine rule; throws a one-line InputError naming the URL
+// on a malformed URL, an unsupported provider, a non-multicast group or ttl > 0.
+LcmUrl ParseLcmUrl(const std::string& url);
+
+}  // namespace nhms

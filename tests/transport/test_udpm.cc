@@ -1,0 +1,88 @@
+// LCM over UDP multicast on this machine only: the route check agrees with `ip route get`, and a
+// message makes the round trip between two LCM instances on this test's own port.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "transport/lcm_transport.h"
+#include "transport/messages.h"
+#include "transport/multicast_route.h"
+#include "transport/subscription.h"
+
+namespace nhms {
+namespace {
+
+constexpr char kGroup[] = "239.255.76.67";
+constexpr char kUrl[] = "udpm://239.255.76.67:7611?ttl=0";  // this test's own port
+
+std::string IpRouteGet(const std::string& group) {
+  std::string output;
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(("ip route get " + group + " 2>&1").c_str(), "r"),
+                                             pclose);
+  if (!pipe) return output;
+  std::array<char, 256> line{};
+  while (fgets(line.data(), static_cast<int>(line.size()), pipe.get()) != nullptr) {
+    output += line.data();
+  }
+  return output;
+}
+
+class UdpmTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    route_ = IpRouteGet(kGroup);
+    ASSERT_NE((" " + route_).find(" dev lo "), std::string::npos)
+        << "multicast must be routed through loopback before any udpm test runs; `ip route get "
+        << kGroup << "` says: " << route_
+        << "fix: sudo ip link set lo multicast on && sudo ip route replace 224.0.0.0/4 dev lo";
+  }
+  std::string route_;
+};
+
+TEST_F(UdpmTest, NetlinkRouteAgreesWithIpRouteGet) {
+  const MulticastRoute route = QueryMulticastRoute(kGroup);
+  EXPECT_EQ(route.device, "lo");
+  EXPECT_TRUE(route.multicast);
+  EXPECT_NE(route_.find("dev " + route.device + " "), std::string::npos) << route_;
+}
+
+TEST_F(UdpmTest, SensorAndCommandMakeTheRoundTrip) {
+  LcmTransport sim(kUrl);
+  LcmTransport ctrl(kUrl);
+  sim.SetDropFilter({});
+  ctrl.SetDropFilter({});
+  EXPECT_EQ(sim.url().port, 7611);
+
+  Subscription<sensor_t> sensor(ctrl, "NHMS_SENSOR");
+  Subscription<command_t> command(sim, "NHMS_COMMAND");
+
+  SensorSample sample;
+  sample.t = 0.1 + 0.2;
+  sample.y = 1.0 / 3.0;
+  sample.p_a = 4.2e6;
+  const sensor_t sent = ToSensorMessage(sample, 60);
+  sim.Publish("NHMS_SENSOR", sent);
+  ASSERT_TRUE(ctrl.HandleUntil([&] { return sensor.has_message(); }, std::chrono::seconds(2)))
+      << "no sensor message over " << kUrl;
+  EXPECT_EQ(sensor.latest().seq, 60);
+  EXPECT_EQ(sensor.latest().t, sample.t);
+  EXPECT_EQ(sensor.latest().y, sample.y);
+  EXPECT_EQ(sensor.latest().p_a, sample.p_a);
+
+  ControlOutput output;
+  output.u = -1.25;
+  ctrl.Publish("NHMS_COMMAND", ToCommandMessage(output, sensor.latest(), "pi"));
+  ASSERT_TRUE(sim.HandleUntil([&] { return command.has_message(); }, std::chrono::seconds(2)))
+      << "no command message over " << kUrl;
+  EXPECT_EQ(command.latest().seq, 60);
+  EXPECT_EQ(command.latest().utime, sent.utime);
+  EXPECT_EQ(command.latest().u, -1.25);
+  EXPECT_EQ(command.undecodable_count(), 0);
+}
+
+}  // namespace
+}  // namespace nhms
