@@ -3,3 +3,6 @@ function(nhms_add_app name)
   add_executable(${name} ${ARGN})
   target_compile_definitions(${name} PRIVATE NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
+
+nhms_add_app(nhms-sim nhms_sim.cc)
+target_link_libraries(nhms-sim PRIVATE nhms_experiment CLI11::CLI11)

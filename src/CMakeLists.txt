@@ -1,6 +1,7 @@
 # The architecture: core (errors, signals) <- plant, control, transport <- experiment <- apps.
-add_library(nhms_core INTERFACE)
-target_include_directories(nhms_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(nhms_core STATIC core/program.cc)
+target_include_directories(nhms_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nhms_core PRIVATE CLI11::CLI11)
 
 add_subdirectory(plant)
 add_subdirectory(control)

@@ -20,8 +20,8 @@ struct PlantState {
   double z = 0;             // bristle deflection, m
   double x_v = 0, w_v = 0;  // spool position (normalised), rate (1/s)
   double p_a = 0, p_b = 0;  // Pa
-  double f_friction = 0;    // N, LuGre force opposing motion
-  double f_hydraulic = 0;   // N, A p_L
+  double f_friction = 0;    // N, LuGre F_f (in the direction of v; acts on the load as -F_f)
+  double f_hydraulic = 0;   // N, A p_L (the held A p_L while the inner loop is ideal)
 };
 
 // Optional sensor imperfections, off by default; seeded so runs repeat.
@@ -39,8 +39,13 @@ class Plant {
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;
 
-  // Back to the initial state of MODEL.md: everything at rest, p_A = p_B = p_S / 2.
+  // Back to the initial state of MODEL.md: everything at rest, p_A = p_B = p_S / 2; time 0,
+  // valve mode, sensor noise generator reseeded.
   void Reset();
+
+  // Puts the plant in state s (t and the forces are ignored), e.g. an operating point to
+  // identify around. InputError if a value is not finite.
+  void SetState(const PlantState& s);
 
   // Holds the valve voltage over `duration` s (a whole number of MuJoCo timesteps).
   // Non-finite u is refused with InputError; a state that stops being finite raises
@@ -54,13 +59,20 @@ class Plant {
   SensorSample Sense();  // at the current time, with SensorNoise applied
   PlantState Truth() const;
 
+  // InputError if a deviation or quantum is negative or not finite.
   void SetSensorNoise(const SensorNoise& noise);
   const PlantParameters& parameters() const { return params_; }
-  double timestep() const;
-  const mjModel* model() const { return model_; }
+  double timestep() const;                // MuJoCo's, s
+  double time() const;                    // since Reset, s (steps taken times timestep)
+  const std::string& source() const;      // the model file
+  const mjModel* model() const { return model_; }  // registered: its callbacks route here
+  const mjData* data() const { return data_; }
 
  private:
   Plant(mjModel* model, const std::string& source);
+  long long StepsIn(double duration) const;
+  void Step(long long n);
+  [[noreturn]] void Fault(bool mujoco_reset);
   struct Impl;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;

@@ -1,0 +1,81 @@
+<!--
+  The nonlinear hydraulic-mechanical system (NHMS) of ../../shared/spec/MODEL.md: a load on a
+  double-rod hydraulic cylinder, driven by a proportional servo valve, with LuGre friction.
+
+  MuJoCo steps the load (body "load" on slide joint "piston"). MuJoCo 2.2.2 has no plugin API, so
+  the valve, chambers and friction live in nhms's C++ plugins (src/plant/): their five states are
+  the activations of dyntype="user" actuators, so RK4 integrates all seven states together, and
+  their forces come from two biastype="user" actuators. Without those callbacks installed (e.g. in
+  mujoco-simulate) the model still loads and steps, as a bare spring-damper load.
+
+  Every value below is a default, not a constant: change it here, no recompiling.
+-->
+<mujoco model="nhms">
+  <compiler angle="radian"/>
+
+  <!-- The cylinder lies horizontal: gravity (default -z) is normal to the stroke. -->
+  <option timestep="1e-4" integrator="RK4"/>
+
+  <custom>
+    <!-- Cylinder and chambers -->
+    <numeric name="area" data="946e-6"/>            <!-- A, m^2, both sides: seed Table 1 (946 mm^2) -->
+    <numeric name="volume_a0" data="1.2e-3"/>       <!-- V_A0, m^3 at y = 0: reconstruction (dead volume + hoses) -->
+    <numeric name="volume_b0" data="1.2e-3"/>       <!-- V_B0, m^3 at y = 0: reconstruction (dead volume + hoses) -->
+    <numeric name="bulk_modulus" data="7.0e8"/>     <!-- beta, Pa: reconstruction (effective, incl. hoses and air) -->
+    <numeric name="leakage" data="2e-12"/>          <!-- C_l, m^3/(s Pa), internal leakage: reconstruction -->
+
+    <!-- Servo valve -->
+    <numeric name="u_max" data="10"/>               <!-- u_max, V, input saturation: reconstruction -->
+    <numeric name="spool_omega" data="502.655"/>     <!-- w_sp, rad/s: 2 pi 80 Hz (to the 6 digits MuJoCo writes back): reconstruction -->
+    <numeric name="spool_zeta" data="0.7"/>         <!-- zeta_sp, 1: reconstruction -->
+    <numeric name="overlap" data="0.02"/>           <!-- x_ov, fraction of spool stroke (2 %): reconstruction -->
+    <numeric name="flow_gain" data="3.56e-7"/>      <!-- K_v, m^3/(s sqrt(Pa)): reconstruction, 40 L/min at 35 bar per land -->
+    <numeric name="supply_pressure" data="100e5"/>  <!-- p_S, Pa (gauge): reconstruction -->
+    <numeric name="tank_pressure" data="0"/>        <!-- p_T, Pa (gauge): reconstruction -->
+    <numeric name="transition_pressure" data="1e5"/>  <!-- p_tr, Pa, laminar-turbulent transition: reconstruction -->
+
+    <!-- LuGre friction (seed eqs. 1-3) -->
+    <numeric name="sigma0" data="5880"/>            <!-- sigma_0, N/m, bristle stiffness: seed Table 1 -->
+    <numeric name="sigma1" data="108"/>             <!-- sigma_1, N s/m, bristle damping: seed Table 1 -->
+    <numeric name="sigma2" data="500"/>             <!-- sigma_2, N s/m, viscous friction: seed Table 1 -->
+    <numeric name="f_coulomb" data="100"/>          <!-- F_c, N: seed Table 1 -->
+    <numeric name="f_static" data="200"/>           <!-- F_s, N: seed Table 1 -->
+    <numeric name="v_stribeck" data="0.001"/>       <!-- v_s, m/s: seed Table 1 -->
+  </custom>
+
+  <worldbody>
+    <body name="load">
+      <!-- y: load position, m. k = 65000 N/m and d = 500 N s/m: seed Table 1. The range is the
+           cylinder stroke, +-0.05 m; the end stop is stiffer than MuJoCo's default limit
+           (time constant 2 ms instead of 20 ms) so that full supply pressure presses the piston
+           only tens of micrometres into it. -->
+      <joint name="piston" type="slide" axis="1 0 0" stiffness="65000" damping="500"
+             limited="true" range="-0.05 0.05" solreflimit="0.002 1"/>
+      <!-- M = 41 kg: seed Table 1. Only the mass matters on a slide joint. -->
+      <inertial pos="0 0 0" mass="41" diaginertia="0.1 0.1 0.1"/>
+      <geom type="box" size="0.05 0.04 0.04" contype="0" conaffinity="0" mass="0" rgba="0.6 0.6 0.7 1"/>
+    </body>
+  </worldbody>
+
+  <!-- Each plugin's force has its own stateless actuator (gain 0, bias from mjcb_act_bias): so
+       d->actuator_force shows friction and hydraulic force by name, and the state actuators stay
+       pure states. MuJoCo 2.2.2 requires stateless actuators first. ctrllimited is false
+       everywhere: the valve saturates at u_max inside the plugin, one source of truth. -->
+  <actuator>
+    <!-- -F_f, N (LuGreFriction) -->
+    <general name="friction_force" joint="piston" gainprm="0" biastype="user" ctrllimited="false"/>
+    <!-- A p_L, N (HydraulicActuator) -->
+    <general name="hydraulic_force" joint="piston" gainprm="0" biastype="user" ctrllimited="false"/>
+
+    <!-- z, m: LuGre bristle deflection -->
+    <general name="lugre_bristle" joint="piston" dyntype="user" gainprm="0" ctrllimited="false"/>
+    <!-- x_v, normalised spool position; its ctrl is the valve voltage u, V -->
+    <general name="spool_position" joint="piston" dyntype="user" gainprm="0" ctrllimited="false"/>
+    <!-- w_v = dx_v/dt, 1/s -->
+    <general name="spool_rate" joint="piston" dyntype="user" gainprm="0" ctrllimited="false"/>
+    <!-- p_A, Pa (gauge), chamber A (pushes +y) -->
+    <general name="pressure_a" joint="piston" dyntype="user" gainprm="0" ctrllimited="false"/>
+    <!-- p_B, Pa (gauge), chamber B (pushes -y) -->
+    <general name="pressure_b" joint="piston" dyntype="user" gainprm="0" ctrllimited="false"/>
+  </actuator>
+</mujoco>

@@ -1,0 +1,38 @@
+#pragma once
+// What every nhms program's main() does around its real work: parse the command line, and turn
+// the two kinds of failure into the exit codes and the one-line messages of INTERFACES.md.
+//
+//   int main(int argc, char** argv) {
+//     return nhms::RunProgram("nhms-sim", [&] {
+//       CLI::App app{"..."};
+//       ...
+//       nhms::ParseCommandLine(app, argc, argv);
+//       return Work();
+//     });
+//   }
+
+#include <functional>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace nhms {
+
+// Ends the program early with `code` after what it had to say is printed (e.g. --help).
+struct ProgramExit {
+  int code;
+};
+
+// Runs body and returns its exit code. InputError prints "NAME: message" on stderr and gives 2,
+// RuntimeFault gives 3, ProgramExit its code; anything else is a bug: "NAME: internal error: ..."
+// and 1. Messages are printed on one line.
+int RunProgram(const std::string& name, const std::function<int()>& body);
+
+// Parses argv. --help prints the help on stdout and ends the program with 0; any parse error
+// (unknown flag, bad value, missing argument) is an InputError with CLI11's message, so it exits
+// with 2 rather than CLI11's own codes.
+void ParseCommandLine(CLI::App& app, int argc, const char* const* argv);
+
+}  // namespace nhms

@@ -1,0 +1,39 @@
+#pragma once
+// The valve voltage of an open-loop experiment, read from CSV (INTERFACES.md, nhms-sim
+// --open-loop): a header "t,u", then one row per change, t in s, u in V. Each u holds from its t
+// until the next row's; before the first row the valve gets 0 V (spool centred).
+
+#include <istream>
+#include <string>
+#include <vector>
+
+namespace nhms {
+
+class VoltageSchedule {
+ public:
+  struct Row {
+    double t = 0;  // s
+    double u = 0;  // V
+  };
+
+  // Throws InputError "FILE:LINE: ..." for a missing or wrong header, a row without exactly two
+  // numbers, a non-finite value, t < 0, or t not strictly increasing; "FILE: ..." for an
+  // unreadable file or one without rows.
+  static VoltageSchedule FromFile(const std::string& path);
+  static VoltageSchedule FromCsv(std::istream& in, const std::string& source);
+
+  // Index of the row in force at time t (the last with row.t <= t), or -1 before the first.
+  int RowAt(double t) const;
+  double VoltageAt(double t) const;
+
+  const std::vector<Row>& rows() const { return rows_; }
+  double last_time() const { return rows_.back().t; }
+  const std::string& source() const { return source_; }
+
+ private:
+  VoltageSchedule(std::vector<Row> rows, std::string source);
+  std::vector<Row> rows_;  // non-empty, t strictly increasing
+  std::string source_;
+};
+
+}  // namespace nhms

@@ -1,0 +1,123 @@
+#include "plant/callback_registry.h"
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <unordered_map>
+#include <utility>
+
+namespace nhms {
+namespace {
+
+// One model's routing table: the owning plugin of each actuator id, or null.
+struct Routes {
+  std::vector<const ActuatorPlugin*> by_actuator;
+};
+
+struct RegistryState {
+  std::mutex mutex;
+  std::unordered_map<const mjModel*, std::unique_ptr<const Routes>> routes;  // under mutex
+  std::atomic<std::uint64_t> generation{1};  // changed only under mutex
+};
+
+RegistryState& State() {
+  static RegistryState state;
+  return state;
+}
+
+struct LookupCache {
+  const mjModel* model = nullptr;
+  const Routes* routes = nullptr;
+  std::uint64_t generation = 0;  // 0: never valid
+};
+
+const ActuatorPlugin* Owner(const mjModel* m, int actuator) {
+  thread_local LookupCache cache;
+  RegistryState& state = State();
+  if (cache.model != m || cache.generation != state.generation.load(std::memory_order_acquire)) {
+    std::lock_guard<std::mutex> lock(state.mutex);
+    const auto found = state.routes.find(m);
+    cache.model = m;
+    cache.routes = found == state.routes.end() ? nullptr : found->second.get();
+    cache.generation = state.generation.load(std::memory_order_relaxed);
+  }
+  const Routes* routes = cache.routes;
+  if (routes == nullptr || actuator < 0 ||
+      actuator >= static_cast<int>(routes->by_actuator.size())) {
+    return nullptr;
+  }
+  return routes->by_actuator[actuator];
+}
+
+void InstallCallbacks() {
+  const auto take = [](mjfAct& slot, mjfAct ours, const char* name) {
+    if (slot != nullptr && slot != ours) {
+      throw std::logic_error(std::string("CallbackRegistry: ") + name +
+                             " is already set by someone else");
+    }
+    if (slot != ours) slot = ours;  // written once: other threads may be reading it
+  };
+  take(mjcb_act_dyn, &CallbackRegistry::ActivationRate, "mjcb_act_dyn");
+  take(mjcb_act_bias, &CallbackRegistry::Bias, "mjcb_act_bias");
+}
+
+void Unregister(const mjModel* m) {
+  if (m == nullptr) return;
+  RegistryState& state = State();
+  std::lock_guard<std::mutex> lock(state.mutex);
+  state.routes.erase(m);
+  state.generation.fetch_add(1, std::memory_order_release);
+}
+
+}  // namespace
+
+CallbackRegistry::Registration CallbackRegistry::Register(
+    const mjModel* m, const std::vector<const ActuatorPlugin*>& plugins) {
+  auto routes = std::make_unique<Routes>();
+  routes->by_actuator.assign(m->nu, nullptr);
+  for (const ActuatorPlugin* plugin : plugins) {
+    for (int id : plugin->actuators()) {
+      if (id < 0 || id >= m->nu) throw std::logic_error("CallbackRegistry: actuator id out of range");
+      if (routes->by_actuator[id] != nullptr) {
+        throw std::logic_error("CallbackRegistry: actuator claimed by two plugins");
+      }
+      routes->by_actuator[id] = plugin;
+    }
+  }
+  RegistryState& state = State();
+  std::lock_guard<std::mutex> lock(state.mutex);
+  InstallCallbacks();
+  if (!state.routes.emplace(m, std::move(routes)).second) {
+    throw std::logic_error("CallbackRegistry: model registered twice");
+  }
+  state.generation.fetch_add(1, std::memory_order_release);
+  return Registration(m);
+}
+
+mjtNum CallbackRegistry::ActivationRate(const mjModel* m, const mjData* d, int actuator) {
+  const ActuatorPlugin* owner = Owner(m, actuator);
+  return owner == nullptr ? 0 : owner->ActivationRate(m, d, actuator);
+}
+
+mjtNum CallbackRegistry::Bias(const mjModel* m, const mjData* d, int actuator) {
+  const ActuatorPlugin* owner = Owner(m, actuator);
+  return owner == nullptr ? 0 : owner->Bias(m, d, actuator);
+}
+
+CallbackRegistry::Registration::~Registration() { Unregister(model_); }
+
+CallbackRegistry::Registration::Registration(Registration&& other) noexcept
+    : model_(std::exchange(other.model_, nullptr)) {}
+
+CallbackRegistry::Registration& CallbackRegistry::Registration::operator=(
+    Registration&& other) noexcept {
+  if (this != &other) {
+    Unregister(model_);
+    model_ = std::exchange(other.model_, nullptr);
+  }
+  return *this;
+}
+
+}  // namespace nhms
