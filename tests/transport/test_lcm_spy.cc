@@ -31,7 +31,7 @@ const std::string kSource = NHMS_SOURCE_DIR;
 const std::string kClassPath =
     std::string(LCM_JAR) + ":/usr/share/java/jchart2d.jar:" + NHMS_TYPES_JAR;
 
-std::string Run(const std::string& command) {
+std::string RunCommand(const std::string& command) {
   std::string output;
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen((command + " 2>&1").c_str(), "r"), pclose);
   if (!pipe) return output;
@@ -56,7 +56,7 @@ TEST(LcmTypesJarTest, LcmSpyTypeDiscoveryFindsEveryTypeWithTheCppFingerprint) {
   std::string command = std::string(JAVA_EXECUTABLE) + " -cp " + kClassPath + " " + kSource +
                         "/tests/transport/LcmTypeDiscovery.java";
   for (const std::string& type : types) command += " nhms." + type;
-  const std::string output = Run(command);
+  const std::string output = RunCommand(command);
 
   std::map<std::string, long long> found;
   std::istringstream lines(output);

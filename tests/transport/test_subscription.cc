@@ -76,14 +76,6 @@ TEST_F(MemqTest, DrainHandlesEverythingQueuedAndEndsOnTheNewest) {
   EXPECT_EQ(transport.Drain(), 0);
 }
 
-TEST_F(MemqTest, DrainEndsOnTheNewestBeyondLcmsDefaultQueueOf30) {
-  Subscription<sensor_t> sensor(transport, "NHMS_SENSOR");
-  for (int seq = 1; seq <= 100; ++seq) transport.Publish("NHMS_SENSOR", Sensor(seq));
-  EXPECT_EQ(transport.Drain(), 100);
-  EXPECT_EQ(sensor.latest().seq, 100);
-  EXPECT_EQ(sensor.received_count(), 100);
-}
-
 TEST_F(MemqTest, CountsBytesThatDoNotDecodeAndKeepsTheLatestGoodMessage) {
   Subscription<sensor_t> sensor(transport, "NHMS_SENSOR");
   Subscription<command_t> command(transport, "NHMS_COMMAND");

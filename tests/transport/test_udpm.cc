@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "transport/lcm_transport.h"
 #include "transport/messages.h"
@@ -82,6 +83,25 @@ TEST_F(UdpmTest, SensorAndCommandMakeTheRoundTrip) {
   EXPECT_EQ(command.latest().utime, sent.utime);
   EXPECT_EQ(command.latest().u, -1.25);
   EXPECT_EQ(command.undecodable_count(), 0);
+}
+
+// LCM 1.3.1's udpm reader thread drops the newest message of a subscription whose queue holds
+// 30; the transport lifts that bound so a drain ends on the newest message.
+TEST_F(UdpmTest, DrainAfterABacklogEndsOnTheNewestMessage) {
+  LcmTransport sim(kUrl);
+  LcmTransport ctrl(kUrl);
+  sim.SetDropFilter({});
+  Subscription<sensor_t> sensor(ctrl, "NHMS_SENSOR");
+  constexpr int kBacklog = 100;
+  for (int seq = 1; seq <= kBacklog; ++seq) {
+    SensorSample sample;
+    sample.t = 0.005 * seq;
+    sim.Publish("NHMS_SENSOR", ToSensorMessage(sample, seq));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // all queued, none handled
+  ctrl.HandleUntil([&] { return sensor.received_count() >= kBacklog; }, std::chrono::seconds(2));
+  EXPECT_EQ(sensor.received_count(), kBacklog);
+  EXPECT_EQ(sensor.latest().seq, kBacklog);
 }
 
 }  // namespace
