@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -27,6 +29,14 @@ struct SimOptions {
   std::string open_loop_csv;
   std::string output_csv;
 };
+
+void RequireNumber(const char* flag, double value, bool ok, const char* rule) {
+  if (!std::isfinite(value) || !ok) {
+    char text[128];
+    std::snprintf(text, sizeof text, "%s must be %s (got %g)", flag, rule, value);
+    throw nhms::InputError(text);
+  }
+}
 
 // models/nhms.xml below the working directory, else the source tree's.
 std::string DefaultModel() {
@@ -64,15 +74,11 @@ int main(int argc, char** argv) {
     auto* mode = app.add_option("--mode", options.mode, "lockstep or realtime")
                      ->check(CLI::IsMember({"lockstep", "realtime"}))
                      ->capture_default_str();
-    app.add_option("--rate", options.rate_hz, "control rate, Hz")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
+    app.add_option("--rate", options.rate_hz, "control rate, Hz")->capture_default_str();
     app.add_option("--duration", options.duration_s, "simulated time, s (0 = until stopped)")
-        ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     auto* factor = app.add_option("--realtime-factor", options.realtime_factor,
                                   "realtime mode: simulated s per wall-clock s")
-                       ->check(CLI::PositiveNumber)
                        ->capture_default_str();
     auto* open_loop = app.add_option("--open-loop", options.open_loop_csv,
                                      "open-loop experiment, no LCM: voltage schedule CSV 't,u'");
@@ -82,6 +88,9 @@ int main(int argc, char** argv) {
     output->needs(open_loop);
     for (CLI::Option* lcm_only : {lcm_url, prefix, mode, factor}) open_loop->excludes(lcm_only);
     nhms::ParseCommandLine(app, argc, argv);
+    RequireNumber("--rate", options.rate_hz, options.rate_hz > 0, "> 0");
+    RequireNumber("--duration", options.duration_s, options.duration_s >= 0, ">= 0");
+    RequireNumber("--realtime-factor", options.realtime_factor, options.realtime_factor > 0, "> 0");
 
     if (options.model.empty()) options.model = DefaultModel();
     return options.open_loop_csv.empty() ? RunLcm(options) : RunOpenLoop(options);

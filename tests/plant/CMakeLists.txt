@@ -1,1 +1,11 @@
-# tests of plant
+# Tests of the plant: MJCF model, plugins, numerics, and nhms-sim's handling of bad input.
+nhms_add_test(plant_test
+  SOURCES
+    hydraulic_actuator_test.cc
+    lugre_friction_test.cc
+    numerics_test.cc
+    plant_test_support.cc
+    sim_input_test.cc
+  LIBS nhms_plant nhms_experiment)
+# sim_input_test runs the real program.
+add_dependencies(plant_test nhms-sim)
