@@ -62,8 +62,9 @@ class LcmTransport {
   // handler is rethrown here, after LCM's C code has returned. RuntimeFault if LCM fails.
   int HandleFor(std::chrono::milliseconds timeout);
 
-  // Handles everything already queued, without waiting. LCM 1.3.1's setQueueCapacity does not
-  // give latest-value semantics; draining does.
+  // Handles everything already queued, without waiting: afterwards each subscription's latest()
+  // is the newest message sent. (LCM 1.3.1's setQueueCapacity keeps the oldest, not the newest;
+  // subscriptions here queue without bound and a drain walks the queue to its end.)
   int Drain() { return HandleFor(std::chrono::milliseconds(0)); }
 
   // Handles messages until `done()` holds or `timeout` has passed; returns done().

@@ -12,7 +12,6 @@
 #include <fstream>
 #include <map>
 #include <memory>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -107,7 +106,11 @@ class ProcessGroup {
   void Stop() {
     if (pid_ <= 0) return;
     kill(-pid_, SIGTERM);
-    for (int i = 0; i < 50 && waitpid(pid_, nullptr, WNOHANG) == 0; ++i) {
+    for (int i = 0; i < 50; ++i) {
+      if (waitpid(pid_, nullptr, WNOHANG) == pid_) {
+        pid_ = -1;
+        return;
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
     kill(-pid_, SIGKILL);
@@ -150,10 +153,17 @@ TEST(LcmSpyLauncherTest, StartsHeadlessAndDecodesTheTypesWithoutErrors) {
   fs::remove(log);
 
   EXPECT_TRUE(alive) << "scripts/lcm-spy exited early:\n" << output;
-  std::smatch found;
-  ASSERT_TRUE(std::regex_search(output, found, std::regex("Found ([0-9]+) LCM types")))
-      << output;
-  EXPECT_GE(std::stoi(found[1]), static_cast<int>(LcmTypeNames().size())) << output;
+  int discovered = -1;  // from lcm-spy's "Found N LCM types"
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string found, lcm, types;
+    int n = 0;
+    if (words >> found >> n >> lcm >> types && found == "Found" && lcm == "LCM" && types == "types") {
+      discovered = n;
+    }
+  }
+  EXPECT_GE(discovered, static_cast<int>(LcmTypeNames().size())) << output;
   for (const char* problem : {"Exception", "ClassNotFound", "NoClassDefFound", "Error"}) {
     EXPECT_EQ(output.find(problem), std::string::npos) << problem << " in:\n" << output;
   }
