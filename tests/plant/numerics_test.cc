@@ -203,5 +203,64 @@ TEST(Numerics, NonFiniteCommandsAreRefused) {
   EXPECT_EQ(std::memcmp(&before, &after, sizeof before), 0);
 }
 
+// A plant too stiff for its step diverges: RuntimeFault naming the time, and the plant is left in
+// its last finite state (MuJoCo 2.2.2 would otherwise have reset it silently).
+TEST(Numerics, DivergenceIsAFaultThatKeepsTheLastFiniteState) {
+  const TempDir dir;
+  const auto plant =
+      PlantFromText(dir, WithNumeric(DefaultModelText(), "bulk_modulus", "7e14"));
+  try {
+    plant->AdvanceVoltage(2.0, 0.5);
+    FAIL() << "a bulk modulus 1e6 times too stiff for the step must diverge";
+  } catch (const RuntimeFault& e) {
+    char when[64];
+    std::snprintf(when, sizeof when, "last finite state at t=%.9g s", plant->time());
+    EXPECT_NE(std::string(e.what()).find(when), std::string::npos) << e.what();
+  }
+  const PlantState s = plant->Truth();
+  EXPECT_GT(s.t, 0.0);
+  EXPECT_LT(s.t, 0.5);
+  for (double x : {s.y, s.v, s.z, s.x_v, s.w_v, s.p_a, s.p_b}) EXPECT_TRUE(std::isfinite(x));
+}
+
+// Sensor noise: off by default (the truth exactly), seeded (the same seed repeats, another one
+// does not), quantised to whole quanta, and about the deviation asked for.
+TEST(Numerics, SensorNoiseIsSeededAndQuantised) {
+  const auto plant = Plant::FromFile(DefaultModelPath());
+  plant->AdvanceVoltage(1.0, kPeriod);
+  const SensorSample exact = plant->Sense();
+  EXPECT_EQ(exact.y, plant->Truth().y);
+  EXPECT_EQ(exact.p_a, plant->Truth().p_a);
+
+  SensorNoise noise;
+  noise.position_std = 1e-6;
+  noise.pressure_std = 1e4;
+  noise.pressure_quantum = 100;
+  const auto samples = [&](unsigned seed) {
+    noise.seed = seed;
+    plant->SetSensorNoise(noise);
+    std::vector<SensorSample> out(2000);
+    for (SensorSample& s : out) s = plant->Sense();
+    return out;
+  };
+  const auto a = samples(7), b = samples(7), c = samples(8);
+  double sum = 0, sum_squares = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].y, b[k].y);
+    EXPECT_EQ(a[k].p_a, b[k].p_a);
+    EXPECT_EQ(std::fmod(a[k].p_a, 100.0), 0.0);
+    EXPECT_EQ(a[k].v, exact.v);
+    const double e = a[k].y - exact.y;
+    sum += e;
+    sum_squares += e * e;
+  }
+  EXPECT_NE(a[0].y, c[0].y);
+  const double n = static_cast<double>(a.size());
+  EXPECT_NEAR(sum / n, 0.0, 1e-7);                          // 4 sigma of the mean
+  EXPECT_NEAR(std::sqrt(sum_squares / n), 1e-6, 0.1e-6);    // 6 sigma of the deviation
+  noise.pressure_std = -1;
+  EXPECT_THROW(plant->SetSensorNoise(noise), InputError);
+}
+
 }  // namespace
 }  // namespace nhms::testing
