@@ -6,3 +6,6 @@ endfunction()
 
 nhms_add_app(nhms-sim nhms_sim.cc)
 target_link_libraries(nhms-sim PRIVATE nhms_experiment CLI11::CLI11)
+
+nhms_add_app(nhms-run nhms_run.cc)
+target_link_libraries(nhms-run PRIVATE nhms_experiment CLI11::CLI11)

@@ -1,6 +1,10 @@
 # nhms_experiment: experiments that drive a plant (and controllers) and record what happened.
 add_library(nhms_experiment STATIC
+  closed_loop.cc
+  figures.cc
   open_loop_experiment.cc
+  run_summary.cc
+  trace_csv.cc
   voltage_schedule.cc
 )
-target_link_libraries(nhms_experiment PUBLIC nhms_core nhms_plant)
+target_link_libraries(nhms_experiment PUBLIC nhms_core nhms_plant nhms_control nlohmann_json::nlohmann_json)

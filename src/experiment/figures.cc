@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/project_files.h"
 
 extern char** environ;
 
@@ -17,12 +18,11 @@ namespace {
 
 std::string PlotScript() {
   if (const char* env = std::getenv("NHMS_PLOT_SCRIPT")) return env;
-  for (const std::filesystem::path dir : {std::filesystem::path("."),
-                                          std::filesystem::path(NHMS_SOURCE_DIR)}) {
-    const auto script = dir / "scripts" / "plot_run.py";
-    if (std::filesystem::exists(script)) return script.string();
+  const std::string script = ProjectFile("scripts/plot_run.py");
+  if (!std::filesystem::exists(script)) {
+    throw InputError(script + " not found (set NHMS_PLOT_SCRIPT)");
   }
-  throw InputError("scripts/plot_run.py not found (set NHMS_PLOT_SCRIPT)");
+  return script;
 }
 
 }  // namespace

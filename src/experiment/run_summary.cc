@@ -33,7 +33,7 @@ RunSummary Summarize(const RunTrace& trace, double u_max) {
     merit.Add(s.sensor.t, s.tracking_error());
     const double u_abs = std::fabs(s.controller.u);
     summary.u_max_abs = std::fmax(summary.u_max_abs, u_abs);
-    if (u_abs >= u_max) ++saturated;
+    if (!trace.ideal_inner_loop && u_abs >= u_max) ++saturated;  // ideal: u reaches no valve
   }
   const auto n = static_cast<double>(trace.samples.size());
   summary.windows = merit.Result();

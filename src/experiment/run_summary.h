@@ -17,7 +17,8 @@ struct RunSummary {
   bool ideal_inner_loop = false;
   std::vector<std::pair<TimeWindow, WindowMetrics>> windows;
   double u_max_abs = 0;          // V, largest |u| commanded
-  double saturated_share = 0;    // share of samples with |u| >= u_max
+  double saturated_share = 0;    // share of samples with |u| >= u_max (0 on an ideal inner loop,
+                                 // where u reaches no valve)
   bool stable = false;           // finite throughout and |u| < u_max in >= 99 % of samples
   double sim_time_s = 0;
   double wall_time_s = 0;
