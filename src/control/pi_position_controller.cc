@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "control/anti_windup.h"
+
 namespace nhms {
 
 PiPositionController::PiPositionController(const PiGains& gains, double period_s)
@@ -20,12 +22,8 @@ void PiPositionController::Reset() {
 ControlOutput PiPositionController::Update(const SensorSample& sensor,
                                            const Reference& reference) {
   const double e = reference.y - sensor.y;
-  const double integral = integral_ + gains_.ki * period_ * e;
-  const double u = gains_.kp * e + integral;
   const double u_max = gains_.u_max;
-  // Conditional integration, as in PressurePid.
-  const bool saturated = u > u_max || u < -u_max;
-  if (!saturated || (u > u_max) != (e > 0.0)) integral_ = integral;
+  integral_ = IntegrateWithinLimit(integral_, gains_.ki * period_ * e, gains_.kp * e, u_max);
 
   state_.t = sensor.t;
   state_.reference = reference;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "control/anti_windup.h"
+
 namespace nhms {
 
 PressurePid::PressurePid(const PressurePidGains& gains, double period_s)
@@ -25,14 +27,11 @@ double PressurePid::Update(double p_l_desired, double p_l, double velocity) {
   last_error_ = e;
 
   const double fixed = gains_.velocity_feedforward * velocity + gains_.kp * e + derivative_;
-  const double integral = integral_ + gains_.ki * T * e;
-  const double u = fixed + integral;
   const double u_max = gains_.u_max;
+  integral_ = IntegrateWithinLimit(integral_, gains_.ki * T * e, fixed, u_max);
+  const double u = fixed + integral_;
   saturated_ = u > u_max || u < -u_max;
-  // Conditional integration: the integral only moves when that does not push the output
-  // further into the limit.
-  if (!saturated_ || (u > u_max) != (e > 0.0)) integral_ = integral;
-  return std::clamp(fixed + integral_, -u_max, u_max);
+  return std::clamp(u, -u_max, u_max);
 }
 
 }  // namespace nhms

@@ -1,0 +1,306 @@
+#include "control/backstepping_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/trajectory.h"
+
+namespace nhms {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// MODEL.md defaults of the load and friction.
+LoadModel Nominal() {
+  LoadModel m;
+  m.mass = 41;
+  m.area = 946e-6;
+  m.stiffness = 65000;
+  m.damping = 500;
+  m.sigma0 = 5880;
+  m.sigma1 = 108;
+  m.sigma2 = 500;
+  m.f_coulomb = 100;
+  m.f_static = 200;
+  m.v_stribeck = 0.001;
+  return m;
+}
+
+BacksteppingGains SeedGains() {
+  BacksteppingGains g;
+  g.l1 = g.l2 = 70;
+  g.gamma_theta = {50, 50};
+  g.gamma_beta0 = g.gamma_beta1 = 50;
+  g.gamma_rho = 1e3;
+  return g;
+}
+
+// The load of MODEL.md with the load pressure as its input (ideal inner loop):
+// M dv/dt = -k y - d v + A p_L - F_f, LuGre F_f, integrated by RK4 at 1/50 of a period.
+class LoadWithLuGre {
+ public:
+  explicit LoadWithLuGre(const LoadModel& m, double y0) : m_(m), x_{y0, 0, 0} {}
+
+  void Advance(double p_l, double duration) {
+    const int n = 50;
+    const double h = duration / n;
+    for (int i = 0; i < n; ++i) {
+      const State k1 = Rate(x_, p_l), k2 = Rate(Add(x_, k1, h / 2), p_l),
+                  k3 = Rate(Add(x_, k2, h / 2), p_l), k4 = Rate(Add(x_, k3, h), p_l);
+      for (int j = 0; j < 3; ++j) x_[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+    }
+  }
+  double y() const { return x_[0]; }
+  double v() const { return x_[1]; }
+  double z() const { return x_[2]; }
+
+ private:
+  using State = std::array<double, 3>;  // y, v, z
+  static State Add(const State& a, const State& b, double h) {
+    return {a[0] + h * b[0], a[1] + h * b[1], a[2] + h * b[2]};
+  }
+  State Rate(const State& x, double p_l) const {
+    const double g = m_.f_coulomb + (m_.f_static - m_.f_coulomb) * std::exp(-std::fabs(x[1]) / m_.v_stribeck);
+    const double dz = x[1] - m_.sigma0 * std::fabs(x[1]) * x[2] / g;
+    const double friction = m_.sigma0 * x[2] + m_.sigma1 * dz + m_.sigma2 * x[1];
+    const double dv =
+        (-m_.stiffness * x[0] - m_.damping * x[1] + m_.area * p_l - friction) / m_.mass;
+    return {x[1], dv, dz};
+  }
+  LoadModel m_;
+  State x_;
+};
+
+// Seed eq. (23) with the true parameters of `plant` and the estimates and errors at t_k:
+// V = z1^2/2 + z2^2/2 + theta~' Gamma^-1 theta~ / 2 + b rho~^2 / (2 gamma)
+//     + beta0 zf0~^2 / 2 + beta1 zf1~^2 / 2 + beta0~^2 / (2 gamma0) + beta1~^2 / (2 gamma1),
+// x~ = x - x_hat; the bristle state z of the plant is what both zf observers estimate.
+double Lyapunov(const LoadModel& plant, const BacksteppingGains& g, const ControllerState& s,
+                double z) {
+  const double theta1 = -plant.stiffness / plant.mass;
+  const double theta2 = -(plant.damping + plant.sigma1 + plant.sigma2) / plant.mass;
+  const double rho = plant.mass / plant.area, b = 1 / rho;
+  const double beta0 = plant.sigma0 / plant.mass, beta1 = plant.sigma1 / plant.mass;
+  auto sq = [](double x) { return x * x; };
+  return sq(s.z1) / 2 + sq(s.z2) / 2 + sq(theta1 - s.theta_hat[0]) / (2 * g.gamma_theta[0]) +
+         sq(theta2 - s.theta_hat[1]) / (2 * g.gamma_theta[1]) +
+         b * sq(rho - s.rho_hat) / (2 * g.gamma_rho) + beta0 * sq(z - s.zf0_hat) / 2 +
+         beta1 * sq(z - s.zf1_hat) / 2 + sq(beta0 - s.beta0_hat) / (2 * g.gamma_beta0) +
+         sq(beta1 - s.beta1_hat) / (2 * g.gamma_beta1);
+}
+
+// The dissipation rate of seed eq. (24): -dV/dt = L1 z1^2 + L2 z2^2 + r_g (beta0 zf0~^2 +
+// beta1 zf1~^2), with the plant's true g.
+double Dissipation(const LoadModel& plant, const BacksteppingGains& g, const ControllerState& s,
+                   double v, double z) {
+  const double gv = (plant.f_coulomb + (plant.f_static - plant.f_coulomb) *
+                                           std::exp(-std::fabs(v) / plant.v_stribeck)) /
+                    plant.sigma0;
+  const double r_g = std::fabs(v) / gv;
+  auto sq = [](double x) { return x * x; };
+  return g.l1 * sq(s.z1) + g.l2 * sq(s.z2) +
+         r_g * (plant.sigma0 / plant.mass * sq(z - s.zf0_hat) +
+                plant.sigma1 / plant.mass * sq(z - s.zf1_hat));
+}
+
+struct LyapunovRun {
+  double dissipated = 0;  // int_0^t_end of the dissipation rate, rectangle rule
+  double v0 = 0;          // V at t = 0
+  double growth = 0;      // sum of the increases of V over all periods
+  double max_rise = 0;    // largest single increase
+  double v_end = 0;
+  double z1_max_last = 0; // max |z1| over the last second
+  double z1_max = 0;
+};
+
+struct Sine {
+  double amplitude, frequency;  // m, Hz
+};
+constexpr Sine kGentle{0.002, 2.0};
+constexpr Sine kPaperFast{0.005, 5.0};  // the paper's 5 Hz sine: |v| to 0.16 m/s
+
+// 2 mm off at t = 0, then the filtered sine, for `duration` s.
+LyapunovRun Closed(const LoadModel& plant, const LoadModel& design, double period, Sine sine,
+                   double duration = 4.0) {
+  const BacksteppingGains gains = SeedGains();
+  BacksteppingController law(design, gains, BacksteppingController::Friction::kLuGre, period);
+  BesselTrajectory trajectory(150.0, period);
+  LoadWithLuGre load(plant, 0.002);
+  LyapunovRun run;
+  double last = 0, last_rate = 0;
+  const long steps = std::lround(duration / period);
+  for (long k = 0; k < steps; ++k) {
+    const double t = k * period;
+    SensorSample s;
+    s.t = t;
+    s.y = load.y();
+    s.v = load.v();
+    ControllerState state;
+    const double p_l = law.Update(s, trajectory.output(), &state);
+    const double v = Lyapunov(plant, gains, state, load.z());
+    const double rate = Dissipation(plant, gains, state, load.v(), load.z());
+    if (k > 0) run.dissipated += period * (last_rate + rate) / 2;  // trapezoidal rule
+    last_rate = rate;
+    if (k == 0) run.v0 = v;
+    if (k > 0 && v > last) {
+      run.growth += v - last;
+      run.max_rise = std::max(run.max_rise, v - last);
+    }
+    last = v;
+    run.z1_max = std::max(run.z1_max, std::fabs(state.z1));
+    if (t >= duration - 1.0) run.z1_max_last = std::max(run.z1_max_last, std::fabs(state.z1));
+    trajectory.Step(sine.amplitude * std::sin(2 * kPi * sine.frequency * t));
+    load.Advance(p_l, period);
+  }
+  run.v_end = last;
+  return run;
+}
+
+ModelErrorFactors Matched() { return {}; }
+
+// The seed's estimate errors, except sigma_0: it also sits in g(x2), which the proof of
+// eq. (24) takes as known; an error there is not covered by V.
+ModelErrorFactors EstimateErrorsWithKnownG() { return {0.9, 1.1, 0.8, 0.8, 1.0, 1.2, 0.9}; }
+
+TEST(BacksteppingController, LyapunovFunctionDoesNotGrowOnAMatchedPlant) {
+  // Controller model = plant, ideal inner loop, the real period of 5 ms, 2 mm off at t = 0.
+  const LyapunovRun run = Closed(Nominal(), Matched().Apply(Nominal()), 0.005, kGentle);
+  // V(0) = z1^2/2 + z2^2/2 with z2 = L1 z1: (2e-3)^2 / 2 (1 + 70^2).
+  EXPECT_NEAR(run.v0, 2e-6 * (1 + 70 * 70), 1e-12);
+  // The hold of p_Ld over a period lets V rise a little between samples: in all 0.25 % of
+  // V(0) here (it vanishes with T, next test). 1 % is the bound.
+  EXPECT_LT(run.growth, 1e-2 * run.v0);
+  EXPECT_LT(run.v_end, 1e-3 * run.v0);  // 2.4e-4 V(0)
+  // z1 -> 0 on the smooth reference: from 2 mm to 20 um (1 %) in the last of 4 seconds.
+  EXPECT_DOUBLE_EQ(run.z1_max, 0.002);
+  EXPECT_LT(run.z1_max_last, 0.02 * 0.002);
+}
+
+TEST(BacksteppingController, WhatGrowthThereIsIsDiscretisationAndVanishesWithThePeriod) {
+  // On the paper's fast sine, for four plants: matched and with the seed's estimate errors,
+  // each with the nominal sigma_1 and with sigma_1 = 2000 N s/m, so that the zf1 / beta1
+  // half of V weighs as much as the rest.
+  LoadModel damped = Nominal();
+  damped.sigma1 = 2000;
+  for (const ModelErrorFactors& f : {Matched(), EstimateErrorsWithKnownG()}) {
+    for (const LoadModel& plant : {Nominal(), damped}) {
+      const LyapunovRun coarse = Closed(plant, f.Apply(plant), 0.005, kPaperFast);
+      const LyapunovRun fine = Closed(plant, f.Apply(plant), 0.0005, kPaperFast);
+      const std::string which =
+          "mass factor " + std::to_string(f.mass) + ", sigma1 " + std::to_string(plant.sigma1);
+      // Growth at T = 5 ms: 3e-4 .. 4e-3; at 0.5 ms: 0 .. 3e-5, a factor > 100 down.
+      EXPECT_LE(fine.growth, coarse.growth / 20) << which;
+      // The energy balance of eq. (24), V(t) - V(0) = -int (L1 z1^2 + L2 z2^2 + r_g (..)) dt,
+      // holds to the first-order error of the sampled law: 0.4 .. 3.9 % at T = 0.5 ms (and
+      // ten times less at 0.05 ms). A wrong sign in any update law breaks it by > 20 %.
+      const double balance = fine.v_end - fine.v0 + fine.dissipated;
+      EXPECT_LT(std::fabs(balance), 0.08 * fine.dissipated) << which;
+      EXPECT_GT(fine.dissipated, 0.9 * 2e-6 * (1 + 70 * 70)) << which;  // at least V(0)'s z part
+    }
+  }
+  const LyapunovRun coarse = Closed(Nominal(), Nominal(), 0.005, kPaperFast);
+  const LyapunovRun fine = Closed(Nominal(), Nominal(), 0.0005, kPaperFast);
+  EXPECT_LT(fine.z1_max_last, coarse.z1_max_last / 5);  // 7.0e-5 -> 7.6e-6 m
+}
+
+TEST(BacksteppingController, InitialEstimatesComeFromTheDesignModel) {
+  const LoadModel d = ModelErrorFactors{0.9, 1.1, 0.8, 0.8, 0.8, 1.2, 0.9}.Apply(Nominal());
+  BacksteppingController law(d, SeedGains(), BacksteppingController::Friction::kLuGre, 0.005);
+  ControllerState s;
+  law.Update(SensorSample{}, Reference{}, &s);
+  EXPECT_DOUBLE_EQ(s.theta_hat[0], -0.8 * 65000 / (0.9 * 41));
+  EXPECT_DOUBLE_EQ(s.theta_hat[1], -(0.8 * 500 + 1.2 * 108 + 0.9 * 500) / (0.9 * 41));
+  EXPECT_DOUBLE_EQ(s.rho_hat, 0.9 * 41 / (1.1 * 946e-6));
+  EXPECT_DOUBLE_EQ(s.beta0_hat, 0.8 * 5880 / (0.9 * 41));
+  EXPECT_DOUBLE_EQ(s.beta1_hat, 1.2 * 108 / (0.9 * 41));
+  EXPECT_EQ(s.zf0_hat, 0.0);
+  EXPECT_EQ(s.zf1_hat, 0.0);
+  EXPECT_EQ(s.p_l_desired, 0.0);  // at rest on a zero reference
+}
+
+TEST(BacksteppingController, DesiredPressureFollowsTheStabilisingFunction) {
+  // One sample by hand, zf_hat = 0 so both variants agree:
+  // z1 = 1e-3, z2 = 0.02 - 0.01 + 70e-3 = 0.08, dalpha1 = -70 (0.02 - 0.01) = -0.7,
+  // alpha2 = -z1 - 70 z2 - (theta1 y + theta2 v) - 0.7, p_Ld = rho (alpha2 + ddy_r).
+  const LoadModel m = Nominal();
+  SensorSample s;
+  s.y = 0.002;
+  s.v = 0.02;
+  Reference r;
+  r.y = 0.001;
+  r.dy = 0.01;
+  r.ddy = 0.5;
+  const double theta1 = -m.stiffness / m.mass;
+  const double theta2 = -(m.damping + m.sigma1 + m.sigma2) / m.mass;
+  const double alpha2 = -1e-3 - 70 * 0.08 - (theta1 * 0.002 + theta2 * 0.02) - 0.7;
+  const double expected = m.mass / m.area * (alpha2 + 0.5);
+  for (auto friction :
+       {BacksteppingController::Friction::kLuGre, BacksteppingController::Friction::kViscousOnly}) {
+    BacksteppingController law(m, SeedGains(), friction, 0.005);
+    ControllerState state;
+    const double p_l_desired = law.Update(s, r, &state);
+    EXPECT_NEAR(p_l_desired, expected, 1e-9 * std::fabs(expected));
+    EXPECT_EQ(state.p_l_desired, p_l_desired);
+    EXPECT_NEAR(state.z1, 1e-3, 1e-15);
+    EXPECT_NEAR(state.z2, 0.08, 1e-15);
+  }
+}
+
+TEST(BacksteppingController, CascWithoutFrictionCompensationKeepsNoFrictionEstimates) {
+  const LoadModel m = Nominal();
+  BacksteppingController lugre(m, SeedGains(), BacksteppingController::Friction::kLuGre, 0.005);
+  BacksteppingController viscous(m, SeedGains(), BacksteppingController::Friction::kViscousOnly,
+                                 0.005);
+  SensorSample s;
+  s.y = 0.001;
+  s.v = 0.05;
+  Reference r;
+  ControllerState a, b;
+  for (int k = 0; k < 20; ++k) {
+    lugre.Update(s, r, &a);
+    viscous.Update(s, r, &b);
+  }
+  EXPECT_NE(a.zf0_hat, 0.0);
+  EXPECT_NE(a.zf1_hat, 0.0);
+  EXPECT_EQ(b.zf0_hat, 0.0);
+  EXPECT_EQ(b.zf1_hat, 0.0);
+  EXPECT_EQ(b.beta0_hat, 0.0);
+  EXPECT_EQ(b.beta1_hat, 0.0);
+  // theta adapts on phi z2 alone, the same in both; rho sees the friction terms through p_Ld.
+  EXPECT_EQ(a.theta_hat, b.theta_hat);
+  EXPECT_NE(a.rho_hat, b.rho_hat);
+  EXPECT_NE(a.p_l_desired, b.p_l_desired);
+}
+
+TEST(BacksteppingController, BristleObserversUseTheExactStepAndStayStableWhenFast) {
+  // At 10 m/s the relaxation rate r_g = |v| / g is ~470 1/s: r_g T = 2.35, where explicit
+  // Euler would oscillate and diverge. The exact step goes straight to the fixed point
+  // zf0 = (x2 - z2) / r_g, zf1 = (x2 + r_g z2) / r_g of the held inputs.
+  const LoadModel m = Nominal();
+  BacksteppingGains g = SeedGains();
+  g.gamma_theta = {0, 0};
+  g.gamma_rho = g.gamma_beta0 = g.gamma_beta1 = 0;
+  BacksteppingController law(m, g, BacksteppingController::Friction::kLuGre, 0.005);
+  SensorSample s;
+  s.v = 10.0;
+  Reference r;
+  r.dy = 10.0;  // z2 = x2 - dy_r + L1 z1 = 0 at y = y_r
+  ControllerState state;
+  for (int k = 0; k < 50; ++k) law.Update(s, r, &state);
+  const double gv = (m.f_coulomb + (m.f_static - m.f_coulomb) * std::exp(-10.0 / m.v_stribeck)) /
+                    m.sigma0;
+  const double r_g = 10.0 / gv;
+  ASSERT_GT(r_g * 0.005, 2.0);
+  EXPECT_NEAR(state.zf0_hat, 10.0 / r_g, 1e-12);
+  EXPECT_NEAR(state.zf1_hat, 10.0 / r_g, 1e-12);
+  // From zero, monotonically: after one step zf = (1 - exp(-r_g T)) x2 / r_g.
+  law.Reset();
+  law.Update(s, r, &state);
+  law.Update(s, r, &state);
+  EXPECT_NEAR(state.zf0_hat, -std::expm1(-r_g * 0.005) * 10.0 / r_g, 1e-12);
+}
+
+}  // namespace
+}  // namespace nhms

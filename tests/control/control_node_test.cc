@@ -1,0 +1,110 @@
+#include "control/control_node.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "control/controller_factory.h"
+#include "core/errors.h"
+
+namespace nhms {
+namespace {
+
+ControllerConfig Shipped() {
+  return LoadControllerConfig(std::string(NHMS_SOURCE_DIR) + "/config/controllers.yaml");
+}
+
+SensorSample AtRest(double t) {
+  SensorSample s;
+  s.t = t;
+  s.p_a = s.p_b = 50e5;
+  return s;
+}
+
+TEST(ControlNode, ReferenceAtTkComesFromTheFilterBeforeItAdvances) {
+  auto node = MakeControlNode("casc-lugre", "paper", Shipped());
+  BesselTrajectory expected(150.0, 0.005);
+  const auto paper = MakeScenario("paper");
+  for (int k = 0; k < 400; ++k) {
+    const double t = k * 0.005;
+    node->Step(AtRest(t));
+    const Reference r = node->state().reference;
+    const Reference e = expected.output();
+    ASSERT_EQ(r.y, e.y) << "k = " << k;
+    ASSERT_EQ(r.dy, e.dy) << "k = " << k;
+    ASSERT_EQ(r.ddy, e.ddy) << "k = " << k;
+    EXPECT_EQ(node->state().t, t);
+    expected.Step(paper->RawReference(std::round(t * 1e6) * 1e-6));
+  }
+  EXPECT_GT(node->state().reference.y, 0.0);
+  EXPECT_EQ(node->period(), 0.005);
+}
+
+TEST(ControlNode, FirstSampleAtRestAsksForNothing) {
+  // Zero filter state: y_r = dy_r = ddy_r = 0 at t = 0, the plant at rest: no command.
+  for (const std::string& name : ControllerNames()) {
+    auto node = MakeControlNode(name, "paper", Shipped());
+    const ControlOutput out = node->Step(AtRest(0.0));
+    EXPECT_EQ(out.u, 0.0) << name;
+    EXPECT_EQ(out.p_l_desired, 0.0) << name;
+  }
+}
+
+TEST(ControlNode, ScenarioTimeIsReadToTheMicrosecond) {
+  // A plant clock that accumulates 1e-4 s steps reads 3.9999999999998 at the 4 s step;
+  // the node must switch the reference on the same sample as a clock that reads 4.0.
+  auto exact = MakeControlNode("pi", "paper", Shipped());
+  auto drifting = MakeControlNode("pi", "paper", Shipped());
+  for (int k = 0; k <= 900; ++k) {
+    const double t = k * 0.005;
+    exact->Step(AtRest(t));
+    drifting->Step(AtRest(t - 1e-12));
+    ASSERT_EQ(exact->state().reference.y, drifting->state().reference.y) << "k = " << k;
+  }
+}
+
+TEST(ControlNode, ResetRepeatsARunExactly) {
+  auto node = MakeControlNode("casc-lugre", "paper", Shipped());
+  auto run = [&] {
+    std::vector<double> u;
+    for (int k = 0; k < 300; ++k) {
+      SensorSample s = AtRest(k * 0.005);
+      s.y = 1e-3 * std::sin(k * 0.05);  // a plant that moves, to excite every update law
+      s.v = 5e-2 * std::cos(k * 0.05);
+      s.p_a = 50e5 + 1e5 * std::sin(k * 0.07);
+      u.push_back(node->Step(s).u);
+    }
+    return u;
+  };
+  const std::vector<double> first = run();
+  node->Reset();
+  EXPECT_EQ(run(), first);
+}
+
+TEST(ControlNode, NonFiniteSampleIsRefused) {
+  auto node = MakeControlNode("casc", "paper", Shipped());
+  SensorSample s = AtRest(0.0);
+  s.v = std::numeric_limits<double>::quiet_NaN();
+  try {
+    node->Step(s);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ControlNode, SetpointScenarioCanBeRetargetedThroughTheNode) {
+  auto node = MakeControlNode("pi", "setpoint", Shipped());
+  dynamic_cast<SetpointScenario&>(node->scenario()).SetTarget(0.002);
+  for (int k = 0; k < 200; ++k) node->Step(AtRest(k * 0.005));
+  EXPECT_NEAR(node->state().reference.y, 0.002, 1e-12);
+}
+
+TEST(MakeControlNode, UnknownNamesAreInputErrors) {
+  EXPECT_THROW(MakeControlNode("bs2", "paper", Shipped()), InputError);
+  EXPECT_THROW(MakeControlNode("pi", "sine", Shipped()), InputError);
+}
+
+}  // namespace
+}  // namespace nhms

@@ -1,0 +1,190 @@
+#include "control/controller_config.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "control/controller_factory.h"
+#include "core/errors.h"
+
+namespace nhms {
+namespace {
+
+const std::string kShippedConfig = std::string(NHMS_SOURCE_DIR) + "/config/controllers.yaml";
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The shipped config with one line replaced (the first line that matches `pattern`).
+std::string Edited(const std::string& pattern, const std::string& replacement) {
+  const std::string text = ReadFile(kShippedConfig);
+  const std::string out = std::regex_replace(text, std::regex(pattern), replacement,
+                                             std::regex_constants::format_first_only);
+  EXPECT_NE(out, text) << "pattern did not match: " << pattern;
+  return out;
+}
+
+// Parses `text` and returns the one-line InputError message ("" if it parsed).
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseControllerConfig(text, "cfg.yaml");
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    EXPECT_EQ(what.rfind("cfg.yaml", 0), 0u) << what;  // starts with the file
+    return what;
+  }
+  return "";
+}
+
+#define EXPECT_CONTAINS(haystack, needle) \
+  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << (haystack)
+
+TEST(ControllerConfig, ShippedConfigHasTheSeedValues) {
+  const ControllerConfig c = LoadControllerConfig(kShippedConfig);
+  EXPECT_EQ(c.source, kShippedConfig);
+  EXPECT_EQ(c.period, 0.005);
+  EXPECT_EQ(c.bessel_cutoff, 150.0);
+  EXPECT_EQ(c.nominal.mass, 41.0);
+  EXPECT_EQ(c.nominal.area, 946e-6);
+  EXPECT_EQ(c.nominal.stiffness, 65000.0);
+  EXPECT_EQ(c.nominal.v_stribeck, 0.001);
+  EXPECT_EQ(c.u_max, 10.0);
+  EXPECT_EQ(c.pressure_pid.u_max, 10.0);
+  EXPECT_EQ(c.pi.u_max, 10.0);
+  const LoadModel d = c.DesignModel();
+  EXPECT_DOUBLE_EQ(d.mass, 0.9 * 41);
+  EXPECT_DOUBLE_EQ(d.area, 1.1 * 946e-6);
+  EXPECT_DOUBLE_EQ(d.stiffness, 0.8 * 65000);
+  EXPECT_DOUBLE_EQ(d.damping, 0.8 * 500);
+  EXPECT_DOUBLE_EQ(d.sigma0, 0.8 * 5880);
+  EXPECT_DOUBLE_EQ(d.sigma1, 1.2 * 108);
+  EXPECT_DOUBLE_EQ(d.sigma2, 0.9 * 500);
+  EXPECT_EQ(d.f_coulomb, 100.0);
+  EXPECT_EQ(d.f_static, 200.0);
+  EXPECT_EQ(c.backstepping.l1, 70.0);
+  EXPECT_EQ(c.backstepping.l2, 70.0);
+  EXPECT_EQ(c.backstepping.gamma_theta[0], 50.0);
+  EXPECT_EQ(c.backstepping.gamma_theta[1], 50.0);
+  EXPECT_EQ(c.backstepping.gamma_beta0, 50.0);
+  EXPECT_EQ(c.backstepping.gamma_beta1, 50.0);
+  EXPECT_GT(c.backstepping.gamma_rho, 0.0);
+}
+
+TEST(ControllerConfig, DefaultPathFindsTheShippedConfig) {
+  const ControllerConfig c = LoadControllerConfig(DefaultControllerConfigPath());
+  EXPECT_EQ(c.period, 0.005);
+}
+
+TEST(ControllerConfig, MissingKeyIsNamedWithItsPath) {
+  const std::string e = ErrorOf(Edited(R"(\n    kp: [^\n]*)", ""));
+  EXPECT_CONTAINS(e, "key 'casc.pid.kp' is missing");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\ncontrol_period: [^\n]*)", "")),
+                  "key 'control_period' is missing");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\npi:\n  kp: [^\n]*\n  ki: [^\n]*)", "")),
+                  "key 'pi' is missing");
+}
+
+TEST(ControllerConfig, UnknownKeyIsNamedWithItsLine) {
+  const std::string e = ErrorOf(Edited(R"(\n    kd: )", "\n    kdd: 1\n    kd: "));
+  EXPECT_CONTAINS(e, "key 'casc.pid.kdd' is not a known key");
+  EXPECT_CONTAINS(e, "expected: kp, ki, kd, derivative_filter, velocity_feedforward");
+  EXPECT_CONTAINS(e, "(line ");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\npi:)", "\nbs2: {}\npi:")), "key 'bs2' is not a known key");
+}
+
+TEST(ControllerConfig, WrongTypesAreRefused) {
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    kp: [^\n]*)", "\n    kp: fast")),
+                  "key 'casc.pid.kp' must be a number (got 'fast')");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    kp: [^\n]*)", "\n    kp: [1, 2]")),
+                  "key 'casc.pid.kp' must be a number");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    kp: [^\n]*)", "\n    kp: 1 V/bar")),
+                  "key 'casc.pid.kp' must be a number (got '1 V/bar')");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(gamma_theta: \[50, 50\])", "gamma_theta: [50]")),
+                  "key 'casc.backstepping.gamma_theta' must be a list of 2 numbers");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(gamma_theta: \[50, 50\])", "gamma_theta: [50, x]")),
+                  "key 'casc.backstepping.gamma_theta[1]' must be a number (got 'x')");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\nmodel_error:)", "\nmodel_error: 3\nunused:")),
+                  "key 'model_error' must be a mapping");
+  EXPECT_CONTAINS(ErrorOf("- 1\n- 2\n"), "the top level must be a mapping");
+}
+
+TEST(ControllerConfig, NonFiniteValuesAreRefused) {
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n  mass: 41)", "\n  mass: .nan")),
+                  "key 'nominal_plant.mass' must be finite");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    ki: [^\n]*)", "\n    ki: .inf")),
+                  "key 'casc.pid.ki' must be finite");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n  kp: 400)", "\n  kp: -.inf")), "key 'pi.kp' must be finite");
+}
+
+TEST(ControllerConfig, OutOfRangeValuesAreRefused) {
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    kp: [^\n]*)", "\n    kp: -1e-6")),
+                  "key 'casc.pid.kp' must be >= 0 (got -1e-06)");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    l1: 70)", "\n    l1: 0")),
+                  "key 'casc.backstepping.l1' must be > 0 (got 0)");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n  area: 1.1)", "\n  area: -1.1")),
+                  "key 'model_error.area' must be > 0");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\ncontrol_period: [^\n]*)", "\ncontrol_period: 5")),
+                  "key 'control_period' must be > 0 and <= 1 (got 5)");
+  // Above the Nyquist frequency pi / T = 628 rad/s the filter cannot be sampled.
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\nbessel_cutoff: [^\n]*)", "\nbessel_cutoff: 1000")),
+                  "key 'bessel_cutoff' must be > 0 and <= 628.3");
+}
+
+TEST(ControllerConfig, DuplicateKeyIsRefused) {
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    ki: )", "\n    kp: 2\n    ki: ")),
+                  "key 'casc.pid.kp' appears twice");
+}
+
+TEST(ControllerConfig, MalformedAndTruncatedYamlGiveTheLine) {
+  std::string e = ErrorOf(Edited(R"(\n    l2: 70)", "\n    l2: [70"));
+  EXPECT_CONTAINS(e, "malformed YAML");
+  EXPECT_TRUE(std::regex_search(e, std::regex(R"(^cfg\.yaml:\d+:\d+: malformed YAML)"))) << e;
+  e = ErrorOf("casc:\n  pid:\n    kp: 1\n   ki: 2\n");
+  EXPECT_CONTAINS(e, "cfg.yaml:4:");
+  // Cut after a key: the key without its value is named.
+  const std::string text = ReadFile(kShippedConfig);
+  const std::string cut = text.substr(0, text.find("gamma_rho:") + 10);
+  EXPECT_CONTAINS(ErrorOf(cut), "key 'casc.backstepping.gamma_rho' must be a number");
+  // Cut in the middle of a key: YAML reads the stub as part of the line before it, and the
+  // key is missing.
+  EXPECT_CONTAINS(ErrorOf(text.substr(0, text.find("gamma_rho:") + 5)),
+                  "key 'casc.backstepping.gamma_rho' is missing");
+  EXPECT_CONTAINS(ErrorOf(""), "cfg.yaml: empty controller config");
+  EXPECT_CONTAINS(ErrorOf("# only a comment\n"), "cfg.yaml: empty controller config");
+}
+
+TEST(ControllerConfig, UnreadableFileIsNamed) {
+  try {
+    LoadControllerConfig("/nonexistent/controllers.yaml");
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_CONTAINS(e.what(), "/nonexistent/controllers.yaml: cannot open controller config");
+  }
+}
+
+TEST(MakeController, BuildsEachNamedController) {
+  const ControllerConfig c = LoadControllerConfig(kShippedConfig);
+  for (const std::string& name : ControllerNames()) {
+    const auto controller = MakeController(name, c);
+    EXPECT_EQ(controller->name(), name);
+  }
+  EXPECT_EQ(ControllerNames(), (std::vector<std::string>{"casc-lugre", "casc", "pi"}));
+}
+
+TEST(MakeController, UnknownNameIsNamedWithTheValidOnes) {
+  const ControllerConfig c = LoadControllerConfig(kShippedConfig);
+  try {
+    MakeController("bs2", c);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "unknown controller 'bs2' (valid: casc-lugre, casc, pi)");
+  }
+}
+
+}  // namespace
+}  // namespace nhms
