@@ -41,18 +41,21 @@ RunSummary Summarize(const RunTrace& trace, double u_max) {
   summary.stable = finite && !trace.samples.empty() && summary.saturated_share <= kMaxSaturatedShare;
   if (trace.samples.size() >= 2) {
     const double period = trace.samples[1].sensor.t - trace.samples[0].sensor.t;
-    summary.sim_time_s = trace.samples.back().sensor.t - trace.samples.front().sensor.t + period;
+    // Rounded to the microsecond (the resolution of utime): n periods, not their float sum.
+    summary.sim_time_s =
+        std::round((trace.samples.back().sensor.t - trace.samples.front().sensor.t + period) * 1e6) /
+        1e6;
   }
   summary.realtime_factor = summary.wall_time_s > 0 ? summary.sim_time_s / summary.wall_time_s : 0.0;
   return summary;
 }
 
-nlohmann::json ToJson(const std::string& scenario, const std::vector<RunSummary>& runs) {
-  nlohmann::json out;
+nlohmann::ordered_json ToJson(const std::string& scenario, const std::vector<RunSummary>& runs) {
+  nlohmann::ordered_json out;
   out["scenario"] = scenario;
-  out["runs"] = nlohmann::json::array();
+  out["runs"] = nlohmann::ordered_json::array();
   for (const RunSummary& r : runs) {
-    nlohmann::json windows = nlohmann::json::object();
+    nlohmann::ordered_json windows = nlohmann::ordered_json::object();
     for (const auto& [window, m] : r.windows) {
       windows[window.label] = {{"mpa", m.mpa}, {"apa", m.apa}, {"rms", m.rms}, {"max", m.max}};
     }

@@ -28,6 +28,6 @@ struct RunSummary {
 // u_max: the valve's input limit, V (saturation is judged against it).
 RunSummary Summarize(const RunTrace& trace, double u_max);
 
-nlohmann::json ToJson(const std::string& scenario, const std::vector<RunSummary>& runs);
+nlohmann::ordered_json ToJson(const std::string& scenario, const std::vector<RunSummary>& runs);
 
 }  // namespace nhms
