@@ -11,10 +11,12 @@
 
 namespace nhms {
 
+// Defaults are the seed's (section 4); it gives no gamma_rho (config/controllers.yaml says how
+// it was chosen).
 struct BacksteppingGains {
-  double l1 = 70, l2 = 70;                   // error-system poles, 1/s
+  double l1 = 70, l2 = 70;                    // error-system gains, 1/s
   std::array<double, 2> gamma_theta{50, 50};  // Gamma = diag, adaptation of theta
-  double gamma_rho = 0;                      // gamma, adaptation of rho = M/A
+  double gamma_rho = 0;                       // gamma, adaptation of rho = M/A, kg s^2/m^4
   double gamma_beta0 = 50, gamma_beta1 = 50;  // gamma_0, gamma_1
 };
 

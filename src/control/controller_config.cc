@@ -2,8 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <set>
