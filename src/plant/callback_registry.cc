@@ -51,16 +51,21 @@ const ActuatorPlugin* Owner(const mjModel* m, int actuator) {
   return routes->by_actuator[actuator];
 }
 
-void InstallCallbacks() {
-  const auto take = [](mjfAct& slot, mjfAct ours, const char* name) {
-    if (slot != nullptr && slot != ours) {
-      throw std::logic_error(std::string("CallbackRegistry: ") + name +
-                             " is already set by someone else");
-    }
-    if (slot != ours) slot = ours;  // written once: other threads may be reading it
-  };
-  take(mjcb_act_dyn, &CallbackRegistry::ActivationRate, "mjcb_act_dyn");
-  take(mjcb_act_bias, &CallbackRegistry::Bias, "mjcb_act_bias");
+// MuJoCo reads the callback pointers without synchronisation, so they are written once, during
+// static initialisation while the process has one thread, never while a model may be stepping.
+// A function someone else installed first is left alone; Register then refuses to run.
+const bool kCallbacksInstalled = [] {
+  if (mjcb_act_dyn == nullptr) mjcb_act_dyn = &CallbackRegistry::ActivationRate;
+  if (mjcb_act_bias == nullptr) mjcb_act_bias = &CallbackRegistry::Bias;
+  return true;
+}();
+
+void RequireOurCallbacks() {
+  if (mjcb_act_dyn != &CallbackRegistry::ActivationRate ||
+      mjcb_act_bias != &CallbackRegistry::Bias) {
+    throw std::logic_error(
+        "CallbackRegistry: mjcb_act_dyn / mjcb_act_bias were set by someone else");
+  }
 }
 
 void Unregister(const mjModel* m) {
@@ -86,9 +91,9 @@ CallbackRegistry::Registration CallbackRegistry::Register(
       routes->by_actuator[id] = plugin;
     }
   }
+  RequireOurCallbacks();
   RegistryState& state = State();
   std::lock_guard<std::mutex> lock(state.mutex);
-  InstallCallbacks();
   if (!state.routes.emplace(m, std::move(routes)).second) {
     throw std::logic_error("CallbackRegistry: model registered twice");
   }

@@ -5,6 +5,10 @@
 // answers (0): MuJoCo's own compiler steps a temporary mjData of every model it builds, before
 // any plugin is registered for it.
 //
+// The callbacks are installed during static initialisation (MuJoCo reads them unsynchronised, so
+// they must not change while any model steps); they answer exactly as MuJoCo does without
+// callbacks (0) for everything not registered, so programs without plants are unaffected.
+//
 // Thread safety: Register/Unregister take a mutex. The callbacks run on the hot path (RK4 calls
 // them at four stages per step), so each thread keeps the last model it looked up, validated by a
 // generation counter that every registration change bumps: a hit costs one atomic load. A model
@@ -36,9 +40,9 @@ class CallbackRegistry {
     const mjModel* model_ = nullptr;
   };
 
-  // Routes the actuators each plugin claims. Installs the global callbacks on first use.
-  // Throws std::logic_error if the model is registered already, two plugins claim one actuator,
-  // an id is out of range, or someone else's function sits in mjcb_act_dyn / mjcb_act_bias.
+  // Routes the actuators each plugin claims. Throws std::logic_error if the model is registered
+  // already, two plugins claim one actuator, an id is out of range, or someone else's function
+  // sits in mjcb_act_dyn / mjcb_act_bias.
   // The plugins must outlive the Registration.
   [[nodiscard]] static Registration Register(const mjModel* m,
                                              const std::vector<const ActuatorPlugin*>& plugins);
