@@ -1,0 +1,100 @@
+// The closed loop on the real plant, in process: the paper scenario's figures of merit as a
+// regression against the bounds of issue 3, and determinism.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <map>
+#include <string>
+
+#include "control/controller_config.h"
+#include "control/controller_factory.h"
+#include "experiment/closed_loop.h"
+#include "experiment/run_summary.h"
+#include "plant/plant.h"
+
+namespace nhms {
+namespace {
+
+const std::string kModel = std::string(NHMS_SOURCE_DIR) + "/models/nhms.xml";
+const std::string kConfig = std::string(NHMS_SOURCE_DIR) + "/config/controllers.yaml";
+
+RunTrace RunPaper(const std::string& controller, bool ideal_inner_loop) {
+  const auto plant = Plant::FromFile(kModel);
+  const auto node = MakeControlNode(controller, "paper", LoadControllerConfig(kConfig));
+  ClosedLoopOptions options;
+  options.duration_s = 12.0;
+  options.ideal_inner_loop = ideal_inner_loop;
+  return RunClosedLoop(*plant, *node, options);
+}
+
+// One run per controller and inner loop for the whole file: each takes about half a second.
+const RunSummary& Paper(const std::string& controller, bool ideal_inner_loop) {
+  static std::map<std::pair<std::string, bool>, RunSummary> cache;
+  const auto key = std::make_pair(controller, ideal_inner_loop);
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+    const auto plant = Plant::FromFile(kModel);
+    it = cache.emplace(key, Summarize(RunPaper(controller, ideal_inner_loop),
+                                      plant->parameters().u_max))
+             .first;
+  }
+  return it->second;
+}
+
+const WindowMetrics& Window(const RunSummary& run, const std::string& label) {
+  for (const auto& [window, metrics] : run.windows) {
+    if (window.label == label) return metrics;
+  }
+  ADD_FAILURE() << "no window " << label;
+  static WindowMetrics none;
+  return none;
+}
+
+TEST(PaperScenario, CascWithFrictionCompensationMeetsTheTrackingBounds) {
+  const RunSummary& run = Paper("casc-lugre", false);
+  EXPECT_LE(Window(run, "0-9").mpa, 1.5e-3);
+  EXPECT_LE(Window(run, "9-11").mpa, 3e-4);
+  EXPECT_EQ(Window(run, "0-9").samples, 1800);
+  EXPECT_EQ(Window(run, "9-11").samples, 400);
+}
+
+TEST(PaperScenario, FrictionCompensationHalvesTheBias) {
+  EXPECT_LE(Window(Paper("casc-lugre", false), "0-9").apa,
+            0.6 * Window(Paper("casc", false), "0-9").apa);
+}
+
+TEST(PaperScenario, EveryControllerStaysStable) {
+  for (const std::string& name : ControllerNames()) {
+    const RunSummary& run = Paper(name, false);
+    EXPECT_TRUE(run.stable) << name;
+    EXPECT_LE(run.saturated_share, 0.01) << name;
+    EXPECT_GT(run.u_max_abs, 0.5) << name << " never drove the valve";
+    EXPECT_DOUBLE_EQ(run.sim_time_s, 12.0) << name;
+  }
+}
+
+TEST(PaperScenario, IdealInnerLoopGivesTheOuterLoopAlone) {
+  const RunSummary& ideal = Paper("casc-lugre", true);
+  EXPECT_TRUE(ideal.stable);
+  EXPECT_LE(Window(ideal, "0-9").mpa, 4.5e-4);
+  // The real inner loop can only add error to what the outer loop leaves.
+  EXPECT_LE(Window(ideal, "0-9").mpa, Window(Paper("casc-lugre", false), "0-9").mpa);
+}
+
+TEST(PaperScenario, TheSameRunTwiceIsBitIdentical) {
+  const RunTrace a = RunPaper("casc-lugre", false);
+  const RunTrace b = RunPaper("casc-lugre", false);
+  ASSERT_EQ(a.samples.size(), 2400u);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    const TraceSample& x = a.samples[k];
+    const TraceSample& y = b.samples[k];
+    ASSERT_EQ(std::memcmp(&x.sensor, &y.sensor, sizeof x.sensor), 0) << "sample " << k;
+    ASSERT_EQ(x.controller.u, y.controller.u) << "sample " << k;
+    ASSERT_EQ(x.controller.p_l_desired, y.controller.p_l_desired) << "sample " << k;
+  }
+}
+
+}  // namespace
+}  // namespace nhms
