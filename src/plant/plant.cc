@@ -179,7 +179,15 @@ void Plant::AdvanceLoadPressure(double p_l, double duration) {
     throw InputError("plant: load pressure p_L must be finite (got " + std::to_string(p_l) + ")");
   }
   const long long n = StepsIn(duration);
-  impl_->hydraulics->HoldLoadPressure(p_l);
+  // The chambers show the held load pressure about their mean, so the pressure sensors read
+  // p_L = p_l as a perfect inner loop would deliver it; then they stay frozen.
+  HydraulicActuator& hydraulics = *impl_->hydraulics;
+  HydraulicActuator::State chambers = hydraulics.StateOf(data_);
+  const double mean = 0.5 * (chambers.p_a + chambers.p_b);
+  chambers.p_a = mean + 0.5 * p_l;
+  chambers.p_b = mean - 0.5 * p_l;
+  hydraulics.SetState(data_, chambers);
+  hydraulics.HoldLoadPressure(p_l);
   Step(n);
 }
 

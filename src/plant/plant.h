@@ -53,7 +53,8 @@ class Plant {
   void AdvanceVoltage(double u_volts, double duration);
 
   // Ideal inner loop: the load pressure is held at p_l (Pa) over `duration`, valve and
-  // chambers bypassed (their states frozen), to measure an outer loop alone.
+  // chambers bypassed, to measure an outer loop alone. The chamber pressures are set to
+  // mean +- p_l/2 (the sensors read p_L = p_l) and frozen with the spool.
   void AdvanceLoadPressure(double p_l, double duration);
 
   SensorSample Sense();  // at the current time, with SensorNoise applied

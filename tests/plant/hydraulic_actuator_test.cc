@@ -202,5 +202,24 @@ TEST(HydraulicActuator, OppositeVoltageMirrorsTheResponse) {
   EXPECT_GT(largest_y, 1e-3) << "the load must actually move";
 }
 
+// An ideal inner loop delivers the load pressure exactly: the sensors read it, the load feels
+// A p_L, and over a long hold the load settles where the spring balances that force (minus the
+// bristle's share of the friction, which a constant force cannot move past breakaway).
+TEST(HydraulicActuator, IdealInnerLoopHoldsTheLoadPressureExactly) {
+  const auto plant = Plant::FromFile(DefaultModelPath());
+  const PlantParameters& p = plant->parameters();
+  const double p_l = 20e5;  // Pa: 1893 N, far beyond breakaway (F_s = 200 N)
+  for (int k = 0; k < 400; ++k) plant->AdvanceLoadPressure(p_l, 0.005);
+  const SensorSample s = plant->Sense();
+  const PlantState x = plant->Truth();
+  EXPECT_DOUBLE_EQ(s.load_pressure(), p_l);
+  EXPECT_DOUBLE_EQ(s.p_a + s.p_b, p.supply_pressure);  // about the initial mean
+  EXPECT_DOUBLE_EQ(x.f_hydraulic, p.area * p_l);
+  // At rest: k y = A p_L - F_f, with |F_f| at most the breakaway force.
+  EXPECT_NEAR(x.v, 0.0, 1e-6);
+  EXPECT_NEAR(p.stiffness * x.y, p.area * p_l - x.f_friction, 1e-3 * p.area * p_l);
+  EXPECT_LE(std::fabs(x.f_friction), p.f_static);
+}
+
 }  // namespace
 }  // namespace nhms::testing
