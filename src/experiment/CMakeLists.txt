@@ -4,7 +4,8 @@ add_library(nhms_experiment STATIC
   figures.cc
   open_loop_experiment.cc
   run_summary.cc
+  trace_assembler.cc
   trace_csv.cc
   voltage_schedule.cc
 )
-target_link_libraries(nhms_experiment PUBLIC nhms_core nhms_plant nhms_control nlohmann_json::nlohmann_json)
+target_link_libraries(nhms_experiment PUBLIC nhms_core nhms_plant nhms_control nhms_transport nlohmann_json::nlohmann_json)

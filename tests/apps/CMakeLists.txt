@@ -1,1 +1,3 @@
-# tests of apps
+# Tests of the programs and what they are built from: the trace assembler (unit), the nodes of the
+# LCM loop over memq:// (unit), and the real binaries from NHMS_BIN_DIR over udpm.
+nhms_add_test(trace_assembler_test SOURCES trace_assembler_test.cc LIBS nhms_experiment)
