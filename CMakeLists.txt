@@ -22,7 +22,7 @@ if(NHMS_SANITIZE)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-find_package(mujoco 2.2.2 REQUIRED)
+include(cmake/MuJoCo.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
 find_package(yaml-cpp REQUIRED)
