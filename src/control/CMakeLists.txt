@@ -12,4 +12,3 @@ add_library(nhms_control STATIC
   scenario.cc
   trajectory.cc)
 target_link_libraries(nhms_control PUBLIC nhms_core Eigen3::Eigen yaml-cpp)
-target_compile_definitions(nhms_control PRIVATE NHMS_SOURCE_DIR="${NHMS_SOURCE_DIR}")

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/project_files.h"
 
 namespace nhms {
 namespace {
@@ -222,10 +223,6 @@ ControllerConfig LoadControllerConfig(const std::string& path) {
   return ParseControllerConfig(text.str(), path);
 }
 
-std::string DefaultControllerConfigPath() {
-  const std::string relative = "config/controllers.yaml";
-  if (std::ifstream(relative)) return relative;
-  return std::string(NHMS_SOURCE_DIR) + "/" + relative;
-}
+std::string DefaultControllerConfigPath() { return ProjectFile("config/controllers.yaml"); }
 
 }  // namespace nhms
