@@ -1,0 +1,74 @@
+#include "monitor/channel_statistics.h"
+
+#include <cmath>
+
+#include "core/errors.h"
+#include "monitor/message_fields.h"
+#include "transport/messages.h"
+
+namespace nhms {
+
+ChannelStatistics::ChannelStatistics(double window_s, const ChannelNames& project)
+    : window_us_(std::llround(window_s * 1e6)), window_s_(window_s) {
+  if (!(window_s > 0) || !std::isfinite(window_s)) {
+    throw InputError("rate window must be a positive number of seconds (got " +
+                     std::to_string(window_s) + ")");
+  }
+  expected_types_ = {{project.sensor, "nhms.sensor_t"},
+                     {project.command, "nhms.command_t"},
+                     {project.controller_state, "nhms.controller_state_t"},
+                     {project.plant_state, "nhms.plant_state_t"},
+                     {project.sim_status, "nhms.sim_status_t"},
+                     {project.setpoint, "nhms.setpoint_t"}};
+}
+
+void ChannelStatistics::Add(const std::string& channel, const std::uint8_t* data, int size,
+                            std::int64_t receive_utime) {
+  Channel& c = channels_[channel];
+  ++c.count;
+  const std::string_view type = IdentifyMessageType(data, size);
+  c.type = type.empty() ? "?" : std::string(type);
+  const auto expected = expected_types_.find(channel);
+  const bool wrong_type = expected != expected_types_.end() && expected->second != c.type;
+  if (type.empty() || wrong_type || !DecodeMessageFields(data, size)) ++c.undecodable;
+  c.latest.assign(data, data + size);
+  c.arrivals.push_back(receive_utime);
+  while (c.arrivals.front() <= receive_utime - window_us_) c.arrivals.pop_front();
+}
+
+std::vector<ChannelSnapshot> ChannelStatistics::Snapshot(std::int64_t now_utime) const {
+  std::vector<ChannelSnapshot> out;
+  out.reserve(channels_.size());
+  for (const auto& [name, c] : channels_) {
+    ChannelSnapshot s;
+    s.channel = name;
+    s.type = c.type;
+    s.count = c.count;
+    s.undecodable = c.undecodable;
+    s.latest = c.latest;
+    // Arrivals in (now - window, now]; the periods between neighbours give rate and jitter.
+    std::vector<double> periods_ms;
+    std::int64_t previous = 0;
+    bool first = true;
+    for (const std::int64_t t : c.arrivals) {
+      if (t <= now_utime - window_us_ || t > now_utime) continue;
+      if (!first) periods_ms.push_back((t - previous) * 1e-3);
+      previous = t;
+      first = false;
+    }
+    if (!periods_ms.empty()) {
+      double sum = 0;
+      for (const double p : periods_ms) sum += p;
+      const double n = static_cast<double>(periods_ms.size());
+      s.period_ms = sum / n;
+      double squares = 0;
+      for (const double p : periods_ms) squares += (p - s.period_ms) * (p - s.period_ms);
+      s.jitter_ms = periods_ms.size() >= 2 ? std::sqrt(squares / (n - 1)) : 0.0;
+      s.rate_hz = s.period_ms > 0 ? 1e3 / s.period_ms : 0.0;
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace nhms
