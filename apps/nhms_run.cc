@@ -97,9 +97,9 @@ int Run(const Options& options) {
     summaries.push_back(nhms::Summarize(traces.back(), plant->parameters().u_max));
   }
 
+  if (!options.plot_dir.empty()) std::filesystem::create_directories(options.plot_dir);
   if (!options.csv_path.empty()) nhms::WriteTraceCsv(options.csv_path, traces);
   if (!options.plot_dir.empty()) {
-    std::filesystem::create_directories(options.plot_dir);
     const std::string csv = options.csv_path.empty()
                                 ? (std::filesystem::path(options.plot_dir) / "trace.csv").string()
                                 : options.csv_path;

@@ -30,13 +30,17 @@ std::string PlotScript() {
 void PlotFigures(const std::string& trace_csv, const std::string& out_dir) {
   std::filesystem::create_directories(out_dir);
   const std::string script = PlotScript();
-  std::vector<std::string> args = {"python3", script, trace_csv, out_dir};
+  // Debian's interpreter, where python3-matplotlib is installed (a python3 earlier on PATH, such
+  // as a pyenv one, may not have it); NHMS_PYTHON overrides.
+  const char* env_python = std::getenv("NHMS_PYTHON");
+  const std::string python = env_python ? env_python : "/usr/bin/python3";
+  std::vector<std::string> args = {python, script, trace_csv, out_dir};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  if (posix_spawnp(&pid, "python3", nullptr, nullptr, argv.data(), environ) != 0) {
-    throw RuntimeFault("cannot start python3 for " + script);
+  if (posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0) {
+    throw RuntimeFault("cannot start " + python + " for " + script);
   }
   int status = 0;
   waitpid(pid, &status, 0);
