@@ -1,8 +1,10 @@
 # nhms_experiment: experiments that drive a plant (and controllers) and record what happened.
 add_library(nhms_experiment STATIC
   closed_loop.cc
+  event_log_writer.cc
   figures.cc
   open_loop_experiment.cc
+  run_report.cc
   run_summary.cc
   trace_assembler.cc
   trace_csv.cc

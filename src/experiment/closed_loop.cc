@@ -31,6 +31,7 @@ RunTrace RunClosedLoop(Plant& plant, ControlNode& node, const ClosedLoopOptions&
            << sensor.t << " s (y = " << sensor.y << " m, v = " << sensor.v << " m/s)";
       throw RuntimeFault(what.str());
     }
+    if (options.on_step) options.on_step({k, sensor, plant.Truth(), out, node.state()});
     if (options.ideal_inner_loop) {
       plant.AdvanceLoadPressure(out.p_l_desired, period);
     } else {

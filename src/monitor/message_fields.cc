@@ -2,7 +2,6 @@
 
 #include <cinttypes>
 #include <cstdio>
-#include <exception>
 #include <string_view>
 
 #include "transport/messages.h"
@@ -35,17 +34,6 @@ class FieldList {
  private:
   std::vector<MessageField> fields_;
 };
-
-// lcm-gen's decode returns < 0 on a wrong fingerprint or short buffer and throws on a corrupt
-// string length; trailing bytes also mean the message is not what its fingerprint says.
-template <class Msg>
-bool Decode(Msg& message, const std::uint8_t* data, int size) {
-  try {
-    return message.decode(data, 0, size) == size;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
 
 std::vector<MessageField> Fields(const sensor_t& m) {
   return FieldList()
@@ -106,7 +94,7 @@ std::vector<MessageField> Fields(const setpoint_t& m) {
 template <class Msg>
 std::optional<std::vector<MessageField>> DecodeAs(const std::uint8_t* data, int size) {
   Msg message{};
-  if (!Decode(message, data, size)) return std::nullopt;
+  if (!DecodeExactly(message, data, size)) return std::nullopt;
   return Fields(message);
 }
 

@@ -1,0 +1,77 @@
+// nhms-report: the figures of merit, trace CSV and figures of the closed-loop runs in an LCM
+// event log, written by nhms-run --log or by the stock lcm-logger (INTERFACES.md).
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "core/errors.h"
+#include "core/program.h"
+#include "core/project_files.h"
+#include "experiment/run_report.h"
+#include "experiment/run_summary.h"
+#include "monitor/log_traces.h"
+#include "plant/plant.h"
+#include "transport/channel_names.h"
+
+namespace {
+
+struct Options {
+  std::string log_path;
+  std::string prefix = nhms::kDefaultChannelPrefix;
+  std::string scenario = "paper";
+  std::string model_path;
+  bool json = false;
+  std::string csv_path;
+  std::string plot_dir;
+};
+
+int Run(const Options& options) {
+  const nhms::ChannelNames channels(options.prefix);
+  const nhms::LogTraces log = nhms::ReadLogTraces(options.log_path, channels);
+  // The valve's limit, to judge saturation and stability as the run itself did.
+  const double u_max = nhms::Plant::FromFile(options.model_path)->parameters().u_max;
+
+  std::vector<nhms::RunSummary> summaries;
+  for (const nhms::RunTrace& trace : log.traces) summaries.push_back(nhms::Summarize(trace, u_max));
+  nhms::WriteTraceOutputs(log.traces, options.csv_path, options.plot_dir);
+  if (options.json) {
+    std::cout << nhms::ToJson(options.scenario, summaries).dump() << "\n";
+    return nhms::kExitOk;
+  }
+  std::printf("%s: %lld events, %zu run(s); %lld sensor and %lld controller-state messages "
+              "(%lld repeats), %lld unpaired\n",
+              options.log_path.c_str(), static_cast<long long>(log.events), log.traces.size(),
+              static_cast<long long>(log.assembled.sensors),
+              static_cast<long long>(log.assembled.controller_states),
+              static_cast<long long>(log.assembled.duplicates),
+              static_cast<long long>(log.unpaired));
+  std::fputs(nhms::FormatSummaryTable(summaries).c_str(), stdout);
+  return nhms::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return nhms::RunProgram("nhms-report", [&] {
+    Options options;
+    options.model_path = nhms::ProjectFile("models/nhms.xml");
+    CLI::App app{"nhms-report: figures of merit, CSV and figures of the runs in an LCM log"};
+    app.add_option("LOG", options.log_path, "LCM event log (nhms-run --log, lcm-logger)")
+        ->required();
+    app.add_option("--channel-prefix", options.prefix, "channels of the experiment")
+        ->capture_default_str();
+    app.add_option("--scenario", options.scenario, "scenario label of the JSON summary")
+        ->capture_default_str();
+    app.add_option("--model", options.model_path, "MJCF model: the valve limit u_max for the "
+                   "stability judgement")->capture_default_str();
+    app.add_flag("--json", options.json, "print the JSON summary on stdout, nothing else");
+    app.add_option("--csv", options.csv_path, "write the traces as CSV");
+    app.add_option("--plot", options.plot_dir, "write PNG figures into this folder");
+    nhms::ParseCommandLine(app, argc, argv);
+    return Run(options);
+  });
+}

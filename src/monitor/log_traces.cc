@@ -1,0 +1,51 @@
+#include "monitor/log_traces.h"
+
+#include "core/errors.h"
+#include "monitor/event_log_reader.h"
+#include "monitor/message_fields.h"
+#include "transport/messages.h"
+
+namespace nhms {
+namespace {
+
+template <class Msg>
+Msg DecodeLogged(const std::string& path, const LoggedEvent& event, const char* type) {
+  Msg message{};
+  if (!DecodeExactly(message, event.data, event.size)) {
+    throw InputError(path + ": event " + std::to_string(event.eventnum) + " at byte " +
+                     std::to_string(event.offset) + " on " + event.channel +
+                     " does not decode as " + type + " (" + std::to_string(event.size) + " bytes)");
+  }
+  return message;
+}
+
+}  // namespace
+
+LogTraces ReadLogTraces(const std::string& path, const ChannelNames& channels) {
+  TraceAssembler assembler("log");
+  LogTraces out;
+  out.events = ReadEventLog(path, [&](const LoggedEvent& event) {
+    if (event.channel == channels.sensor) {
+      assembler.AddSensor(DecodeLogged<sensor_t>(path, event, "nhms.sensor_t"), event.timestamp);
+    } else if (event.channel == channels.controller_state) {
+      assembler.AddControllerState(
+          DecodeLogged<controller_state_t>(path, event, "nhms.controller_state_t"),
+          event.timestamp);
+    } else if (event.channel == channels.sim_status) {
+      assembler.AddSimStatus(DecodeLogged<sim_status_t>(path, event, "nhms.sim_status_t"));
+    }
+  });
+  out.traces = assembler.Traces();
+  out.unpaired = assembler.CountUnpaired();
+  out.assembled = assembler.stats();
+  if (out.traces.empty()) {
+    throw InputError(path + ": no nhms closed-loop run in this LCM log (" +
+                     std::to_string(out.assembled.sensors) + " messages on " + channels.sensor +
+                     ", " + std::to_string(out.assembled.controller_states) + " on " +
+                     channels.controller_state + ", " + std::to_string(out.events) +
+                     " events in all)");
+  }
+  return out;
+}
+
+}  // namespace nhms

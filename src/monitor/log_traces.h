@@ -1,0 +1,27 @@
+#pragma once
+// The closed-loop runs in an LCM event log (nhms-run --log or a stock lcm-logger recording): the
+// sensor and controller-state messages of one experiment's channels, paired by TraceAssembler.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "experiment/trace.h"
+#include "experiment/trace_assembler.h"
+#include "transport/channel_names.h"
+
+namespace nhms {
+
+struct LogTraces {
+  std::vector<RunTrace> traces;  // transport "log"; wall_time_s: the span of the event times
+  std::int64_t events = 0;       // in the log, every channel
+  std::int64_t unpaired = 0;     // seqs with only one of the two messages
+  TraceAssemblerStats assembled;
+};
+
+// InputError naming the file when it is not a whole LCM log (event_log_reader.h), when a message
+// on the sensor, controller-state or sim-status channel does not decode as its type (naming the
+// event and its byte offset), or when the log holds no sensor and controller-state pair.
+LogTraces ReadLogTraces(const std::string& path, const ChannelNames& channels);
+
+}  // namespace nhms
