@@ -8,7 +8,7 @@ nhms_add_app(nhms-sim nhms_sim.cc)
 target_link_libraries(nhms-sim PRIVATE nhms_experiment CLI11::CLI11)
 
 nhms_add_app(nhms-run nhms_run.cc)
-target_link_libraries(nhms-run PRIVATE nhms_experiment CLI11::CLI11)
+target_link_libraries(nhms-run PRIVATE nhms_experiment nhms_monitor CLI11::CLI11)
 
 nhms_add_app(nhms-spy nhms_spy.cc)
 target_link_libraries(nhms-spy PRIVATE nhms_monitor CLI11::CLI11)

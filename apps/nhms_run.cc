@@ -4,8 +4,9 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,10 +17,13 @@
 #include "core/program.h"
 #include "core/project_files.h"
 #include "experiment/closed_loop.h"
-#include "experiment/figures.h"
+#include "experiment/closed_loop_recorder.h"
+#include "experiment/event_log_writer.h"
+#include "experiment/run_report.h"
 #include "experiment/run_summary.h"
-#include "experiment/trace_csv.h"
+#include "monitor/progress_line.h"
 #include "plant/plant.h"
+#include "transport/channel_names.h"
 
 namespace {
 
@@ -34,6 +38,7 @@ struct Options {
   std::string config_path;
   std::string csv_path;
   std::string plot_dir;
+  std::string log_path;
 };
 
 // The pi baseline drives the valve directly: it has no desired pressure for an ideal inner
@@ -59,19 +64,6 @@ std::vector<std::string> ExpandControllers(const std::vector<std::string>& reque
   return names;
 }
 
-void PrintTable(const std::vector<nhms::RunSummary>& runs) {
-  std::printf("%-11s %-6s %-6s %-6s %10s %10s %10s %10s %7s %s\n", "controller", "loop",
-              "trans", "window", "MPA [m]", "APA [m]", "RMS [m]", "max [m]", "|u|max", "stable");
-  for (const nhms::RunSummary& r : runs) {
-    for (const auto& [window, m] : r.windows) {
-      std::printf("%-11s %-6s %-6s %-6s %10.3e %10.3e %10.3e %10.3e %7.2f %s\n",
-                  r.controller.c_str(), r.ideal_inner_loop ? "ideal" : "real", r.transport.c_str(),
-                  window.label.c_str(), m.mpa, m.apa, m.rms, m.max, r.u_max_abs,
-                  r.stable ? "yes" : "NO");
-    }
-  }
-}
-
 int Run(const Options& options) {
   if (options.transport != "inproc") {
     throw nhms::InputError("--transport " + options.transport + ": not available in this build");
@@ -86,30 +78,41 @@ int Run(const Options& options) {
     throw nhms::InputError("--scenario " + options.scenario + " is open-ended: give --duration");
   }
 
+  std::unique_ptr<nhms::EventLogWriter> log;
+  std::optional<nhms::ClosedLoopRecorder> recorder;
+  if (!options.log_path.empty()) {
+    log = std::make_unique<nhms::EventLogWriter>(options.log_path);
+    recorder.emplace(*log, nhms::ChannelNames());
+  }
+  nhms::ProgressLine progress(stderr, !options.json);
+
   std::vector<nhms::RunTrace> traces;
   std::vector<nhms::RunSummary> summaries;
-  for (const std::string& name : ExpandControllers(options.controllers, options.ideal_inner_loop)) {
-    const auto node = nhms::MakeControlNode(name, options.scenario, config);
+  const std::vector<std::string> names =
+      ExpandControllers(options.controllers, options.ideal_inner_loop);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto node = nhms::MakeControlNode(names[i], options.scenario, config);
     nhms::ClosedLoopOptions loop;
     loop.duration_s = duration;
     loop.ideal_inner_loop = options.ideal_inner_loop;
+    loop.on_progress = [&](double fraction) {
+      progress.Update(names[i], static_cast<int>(i + 1), static_cast<int>(names.size()), fraction);
+    };
+    if (recorder) {
+      recorder->BeginRun(node->controller().name(), options.ideal_inner_loop);
+      loop.on_step = [&](const nhms::ClosedLoopStep& step) { recorder->Record(step); };
+    }
     traces.push_back(nhms::RunClosedLoop(*plant, *node, loop));
+    if (recorder) recorder->EndRun();
     summaries.push_back(nhms::Summarize(traces.back(), plant->parameters().u_max));
   }
+  progress.Clear();
 
-  if (!options.plot_dir.empty()) std::filesystem::create_directories(options.plot_dir);
-  if (!options.csv_path.empty()) nhms::WriteTraceCsv(options.csv_path, traces);
-  if (!options.plot_dir.empty()) {
-    const std::string csv = options.csv_path.empty()
-                                ? (std::filesystem::path(options.plot_dir) / "trace.csv").string()
-                                : options.csv_path;
-    if (options.csv_path.empty()) nhms::WriteTraceCsv(csv, traces);
-    nhms::PlotFigures(csv, options.plot_dir);
-  }
+  nhms::WriteTraceOutputs(traces, options.csv_path, options.plot_dir);
   if (options.json) {
     std::cout << nhms::ToJson(options.scenario, summaries).dump() << "\n";
   } else {
-    PrintTable(summaries);
+    std::fputs(nhms::FormatSummaryTable(summaries).c_str(), stdout);
   }
   return nhms::kExitOk;
 }
@@ -135,6 +138,8 @@ int main(int argc, char** argv) {
     app.add_option("--config", options.config_path, "controller YAML (default config/controllers.yaml)");
     app.add_option("--csv", options.csv_path, "write the traces as CSV");
     app.add_option("--plot", options.plot_dir, "write PNG figures into this folder");
+    app.add_option("--log", options.log_path,
+                   "write an LCM event log of every channel (read it with nhms-report)");
     nhms::ParseCommandLine(app, argc, argv);
     return Run(options);
   });

@@ -1,6 +1,7 @@
 # nhms_experiment: experiments that drive a plant (and controllers) and record what happened.
 add_library(nhms_experiment STATIC
   closed_loop.cc
+  closed_loop_recorder.cc
   event_log_writer.cc
   figures.cc
   open_loop_experiment.cc

@@ -9,6 +9,7 @@ namespace nhms {
 namespace {
 
 constexpr int kBarWidth = 30;
+constexpr std::chrono::milliseconds kRedrawPeriod(100);
 
 }  // namespace
 
@@ -27,8 +28,12 @@ void ProgressLine::Update(const std::string& label, int index, int count, double
   char line[256];
   std::snprintf(line, sizeof(line), "%s %d/%d [%s] %3d%%", label.c_str(), index, count, bar.c_str(),
                 static_cast<int>(fraction * 100));
-  if (shown_ == line) return;
+  const auto now = std::chrono::steady_clock::now();
+  const bool same_task = !shown_.empty() && index == shown_index_;
+  if (shown_ == line || (same_task && fraction < 1 && now - drawn_at_ < kRedrawPeriod)) return;
   shown_ = line;
+  shown_index_ = index;
+  drawn_at_ = now;
   std::fprintf(stream_, "\r\033[K%s", line);
   std::fflush(stream_);
 }

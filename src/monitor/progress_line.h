@@ -2,6 +2,7 @@
 // A one-line progress bar on a terminal, redrawn in place ("casc-lugre 2/3 [=====>    ]  45%"),
 // for long runs. Quiet unless its stream is a terminal, so logs and pipes stay clean.
 
+#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -19,7 +20,7 @@ class ProgressLine {
   bool active() const { return active_; }
 
   // Task `index` (from 1) of `count`, `label` its name, fraction in [0, 1] of it done. Redraws
-  // only when the shown percentage changes.
+  // when the line changes, at most every 100 ms within one task (always on a new task or 100 %).
   void Update(const std::string& label, int index, int count, double fraction);
   void Clear();
 
@@ -27,6 +28,8 @@ class ProgressLine {
   std::FILE* stream_;
   bool active_;
   std::string shown_;  // the line on screen, "" when clear
+  int shown_index_ = 0;
+  std::chrono::steady_clock::time_point drawn_at_;
 };
 
 }  // namespace nhms
