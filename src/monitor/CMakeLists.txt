@@ -7,4 +7,4 @@ add_library(nhms_monitor STATIC
   message_fields.cc
   progress_line.cc
   spy_table.cc)
-target_link_libraries(nhms_monitor PUBLIC nhms_core nhms_transport nhms_experiment lcm::lcm)
+target_link_libraries(nhms_monitor PUBLIC nhms_core nhms_transport nhms_experiment)

@@ -1,7 +1,10 @@
 #pragma once
-// Reads an LCM event log (the stock format of lcm-logger and lcm::LogFile) event by event, with
-// LCM's own reader, and refuses a file that is not one whole log: every byte must belong to an
-// event, so garbage between events and a truncated last event are errors, not silently skipped.
+// Reads an LCM event log (the stock format that lcm-logger and lcm::LogFile write) event by event
+// and refuses a file that is not one whole log: every byte must belong to an event, so garbage
+// and a truncated last event are errors naming the byte offset, never silently skipped.
+//
+// Not lcm::LogFile's reader: LCM 1.3.1's drops the last good event before bytes that are no
+// event header, resynchronises past garbage, and reports on stderr instead of to its caller.
 
 #include <cstdint>
 #include <functional>
@@ -19,8 +22,8 @@ struct LoggedEvent {
 };
 
 // Calls on_event for every event in order and returns their number. InputError naming the file
-// (and the byte offset) when it cannot be opened, is empty, holds no LCM event, has bytes that
-// are not an event, or ends in a truncated event.
+// (and the byte offset) when it cannot be read, is empty, does not start with an LCM event, has
+// bytes that are not an event, or ends in a truncated event.
 std::int64_t ReadEventLog(const std::string& path,
                           const std::function<void(const LoggedEvent&)>& on_event);
 

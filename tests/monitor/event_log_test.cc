@@ -1,0 +1,242 @@
+// LCM event logs: what EventLogWriter and ClosedLoopRecorder write, LCM's reader reads back event
+// for event; a file that is not one whole log is refused with its name and the byte offset.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/errors.h"
+#include "experiment/closed_loop_recorder.h"
+#include "experiment/event_log_writer.h"
+#include "monitor/event_log_reader.h"
+#include "monitor/log_traces.h"
+#include "plant/plant.h"
+#include "transport/messages.h"
+
+namespace nhms {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Event {
+  std::int64_t timestamp;
+  std::string channel;
+  std::vector<std::uint8_t> data;
+  std::int64_t offset;
+};
+
+class EventLogTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = (fs::temp_directory_path() /
+             ("nhms_event_log_test_" + std::to_string(getpid()) + "_" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".lcm"))
+                .string();
+  }
+  void TearDown() override { fs::remove(path_); }
+
+  std::vector<Event> ReadAll() {
+    std::vector<Event> events;
+    ReadEventLog(path_, [&](const LoggedEvent& e) {
+      events.push_back({e.timestamp, e.channel, {e.data, e.data + e.size}, e.offset});
+    });
+    return events;
+  }
+  // The InputError's message, or "" if none was thrown.
+  std::string ReadError() {
+    try {
+      ReadAll();
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  std::string Bytes() {
+    std::ifstream in(path_, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+  void Overwrite(const std::string& bytes) { std::ofstream(path_, std::ios::binary) << bytes; }
+
+  // Two sensor messages and a command, as a logger would see them.
+  void WriteThreeEvents() {
+    EventLogWriter log(path_);
+    log.Write("NHMS_SENSOR", 1000, ToSensorMessage(SensorSample{}, 0));
+    log.Write("NHMS_COMMAND", 1500, ToCommandMessage({0.5, 1e5}, sensor_t{}, "pi"));
+    log.Write("NHMS_SENSOR", 6000, ToSensorMessage(SensorSample{0.005}, 1));
+    EXPECT_EQ(log.events(), 3);
+  }
+
+  std::string path_;
+};
+
+TEST_F(EventLogTest, WhatTheWriterWritesLcmsReaderReadsBackEventForEvent) {
+  WriteThreeEvents();
+  const std::vector<Event> events = ReadAll();
+  ASSERT_EQ(events.size(), 3u);
+  EXPECT_EQ(events[0].channel, "NHMS_SENSOR");
+  EXPECT_EQ(events[1].channel, "NHMS_COMMAND");
+  EXPECT_EQ(events[2].timestamp, 6000);
+  EXPECT_EQ(IdentifyMessageType(events[1].data.data(), static_cast<int>(events[1].data.size())),
+            "nhms.command_t");
+  sensor_t second{};
+  ASSERT_EQ(second.decode(events[2].data.data(), 0, static_cast<int>(events[2].data.size())),
+            static_cast<int>(events[2].data.size()));
+  EXPECT_EQ(second.seq, 1);
+  EXPECT_EQ(second.t, 0.005);
+  // Header of 28 bytes, then channel and data: the events lie end to end.
+  EXPECT_EQ(events[0].offset, 0);
+  EXPECT_EQ(events[1].offset, 28 + 11 + static_cast<std::int64_t>(events[0].data.size()));
+  EXPECT_EQ(static_cast<std::int64_t>(Bytes().size()),
+            events[2].offset + 28 + 11 + static_cast<std::int64_t>(events[2].data.size()));
+}
+
+TEST_F(EventLogTest, EmptyMissingAndGarbageFilesAreRefusedByName) {
+  Overwrite("");
+  EXPECT_NE(ReadError().find(path_ + ": empty file"), std::string::npos) << ReadError();
+  Overwrite("timestamp,channel\n1,NHMS_SENSOR\n");
+  EXPECT_NE(ReadError().find(path_ + ": not an LCM log"), std::string::npos) << ReadError();
+  fs::remove(path_);
+  EXPECT_NE(ReadError().find(path_ + ": cannot read"), std::string::npos) << ReadError();
+}
+
+TEST_F(EventLogTest, ATruncatedLastEventIsRefusedWithItsOffset) {
+  WriteThreeEvents();
+  const std::vector<Event> events = ReadAll();
+  const std::string whole = Bytes();
+  for (const std::size_t cut : {std::size_t{1}, std::size_t{20}, whole.size() -
+                                                                     static_cast<std::size_t>(events[2].offset) - 2}) {
+    Overwrite(whole.substr(0, whole.size() - cut));
+    const std::string error = ReadError();
+    EXPECT_NE(error.find(path_ + ": truncated LCM log: the event at byte " +
+                         std::to_string(events[2].offset)),
+              std::string::npos)
+        << "cut " << cut << ": " << error;
+    EXPECT_NE(error.find("2 events read before it"), std::string::npos) << error;
+  }
+}
+
+TEST_F(EventLogTest, BytesBetweenEventsAreRefusedNotSkipped) {
+  WriteThreeEvents();
+  const std::vector<Event> events = ReadAll();
+  std::string bytes = Bytes();
+  bytes.insert(static_cast<std::size_t>(events[1].offset), "junk");
+  Overwrite(bytes);
+  const std::string error = ReadError();
+  EXPECT_NE(error.find(path_ + ": corrupt LCM log: byte " + std::to_string(events[1].offset) +
+                       " does not start an event"),
+            std::string::npos)
+      << error;
+  // Junk after the last event is no event either.
+  WriteThreeEvents();
+  Overwrite(Bytes() + "trailing");
+  EXPECT_NE(ReadError().find("does not start an event (3 events read before it)"),
+            std::string::npos)
+      << ReadError();
+}
+
+TEST_F(EventLogTest, TheWriterRefusesAPathItCannotCreate) {
+  try {
+    EventLogWriter log("/nonexistent-dir/run.lcm");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/run.lcm: cannot write LCM log"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// A recorder fed by hand: what the two processes would publish, on the log's clock.
+TEST_F(EventLogTest, TheRecorderWritesEachPeriodAsTheTwoProcessesPublishIt) {
+  {
+    EventLogWriter log(path_);
+    ClosedLoopRecorder recorder(log, ChannelNames());
+    for (const char* controller : {"casc", "pi"}) {
+      recorder.BeginRun(controller, false);
+      for (long k = 0; k < 50; ++k) {
+        SensorSample sensor;
+        sensor.t = 0.005 * k;
+        sensor.y = 1e-3 * k;
+        PlantState plant;
+        plant.t = sensor.t;
+        ControlOutput output{0.1 * k, 0};
+        ControllerState state;
+        state.t = sensor.t;
+        state.u = output.u;
+        recorder.Record({k, sensor, plant, output, state});
+      }
+      recorder.EndRun();
+    }
+  }
+  std::map<std::string, int> per_channel;
+  std::vector<std::string> first_period;
+  std::int64_t previous = 0;
+  for (const Event& e : ReadAll()) {
+    ++per_channel[e.channel];
+    if (first_period.size() < 5) first_period.push_back(e.channel);
+    EXPECT_GE(e.timestamp, previous) << "the log's clock runs forward through both runs";
+    previous = e.timestamp;
+  }
+  EXPECT_EQ(first_period, (std::vector<std::string>{"NHMS_SENSOR", "NHMS_PLANT_STATE",
+                                                    "NHMS_SIM_STATUS", "NHMS_COMMAND",
+                                                    "NHMS_CONTROLLER_STATE"}));
+  EXPECT_EQ(per_channel["NHMS_SENSOR"], 100);
+  EXPECT_EQ(per_channel["NHMS_PLANT_STATE"], 100);
+  EXPECT_EQ(per_channel["NHMS_COMMAND"], 100);
+  EXPECT_EQ(per_channel["NHMS_CONTROLLER_STATE"], 100);
+  EXPECT_EQ(per_channel["NHMS_SIM_STATUS"], 2 * (3 + 1));  // periods 0, 20, 40 and the last
+  EXPECT_EQ(previous, 2 * 250000);  // the second run's final status at 0.25 s after its start
+
+  const LogTraces log = ReadLogTraces(path_, ChannelNames());
+  ASSERT_EQ(log.traces.size(), 2u);
+  EXPECT_EQ(log.traces[0].controller, "casc");
+  EXPECT_EQ(log.traces[1].controller, "pi");
+  EXPECT_EQ(log.traces[1].transport, "log");
+  ASSERT_EQ(log.traces[1].samples.size(), 50u);
+  EXPECT_EQ(log.traces[1].samples[49].sensor.y, 1e-3 * 49);
+  EXPECT_EQ(log.traces[1].samples[49].controller.u, 0.1 * 49);
+  EXPECT_EQ(log.unpaired, 0);
+}
+
+TEST_F(EventLogTest, ALogWithoutAClosedLoopRunIsRefused) {
+  {
+    EventLogWriter log(path_);
+    log.Write("NHMS_SETPOINT", 1, setpoint_t{});
+    log.Write("OTHER", 2, ToSensorMessage(SensorSample{}, 0));
+    log.Write("NHMS_SENSOR", 3, ToSensorMessage(SensorSample{}, 0));  // no controller answered
+  }
+  try {
+    ReadLogTraces(path_, ChannelNames());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path_ + ": no nhms closed-loop run in this LCM log (1 "
+                                         "messages on NHMS_SENSOR, 0 on NHMS_CONTROLLER_STATE, 3 "
+                                         "events in all)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(EventLogTest, AMessageThatDoesNotDecodeOnAnExperimentChannelIsRefusedWithItsPlace) {
+  {
+    EventLogWriter log(path_);
+    log.Write("NHMS_SENSOR", 1, ToSensorMessage(SensorSample{}, 0));
+    log.Write("NHMS_CONTROLLER_STATE", 2, ToSensorMessage(SensorSample{}, 0));  // wrong type
+  }
+  const std::int64_t second = static_cast<std::int64_t>(ReadAll()[1].offset);
+  try {
+    ReadLogTraces(path_, ChannelNames());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path_ + ": event 1 at byte " + std::to_string(second) +
+                                         " on NHMS_CONTROLLER_STATE does not decode as "
+                                         "nhms.controller_state_t"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace nhms
