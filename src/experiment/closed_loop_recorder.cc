@@ -3,12 +3,6 @@
 #include "transport/messages.h"
 
 namespace nhms {
-namespace {
-
-// How often the sim publishes its status, in control periods (nhms-sim does the same).
-constexpr std::int64_t kStatusEveryPeriods = 20;
-
-}  // namespace
 
 ClosedLoopRecorder::ClosedLoopRecorder(EventLogWriter& log, const ChannelNames& channels)
     : log_(log), channels_(channels) {}
@@ -47,6 +41,8 @@ void ClosedLoopRecorder::EndRun() {
   log_.Flush();
 }
 
+// Counted as the lockstep sim counts when it publishes: after sensor k, k periods simulated and
+// answered, k + 1 sensors sent, the valve holding command k - 1; finished: all n periods done.
 void ClosedLoopRecorder::WriteStatus(std::int64_t utime, bool finished) {
   sim_status_t status{};
   status.utime = utime;

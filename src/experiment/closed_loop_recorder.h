@@ -19,6 +19,10 @@ namespace nhms {
 
 class ClosedLoopRecorder {
  public:
+  // How often the sim's status goes out, in control periods from seq 0: as nhms-sim publishes
+  // it (SimOptions::status_every).
+  static constexpr std::int64_t kStatusEveryPeriods = 10;
+
   ClosedLoopRecorder(EventLogWriter& log, const ChannelNames& channels);
 
   // A new run: the sim starting over at seq 0 with this controller answering.

@@ -186,7 +186,7 @@ TEST_F(EventLogTest, TheRecorderWritesEachPeriodAsTheTwoProcessesPublishIt) {
   EXPECT_EQ(per_channel["NHMS_PLANT_STATE"], 100);
   EXPECT_EQ(per_channel["NHMS_COMMAND"], 100);
   EXPECT_EQ(per_channel["NHMS_CONTROLLER_STATE"], 100);
-  EXPECT_EQ(per_channel["NHMS_SIM_STATUS"], 2 * (3 + 1));  // periods 0, 20, 40 and the last
+  EXPECT_EQ(per_channel["NHMS_SIM_STATUS"], 2 * (5 + 1));  // periods 0, 10, ..., 40 and the last
   EXPECT_EQ(previous, 2 * 250000);  // the second run's final status at 0.25 s after its start
 
   const LogTraces log = ReadLogTraces(path_, ChannelNames());
