@@ -2,3 +2,9 @@
 nhms_add_test(monitor_test
   SOURCES channel_statistics_test.cc event_log_test.cc message_fields_test.cc
   LIBS nhms_monitor)
+
+# The real programs: nhms-run --log, nhms-report (in process, no network).
+nhms_add_test(monitor_report_test
+  SOURCES report_test.cc child_process.cc
+  LIBS nhms_experiment nlohmann_json::nlohmann_json)
+add_dependencies(monitor_report_test nhms-run nhms-report)

@@ -1,0 +1,194 @@
+// nhms-run --log and nhms-report, the real programs: the log of an in-process run gives back the
+// run's own figures, bit for bit, and its trace CSV; a file that is no such log exits with 2 and
+// one line naming it.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "child_process.h"
+#include "experiment/event_log_writer.h"
+#include "transport/messages.h"
+
+namespace nhms {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ProgramResult;
+using testing::ReadFile;
+using testing::RunProgram;
+
+const std::string kBin = NHMS_BIN_DIR;
+
+// Every figure of a run but where it ran and how long that took.
+void ExpectSameFigures(const nlohmann::json& run, const nlohmann::json& report) {
+  ASSERT_EQ(run["scenario"], report["scenario"]);
+  ASSERT_EQ(run["runs"].size(), report["runs"].size()) << report.dump();
+  for (std::size_t i = 0; i < run["runs"].size(); ++i) {
+    const nlohmann::json& a = run["runs"][i];
+    const nlohmann::json& b = report["runs"][i];
+    EXPECT_EQ(b["transport"], "log");
+    for (const char* key : {"controller", "ideal_inner_loop", "windows", "u_max_abs",
+                            "saturated_share", "stable", "sim_time_s"}) {
+      EXPECT_EQ(a[key], b[key]) << key << " of run " << i << ":\n" << a.dump() << "\n" << b.dump();
+    }
+  }
+}
+
+std::set<std::string> Pngs(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() == ".png" && entry.file_size() > 0) {
+      names.insert(entry.path().filename().string());
+    }
+  }
+  return names;
+}
+
+class ReportTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("nhms_report_test_" + std::to_string(getpid()));
+    fs::create_directories(dir_);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  // One in-process run of two controllers over the whole paper scenario, logged; run once per
+  // process, by the tests that need it.
+  static const ProgramResult& PaperRun() {
+    static const ProgramResult run =
+        RunProgram({kBin + "/nhms-run", "--controller", "casc-lugre", "--controller", "pi",
+                    "--json", "--log", Path("run.lcm"), "--csv", Path("run.csv"), "--plot",
+                    Path("run_figures")});
+    return run;
+  }
+
+  static std::string Path(const std::string& name) { return (dir_ / name).string(); }
+  static ProgramResult Report(std::vector<std::string> args) {
+    args.insert(args.begin(), kBin + "/nhms-report");
+    return RunProgram(args);
+  }
+  // exit 2, nothing on stdout, one line on stderr that begins with the program and the file.
+  static void ExpectRefused(const ProgramResult& r, const std::string& path,
+                            const std::string& says) {
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err.rfind("nhms-report: " + path + ": ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+
+  static fs::path dir_;
+};
+
+fs::path ReportTest::dir_;
+
+TEST_F(ReportTest, TheLogOfAnInProcessRunGivesItsFiguresBitForBit) {
+  const ProgramResult& paper = PaperRun();
+  ASSERT_EQ(paper.exit_code, 0) << paper.err;
+  const ProgramResult report = Report({Path("run.lcm"), "--json", "--csv", Path("report.csv"),
+                                       "--plot", Path("report_figures")});
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const nlohmann::json run = nlohmann::json::parse(paper.out);
+  ExpectSameFigures(run, nlohmann::json::parse(report.out));
+  ASSERT_EQ(run["runs"].size(), 2u);
+  EXPECT_EQ(run["runs"][0]["sim_time_s"], 12.0);
+
+  // The same trace, sample for sample and digit for digit, but for the transport column.
+  std::istringstream from_run(ReadFile(Path("run.csv")));
+  std::istringstream from_log(ReadFile(Path("report.csv")));
+  std::string a, b;
+  long rows = 0;
+  while (std::getline(from_run, a)) {
+    ASSERT_TRUE(std::getline(from_log, b)) << "report CSV ends at row " << rows;
+    const std::size_t at = a.find(",inproc,");
+    if (at != std::string::npos) a.replace(at, 8, ",log,");
+    ASSERT_EQ(a, b) << "row " << rows;
+    ++rows;
+  }
+  EXPECT_FALSE(std::getline(from_log, b)) << "report CSV is longer";
+  EXPECT_EQ(rows, 1 + 2 * 2400);
+  EXPECT_EQ(Pngs(Path("report_figures")), Pngs(Path("run_figures")));
+  EXPECT_GE(Pngs(Path("run_figures")).size(), 3u);
+}
+
+TEST_F(ReportTest, TheTableNamesTheLogItsRunsAndTheirWindows) {
+  ASSERT_EQ(PaperRun().exit_code, 0) << PaperRun().err;
+  const ProgramResult report = Report({Path("run.lcm")});
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  EXPECT_NE(report.out.find("2 run(s); 4800 sensor and 4800 controller-state messages (0 "
+                            "repeats), 0 unpaired"),
+            std::string::npos)
+      << report.out;
+  for (const char* row : {"casc-lugre  real   log    0-9", "casc-lugre  real   log    9-11",
+                          "pi          real   log    0-9"}) {
+    EXPECT_NE(report.out.find(row), std::string::npos) << row << "\n" << report.out;
+  }
+}
+
+TEST_F(ReportTest, AnIdealInnerLoopRunIsToldByTheSimStatusInTheLog) {
+  const ProgramResult run = RunProgram({kBin + "/nhms-run", "--ideal-inner-loop", "--controller",
+                                        "casc", "--duration", "2", "--json", "--log",
+                                        Path("ideal.lcm")});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const ProgramResult report = Report({Path("ideal.lcm"), "--json"});
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const nlohmann::json figures = nlohmann::json::parse(report.out);
+  EXPECT_EQ(figures["runs"][0]["ideal_inner_loop"], true);
+  ExpectSameFigures(nlohmann::json::parse(run.out), figures);
+}
+
+TEST_F(ReportTest, EmptyGarbageAndMissingFilesExitWith2NamingThem) {
+  std::ofstream(Path("empty.lcm")).close();
+  ExpectRefused(Report({Path("empty.lcm")}), Path("empty.lcm"), "empty file, not an LCM log");
+  std::ofstream(Path("garbage.lcm")) << "t,y\n0,0.1\n";
+  ExpectRefused(Report({Path("garbage.lcm"), "--json"}), Path("garbage.lcm"),
+                "not an LCM log (no event at byte 0 of 10)");
+  ExpectRefused(Report({Path("missing.lcm")}), Path("missing.lcm"), "cannot read LCM log");
+}
+
+TEST_F(ReportTest, ATruncatedLogExitsWith2NamingTheOffset) {
+  std::int64_t last_event = 0;  // offset of the last event: 103 bytes each (header, channel, data)
+  {
+    EventLogWriter log(Path("truncated.lcm"));
+    for (int k = 0; k < 10; ++k) {
+      log.Write("NHMS_SENSOR", 5000 * k, ToSensorMessage(SensorSample{0.005 * k}, k));
+    }
+    last_event = 9 * 103;
+  }
+  fs::resize_file(Path("truncated.lcm"), static_cast<std::uintmax_t>(last_event + 50));
+  ExpectRefused(Report({Path("truncated.lcm"), "--json"}), Path("truncated.lcm"),
+                "truncated LCM log: the event at byte " + std::to_string(last_event) + " of " +
+                    std::to_string(last_event + 50) + " is cut off (9 events read before it)");
+}
+
+TEST_F(ReportTest, ALogWithoutNhmsRunsExitsWith2SayingSo) {
+  {
+    EventLogWriter log(Path("other.lcm"));
+    log.Write("SOMEONE_ELSE", 1, ToSensorMessage(SensorSample{}, 0));
+    log.Write("NHMS_SETPOINT", 2, setpoint_t{});
+  }
+  ExpectRefused(Report({Path("other.lcm")}), Path("other.lcm"),
+                "no nhms closed-loop run in this LCM log (0 messages on NHMS_SENSOR, 0 on "
+                "NHMS_CONTROLLER_STATE, 2 events in all)");
+  // Read for another experiment's channels, a log of NHMS_ runs holds none.
+  {
+    EventLogWriter log(Path("nhms.lcm"));
+    log.Write("NHMS_SENSOR", 1, ToSensorMessage(SensorSample{}, 0));
+    log.Write("NHMS_CONTROLLER_STATE", 2, controller_state_t{});
+  }
+  ExpectRefused(Report({Path("nhms.lcm"), "--channel-prefix", "RIG2_"}), Path("nhms.lcm"),
+                "0 messages on RIG2_SENSOR");
+  const ProgramResult nhms = Report({Path("nhms.lcm"), "--json"});
+  EXPECT_EQ(nhms.exit_code, 0) << "the same log has a run on NHMS_: " << nhms.err;
+}
+
+}  // namespace
+}  // namespace nhms
