@@ -29,6 +29,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr std::chrono::milliseconds kRefreshPeriod(250);  // ~4 Hz, as lcm-spy
+// udpm's start-up check that multicast loops back: every LCM instance on the group sends one.
+constexpr char kLcmSelfTest[] = "LCM_SELF_TEST";
 
 struct Options {
   std::string url = nhms::kDefaultLcmUrl;
@@ -131,7 +133,7 @@ int Run(const Options& options) {
                                                                   : options.prefix));
   nhms::LcmTransport transport(options.url);
   nhms::RawSubscription all(transport, regex, [&](const nhms::RawMessage& m) {
-    statistics.Add(m.channel, m.data, m.size, m.receive_utime);
+    if (m.channel != kLcmSelfTest) statistics.Add(m.channel, m.data, m.size, m.receive_utime);
   });
 
   nhms::SpyView view;

@@ -8,3 +8,7 @@ nhms_add_test(monitor_report_test
   SOURCES report_test.cc child_process.cc
   LIBS nhms_experiment nlohmann_json::nlohmann_json)
 add_dependencies(monitor_report_test nhms-run nhms-report)
+
+# nhms-spy over udpm (port 7660), fed by the test.
+nhms_add_test(monitor_spy_test SOURCES spy_test.cc child_process.cc LIBS nhms_transport)
+add_dependencies(monitor_spy_test nhms-spy)
