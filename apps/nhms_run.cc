@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -19,11 +20,14 @@
 #include "experiment/closed_loop.h"
 #include "experiment/closed_loop_recorder.h"
 #include "experiment/event_log_writer.h"
+#include "experiment/lcm_experiment.h"
 #include "experiment/run_report.h"
 #include "experiment/run_summary.h"
 #include "monitor/progress_line.h"
+#include "nodes/stop_signal.h"
 #include "plant/plant.h"
 #include "transport/channel_names.h"
+#include "transport/lcm_url.h"
 
 namespace {
 
@@ -39,6 +43,8 @@ struct Options {
   std::string csv_path;
   std::string plot_dir;
   std::string log_path;
+  std::string lcm_url = nhms::kDefaultLcmUrl;
+  std::string channel_prefix = nhms::kDefaultChannelPrefix;
 };
 
 // The pi baseline drives the valve directly: it has no desired pressure for an ideal inner
@@ -64,10 +70,33 @@ std::vector<std::string> ExpandControllers(const std::vector<std::string>& reque
   return names;
 }
 
-int Run(const Options& options) {
-  if (options.transport != "inproc") {
-    throw nhms::InputError("--transport " + options.transport + ": not available in this build");
+// --transport lcm: nhms-sim and nhms-ctrl as two child processes in lockstep.
+nhms::RunTrace RunOverLcm(const std::string& controller, const Options& options,
+                          const nhms::ControllerConfig& config, double duration,
+                          nhms::EventLogWriter* log,
+                          const std::function<void(double)>& on_progress) {
+  nhms::LcmExperimentOptions lcm;
+  lcm.lcm_url = options.lcm_url;
+  lcm.channel_prefix = options.channel_prefix;
+  lcm.scenario = options.scenario;
+  lcm.duration_s = duration;
+  lcm.period_s = config.period;
+  lcm.ideal_inner_loop = options.ideal_inner_loop;
+  lcm.model_path = options.model_path;
+  lcm.config_path = options.config_path;
+  lcm.stop_requested = nhms::StopRequested;
+  lcm.on_progress = on_progress;
+  if (log != nullptr) {
+    lcm.on_message = [log](const nhms::RawMessage& m) {
+      log->WriteBytes(m.channel, m.receive_utime, m.data, m.size);
+    };
   }
+  return nhms::RunLcmExperiment(controller, lcm).trace;
+}
+
+int Run(const Options& options) {
+  const bool over_lcm = options.transport == "lcm";
+  if (over_lcm) nhms::InstallStopSignals();  // Ctrl-C stops the children, then nhms-run
   const nhms::ControllerConfig config = nhms::LoadControllerConfig(
       options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
   const auto plant = nhms::Plant::FromFile(options.model_path);
@@ -82,7 +111,7 @@ int Run(const Options& options) {
   std::optional<nhms::ClosedLoopRecorder> recorder;
   if (!options.log_path.empty()) {
     log = std::make_unique<nhms::EventLogWriter>(options.log_path);
-    recorder.emplace(*log, nhms::ChannelNames());
+    if (!over_lcm) recorder.emplace(*log, nhms::ChannelNames(options.channel_prefix));
   }
   nhms::ProgressLine progress(stderr, !options.json);
 
@@ -102,7 +131,9 @@ int Run(const Options& options) {
       recorder->BeginRun(node->controller().name(), options.ideal_inner_loop);
       loop.on_step = [&](const nhms::ClosedLoopStep& step) { recorder->Record(step); };
     }
-    traces.push_back(nhms::RunClosedLoop(*plant, *node, loop));
+    traces.push_back(over_lcm ? RunOverLcm(names[i], options, config, duration, log.get(),
+                                           loop.on_progress)
+                              : nhms::RunClosedLoop(*plant, *node, loop));
     if (recorder) recorder->EndRun();
     summaries.push_back(nhms::Summarize(traces.back(), plant->parameters().u_max));
   }
@@ -140,6 +171,10 @@ int main(int argc, char** argv) {
     app.add_option("--plot", options.plot_dir, "write PNG figures into this folder");
     app.add_option("--log", options.log_path,
                    "write an LCM event log of every channel (read it with nhms-report)");
+    app.add_option("--lcm-url", options.lcm_url, "--transport lcm: LCM provider URL")
+        ->capture_default_str();
+    app.add_option("--channel-prefix", options.channel_prefix, "LCM channel prefix")
+        ->capture_default_str();
     nhms::ParseCommandLine(app, argc, argv);
     return Run(options);
   });

@@ -1,9 +1,11 @@
 // nhms-sim: the plant process (INTERFACES.md). Loads the MJCF and steps MuJoCo with the plugins;
 // either open loop from a voltage schedule (--open-loop, no LCM), or as the plant end of the LCM
-// loop (--mode lockstep|realtime).
+// loop (--mode lockstep|realtime; src/nodes/lockstep_sim.h and realtime_sim.h say how).
+// SIGINT/SIGTERM end an LCM run cleanly: the final sim status, then exit 0.
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,18 +16,29 @@
 #include "core/program.h"
 #include "experiment/open_loop_experiment.h"
 #include "experiment/voltage_schedule.h"
+#include "nodes/lockstep_sim.h"
+#include "nodes/realtime_sim.h"
+#include "nodes/sim_node.h"
+#include "nodes/stop_signal.h"
 #include "plant/plant.h"
+#include "transport/channel_names.h"
+#include "transport/lcm_transport.h"
+#include "transport/lcm_url.h"
 
 namespace {
 
 struct SimOptions {
   std::string model;  // empty: DefaultModel()
-  std::string lcm_url;
-  std::string channel_prefix = "NHMS_";
+  std::string lcm_url = nhms::kDefaultLcmUrl;
+  std::string channel_prefix = nhms::kDefaultChannelPrefix;
   std::string mode = "realtime";
   double rate_hz = 200;
   double duration_s = 0;
   double realtime_factor = 1;
+  bool ideal_inner_loop = false;
+  int lockstep_timeout_ms = 10;
+  int lockstep_retries = 500;
+  int watchdog_ms = 50;
   std::string open_loop_csv;
   std::string output_csv;
 };
@@ -56,8 +69,30 @@ int RunOpenLoop(const SimOptions& options) {
   return nhms::kExitOk;
 }
 
-int RunLcm(const SimOptions&) {
-  throw nhms::InputError("--mode needs the LCM transport (not built yet)");
+int RunLcm(const SimOptions& options) {
+  nhms::InstallStopSignals();
+  nhms::StopWithParent();
+  const auto plant = nhms::Plant::FromFile(options.model);
+  nhms::LcmTransport transport(options.lcm_url);
+  const nhms::ChannelNames channels(options.channel_prefix);
+  nhms::SimOptions sim;
+  sim.period_s = 1 / options.rate_hz;
+  sim.duration_s = options.duration_s;
+  sim.ideal_inner_loop = options.ideal_inner_loop;
+  sim.stop_requested = nhms::StopRequested;
+  nhms::SimNode node(*plant, transport, channels, options.mode, sim);
+  if (options.mode == "lockstep") {
+    nhms::LockstepOptions lockstep;
+    lockstep.timeout = std::chrono::milliseconds(options.lockstep_timeout_ms);
+    lockstep.retries = options.lockstep_retries;
+    nhms::RunLockstep(node, lockstep);
+  } else {
+    nhms::RealtimeOptions realtime;
+    realtime.realtime_factor = options.realtime_factor;
+    realtime.watchdog = std::chrono::milliseconds(options.watchdog_ms);
+    nhms::RunRealtime(node, realtime);
+  }
+  return nhms::kExitOk;
 }
 
 }  // namespace
@@ -80,17 +115,38 @@ int main(int argc, char** argv) {
     auto* factor = app.add_option("--realtime-factor", options.realtime_factor,
                                   "realtime mode: simulated s per wall-clock s")
                        ->capture_default_str();
+    auto* ideal = app.add_flag("--ideal-inner-loop", options.ideal_inner_loop,
+                               "the plant takes the command's desired load pressure (valve and "
+                               "chambers bypassed)");
+    auto* timeout = app.add_option("--lockstep-timeout-ms", options.lockstep_timeout_ms,
+                                   "lockstep: wait this long for the answer before repeating "
+                                   "the sensor message, ms")
+                        ->capture_default_str();
+    auto* retries = app.add_option("--lockstep-retries", options.lockstep_retries,
+                                   "lockstep: repeats of one sensor message before giving up "
+                                   "(exit 3)")
+                        ->capture_default_str();
+    auto* watchdog = app.add_option("--watchdog-ms", options.watchdog_ms,
+                                    "realtime: no command for this long puts the valve to 0 V, ms")
+                         ->capture_default_str();
     auto* open_loop = app.add_option("--open-loop", options.open_loop_csv,
                                      "open-loop experiment, no LCM: voltage schedule CSV 't,u'");
     auto* output = app.add_option("--output", options.output_csv,
                                   "open-loop experiment: output CSV, one row per control period");
     open_loop->needs(output);
     output->needs(open_loop);
-    for (CLI::Option* lcm_only : {lcm_url, prefix, mode, factor}) open_loop->excludes(lcm_only);
+    for (CLI::Option* lcm_only : {lcm_url, prefix, mode, factor, ideal, timeout, retries, watchdog}) {
+      open_loop->excludes(lcm_only);
+    }
     nhms::ParseCommandLine(app, argc, argv);
     RequireNumber("--rate", options.rate_hz, options.rate_hz > 0, "> 0");
     RequireNumber("--duration", options.duration_s, options.duration_s >= 0, ">= 0");
     RequireNumber("--realtime-factor", options.realtime_factor, options.realtime_factor > 0, "> 0");
+    RequireNumber("--lockstep-timeout-ms", options.lockstep_timeout_ms,
+                  options.lockstep_timeout_ms >= 1, ">= 1");
+    RequireNumber("--lockstep-retries", options.lockstep_retries, options.lockstep_retries >= 0,
+                  ">= 0");
+    RequireNumber("--watchdog-ms", options.watchdog_ms, options.watchdog_ms >= 1, ">= 1");
 
     if (options.model.empty()) options.model = DefaultModel();
     return options.open_loop_csv.empty() ? RunLcm(options) : RunOpenLoop(options);

@@ -7,5 +7,6 @@ target_compile_definitions(nhms_core PRIVATE NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR
 add_subdirectory(plant)
 add_subdirectory(control)
 add_subdirectory(transport)
+add_subdirectory(nodes)
 add_subdirectory(experiment)
 add_subdirectory(monitor)

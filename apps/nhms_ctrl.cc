@@ -1,0 +1,92 @@
+// nhms-ctrl: the controller process (INTERFACES.md). Answers each sensor message with one update of
+// the controller and publishes the command and the controller state (nodes/control_responder.h);
+// a repeated sensor message gets the same answer again. With --scenario setpoint it follows
+// NHMS_SETPOINT (e.g. from nhms-setpoint).
+//
+// It exits 0 when the sim it serves publishes its final status (finished), on SIGINT/SIGTERM, or
+// with --duration S once the sim has gone past S s of simulated time.
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "control/control_node.h"
+#include "control/controller_config.h"
+#include "control/controller_factory.h"
+#include "core/errors.h"
+#include "core/program.h"
+#include "nodes/control_responder.h"
+#include "nodes/stop_signal.h"
+#include "transport/channel_names.h"
+#include "transport/lcm_transport.h"
+#include "transport/lcm_url.h"
+
+namespace {
+
+// How long one wait in LCM may last: the latency of noticing a stop request.
+constexpr auto kWait = std::chrono::milliseconds(50);
+
+struct CtrlOptions {
+  std::string controller = "casc-lugre";
+  std::string config_path;
+  std::string scenario = "paper";
+  std::string lcm_url = nhms::kDefaultLcmUrl;
+  std::string channel_prefix = nhms::kDefaultChannelPrefix;
+  double duration_s = 0;
+};
+
+int Run(const CtrlOptions& options) {
+  nhms::InstallStopSignals();
+  nhms::StopWithParent();
+  const nhms::ControllerConfig config = nhms::LoadControllerConfig(
+      options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
+  const auto node = nhms::MakeControlNode(options.controller, options.scenario, config);
+  nhms::LcmTransport transport(options.lcm_url);
+  nhms::ControlResponderOptions responder_options;
+  responder_options.duration_s = options.duration_s;
+  responder_options.follow_setpoints = options.scenario == "setpoint";
+  nhms::ControlResponder responder(transport, nhms::ChannelNames(options.channel_prefix), *node,
+                                   options.controller, responder_options);
+  while (!nhms::StopRequested() && !responder.finished()) transport.HandleFor(kWait);
+
+  const nhms::ControlResponderStats& stats = responder.stats();
+  const long long refused_setpoints = stats.setpoints_refused + responder.setpoints_undecodable();
+  const long long refused_sensors = stats.sensors_refused + responder.sensors_undecodable();
+  if (refused_setpoints > 0 || refused_sensors > 0) {
+    std::fprintf(stderr,
+                 "nhms-ctrl: refused %lld setpoint(s) and %lld sensor message(s) that were not "
+                 "finite or did not decode\n",
+                 refused_setpoints, refused_sensors);
+  }
+  return nhms::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return nhms::RunProgram("nhms-ctrl", [&] {
+    CtrlOptions options;
+    CLI::App app{"nhms-ctrl: a position controller answering nhms-sim over LCM"};
+    app.add_option("--controller", options.controller, "casc-lugre | casc | pi")
+        ->check(CLI::IsMember(nhms::ControllerNames()))
+        ->capture_default_str();
+    app.add_option("--config", options.config_path,
+                   "controller YAML (default config/controllers.yaml)");
+    app.add_option("--scenario", options.scenario,
+                   "paper | setpoint (setpoint: follow NHMS_SETPOINT messages)")
+        ->check(CLI::IsMember({"paper", "setpoint"}))
+        ->capture_default_str();
+    app.add_option("--lcm-url", options.lcm_url, "LCM provider URL")->capture_default_str();
+    app.add_option("--channel-prefix", options.channel_prefix, "LCM channel prefix")
+        ->capture_default_str();
+    app.add_option("--duration", options.duration_s,
+                   "answer sensor messages up to this simulated time, s, then exit (0 = until "
+                   "the sim finishes or a signal)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    nhms::ParseCommandLine(app, argc, argv);
+    return Run(options);
+  });
+}

@@ -1,0 +1,87 @@
+#include "nodes/control_responder.h"
+
+#include <cmath>
+#include <utility>
+
+#include "core/errors.h"
+
+namespace nhms {
+namespace {
+
+bool IsFinite(const sensor_t& s) {
+  return std::isfinite(s.t) && std::isfinite(s.y) && std::isfinite(s.v) && std::isfinite(s.p_a) &&
+         std::isfinite(s.p_b);
+}
+
+}  // namespace
+
+ControlResponder::ControlResponder(LcmTransport& transport, const ChannelNames& channels,
+                                   ControlNode& node, std::string controller,
+                                   const ControlResponderOptions& options)
+    : transport_(transport),
+      channels_(channels),
+      node_(node),
+      controller_(std::move(controller)),
+      options_(options),
+      sensors_(transport, channels.sensor, [this](const sensor_t& m) { OnSensor(m); }),
+      setpoints_(transport, channels.setpoint, [this](const setpoint_t& m) { OnSetpoint(m); }),
+      sim_status_(transport, channels.sim_status, [this](const sim_status_t& m) {
+        if (m.finished && stats_.answered > 0) finished_ = true;
+      }) {
+  if (options_.follow_setpoints) {
+    setpoint_scenario_ = dynamic_cast<SetpointScenario*>(&node_.scenario());
+    if (setpoint_scenario_ == nullptr) {
+      throw InputError("controller node: following setpoints needs the setpoint scenario (has '" +
+                       node_.scenario().name() + "')");
+    }
+  }
+}
+
+void ControlResponder::OnSensor(const sensor_t& sensor) {
+  if (!IsFinite(sensor)) {
+    ++stats_.sensors_refused;
+    return;
+  }
+  if (answered_seq_ && sensor.seq == *answered_seq_) {
+    ++stats_.repeats_answered;
+    Publish();
+    return;
+  }
+  const bool new_run = !answered_seq_ || sensor.seq == 0;
+  if (!new_run && sensor.seq < *answered_seq_) {
+    ++stats_.sensors_old;
+    return;
+  }
+  if (options_.duration_s > 0 && sensor.t >= options_.duration_s - 0.5 * node_.period()) {
+    // Past the duration: the sim has taken the last answer.
+    if (stats_.answered > 0) finished_ = true;
+    return;
+  }
+  if (new_run) {
+    if (answered_seq_) node_.Reset();
+    ++stats_.runs;
+  }
+  const ControlOutput output = node_.Step(ToSensorSample(sensor));
+  answered_seq_ = sensor.seq;
+  command_ = ToCommandMessage(output, sensor, controller_);
+  state_ = ToControllerStateMessage(node_.state(), sensor.seq, controller_);
+  ++stats_.answered;
+  Publish();
+}
+
+void ControlResponder::Publish() {
+  transport_.Publish(channels_.command, command_);  // first: the sim waits for it
+  transport_.Publish(channels_.controller_state, state_);
+}
+
+void ControlResponder::OnSetpoint(const setpoint_t& setpoint) {
+  if (setpoint_scenario_ == nullptr) return;
+  if (!std::isfinite(setpoint.position)) {
+    ++stats_.setpoints_refused;
+    return;
+  }
+  setpoint_scenario_->SetTarget(setpoint.position);
+  ++stats_.setpoints_taken;
+}
+
+}  // namespace nhms

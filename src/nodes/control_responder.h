@@ -1,0 +1,71 @@
+#pragma once
+// The controller end of the LCM loop (nhms-ctrl): each new sensor message gets one
+// ControlNode::Step, answered with the command (echoing its seq and utime) and the controller
+// state. A repeated seq (the sim's lockstep recovery) gets the same answer again from a cache, no
+// second Step, so a lost packet leaves no trace in the numbers. All the work happens in the
+// subscriptions' handlers: whoever handles the transport drives the responder.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "control/control_node.h"
+#include "transport/channel_names.h"
+#include "transport/lcm_transport.h"
+#include "transport/messages.h"
+#include "transport/subscription.h"
+
+namespace nhms {
+
+struct ControlResponderOptions {
+  double duration_s = 0;           // answer sensor messages with t < duration only; 0: all
+  bool follow_setpoints = false;   // the node's scenario is a SetpointScenario: follow NHMS_SETPOINT
+};
+
+struct ControlResponderStats {
+  std::int64_t answered = 0;         // sensor messages stepped and answered
+  std::int64_t repeats_answered = 0; // repeated seqs answered from the cache
+  std::int64_t sensors_old = 0;      // seq below the one answered last (not 0): ignored
+  std::int64_t sensors_refused = 0;  // not finite: ignored
+  std::int64_t runs = 0;             // sim runs served (seq back to 0 starts one)
+  std::int64_t setpoints_taken = 0;
+  std::int64_t setpoints_refused = 0;  // position not finite
+};
+
+class ControlResponder {
+ public:
+  // controller: the name the messages carry. InputError if follow_setpoints is asked of a node
+  // whose scenario is not a SetpointScenario.
+  ControlResponder(LcmTransport& transport, const ChannelNames& channels, ControlNode& node,
+                   std::string controller, const ControlResponderOptions& options = {});
+
+  // The sim this responder serves has said it is done (its final status), or it has gone past
+  // the duration: nhms-ctrl may leave. Only after at least one answer.
+  bool finished() const { return finished_; }
+
+  const ControlResponderStats& stats() const { return stats_; }
+  std::int64_t setpoints_undecodable() const { return setpoints_.undecodable_count(); }
+  std::int64_t sensors_undecodable() const { return sensors_.undecodable_count(); }
+
+ private:
+  void OnSensor(const sensor_t& sensor);
+  void OnSetpoint(const setpoint_t& setpoint);
+  void Publish();  // the cached answer
+
+  LcmTransport& transport_;
+  ChannelNames channels_;
+  ControlNode& node_;
+  std::string controller_;
+  ControlResponderOptions options_;
+  SetpointScenario* setpoint_scenario_ = nullptr;  // when following setpoints
+  ControlResponderStats stats_;
+  bool finished_ = false;
+  std::optional<std::int64_t> answered_seq_;
+  command_t command_{};              // the cached answer to answered_seq_
+  controller_state_t state_{};
+  Subscription<sensor_t> sensors_;
+  Subscription<setpoint_t> setpoints_;
+  Subscription<sim_status_t> sim_status_;
+};
+
+}  // namespace nhms
