@@ -78,6 +78,7 @@ std::vector<MessageField> Fields(const sim_status_t& m) {
       .Add("commands_late", m.commands_late).Add("commands_missing", m.commands_missing)
       .Add("commands_stale", m.commands_stale)
       .Add("commands_out_of_order", m.commands_out_of_order)
+      .Add("commands_foreign", m.commands_foreign)
       .Add("commands_non_finite", m.commands_non_finite)
       .Add("commands_out_of_range", m.commands_out_of_range)
       .Add("commands_undecodable", m.commands_undecodable)
