@@ -15,6 +15,9 @@ find_package(Java COMPONENTS Development)
 # The generators below expect one struct per .lcm file, named like the file (sensor_t.lcm holds
 # struct sensor_t), so the generated file names are known at configure time and Ninja sees them.
 
+# lcm-gen 1.3.1's C++ string decode trusts a negative length: patched after generation.
+set(NHMS_LCM_STRING_CHECK ${CMAKE_CURRENT_LIST_DIR}/LcmGenStringCheck.cmake)
+
 # nhms_lcm_gen_cpp(TARGET <name> PACKAGE <pkg> TYPES <file.lcm>...): an INTERFACE library whose
 # include directory holds the lcm-gen C++ headers (#include "<pkg>/<type>.hpp"), regenerated
 # whenever a .lcm file changes.
@@ -33,7 +36,8 @@ function(nhms_lcm_gen_cpp)
     OUTPUT ${headers}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${out_dir}
     COMMAND ${LCM_GEN} --cpp --cpp-std c++11 --cpp-hpath ${out_dir} ${types}
-    DEPENDS ${types}
+    COMMAND ${CMAKE_COMMAND} "-DHEADERS=${headers}" -P ${NHMS_LCM_STRING_CHECK}
+    DEPENDS ${types} ${NHMS_LCM_STRING_CHECK}
     COMMENT "lcm-gen --cpp: ${ARG_TARGET}"
     VERBATIM)
   add_custom_target(${ARG_TARGET}_gen DEPENDS ${headers})

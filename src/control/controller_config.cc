@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -17,6 +18,23 @@ namespace nhms {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+// The text of a message, kept on one line: yaml-cpp's messages and the keys they name quote the
+// file's own characters, control characters (a newline) included; those are written as \xNN.
+std::string Printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      out += c;
+    } else {
+      char escaped[5];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
+      out += escaped;
+    }
+  }
+  return out;
+}
 
 std::string LineOf(const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();
@@ -68,7 +86,7 @@ class MapReader {
 
   [[noreturn]] void Fail(const std::string& what, const std::string& problem,
                          const YAML::Node& at) const {
-    throw InputError(source_ + ": " + what + " " + problem + LineOf(at));
+    throw InputError(Printable(source_ + ": " + what + " " + problem + LineOf(at)));
   }
 
  private:
@@ -192,7 +210,7 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
     std::ostringstream what;
     what << source << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
          << ": malformed YAML: " << e.msg;
-    throw InputError(what.str());
+    throw InputError(Printable(what.str()));
   }
   if (root.IsNull()) throw InputError(source + ": empty controller config");
 

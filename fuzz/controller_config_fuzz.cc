@@ -1,0 +1,36 @@
+// ParseControllerConfig (nhms-ctrl / nhms-run --config) on arbitrary text: either a config
+// whose values are finite and inside the ranges the reader promises, from which every
+// controller's node can be built, or one InputError line naming the file. Any other exception
+// (yaml-cpp's included) is a crash.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "control/controller_config.h"
+#include "control/control_node.h"
+#include "control/controller_factory.h"
+#include "core/errors.h"
+#include "fuzz_check.h"
+
+constexpr double kPi = 3.14159265358979323846;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string source = "controllers.yaml";
+  nhms::ControllerConfig c;
+  try {
+    c = nhms::ParseControllerConfig(std::string(reinterpret_cast<const char*>(data), size), source);
+  } catch (const nhms::InputError& e) {
+    nhms::fuzz::CheckOneLineNaming(e.what(), source);
+    return 0;
+  }
+  NHMS_FUZZ_CHECK(c.period > 0 && c.period <= 1, "control_period");
+  NHMS_FUZZ_CHECK(c.bessel_cutoff > 0 && c.bessel_cutoff <= kPi / c.period, "bessel_cutoff");
+  NHMS_FUZZ_CHECK(std::isfinite(c.u_max) && c.u_max > 0, "u_max");
+  NHMS_FUZZ_CHECK(c.pressure_pid.u_max == c.u_max && c.pi.u_max == c.u_max, "u_max copies");
+  // A config the reader accepted builds every controller's node, Bessel filter included, with
+  // no exception at all.
+  for (const std::string& name : nhms::ControllerNames()) nhms::MakeControlNode(name, "paper", c);
+  return 0;
+}
