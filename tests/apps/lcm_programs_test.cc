@@ -1,0 +1,406 @@
+// The real programs over udpm on this machine: nhms-run --transport lcm against the in-process
+// run bit for bit (also with lost packets), nhms-sim giving up on a silent controller, nhms-run
+// reporting a dead child and leaving no orphans, each program's smoke run and bad flags.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "program_test_support.h"
+#include "transport/channel_names.h"
+#include "transport/lcm_transport.h"
+#include "transport/messages.h"
+#include "transport/subscription.h"
+
+namespace nhms {
+namespace {
+
+using test::BackgroundProgram;
+using test::BinPath;
+using test::ChildrenOf;
+using test::ProcessAlive;
+using test::ProgramResult;
+using test::RunToEnd;
+using test::UdpmUrl;
+using namespace std::chrono_literals;
+
+class LcmProgramsTest : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(test::MulticastRoutedThroughLoopback()); }
+};
+
+std::string Describe(const ProgramResult& r) {
+  return r.status.Describe() + ", stderr: " + r.err;
+}
+
+nlohmann::json RunJson(const std::vector<std::string>& args,
+                       const std::vector<std::string>& env = {}) {
+  const ProgramResult r = RunToEnd(BinPath("nhms-run"), args, env);
+  EXPECT_TRUE(r.status.ok()) << Describe(r);
+  EXPECT_EQ(test::CountLines(r.out), 1) << "--json prints the summary, nothing else: " << r.out;
+  return nlohmann::json::parse(r.out, nullptr, /*allow_exceptions=*/false);
+}
+
+// The figures of merit of the two runs, bit for bit: JSON prints doubles round-trip exactly.
+void ExpectSameFigures(const nlohmann::json& lcm, const nlohmann::json& inproc,
+                       std::size_t runs) {
+  ASSERT_TRUE(lcm.contains("runs") && inproc.contains("runs")) << lcm << "\n" << inproc;
+  ASSERT_EQ(lcm["runs"].size(), runs);
+  ASSERT_EQ(inproc["runs"].size(), runs);
+  for (std::size_t i = 0; i < runs; ++i) {
+    const nlohmann::json& a = lcm["runs"][i];
+    const nlohmann::json& b = inproc["runs"][i];
+    const std::string name = a["controller"].get<std::string>();
+    EXPECT_EQ(a["transport"], "lcm");
+    EXPECT_EQ(b["transport"], "inproc");
+    EXPECT_EQ(a["controller"], b["controller"]);
+    EXPECT_EQ(a["ideal_inner_loop"], b["ideal_inner_loop"]) << name;
+    for (const char* window : {"0-9", "9-11"}) {
+      for (const char* figure : {"mpa", "apa", "rms", "max"}) {
+        EXPECT_EQ(a["windows"][window][figure].get<double>(),
+                  b["windows"][window][figure].get<double>())
+            << name << " " << window << " " << figure;
+      }
+    }
+    EXPECT_EQ(a["u_max_abs"].get<double>(), b["u_max_abs"].get<double>()) << name;
+    EXPECT_EQ(a["saturated_share"].get<double>(), b["saturated_share"].get<double>()) << name;
+    EXPECT_EQ(a["stable"], b["stable"]) << name;
+    EXPECT_EQ(a["sim_time_s"].get<double>(), b["sim_time_s"].get<double>()) << name;
+    EXPECT_GT(a["windows"]["0-9"]["mpa"].get<double>(), 0.0) << name << ": a run that tracked";
+  }
+}
+
+TEST_F(LcmProgramsTest, TwoProcessesInLockstepGiveTheInProcessFiguresBitForBit) {
+  const std::string url = UdpmUrl(7620);
+  const nlohmann::json lcm = RunJson({"--transport", "lcm", "--json", "--lcm-url", url});
+  const nlohmann::json inproc = RunJson({"--transport", "inproc", "--json"});
+  ExpectSameFigures(lcm, inproc, 3);
+  EXPECT_EQ(lcm["runs"][0]["controller"], "casc-lugre");
+  EXPECT_EQ(lcm["runs"][1]["controller"], "casc");
+  EXPECT_EQ(lcm["runs"][2]["controller"], "pi");
+  for (const nlohmann::json& run : lcm["runs"]) {
+    EXPECT_EQ(run["sim_time_s"].get<double>(), 12.0);
+    EXPECT_GT(run["realtime_factor"].get<double>(), 1.0) << "lockstep runs faster than real time";
+  }
+}
+
+TEST_F(LcmProgramsTest, IdealInnerLoopOverLcmGivesTheInProcessFiguresBitForBit) {
+  const std::string url = UdpmUrl(7621);
+  const std::vector<std::string> run = {"--controller", "casc-lugre", "--ideal-inner-loop", "--json"};
+  std::vector<std::string> lcm_args = run;
+  lcm_args.insert(lcm_args.end(), {"--transport", "lcm", "--lcm-url", url});
+  std::vector<std::string> inproc_args = run;
+  inproc_args.insert(inproc_args.end(), {"--transport", "inproc"});
+  const nlohmann::json lcm = RunJson(lcm_args);
+  ExpectSameFigures(lcm, RunJson(inproc_args), 1);
+  EXPECT_EQ(lcm["runs"][0]["ideal_inner_loop"], true);
+}
+
+// Listens on a URL in the test's own thread while a program runs in the background.
+class Listener {
+ public:
+  Listener(const std::string& url, const std::string& prefix)
+      : transport_(url), channels_(prefix),
+        status_(transport_, channels_.sim_status,
+                [this](const sim_status_t& s) {
+                  if (s.finished) final_status_ = s;
+                }),
+        sensors_(transport_, channels_.sensor),
+        setpoints_(transport_, channels_.setpoint) {
+    transport_.SetDropFilter({});
+  }
+  // Handles messages until the program exits (or `done` holds); returns its result.
+  ProgramResult ListenUntilExit(BackgroundProgram& program, std::chrono::milliseconds timeout,
+                                const std::function<void()>& each = {}) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (!program.Exited() && std::chrono::steady_clock::now() < deadline) {
+      transport_.HandleFor(10ms);
+      if (each) each();
+    }
+    transport_.HandleFor(100ms);
+    return program.Wait(1s);
+  }
+  LcmTransport& transport() { return transport_; }
+  const std::optional<sim_status_t>& final_status() const { return final_status_; }
+  const Subscription<sensor_t>& sensors() const { return sensors_; }
+  const Subscription<setpoint_t>& setpoints() const { return setpoints_; }
+
+ private:
+  LcmTransport transport_;
+  ChannelNames channels_;
+  std::optional<sim_status_t> final_status_;
+  Subscription<sim_status_t> status_;
+  Subscription<sensor_t> sensors_;
+  Subscription<setpoint_t> setpoints_;
+};
+
+TEST_F(LcmProgramsTest, LockstepRecoversLostPacketsInBothDirections) {
+  const std::string url = UdpmUrl(7622);
+  const std::string prefix = "LOSS_";
+  Listener listener(url, prefix);
+  const std::vector<std::string> drop = {"NHMS_TEST_DROP_RATE=0.1", "NHMS_TEST_DROP_SEED=11",
+                                         "NHMS_TEST_DROP_CHANNELS=" + prefix + "SENSOR," + prefix +
+                                             "COMMAND"};
+  BackgroundProgram lossy(BinPath("nhms-run"),
+                          {"--transport", "lcm", "--controller", "casc-lugre", "--duration", "4",
+                           "--json", "--lcm-url", url, "--channel-prefix", prefix},
+                          drop);
+  const ProgramResult r = listener.ListenUntilExit(lossy, 60s);
+  ASSERT_TRUE(r.status.ok()) << Describe(r);
+  EXPECT_NE(r.err.find("test hook NHMS_TEST_DROP_RATE=0.1"), std::string::npos) << r.err;
+
+  ASSERT_TRUE(listener.final_status().has_value()) << "the sim's final status did not arrive";
+  const sim_status_t& status = *listener.final_status();
+  EXPECT_EQ(status.steps, 800);
+  EXPECT_GT(status.sensor_repeats, 20) << "with 10 % lost each way, about 19 % of periods repeat";
+  EXPECT_EQ(status.sensors_sent, 800 + status.sensor_repeats);
+  EXPECT_EQ(status.commands_applied, 800);
+
+  const nlohmann::json lcm = nlohmann::json::parse(r.out, nullptr, false);
+  const nlohmann::json inproc = RunJson({"--transport", "inproc", "--controller", "casc-lugre",
+                                         "--duration", "4", "--json"});
+  ExpectSameFigures(lcm, inproc, 1);
+}
+
+TEST_F(LcmProgramsTest, LockstepSimGivesUpOnASilentController) {
+  const ProgramResult r =
+      RunToEnd(BinPath("nhms-sim"), {"--mode", "lockstep", "--duration", "1", "--lcm-url",
+                                     UdpmUrl(7623), "--lockstep-timeout-ms", "5",
+                                     "--lockstep-retries", "20"});
+  EXPECT_EQ(r.status.code, 3) << Describe(r);
+  EXPECT_FALSE(r.status.signaled);
+  EXPECT_EQ(r.err, "nhms-sim: lockstep: no command for seq 0 at t=0 s after 20 repeats\n");
+  EXPECT_GE(r.wall_s, 20 * 0.005);
+}
+
+// nhms-run's two children while they run: waits until both are there.
+std::vector<pid_t> WaitForChildren(pid_t parent, std::size_t count) {
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  std::vector<pid_t> children;
+  while (std::chrono::steady_clock::now() < deadline) {
+    children = ChildrenOf(parent);
+    if (children.size() == count) return children;
+    std::this_thread::sleep_for(10ms);
+  }
+  return children;
+}
+
+std::string CommandLine(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (char& c : text) c = c == '\0' ? ' ' : c;
+  return text;
+}
+
+bool AllGone(const std::vector<pid_t>& pids, std::chrono::milliseconds within) {
+  const auto deadline = std::chrono::steady_clock::now() + within;
+  for (;;) {
+    bool gone = true;
+    for (pid_t pid : pids) gone = gone && !ProcessAlive(pid);
+    if (gone) return true;
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(10ms);
+  }
+}
+
+// A run long enough to act on while it goes (lockstep: 600 s of simulation take about 25 s).
+BackgroundProgram LongLcmRun(int port) {
+  return BackgroundProgram(BinPath("nhms-run"),
+                           {"--transport", "lcm", "--controller", "casc-lugre", "--duration",
+                            "600", "--json", "--lcm-url", UdpmUrl(port)});
+}
+
+TEST_F(LcmProgramsTest, RunReportsAChildThatDiedAndStopsTheOther) {
+  BackgroundProgram run = LongLcmRun(7624);
+  const std::vector<pid_t> children = WaitForChildren(run.pid(), 2);
+  ASSERT_EQ(children.size(), 2u);
+  std::this_thread::sleep_for(300ms);  // the loop is running
+  pid_t ctrl = 0;
+  for (pid_t pid : children) {
+    if (CommandLine(pid).find("nhms-ctrl") != std::string::npos) ctrl = pid;
+  }
+  ASSERT_NE(ctrl, 0) << CommandLine(children[0]) << " / " << CommandLine(children[1]);
+  kill(ctrl, SIGKILL);
+  const ProgramResult r = run.Wait(20s);
+  EXPECT_EQ(r.status.code, 3) << Describe(r);
+  EXPECT_NE(r.err.find("nhms-run: nhms-ctrl (casc-lugre) died: signal 9\n"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_TRUE(AllGone(children, 3s)) << "the sim outlived nhms-run";
+}
+
+TEST_F(LcmProgramsTest, CtrlCOnRunStopsBothChildren) {
+  BackgroundProgram run = LongLcmRun(7625);
+  const std::vector<pid_t> children = WaitForChildren(run.pid(), 2);
+  ASSERT_EQ(children.size(), 2u);
+  std::this_thread::sleep_for(300ms);
+  run.Signal(SIGINT);
+  const ProgramResult r = run.Wait(20s);
+  EXPECT_EQ(r.status.code, 3) << Describe(r);
+  EXPECT_NE(r.err.find("interrupted during the run of casc-lugre"), std::string::npos) << r.err;
+  EXPECT_TRUE(AllGone(children, 3s));
+}
+
+TEST_F(LcmProgramsTest, RunKilledOutrightLeavesNoOrphans) {
+  BackgroundProgram run = LongLcmRun(7626);
+  const std::vector<pid_t> children = WaitForChildren(run.pid(), 2);
+  ASSERT_EQ(children.size(), 2u);
+  run.Signal(SIGKILL);
+  run.Wait(5s);
+  EXPECT_TRUE(AllGone(children, 5s)) << "the children must stop when nhms-run dies";
+}
+
+// --- smoke runs: each program for about a second, and its exit code.
+
+TEST_F(LcmProgramsTest, SimInRealtimeAloneRunsItsDurationAndExitsZero) {
+  const std::string url = UdpmUrl(7627);
+  Listener listener(url, kDefaultChannelPrefix);
+  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--duration", "1",
+                                              "--lcm-url", url});
+  const ProgramResult r = listener.ListenUntilExit(sim, 10s);
+  EXPECT_TRUE(r.status.ok()) << Describe(r);
+  EXPECT_GE(r.wall_s, 1.0);
+  ASSERT_TRUE(listener.final_status().has_value());
+  EXPECT_EQ(listener.final_status()->steps, 200);
+  EXPECT_TRUE(listener.final_status()->watchdog_active) << "no controller: valve centred";
+  EXPECT_EQ(listener.final_status()->u_applied, 0.0);
+  EXPECT_EQ(listener.final_status()->commands_missing, 200);
+  EXPECT_NEAR(listener.final_status()->realtime_factor, 1.0, 0.02);
+  EXPECT_EQ(listener.sensors().received_count(), 200);
+}
+
+TEST_F(LcmProgramsTest, SimAndCtrlInLockstepBothExitZero) {
+  const std::string url = UdpmUrl(7628);
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--controller", "pi", "--lcm-url", url});
+  const ProgramResult sim = RunToEnd(BinPath("nhms-sim"),
+                                     {"--mode", "lockstep", "--duration", "1", "--lcm-url", url});
+  EXPECT_TRUE(sim.status.ok()) << Describe(sim);
+  const ProgramResult c = ctrl.Wait(5s);  // leaves on the sim's final status
+  EXPECT_TRUE(c.status.ok()) << Describe(c);
+  EXPECT_TRUE(c.err.empty()) << c.err;
+}
+
+TEST_F(LcmProgramsTest, CtrlAndSimStopCleanlyOnSigterm) {
+  const std::string url = UdpmUrl(7629);
+  Listener listener(url, kDefaultChannelPrefix);
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--lcm-url", url});
+  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--lcm-url", url});
+  const auto start = std::chrono::steady_clock::now();
+  listener.transport().HandleUntil(
+      [&] { return std::chrono::steady_clock::now() - start > 1s; }, 2s);
+  sim.Signal(SIGTERM);
+  const ProgramResult s = listener.ListenUntilExit(sim, 5s);
+  EXPECT_TRUE(s.status.ok()) << Describe(s);
+  ASSERT_TRUE(listener.final_status().has_value()) << "SIGTERM: the final status, then exit 0";
+  EXPECT_GT(listener.final_status()->commands_applied, 150);
+  EXPECT_FALSE(listener.final_status()->watchdog_active);
+  const ProgramResult c = ctrl.Wait(5s);  // it saw the final status
+  EXPECT_TRUE(c.status.ok()) << Describe(c);
+
+  BackgroundProgram idle_ctrl(BinPath("nhms-ctrl"), {"--lcm-url", url});
+  std::this_thread::sleep_for(500ms);
+  idle_ctrl.Signal(SIGTERM);
+  const ProgramResult idle = idle_ctrl.Wait(5s);
+  EXPECT_TRUE(idle.status.ok()) << Describe(idle);
+}
+
+TEST_F(LcmProgramsTest, SetpointPublishesOnePositionInMetres) {
+  const std::string url = UdpmUrl(7630);
+  Listener listener(url, "SP_");
+  const ProgramResult r = RunToEnd(BinPath("nhms-setpoint"),
+                                   {"12.5", "--lcm-url", url, "--channel-prefix", "SP_"});
+  EXPECT_TRUE(r.status.ok()) << Describe(r);
+  listener.transport().HandleUntil([&] { return listener.setpoints().has_message(); }, 2s);
+  ASSERT_EQ(listener.setpoints().received_count(), 1);
+  EXPECT_EQ(listener.setpoints().latest().position, 12.5e-3);
+  EXPECT_GT(listener.setpoints().latest().utime, 1'600'000'000'000'000);  // wall clock, us
+}
+
+// A user moving the load from a shell: realtime sim, setpoint controller, nhms-setpoint.
+TEST_F(LcmProgramsTest, ALoadFollowsASetpointFromTheShell) {
+  const std::string url = UdpmUrl(7631);
+  Listener listener(url, kDefaultChannelPrefix);
+  Subscription<plant_state_t> plant(listener.transport(), ChannelNames().plant_state);
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--scenario", "setpoint", "--lcm-url", url});
+  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--realtime-factor", "4",
+                                              "--duration", "3", "--lcm-url", url});
+  bool sent = false;
+  const ProgramResult s = listener.ListenUntilExit(sim, 10s, [&] {
+    if (!sent && plant.has_message() && plant.latest().t > 0.5) {
+      EXPECT_TRUE(RunToEnd(BinPath("nhms-setpoint"), {"5", "--lcm-url", url}).status.ok());
+      sent = true;
+    }
+  });
+  EXPECT_TRUE(s.status.ok()) << Describe(s);
+  ASSERT_TRUE(sent);
+  EXPECT_GT(plant.latest().t, 2.9);
+  EXPECT_NEAR(plant.latest().y, 5e-3, 0.2e-3) << "the load went to 5 mm";
+  EXPECT_TRUE(ctrl.Wait(5s).status.ok());
+}
+
+// --- bad input: exit 2 and one line naming the problem.
+
+struct BadInvocation {
+  std::string program;
+  std::vector<std::string> args;
+  std::string says;  // part of the one line
+};
+
+class BadInputTest : public LcmProgramsTest,
+                     public ::testing::WithParamInterface<BadInvocation> {};
+
+TEST_P(BadInputTest, ExitsTwoWithOneLine) {
+  const BadInvocation& bad = GetParam();
+  const ProgramResult r = RunToEnd(BinPath(bad.program), bad.args, {}, 20s);
+  EXPECT_EQ(r.status.code, 2) << Describe(r);
+  EXPECT_FALSE(r.status.signaled);
+  EXPECT_EQ(test::CountLines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind(bad.program + ": ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(bad.says), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Programs, BadInputTest,
+    ::testing::Values(
+        BadInvocation{"nhms-sim", {"--no-such-flag"}, "no-such-flag"},
+        BadInvocation{"nhms-sim", {"--mode", "lockstep", "--lockstep-timeout-ms", "0"},
+                      "--lockstep-timeout-ms"},
+        BadInvocation{"nhms-sim", {"--mode", "realtime", "--watchdog-ms", "0"}, "--watchdog-ms"},
+        BadInvocation{"nhms-sim", {"--mode", "lockstep", "--rate", "300", "--lcm-url",
+                                   "udpm://239.255.76.67:7632?ttl=0"},
+                      "not a whole number of the model's MuJoCo timesteps"},
+        BadInvocation{"nhms-sim", {"--mode", "lockstep", "--lcm-url", "udpm://239.255.76.67:7633?ttl=1"},
+                      "ttl=1"},
+        BadInvocation{"nhms-ctrl", {"--no-such-flag"}, "no-such-flag"},
+        BadInvocation{"nhms-ctrl", {"--controller", "fuzzy"}, "fuzzy"},
+        BadInvocation{"nhms-ctrl", {"--scenario", "moon"}, "moon"},
+        BadInvocation{"nhms-ctrl", {"--config", "/nonexistent/controllers.yaml"},
+                      "/nonexistent/controllers.yaml"},
+        BadInvocation{"nhms-ctrl", {"--channel-prefix", "no-dashes"}, "no-dashes"},
+        BadInvocation{"nhms-setpoint", {}, "POSITION_MM"},
+        BadInvocation{"nhms-setpoint", {"nan"}, "not finite"},
+        BadInvocation{"nhms-setpoint", {"inf"}, "not finite"},
+        BadInvocation{"nhms-setpoint", {"5mm"}, "not a number"},
+        BadInvocation{"nhms-setpoint", {"5", "--lcm-url", "udpm://10.1.2.3:7634?ttl=0"},
+                      "not a multicast group"},
+        BadInvocation{"nhms-run", {"--transport", "lcm", "--lcm-url",
+                                   "udpm://239.255.76.67:7635?ttl=1"},
+                      "ttl=1"},
+        BadInvocation{"nhms-run", {"--transport", "lcm", "--channel-prefix", "a.b"}, "a.b"},
+        BadInvocation{"nhms-run", {"--transport", "carrier-pigeon"}, "carrier-pigeon"}),
+    [](const auto& info) { return std::to_string(info.index) + "_" + [&] {
+      std::string name = info.param.program;
+      for (char& c : name) c = c == '-' ? '_' : c;
+      return name;
+    }(); });
+
+}  // namespace
+}  // namespace nhms
