@@ -36,7 +36,19 @@ int Run(const Options& options) {
   const double u_max = nhms::Plant::FromFile(options.model_path)->parameters().u_max;
 
   std::vector<nhms::RunSummary> summaries;
-  for (const nhms::RunTrace& trace : log.traces) summaries.push_back(nhms::Summarize(trace, u_max));
+  for (std::size_t i = 0; i < log.traces.size(); ++i) {
+    const nhms::RunTrace& trace = log.traces[i];
+    summaries.push_back(nhms::Summarize(trace, u_max));
+    if (log.missing_periods[i] > 0) {
+      std::fprintf(stderr,
+                   "nhms-report: warning: %s: run %zu (%s) misses %lld of its %lld periods: the "
+                   "recorder lost messages; its figures are over the periods it has\n",
+                   options.log_path.c_str(), i + 1, trace.controller.c_str(),
+                   static_cast<long long>(log.missing_periods[i]),
+                   static_cast<long long>(log.missing_periods[i] +
+                                          static_cast<std::int64_t>(trace.samples.size())));
+    }
+  }
   nhms::WriteTraceOutputs(log.traces, options.csv_path, options.plot_dir);
   if (options.json) {
     std::cout << nhms::ToJson(options.scenario, summaries).dump() << "\n";

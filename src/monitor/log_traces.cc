@@ -1,5 +1,7 @@
 #include "monitor/log_traces.h"
 
+#include <cmath>
+
 #include "core/errors.h"
 #include "monitor/event_log_reader.h"
 #include "monitor/message_fields.h"
@@ -7,6 +9,21 @@
 
 namespace nhms {
 namespace {
+
+// Samples come at whole multiples of the control period (the smallest step between two).
+std::int64_t MissingPeriods(const RunTrace& trace) {
+  double period = 0;
+  for (std::size_t i = 1; i < trace.samples.size(); ++i) {
+    const double dt = trace.samples[i].sensor.t - trace.samples[i - 1].sensor.t;
+    if (dt > 0 && (period == 0 || dt < period)) period = dt;
+  }
+  std::int64_t missing = 0;
+  for (std::size_t i = 1; period > 0 && i < trace.samples.size(); ++i) {
+    const double dt = trace.samples[i].sensor.t - trace.samples[i - 1].sensor.t;
+    missing += std::llround(dt / period) - 1;
+  }
+  return missing;
+}
 
 template <class Msg>
 Msg DecodeLogged(const std::string& path, const LoggedEvent& event, const char* type) {
@@ -36,6 +53,7 @@ LogTraces ReadLogTraces(const std::string& path, const ChannelNames& channels) {
     }
   });
   out.traces = assembler.Traces();
+  for (const RunTrace& trace : out.traces) out.missing_periods.push_back(MissingPeriods(trace));
   out.unpaired = assembler.CountUnpaired();
   out.assembled = assembler.stats();
   if (out.traces.empty()) {

@@ -14,6 +14,9 @@ namespace nhms {
 
 struct LogTraces {
   std::vector<RunTrace> traces;  // transport "log"; wall_time_s: the span of the event times
+  // Per trace: control periods missing between its first and last sample, where the recorder
+  // lost both messages or one of them (e.g. lcm-logger falling behind a lockstep run).
+  std::vector<std::int64_t> missing_periods;
   std::int64_t events = 0;       // in the log, every channel
   std::int64_t unpaired = 0;     // seqs with only one of the two messages
   TraceAssemblerStats assembled;

@@ -12,3 +12,8 @@ add_dependencies(monitor_report_test nhms-run nhms-report)
 # nhms-spy over udpm (port 7660), fed by the test.
 nhms_add_test(monitor_spy_test SOURCES spy_test.cc child_process.cc LIBS nhms_transport)
 add_dependencies(monitor_spy_test nhms-spy)
+
+# Two-process runs over udpm (ports 7661-7663) with the stock lcm-logger and lcm-logplayer.
+nhms_add_test(monitor_lcm_test SOURCES lcm_test.cc child_process.cc
+  LIBS nhms_transport nlohmann_json::nlohmann_json)
+add_dependencies(monitor_lcm_test nhms-run nhms-sim nhms-ctrl nhms-spy nhms-report)

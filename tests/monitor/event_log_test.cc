@@ -200,6 +200,25 @@ TEST_F(EventLogTest, TheRecorderWritesEachPeriodAsTheTwoProcessesPublishIt) {
   EXPECT_EQ(log.unpaired, 0);
 }
 
+TEST_F(EventLogTest, PeriodsTheRecorderLostAreCounted) {
+  {
+    EventLogWriter log(path_);
+    for (long k = 0; k < 10; ++k) {
+      SensorSample sensor;
+      sensor.t = 0.005 * k;
+      ControllerState state;
+      state.t = sensor.t;
+      if (k != 4 && k != 5) log.Write("NHMS_SENSOR", k, ToSensorMessage(sensor, k));
+      if (k != 7) log.Write("NHMS_CONTROLLER_STATE", k, ToControllerStateMessage(state, k, "pi"));
+    }
+  }
+  const LogTraces log = ReadLogTraces(path_, ChannelNames());
+  ASSERT_EQ(log.traces.size(), 1u);
+  EXPECT_EQ(log.traces[0].samples.size(), 7u);
+  EXPECT_EQ(log.missing_periods, (std::vector<std::int64_t>{3}));
+  EXPECT_EQ(log.unpaired, 3);
+}
+
 TEST_F(EventLogTest, ALogWithoutAClosedLoopRunIsRefused) {
   {
     EventLogWriter log(path_);

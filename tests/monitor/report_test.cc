@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "child_process.h"
+#include "control/controller.h"
 #include "experiment/event_log_writer.h"
 #include "transport/messages.h"
 
@@ -143,6 +144,27 @@ TEST_F(ReportTest, AnIdealInnerLoopRunIsToldByTheSimStatusInTheLog) {
   const nlohmann::json figures = nlohmann::json::parse(report.out);
   EXPECT_EQ(figures["runs"][0]["ideal_inner_loop"], true);
   ExpectSameFigures(nlohmann::json::parse(run.out), figures);
+}
+
+TEST_F(ReportTest, ARunWithLostPeriodsIsReportedWithAWarning) {
+  {
+    EventLogWriter log(Path("lossy.lcm"));
+    for (long k = 0; k < 400; ++k) {
+      if (k == 100) continue;  // both messages of period 100 lost
+      SensorSample sensor;
+      sensor.t = 0.005 * k;
+      ControllerState state;
+      state.t = sensor.t;
+      log.Write("NHMS_SENSOR", k, ToSensorMessage(sensor, k));
+      log.Write("NHMS_CONTROLLER_STATE", k, ToControllerStateMessage(state, k, "casc"));
+    }
+  }
+  const ProgramResult report = Report({Path("lossy.lcm"), "--json"});
+  EXPECT_EQ(report.exit_code, 0) << report.err;
+  EXPECT_EQ(report.err, "nhms-report: warning: " + Path("lossy.lcm") +
+                            ": run 1 (casc) misses 1 of its 400 periods: the recorder lost "
+                            "messages; its figures are over the periods it has\n");
+  EXPECT_EQ(nlohmann::json::parse(report.out)["runs"][0]["controller"], "casc");
 }
 
 TEST_F(ReportTest, EmptyGarbageAndMissingFilesExitWith2NamingThem) {

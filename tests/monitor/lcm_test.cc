@@ -1,0 +1,227 @@
+// The monitor tools on real two-process runs over udpm, each test on its own port: a lockstep
+// run recorded by the stock lcm-logger gives nhms-report the run's own figures; the stock
+// lcm-logplayer replays nhms-run's log into lcm-logger without loss; nhms-spy reports the rates a
+// realtime nhms-sim and nhms-ctrl really publish.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "child_process.h"
+#include "spy_output.h"
+#include "transport/channel_names.h"
+#include "transport/lcm_transport.h"
+#include "transport/messages.h"
+#include "transport/subscription.h"
+
+namespace nhms {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using testing::ChildProcess;
+using testing::ProgramResult;
+using testing::RunProgram;
+
+constexpr char kGroup[] = "239.255.76.67";
+const std::string kBin = NHMS_BIN_DIR;
+
+std::string Url(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
+
+class LcmMonitorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string route = testing::IpRouteGet(kGroup);
+    ASSERT_NE((" " + route).find(" dev lo "), std::string::npos)
+        << "multicast must be routed through loopback before any udpm test runs; `ip route get "
+        << kGroup << "` says: " << route
+        << "fix: sudo ip link set lo multicast on && sudo ip route replace 224.0.0.0/4 dev lo";
+    dir_ = fs::temp_directory_path() /
+           ("nhms_lcm_monitor_test_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+// The stock lcm-logger as a child on `url`, recording every channel into `path`.
+class StockLogger {
+ public:
+  StockLogger(const std::string& url, const std::string& path)
+      : path_(path),
+        logger_({"lcm-logger", "-q", "-f", "--flush-interval=10", "--lcm-url", url, path}),
+        probe_(url) {
+    probe_.SetDropFilter({});
+  }
+  // Until the logger has written a probe message: it is subscribed. False after `timeout`.
+  bool WaitUntilRecording(std::chrono::milliseconds timeout) {
+    const auto deadline = Clock::now() + timeout;
+    while (Clock::now() < deadline && logger_.Running()) {
+      probe_.Publish("NHMS_TEST_PROBE", setpoint_t{});
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      std::error_code error;
+      if (fs::file_size(path_, error) > 0 && !error) return true;
+    }
+    return false;
+  }
+  // SIGTERM: lcm-logger writes what it has and exits with 0.
+  int Stop() {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last messages in flight
+    return logger_.Stop();
+  }
+  std::string Stderr() const { return logger_.Stderr(); }
+
+ private:
+  std::string path_;
+  ChildProcess logger_;
+  LcmTransport probe_;
+};
+
+void ExpectSameFigures(const nlohmann::json& run, const nlohmann::json& report) {
+  ASSERT_EQ(run["runs"].size(), report["runs"].size()) << report.dump();
+  for (std::size_t i = 0; i < run["runs"].size(); ++i) {
+    EXPECT_EQ(report["runs"][i]["transport"], "log");
+    for (const char* key : {"controller", "ideal_inner_loop", "windows", "u_max_abs",
+                            "saturated_share", "stable", "sim_time_s"}) {
+      EXPECT_EQ(run["runs"][i][key], report["runs"][i][key])
+          << key << ":\n" << run.dump() << "\n" << report.dump();
+    }
+  }
+}
+
+TEST_F(LcmMonitorTest, ALockstepRunRecordedByTheStockLoggerGivesTheRunsOwnFigures) {
+  const std::string url = Url(7662);
+  StockLogger logger(url, Path("stock.lcm"));
+  ASSERT_TRUE(logger.WaitUntilRecording(std::chrono::seconds(5))) << logger.Stderr();
+  // lcm-logger 1.3.1 keeps LCM's default queue of 30 messages, a few ms of a lockstep run: a
+  // logger that waits longer for the CPU loses messages. The run yields the CPU to it.
+  const ProgramResult run =
+      RunProgram({"nice", "-n", "10", kBin + "/nhms-run", "--transport", "lcm", "--lcm-url", url,
+                  "--controller", "casc-lugre", "--json", "--log", Path("own.lcm")});
+  ASSERT_EQ(logger.Stop(), 0) << logger.Stderr();
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json figures = nlohmann::json::parse(run.out);
+  ASSERT_EQ(figures["runs"][0]["transport"], "lcm");
+  ASSERT_EQ(figures["runs"][0]["sim_time_s"], 12.0);
+
+  for (const char* log : {"stock.lcm", "own.lcm"}) {
+    SCOPED_TRACE(log);
+    const ProgramResult report = RunProgram({kBin + "/nhms-report", Path(log), "--json"});
+    ASSERT_EQ(report.exit_code, 0) << report.err;
+    EXPECT_EQ(report.err, "") << "the log misses messages";
+    ExpectSameFigures(figures, nlohmann::json::parse(report.out));
+  }
+}
+
+TEST_F(LcmMonitorTest, TheStockLogplayerReplaysNhmsRunsLogIntoTheStockLoggerWithoutLoss) {
+  const ProgramResult run = RunProgram({kBin + "/nhms-run", "--controller", "casc", "--duration",
+                                        "1", "--json", "--log", Path("inproc.lcm")});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string url = Url(7663);
+  StockLogger logger(url, Path("replayed.lcm"));
+  ASSERT_TRUE(logger.WaitUntilRecording(std::chrono::seconds(5))) << logger.Stderr();
+  // The log's clock is simulation time: 1 s of it, replayed at twice the speed.
+  const ProgramResult play =
+      RunProgram({"lcm-logplayer", "-s", "2", "--lcm-url", url, Path("inproc.lcm")});
+  ASSERT_EQ(logger.Stop(), 0) << logger.Stderr();
+  ASSERT_EQ(play.exit_code, 0) << play.err;
+
+  const ProgramResult original = RunProgram({kBin + "/nhms-report", Path("inproc.lcm")});
+  const ProgramResult replayed = RunProgram({kBin + "/nhms-report", Path("replayed.lcm")});
+  ASSERT_EQ(replayed.exit_code, 0) << replayed.err;
+  // The same 200 periods of every channel, the probe messages aside.
+  EXPECT_NE(original.out.find("1 run(s); 200 sensor and 200 controller-state messages (0 "
+                              "repeats), 0 unpaired"),
+            std::string::npos)
+      << original.out;
+  EXPECT_NE(replayed.out.find("1 run(s); 200 sensor and 200 controller-state messages (0 "
+                              "repeats), 0 unpaired"),
+            std::string::npos)
+      << replayed.out;
+  const ProgramResult figures = RunProgram({kBin + "/nhms-report", Path("replayed.lcm"), "--json"});
+  ExpectSameFigures(nlohmann::json::parse(run.out), nlohmann::json::parse(figures.out));
+}
+
+// What the realtime sim publishes, measured from its own status messages: their rate, and its
+// sensor rate from the sensors it says it sent between them.
+struct SimRates {
+  double status_hz = 0;
+  double sensor_hz = 0;
+};
+
+TEST_F(LcmMonitorTest, TheSpyReportsTheRatesARealtimeRunPublishes) {
+  const std::string url = Url(7661);
+  LcmTransport transport(url);
+  transport.SetDropFilter({});
+  const ChannelNames channels;
+  std::vector<std::pair<std::int64_t, std::int64_t>> statuses;  // receive utime, sensors sent
+  bool spying = false;
+  Subscription<sim_status_t> status(transport, channels.sim_status, [&](const sim_status_t& s) {
+    if (spying) statuses.emplace_back(status.latest_receive_utime(), s.sensors_sent);
+  });
+
+  ChildProcess ctrl({kBin + "/nhms-ctrl", "--lcm-url", url, "--scenario", "setpoint"});
+  ChildProcess sim({kBin + "/nhms-sim", "--lcm-url", url, "--mode", "realtime", "--duration", "4"});
+  constexpr double kSetpointHz = 10;  // published by this test
+  const auto start = Clock::now();
+  std::unique_ptr<ChildProcess> spy;
+  long k = 0;
+  for (auto next = start; sim.Running() && Clock::now() - start < std::chrono::seconds(8);
+       next += std::chrono::milliseconds(100), ++k) {
+    setpoint_t setpoint{};
+    setpoint.position = (k / 10) % 2 == 0 ? 0.0 : 0.01;  // m, a square wave of 2 s
+    transport.Publish(channels.setpoint, setpoint);
+    if (!spy && Clock::now() - start > std::chrono::milliseconds(800)) {
+      spy = std::make_unique<ChildProcess>(std::vector<std::string>{
+          kBin + "/nhms-spy", "--lcm-url", url, "--duration", "2", "--channel", "NHMS_SENSOR"});
+    }
+    spying = spy && spy->Running();
+    const auto period_end = next + std::chrono::milliseconds(100);
+    while (Clock::now() < period_end) {
+      transport.HandleFor(std::chrono::ceil<std::chrono::milliseconds>(period_end - Clock::now()));
+    }
+  }
+  const double loop_s = std::chrono::duration<double>(Clock::now() - start).count();
+  ASSERT_TRUE(spy);
+  ASSERT_EQ(spy->Wait(std::chrono::seconds(5)), 0) << spy->Stderr();
+  EXPECT_EQ(sim.Wait(std::chrono::seconds(5)), 0) << sim.Stderr();
+  EXPECT_EQ(ctrl.Wait(std::chrono::seconds(5)), 0) << ctrl.Stderr();
+
+  ASSERT_GE(statuses.size(), 20u) << "the sim's status while the spy ran";
+  const double span_s = (statuses.back().first - statuses.front().first) * 1e-6;
+  SimRates sim_rates;
+  sim_rates.status_hz = (statuses.size() - 1) / span_s;
+  sim_rates.sensor_hz = (statuses.back().second - statuses.front().second) / span_s;
+  // The sim keeps its own promise: 200 Hz, a status every 10 periods.
+  EXPECT_NEAR(sim_rates.sensor_hz, 200, 10);
+  EXPECT_NEAR(sim_rates.status_hz, 20, 1);
+
+  const std::string out = spy->Stdout();
+  const auto rows = testing::ParseSpyTable(out);
+  const std::map<std::string, double> expected = {
+      {channels.sensor, sim_rates.sensor_hz},       {channels.plant_state, sim_rates.sensor_hz},
+      {channels.command, sim_rates.sensor_hz},      {channels.controller_state, sim_rates.sensor_hz},
+      {channels.sim_status, sim_rates.status_hz},   {channels.setpoint, kSetpointHz}};
+  EXPECT_EQ(rows.size(), expected.size()) << out;
+  for (const auto& [channel, hz] : expected) {
+    ASSERT_EQ(rows.count(channel), 1u) << channel << " missing:\n" << out;
+    EXPECT_NEAR(rows.at(channel).rate_hz, hz, 0.05 * hz) << channel << "\n" << out;
+    EXPECT_EQ(rows.at(channel).undecodable, 0) << channel << "\n" << out;
+  }
+  EXPECT_NE(out.find("NHMS_SENSOR (nhms.sensor_t), latest message:"), std::string::npos) << out;
+  std::printf("measured: sim sensor %.2f Hz, status %.2f Hz, sim ran %.2f s; spy:\n%s",
+              sim_rates.sensor_hz, sim_rates.status_hz, loop_s, out.c_str());
+}
+
+}  // namespace
+}  // namespace nhms
