@@ -1,0 +1,161 @@
+// The bad-input suite: every kind of bad input a user can hand nhms, each ending in one line that
+// names the thing and the right exit code (2 for input, 3 for a run that diverges), or, for live
+// traffic, counted and survived with nothing applied to the valve. The real programs run from
+// NHMS_BIN_DIR. One test per case; where a case is tested elsewhere already it lives there:
+//
+//   MJCF parameter unknown             tests/plant/sim_input_test.cc   SimInput.UnknownParameter
+//   MJCF parameter missing             tests/plant/sim_input_test.cc   SimInput.MissingParameter
+//   MJCF parameter non-finite          tests/plant/sim_input_test.cc   SimInput.NonFiniteParameter
+//   MJCF parameter out of range        tests/plant/sim_input_test.cc   SimInput.NonPositiveParameters
+//   MJCF parameter duplicated          here                            DuplicatedParameter
+//   model without its joint            tests/plant/sim_input_test.cc   SimInput.MissingJoint
+//   model without one actuator         tests/plant/sim_input_test.cc   SimInput.MissingActuator
+//   model without any actuator         here                            ModelWithoutActuators
+//   malformed model file               tests/plant/sim_input_test.cc   SimInput.MalformedModelFile
+//   malformed CSV (rows, NaN, order)   tests/plant/sim_input_test.cc   SimInput.MalformedCsvRows
+//   truncated CSV                      here                            CsvCutAnywhere
+//   malformed YAML (library)           tests/control/controller_config_test.cc
+//                                        ControllerConfig.MalformedAndTruncatedYamlGiveTheLine
+//   malformed YAML (program)           here                            MalformedYamlQuotingANewline
+//   truncated YAML (program)           here                            YamlCutAnywhere
+//   empty, garbage or missing log      tests/monitor/report_test.cc
+//                                        ReportTest.EmptyGarbageAndMissingFilesExitWith2NamingThem
+//   truncated log                      tests/monitor/report_test.cc
+//                                        ReportTest.ATruncatedLogExitsWith2NamingTheOffset
+//   diverging plant (nhms-sim)         tests/plant/sim_input_test.cc
+//                                        SimInput.DivergingStateStopsWithTimeAndState
+//   diverging plant (nhms-run)         divergence_test.cc
+//   bytes that do not decode           undecodable_message_test.cc; live_traffic_test.cc (LCM)
+//   NaN, infinite, out-of-range u      live_traffic_test.cc (over LCM, the real nhms-sim)
+//   commands at 20x the rate           live_traffic_test.cc
+
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "control/controller_config.h"
+#include "core/errors.h"
+#include "robustness_support.h"
+
+namespace nhms::robustness {
+namespace {
+
+using nhms::testing::DefaultModelText;
+using nhms::testing::ReadFile;
+using nhms::testing::Replace;
+using nhms::testing::TempDir;
+
+const std::string kValidCsv = "t,u\n0,1\n0.05,-1.5\n";
+
+class BadInput : public ::testing::Test {
+ protected:
+  // nhms-sim's open-loop experiment on model text `model` and schedule text `csv`.
+  ProgramRun Sim(const std::string& model, const std::string& csv = kValidCsv) {
+    model_path_ = dir_.Write("model.xml", model);
+    csv_path_ = dir_.Write("in.csv", csv);
+    return RunProgram("nhms-sim", {"--model", model_path_, "--open-loop", csv_path_, "--output",
+                                   dir_.Path("out.csv")});
+  }
+  // nhms-run of the pi controller for one period on controller config text `yaml`.
+  ProgramRun Run(const std::string& yaml) {
+    config_path_ = dir_.Write("controllers.yaml", yaml);
+    return RunProgram("nhms-run", {"--config", config_path_, "--controller", "pi", "--duration",
+                                   "0.005", "--json"});
+  }
+
+  TempDir dir_;
+  std::string model_path_, csv_path_, config_path_;
+};
+
+// MuJoCo's compiler refuses a second <numeric> of the same name and says which; one numeric
+// with several values is refused by the plant.
+TEST_F(BadInput, DuplicatedParameter) {
+  const std::string leakage = "<numeric name=\"leakage\" data=\"2e-12\"/>";
+  ExpectOneLineError(Sim(Replace(DefaultModelText(), leakage,
+                                 leakage + "<numeric name=\"leakage\" data=\"3e-12\"/>")),
+                     "nhms-sim", 2, {model_path_, "repeated name", "leakage"});
+  ExpectOneLineError(
+      Sim(Replace(DefaultModelText(), leakage, "<numeric name=\"leakage\" data=\"2e-12 3e-12\"/>")),
+      "nhms-sim", 2, {model_path_, "custom numeric 'leakage' must hold one value (got 2)"});
+}
+
+// The bare load, as mujoco-simulate would load it: no plugin has anything to act on.
+TEST_F(BadInput, ModelWithoutActuators) {
+  const std::string bare = std::regex_replace(DefaultModelText(),
+                                              std::regex("<actuator>[^]*</actuator>"), "");
+  ASSERT_EQ(bare.find("<general"), std::string::npos);
+  ExpectOneLineError(Sim(bare), "nhms-sim", 2, {model_path_, "missing actuator 'friction_force'"});
+}
+
+// A schedule cut off after any byte either still is a schedule (it runs) or is refused with
+// the file and the line: never a crash, a silent default or a half-read row.
+TEST_F(BadInput, CsvCutAnywhere) {
+  // Cut after "0.05,-1", "0.05,-1." or "0.05,-1.5": a whole schedule. "t,u\n0,1" is a row too,
+  // but an experiment that ends at t = 0 s is refused as well.
+  const std::set<std::size_t> complete = {15, 16, 17};
+  for (std::size_t length = 0; length < kValidCsv.size(); ++length) {
+    const std::string cut = kValidCsv.substr(0, length);
+    SCOPED_TRACE("first " + std::to_string(length) + " bytes: '" + cut + "'");
+    const ProgramRun run = Sim(DefaultModelText(), cut);
+    if (complete.count(length)) {
+      EXPECT_EQ(run.exit_code, 0) << run.err;
+      EXPECT_EQ(run.err, "");
+    } else {
+      ExpectOneLineError(run, "nhms-sim", 2, {csv_path_});
+    }
+  }
+}
+
+// A malformed-YAML message quotes the file's own characters; one of them a newline (found by
+// fuzz/controller_config_fuzz.cc). The program and the library both keep it on one line.
+TEST_F(BadInput, MalformedYamlQuotingANewline) {
+  const std::string text = std::string("aa: 2&xlomc:1\x0f\0\n", 16);
+  const ProgramRun run = Run(text);
+  ExpectOneLineError(run, "nhms-run", 2, {config_path_ + ":2:1: malformed YAML"});
+  EXPECT_EQ(run.out, "");
+  try {
+    ParseControllerConfig(text, "cfg.yaml");
+    ADD_FAILURE() << "parsed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\\x0a"), std::string::npos) << e.what();
+  }
+}
+
+// The shipped config cut after each setting and in the middle of each value: every key is
+// required, so a cut config is refused naming the file, unless the cut only shortened the
+// padding after the last value.
+TEST_F(BadInput, YamlCutAnywhere) {
+  const std::string text = ReadFile(std::string(NHMS_SOURCE_DIR) + "/config/controllers.yaml");
+  std::vector<std::size_t> cuts;
+  for (std::size_t start = 0, end; start < text.size(); start = end + 1) {
+    end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::size_t first = text.find_first_not_of(' ', start);
+    const std::size_t colon = text.find(':', start);
+    if (first >= end || text[first] == '#' || colon >= end) continue;  // no setting here
+    cuts.push_back(colon + 1 + (end - colon) / 2);  // in the middle of its value
+    if (end + 1 < text.size()) cuts.push_back(end + 1);  // after the line (not the whole file)
+  }
+  ASSERT_GE(cuts.size(), 70u);
+  int ran = 0;
+  for (std::size_t cut : cuts) {
+    SCOPED_TRACE("cut at byte " + std::to_string(cut) + " after '" +
+                 text.substr(text.rfind('\n', cut - 1) + 1, cut - text.rfind('\n', cut - 1) - 1) +
+                 "'");
+    const ProgramRun run = Run(text.substr(0, cut));
+    if (run.exit_code == 0) {
+      ++ran;
+      continue;
+    }
+    ExpectOneLineError(run, "nhms-run", 2, {config_path_});
+    EXPECT_EQ(run.out, "");
+  }
+  EXPECT_LE(ran, 1);  // at most the cut in the last line, "  ki: 3000   # V/(m s)"
+}
+
+}  // namespace
+}  // namespace nhms::robustness
