@@ -11,3 +11,5 @@ set(NHMS_PROGRAMS nhms-sim nhms-ctrl nhms-setpoint nhms-run)
 
 nhms_add_test(lcm_programs_test SOURCES lcm_programs_test.cc LIBS nhms_program_test_support)
 add_dependencies(lcm_programs_test ${NHMS_PROGRAMS})
+nhms_add_test(lcm_realtime_test SOURCES lcm_realtime_test.cc LIBS nhms_program_test_support)
+add_dependencies(lcm_realtime_test ${NHMS_PROGRAMS})

@@ -1,0 +1,260 @@
+// nhms-sim --mode realtime with the real nhms-ctrl over udpm: the sensor rate over 10 s of wall
+// time, the watchdog centring the valve when the controller is killed and letting a new one take
+// over, and commands that must never reach the valve (not finite, out of range, undecodable, a
+// flood of stale ones at 20 times the rate) counted while the loop keeps its 200 Hz.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "program_test_support.h"
+#include "transport/channel_names.h"
+#include "transport/lcm_transport.h"
+#include "transport/messages.h"
+#include "transport/subscription.h"
+
+namespace nhms {
+namespace {
+
+using test::BackgroundProgram;
+using test::BinPath;
+using test::ProgramResult;
+using test::UdpmUrl;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kRateHz = 200;
+constexpr double kUMax = 10;  // V, models/nhms.xml
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// What the test sees of the loop, on its own LCM instance.
+class LoopObserver {
+ public:
+  explicit LoopObserver(const std::string& url)
+      : transport_(url),
+        sensors_(transport_, channels_.sensor, [this](const sensor_t&) { ++sensor_count_; }),
+        commands_(transport_, channels_.command),
+        plant_(transport_, channels_.plant_state),
+        status_(transport_, channels_.sim_status,
+                [this](const sim_status_t& s) {
+                  statuses_.push_back({s, status_.latest_receive_utime()});
+                }) {
+    transport_.SetDropFilter({});
+  }
+
+  // Handles messages until `done` holds; false after `timeout`.
+  bool Until(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
+    return transport_.HandleUntil(done, timeout);
+  }
+  void For(std::chrono::milliseconds time) {
+    const auto end = Clock::now() + time;
+    transport_.HandleUntil([&] { return Clock::now() >= end; }, time + 10ms);
+  }
+
+  const sim_status_t& status() const { return statuses_.back().status; }
+  bool has_status() const { return !statuses_.empty(); }
+  struct StampedStatus {
+    sim_status_t status;
+    std::int64_t receive_utime;  // LCM's wall-clock timestamp at receipt, us
+  };
+  const std::vector<StampedStatus>& statuses() const { return statuses_; }
+
+  LcmTransport& transport() { return transport_; }
+  const ChannelNames& channels() const { return channels_; }
+  const Subscription<sensor_t>& sensors() const { return sensors_; }
+  const Subscription<command_t>& commands() const { return commands_; }
+  const Subscription<plant_state_t>& plant() const { return plant_; }
+  std::int64_t sensor_count() const { return sensor_count_; }
+
+ private:
+  LcmTransport transport_;
+  ChannelNames channels_;
+  std::int64_t sensor_count_ = 0;
+  Subscription<sensor_t> sensors_;
+  Subscription<command_t> commands_;
+  Subscription<plant_state_t> plant_;
+  Subscription<sim_status_t> status_;
+  std::vector<StampedStatus> statuses_;
+};
+
+// Sensor messages per wall-clock second over `window`, from LCM's receive timestamps.
+double MeasureSensorRate(LoopObserver& loop, std::chrono::milliseconds window) {
+  std::int64_t first_utime = 0, last_utime = 0, count = 0;
+  Subscription<sensor_t> timing(loop.transport(), loop.channels().sensor, [&](const sensor_t&) {
+    last_utime = timing.latest_receive_utime();
+    if (count++ == 0) first_utime = last_utime;
+  });
+  loop.For(window);
+  return count > 1 ? (count - 1) / ((last_utime - first_utime) * 1e-6) : 0.0;
+}
+
+class RealtimeLoopTest : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(test::MulticastRoutedThroughLoopback()); }
+};
+
+TEST_F(RealtimeLoopTest, HoldsTwoHundredHertzAndTheWatchdogCentresTheValveWhenTheCtrlDies) {
+  const std::string url = UdpmUrl(7640);
+  constexpr int kWatchdogMs = 50;
+  LoopObserver loop(url);
+  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--lcm-url", url,
+                                              "--watchdog-ms", std::to_string(kWatchdogMs)});
+  auto ctrl = std::make_unique<BackgroundProgram>(
+      BinPath("nhms-ctrl"), std::vector<std::string>{"--controller", "casc-lugre", "--lcm-url", url});
+  ASSERT_TRUE(loop.Until([&] { return loop.has_status() && !loop.status().watchdog_active; }, 5s))
+      << "the controller never took over";
+
+  // 10 s of wall time: 2000 periods, within 1 %.
+  const double rate = MeasureSensorRate(loop, 10s);
+  EXPECT_NEAR(rate, kRateHz, 0.01 * kRateHz);
+  EXPECT_NEAR(loop.status().realtime_factor, 1.0, 0.01);
+  EXPECT_LT(loop.status().commands_missing, 20) << "answers come within the period";
+  EXPECT_EQ(loop.status().watchdog_trips, 0);
+
+  // Kill the controller: the valve goes to 0 V once the watchdog's time has passed.
+  const std::size_t statuses_before = loop.statuses().size();
+  ctrl->Signal(SIGKILL);
+  ctrl->Wait(2s);
+  ASSERT_TRUE(loop.Until([&] { return loop.status().watchdog_active; }, 2s));
+  const LoopObserver::StampedStatus* trip = nullptr;
+  for (std::size_t i = statuses_before; i < loop.statuses().size(); ++i) {
+    if (loop.statuses()[i].status.watchdog_active) {
+      trip = &loop.statuses()[i];
+      break;
+    }
+  }
+  ASSERT_NE(trip, nullptr);
+  // From the last command to the status that reports the trip, both as this process received
+  // them: the watchdog's time, never less, and at most a couple of periods more.
+  const double last_command_to_trip_ms =
+      (trip->receive_utime - loop.commands().latest_receive_utime()) * 1e-3;
+  EXPECT_GE(last_command_to_trip_ms, kWatchdogMs - 1);
+  EXPECT_LE(last_command_to_trip_ms, kWatchdogMs + 2 * 1000 / kRateHz + 20);
+  EXPECT_EQ(trip->status.u_applied, 0.0);
+  EXPECT_EQ(trip->status.watchdog_trips, 1);
+  loop.For(300ms);
+  EXPECT_TRUE(loop.status().watchdog_active);
+  EXPECT_EQ(loop.status().u_applied, 0.0);
+  EXPECT_LT(std::fabs(loop.plant().latest().x_v), 1e-3) << "the spool has centred";
+
+  // A new controller takes over again.
+  const std::int64_t applied_before = loop.status().commands_applied;
+  ctrl = std::make_unique<BackgroundProgram>(
+      BinPath("nhms-ctrl"), std::vector<std::string>{"--controller", "pi", "--lcm-url", url});
+  ASSERT_TRUE(loop.Until([&] { return !loop.status().watchdog_active; }, 5s));
+  const std::int64_t applied_at_recovery = loop.status().commands_applied;
+  EXPECT_GT(applied_at_recovery, applied_before);
+  loop.For(500ms);
+  EXPECT_FALSE(loop.status().watchdog_active);
+  EXPECT_EQ(loop.status().watchdog_trips, 1);
+  EXPECT_GE(loop.status().commands_applied - applied_at_recovery, 90) << "500 ms at 200 Hz";
+
+  sim.Signal(SIGTERM);
+  EXPECT_TRUE(sim.Wait(5s).status.ok());
+  EXPECT_TRUE(ctrl->Wait(5s).status.ok());
+}
+
+command_t Command(std::int64_t seq, double u, double p_l, const std::string& from) {
+  command_t c{};
+  c.seq = seq;
+  c.utime = seq * 5000;
+  c.u = u;
+  c.p_l_desired = p_l;
+  c.controller = from;
+  return c;
+}
+
+TEST_F(RealtimeLoopTest, BadCommandsAndAFloodNeverReachTheValve) {
+  const std::string url = UdpmUrl(7641);
+  LoopObserver loop(url);
+  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--lcm-url", url});
+  ASSERT_TRUE(loop.Until([&] { return loop.sensors().has_message() && loop.has_status(); }, 5s));
+
+  // No controller yet: commands for the newest sensor message, each one unfit for the valve.
+  const std::string& channel = loop.channels().command;
+  const auto newest = [&] { return loop.sensors().latest().seq; };
+  for (const auto& [u, p_l] : std::vector<std::pair<double, double>>{
+           {kNaN, 0}, {kInf, 0}, {-kInf, 0}, {1.0, kNaN}, {1.0, -kInf}}) {
+    loop.transport().Publish(channel, Command(newest(), u, p_l, "faulty"));
+  }
+  for (double u : {10.5, -11.0, 1e6}) loop.transport().Publish(channel, Command(newest(), u, 0, "faulty"));
+  const command_t valid = Command(0, 1.0, 0, "faulty");
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(valid.getEncodedSize()));
+  valid.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  loop.transport().PublishBytes(channel, bytes.data(), static_cast<int>(bytes.size()) - 3);  // cut
+  bytes.push_back(0);
+  loop.transport().PublishBytes(channel, bytes.data(), static_cast<int>(bytes.size()));  // extra
+  loop.transport().Publish(channel, loop.sensors().latest());  // another type
+  const std::uint8_t noise[] = {0xde, 0xad, 0xbe, 0xef};
+  loop.transport().PublishBytes(channel, noise, sizeof noise);
+  loop.For(300ms);  // several statuses later
+  {
+    const sim_status_t& s = loop.status();
+    EXPECT_EQ(s.commands_non_finite, 5);
+    EXPECT_EQ(s.commands_out_of_range, 3);
+    EXPECT_EQ(s.commands_undecodable, 4);
+    EXPECT_EQ(s.commands_applied, 0);
+    EXPECT_TRUE(s.watchdog_active) << "refused commands do not count as commands";
+    EXPECT_EQ(s.watchdog_trips, 0);
+    for (const auto& stamped : loop.statuses()) EXPECT_EQ(stamped.status.u_applied, 0.0);
+  }
+
+  // A controller, then a flood of stale commands at 20 times the rate for 3 s.
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--controller", "pi", "--lcm-url", url});
+  ASSERT_TRUE(loop.Until([&] { return !loop.status().watchdog_active; }, 5s));
+  loop.For(200ms);
+  const sim_status_t before = loop.status();
+  constexpr double kFloodU = 9.5;  // in range, and no pi command here comes near it
+  std::int64_t flooded = 0, first_utime = 0, last_utime = 0, sensors = 0;
+  Subscription<sensor_t> timing(loop.transport(), loop.channels().sensor, [&](const sensor_t&) {
+    last_utime = timing.latest_receive_utime();
+    if (sensors++ == 0) first_utime = last_utime;
+  });
+  const auto interval = std::chrono::microseconds(static_cast<int>(1e6 / (20 * kRateHz)));
+  const auto flood_end = Clock::now() + 3s;
+  for (auto next = Clock::now(); next < flood_end; next += interval) {
+    // Two and three periods old: never valid, whatever the sim has published meanwhile.
+    const std::int64_t seq = newest() - 2 - (flooded % 2);
+    loop.transport().Publish(channel, Command(seq, kFloodU, 0, "flood"));
+    ++flooded;
+    std::this_thread::sleep_until(next + interval);
+    loop.transport().Drain();
+  }
+  const double rate = (sensors - 1) / ((last_utime - first_utime) * 1e-6);
+  loop.For(200ms);
+  const sim_status_t after = loop.status();
+
+  EXPECT_NEAR(flooded, 3 * 20 * kRateHz, 0.05 * 3 * 20 * kRateHz);
+  EXPECT_NEAR(rate, kRateHz, 0.01 * kRateHz) << "the loop kept its rate through the flood";
+  const std::int64_t refused = (after.commands_stale - before.commands_stale) +
+                               (after.commands_out_of_order - before.commands_out_of_order);
+  EXPECT_GE(refused, flooded * 99 / 100);
+  EXPECT_LE(refused, flooded + 10);
+  const std::int64_t periods = after.steps - before.steps;
+  EXPECT_GE(periods, 600);
+  // Every process on the URL receives the flood (udpm filters channels after receipt), the
+  // controller too: on a busy machine an answer may now and then miss its period.
+  EXPECT_GE(after.commands_applied - before.commands_applied, periods * 95 / 100)
+      << "the controller's answers still got through";
+  EXPECT_LE(after.commands_missing - before.commands_missing, periods / 20);
+  EXPECT_FALSE(after.watchdog_active);
+  for (const auto& stamped : loop.statuses()) {
+    EXPECT_NE(stamped.status.u_applied, kFloodU) << "a flood command reached the valve";
+    EXPECT_LE(std::fabs(stamped.status.u_applied), kUMax);
+  }
+
+  sim.Signal(SIGTERM);
+  const ProgramResult s = sim.Wait(5s);
+  EXPECT_TRUE(s.status.ok()) << s.err;
+  EXPECT_TRUE(ctrl.Wait(5s).status.ok());
+}
+
+}  // namespace
+}  // namespace nhms
