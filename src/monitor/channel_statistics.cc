@@ -33,7 +33,10 @@ void ChannelStatistics::Add(const std::string& channel, const std::uint8_t* data
   if (type.empty() || wrong_type || !DecodeMessageFields(data, size)) ++c.undecodable;
   c.latest.assign(data, data + size);
   c.arrivals.push_back(receive_utime);
-  while (c.arrivals.front() <= receive_utime - window_us_) c.arrivals.pop_front();
+  // Keep the newest arrival before the window: it begins the window's first period.
+  while (c.arrivals.size() > 1 && c.arrivals[1] <= receive_utime - window_us_) {
+    c.arrivals.pop_front();
+  }
 }
 
 std::vector<ChannelSnapshot> ChannelStatistics::Snapshot(std::int64_t now_utime) const {
@@ -46,15 +49,13 @@ std::vector<ChannelSnapshot> ChannelStatistics::Snapshot(std::int64_t now_utime)
     s.count = c.count;
     s.undecodable = c.undecodable;
     s.latest = c.latest;
-    // Arrivals in (now - window, now]; the periods between neighbours give rate and jitter.
+    // The periods that end in (now - window, now], so a channel slower than the window still
+    // shows its rate while its messages keep coming.
     std::vector<double> periods_ms;
-    std::int64_t previous = 0;
-    bool first = true;
-    for (const std::int64_t t : c.arrivals) {
+    for (std::size_t i = 1; i < c.arrivals.size(); ++i) {
+      const std::int64_t t = c.arrivals[i];
       if (t <= now_utime - window_us_ || t > now_utime) continue;
-      if (!first) periods_ms.push_back((t - previous) * 1e-3);
-      previous = t;
-      first = false;
+      periods_ms.push_back((t - c.arrivals[i - 1]) * 1e-3);
     }
     if (!periods_ms.empty()) {
       double sum = 0;

@@ -19,9 +19,10 @@ struct ChannelSnapshot {
   std::int64_t count = 0;      // messages received
   std::int64_t undecodable = 0;  // of those: unknown fingerprint, bytes that do not decode, or
                                  // a type other than the one the project channel carries
-  double rate_hz = 0;          // arrivals per second over the window (0 with fewer than two)
-  double period_ms = 0;        // mean inter-arrival time over the window
-  double jitter_ms = 0;        // standard deviation of the inter-arrival time over the window
+  // Over the periods (times between consecutive arrivals) that end within the window:
+  double rate_hz = 0;          // 1 / mean period; 0 without a period in the window
+  double period_ms = 0;        // mean period
+  double jitter_ms = 0;        // standard deviation of the period (0 with fewer than two)
   std::vector<std::uint8_t> latest;  // the newest message, as received
 };
 
@@ -45,7 +46,8 @@ class ChannelStatistics {
     std::string type;
     std::int64_t count = 0;
     std::int64_t undecodable = 0;
-    std::deque<std::int64_t> arrivals;  // receive_utime within the window, oldest first
+    std::deque<std::int64_t> arrivals;  // receive_utime within the window and the one before
+                                        // it, oldest first
     std::vector<std::uint8_t> latest;
   };
 

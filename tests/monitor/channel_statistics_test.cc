@@ -59,11 +59,20 @@ TEST(ChannelStatisticsTest, JitterIsTheStandardDeviationOfThePeriodInTheWindow) 
     AddSensor(stats, t, k);
   }
   const ChannelSnapshot s = stats.Snapshot(t)[0];
-  // 200 arrivals lie in (t - 1 s, t]: 199 periods of mean ~5 ms, deviations of 1 ms.
+  // 200 periods end in (t - 1 s, t], of mean 5 ms and deviations of 1 ms.
   EXPECT_NEAR(s.period_ms, 5.0, 0.01);
   EXPECT_NEAR(s.rate_hz, 200.0, 0.5);
-  const double n = 199;
+  const double n = 200;
   EXPECT_NEAR(s.jitter_ms, std::sqrt(n / (n - 1)), 0.01);
+}
+
+TEST(ChannelStatisticsTest, AChannelSlowerThanTheWindowShowsItsRate) {
+  ChannelStatistics stats(1.0);
+  for (int k = 0; k < 5; ++k) AddSensor(stats, kStart + 1'000'000 * k, k);  // 1 Hz
+  const ChannelSnapshot s = stats.Snapshot(kStart + 4'000'000 + 300'000)[0];
+  EXPECT_DOUBLE_EQ(s.rate_hz, 1.0);
+  EXPECT_DOUBLE_EQ(s.period_ms, 1000.0);
+  EXPECT_EQ(s.jitter_ms, 0.0);
 }
 
 TEST(ChannelStatisticsTest, AChannelThatFallsSilentDropsToZeroRateButKeepsItsCount) {
