@@ -4,3 +4,21 @@
 add_executable(nhms-bench-plant plant_step_bench.cc)
 target_link_libraries(nhms-bench-plant PRIVATE nhms_plant benchmark::benchmark)
 target_compile_definitions(nhms-bench-plant PRIVATE NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# A timing program (not Google Benchmark: it times processes): lockstep over LCM beside the
+# in-process loop, and realtime period jitter and command latency. Runs nhms-sim/nhms-ctrl beside it.
+add_executable(nhms-bench-lcm lcm_bench.cc)
+target_link_libraries(nhms-bench-lcm PRIVATE nhms_experiment CLI11::CLI11)
+add_dependencies(nhms-bench-lcm nhms-sim nhms-ctrl)
+
+# One control update of each controller, one Bessel step (inputs recorded from the paper run).
+add_executable(nhms-bench-control control_bench.cc)
+target_link_libraries(nhms-bench-control PRIVATE nhms_experiment benchmark::benchmark)
+target_compile_definitions(nhms-bench-control PRIVATE NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The whole paper scenario in process and as two processes over LCM in lockstep.
+add_executable(nhms-bench-scenario scenario_bench.cc)
+target_link_libraries(nhms-bench-scenario PRIVATE nhms_experiment benchmark::benchmark)
+target_compile_definitions(nhms-bench-scenario PRIVATE NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  NHMS_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+add_dependencies(nhms-bench-scenario nhms-sim nhms-ctrl)

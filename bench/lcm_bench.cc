@@ -1,0 +1,180 @@
+// nhms-bench-lcm: what the LCM loop costs and how well it keeps time (a timing program, not a
+// test; issue 4). Two measurements in one run:
+//   1. real-time factor of the paper scenario in lockstep over LCM (nhms-run --transport lcm's
+//      path: two child processes) beside the in-process closed loop, per controller;
+//   2. nhms-sim --mode realtime with nhms-ctrl for --seconds: the period jitter of the sensor
+//      messages and the command latency (sensor message -> its command), both as a third
+//      process on the same URL receives them (LCM's receive timestamps).
+// Runs nhms-sim and nhms-ctrl from its own directory (build/bin).
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "control/controller_config.h"
+#include "control/controller_factory.h"
+#include "core/errors.h"
+#include "core/program.h"
+#include "core/project_files.h"
+#include "experiment/child_process.h"
+#include "experiment/closed_loop.h"
+#include "experiment/lcm_experiment.h"
+#include "nodes/stop_signal.h"
+#include "plant/plant.h"
+#include "transport/channel_names.h"
+#include "transport/lcm_transport.h"
+#include "transport/subscription.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Options {
+  std::vector<std::string> controllers{"casc-lugre", "casc", "pi"};
+  int repeats = 3;
+  double seconds = 10;
+  std::string lcm_url = "udpm://239.255.76.67:7670?ttl=0";  // a port of its own
+};
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+double Quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  if (v.empty()) return 0.0;
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * v.size())) - 1)];
+}
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+// The machine's load while measuring: timings on a shared machine mean little without it.
+std::string LoadAverage() {
+  std::FILE* file = std::fopen("/proc/loadavg", "r");
+  if (file == nullptr) return "?";
+  char text[64] = {};
+  const bool read = std::fgets(text, sizeof text, file) != nullptr;
+  std::fclose(file);
+  std::string load = read ? text : "?";
+  return load.substr(0, load.find(' ', load.find(' ', load.find(' ') + 1) + 1));
+}
+
+void LockstepBesideInProcess(const Options& options) {
+  const std::string model = nhms::ProjectFile("models/nhms.xml");
+  const nhms::ControllerConfig config =
+      nhms::LoadControllerConfig(nhms::DefaultControllerConfigPath());
+  const auto plant = nhms::Plant::FromFile(model);
+  constexpr double kDuration = 12;  // the paper scenario
+  std::printf("load average %s\n", LoadAverage().c_str());
+  std::printf("real-time factor, paper scenario (%.0f s simulated), median of %d runs\n", kDuration,
+              options.repeats);
+  std::printf("  %-11s %12s %12s %14s %14s\n", "controller", "inproc", "lcm loop", "lcm process",
+              "lcm/inproc");
+  for (const std::string& name : options.controllers) {
+    std::vector<double> inproc, lcm_loop, lcm_total;
+    for (int r = 0; r < options.repeats; ++r) {
+      const auto node = nhms::MakeControlNode(name, "paper", config);
+      nhms::ClosedLoopOptions loop;
+      loop.duration_s = kDuration;
+      inproc.push_back(kDuration / nhms::RunClosedLoop(*plant, *node, loop).wall_time_s);
+
+      nhms::LcmExperimentOptions lcm;
+      lcm.lcm_url = options.lcm_url;
+      lcm.duration_s = kDuration;
+      lcm.period_s = config.period;
+      lcm.model_path = model;
+      lcm.stop_requested = nhms::StopRequested;
+      const auto start = Clock::now();
+      const nhms::LcmRun run = nhms::RunLcmExperiment(name, lcm);
+      lcm_total.push_back(kDuration / Seconds(Clock::now() - start));
+      lcm_loop.push_back(kDuration / run.trace.wall_time_s);
+    }
+    std::printf("  %-11s %11.1fx %11.1fx %13.1fx %13.2f\n", name.c_str(), Median(inproc),
+                Median(lcm_loop), Median(lcm_total), Median(lcm_loop) / Median(inproc));
+  }
+  std::printf("  (lcm loop: first sensor to last controller state as received; lcm process: also\n"
+              "   starting and stopping nhms-sim and nhms-ctrl)\n\n");
+}
+
+void RealtimeJitterAndLatency(const Options& options) {
+  const std::string sim_program = nhms::ProgramBesideThisOne("nhms-sim");
+  const std::string ctrl_program = nhms::ProgramBesideThisOne("nhms-ctrl");
+  nhms::LcmTransport transport(options.lcm_url);
+  const nhms::ChannelNames channels;
+  std::map<std::int64_t, std::int64_t> sensor_utime;  // seq -> receive time, us
+  std::vector<double> periods_ms, latencies_ms;
+  std::int64_t previous = 0;
+  nhms::Subscription<nhms::sensor_t> sensors(transport, channels.sensor, [&](const nhms::sensor_t& m) {
+    const std::int64_t now = sensors.latest_receive_utime();
+    if (previous != 0) periods_ms.push_back((now - previous) * 1e-3);
+    previous = now;
+    sensor_utime[m.seq] = now;
+  });
+  nhms::Subscription<nhms::command_t> commands(transport, channels.command, [&](const nhms::command_t& m) {
+    const auto sent = sensor_utime.find(m.seq);
+    if (sent != sensor_utime.end()) {
+      latencies_ms.push_back((commands.latest_receive_utime() - sent->second) * 1e-3);
+      sensor_utime.erase(sensor_utime.begin(), std::next(sent));
+    }
+  });
+
+  nhms::ChildProcess ctrl("nhms-ctrl", ctrl_program, {"--controller", "casc-lugre", "--lcm-url", options.lcm_url});
+  nhms::ChildProcess sim("nhms-sim", sim_program, {"--mode", "realtime", "--lcm-url", options.lcm_url});
+  // Let both settle, then measure.
+  const auto settle = Clock::now() + std::chrono::milliseconds(500);
+  transport.HandleUntil([&] { return Clock::now() >= settle; }, std::chrono::seconds(2));
+  periods_ms.clear();
+  latencies_ms.clear();
+  const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(options.seconds));
+  transport.HandleUntil([&] { return Clock::now() >= end || nhms::StopRequested(); },
+                        std::chrono::seconds(static_cast<int>(options.seconds) + 5));
+  sim.Stop(std::chrono::seconds(2));
+  ctrl.Stop(std::chrono::seconds(2));
+
+  std::vector<double> jitter_ms;
+  for (double p : periods_ms) jitter_ms.push_back(std::fabs(p - 5.0));
+  double total_ms = 0;
+  for (double p : periods_ms) total_ms += p;
+  const double mean_period = periods_ms.empty() ? 0.0 : total_ms / periods_ms.size();
+  std::printf("realtime mode, 200 Hz, %.0f s: %zu periods, rate %.3f Hz (load average %s)\n",
+              options.seconds, periods_ms.size(), mean_period > 0 ? 1e3 / mean_period : 0.0,
+              LoadAverage().c_str());
+  std::printf("  period jitter |T_k - 5 ms|   median %7.3f ms   p99 %7.3f ms   max %7.3f ms\n",
+              Median(jitter_ms), Quantile(jitter_ms, 0.99),
+              jitter_ms.empty() ? 0.0 : *std::max_element(jitter_ms.begin(), jitter_ms.end()));
+  std::printf("  command latency (sensor k -> command k, %zu)   median %7.3f ms   p99 %7.3f ms   max %7.3f ms\n",
+              latencies_ms.size(), Median(latencies_ms), Quantile(latencies_ms, 0.99),
+              latencies_ms.empty() ? 0.0 : *std::max_element(latencies_ms.begin(), latencies_ms.end()));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return nhms::RunProgram("nhms-bench-lcm", [&] {
+    Options options;
+    CLI::App app{"nhms-bench-lcm: lockstep real-time factor over LCM vs in process; realtime "
+                 "jitter and command latency"};
+    app.add_option("--controller", options.controllers, "controllers of the lockstep part")
+        ->capture_default_str();
+    app.add_option("--repeats", options.repeats, "lockstep runs per controller")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--seconds", options.seconds, "wall time of the realtime part, s")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--lcm-url", options.lcm_url, "LCM URL (udpm on loopback)")->capture_default_str();
+    nhms::ParseCommandLine(app, argc, argv);
+    nhms::InstallStopSignals();
+    LockstepBesideInProcess(options);
+    RealtimeJitterAndLatency(options);
+    return nhms::kExitOk;
+  });
+}
