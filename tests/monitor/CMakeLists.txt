@@ -1,7 +1,9 @@
 # Tests of nhms_monitor, nhms-run --log, nhms-report and nhms-spy.
 nhms_add_test(monitor_test
-  SOURCES channel_statistics_test.cc event_log_test.cc message_fields_test.cc
-  LIBS nhms_monitor)
+  SOURCES channel_statistics_test.cc event_log_test.cc message_fields_test.cc progress_test.cc
+    child_process.cc
+  LIBS nhms_monitor nhms_nodes util)
+add_dependencies(monitor_test nhms-run)
 
 # The real programs: nhms-run --log, nhms-report (in process, no network).
 nhms_add_test(monitor_report_test

@@ -13,6 +13,7 @@
 #include "experiment/event_log_writer.h"
 #include "monitor/event_log_reader.h"
 #include "monitor/log_traces.h"
+#include "nodes/sim_node.h"
 #include "plant/plant.h"
 #include "transport/messages.h"
 
@@ -146,6 +147,10 @@ TEST_F(EventLogTest, TheWriterRefusesAPathItCannotCreate) {
               std::string::npos)
         << e.what();
   }
+}
+
+TEST(ClosedLoopRecorderTest, PublishesTheStatusAsOftenAsNhmsSim) {
+  EXPECT_EQ(ClosedLoopRecorder::kStatusEveryPeriods, SimOptions{}.status_every);
 }
 
 // A recorder fed by hand: what the two processes would publish, on the log's clock.
