@@ -18,8 +18,10 @@ namespace {
 
 // Between checks on the children while the run goes.
 constexpr auto kPollPeriod = std::chrono::milliseconds(20);
-// After the sim has exited: messages still on their way arrive within this quiet time.
+// After the sim has exited: messages still on their way arrive within this quiet time; a busier
+// channel (another experiment on it) is given up on after the longest.
 constexpr auto kQuietAfterEnd = std::chrono::milliseconds(50);
+constexpr auto kLongestDrain = std::chrono::seconds(1);
 
 std::string Number(double value) {
   char text[32];
@@ -106,7 +108,8 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
     ctrl.Stop(options.stop_grace);
     throw RuntimeFault(sim.name() + " died: " + sim.status()->Describe() + ctrl_note);
   }
-  while (transport.HandleFor(kQuietAfterEnd) > 0) {
+  const auto drain_end = std::chrono::steady_clock::now() + kLongestDrain;
+  while (std::chrono::steady_clock::now() < drain_end && transport.HandleFor(kQuietAfterEnd) > 0) {
   }
   const ExitStatus ctrl_end = ctrl.Stop(options.stop_grace);
   if (!ctrl_end.ok()) {

@@ -1,6 +1,7 @@
 #include "nodes/control_responder.h"
 
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "core/errors.h"
@@ -60,13 +61,30 @@ void ControlResponder::OnSensor(const sensor_t& sensor) {
   if (new_run) {
     if (answered_seq_) node_.Reset();
     ++stats_.runs;
+    period_checked_ = false;
+  } else if (!period_checked_) {
+    CheckPeriod(sensor);
+    period_checked_ = true;
   }
   const ControlOutput output = node_.Step(ToSensorSample(sensor));
   answered_seq_ = sensor.seq;
+  answered_t_ = sensor.t;
   command_ = ToCommandMessage(output, sensor, controller_);
   state_ = ToControllerStateMessage(node_.state(), sensor.seq, controller_);
   ++stats_.answered;
   Publish();
+}
+
+void ControlResponder::CheckPeriod(const sensor_t& sensor) const {
+  const double spacing = (sensor.t - answered_t_) / static_cast<double>(sensor.seq - *answered_seq_);
+  if (std::fabs(spacing - node_.period()) > 1e-6 * node_.period()) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "sensor messages on %s come every %.6g s but the controller's period is %.6g s "
+                  "(control_period): run nhms-sim with --rate %.6g",
+                  channels_.sensor.c_str(), spacing, node_.period(), 1 / node_.period());
+    throw InputError(text);
+  }
 }
 
 void ControlResponder::Publish() {

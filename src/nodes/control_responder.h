@@ -35,7 +35,9 @@ struct ControlResponderStats {
 class ControlResponder {
  public:
   // controller: the name the messages carry. InputError if follow_setpoints is asked of a node
-  // whose scenario is not a SetpointScenario.
+  // whose scenario is not a SetpointScenario. Handling the transport throws InputError when the
+  // sim's sensor messages are not one controller period apart (nhms-sim --rate against the
+  // config's control_period).
   ControlResponder(LcmTransport& transport, const ChannelNames& channels, ControlNode& node,
                    std::string controller, const ControlResponderOptions& options = {});
 
@@ -49,6 +51,8 @@ class ControlResponder {
 
  private:
   void OnSensor(const sensor_t& sensor);
+  // InputError unless the sim's sensor messages are one controller period apart.
+  void CheckPeriod(const sensor_t& sensor) const;
   void OnSetpoint(const setpoint_t& setpoint);
   void Publish();  // the cached answer
 
@@ -61,6 +65,8 @@ class ControlResponder {
   ControlResponderStats stats_;
   bool finished_ = false;
   std::optional<std::int64_t> answered_seq_;
+  double answered_t_ = 0;            // s, of the sensor message answered last
+  bool period_checked_ = false;      // in this run
   command_t command_{};              // the cached answer to answered_seq_
   controller_state_t state_{};
   Subscription<sensor_t> sensors_;

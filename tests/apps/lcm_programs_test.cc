@@ -346,6 +346,21 @@ TEST_F(LcmProgramsTest, ALoadFollowsASetpointFromTheShell) {
   EXPECT_TRUE(ctrl.Wait(5s).status.ok());
 }
 
+TEST_F(LcmProgramsTest, CtrlRefusesASimAtAnotherRate) {
+  const std::string url = UdpmUrl(7636);
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--lcm-url", url});
+  const ProgramResult sim = RunToEnd(BinPath("nhms-sim"),
+                                     {"--mode", "lockstep", "--rate", "100", "--duration", "1",
+                                      "--lcm-url", url, "--lockstep-timeout-ms", "5",
+                                      "--lockstep-retries", "100"});
+  const ProgramResult c = ctrl.Wait(5s);
+  EXPECT_EQ(c.status.code, 2) << Describe(c);
+  EXPECT_EQ(c.err,
+            "nhms-ctrl: sensor messages on NHMS_SENSOR come every 0.01 s but the controller's "
+            "period is 0.005 s (control_period): run nhms-sim with --rate 200\n");
+  EXPECT_EQ(sim.status.code, 3) << "its controller left: " << Describe(sim);
+}
+
 // --- bad input: exit 2 and one line naming the problem.
 
 struct BadInvocation {

@@ -510,6 +510,24 @@ TEST_F(ResponderOverMemq, FollowsFiniteSetpointsAndRefusesTheRest) {
   EXPECT_NEAR(node->state().reference.y, 0.005, 1e-5);
 }
 
+TEST_F(ResponderOverMemq, RefusesASimAtAnotherRate) {
+  const auto node = MakeControlNode("pi", "paper", Config());
+  ControlResponder responder(transport_, channels_, *node, "pi");
+  Send(Sensor(0));
+  sensor_t at_100_hz = Sensor(1);
+  at_100_hz.t = 0.01;
+  transport_.Publish(channels_.sensor, at_100_hz);
+  try {
+    transport_.Drain();
+    FAIL() << "a sim at 100 Hz and a controller at 200 Hz do not make a loop";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "sensor messages on TEST_SENSOR come every 0.01 s but the controller's period is "
+                 "0.005 s (control_period): run nhms-sim with --rate 200");
+  }
+  EXPECT_EQ(responder.stats().answered, 1);
+}
+
 TEST_F(ResponderOverMemq, SetpointsNeedTheSetpointScenario) {
   const auto node = MakeControlNode("pi", "paper", Config());
   ControlResponderOptions options;
