@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -368,6 +369,12 @@ struct BadInvocation {
   std::vector<std::string> args;
   std::string says;  // part of the one line
 };
+
+// As ctest lists it: the command line.
+void PrintTo(const BadInvocation& bad, std::ostream* out) {
+  *out << bad.program;
+  for (const std::string& arg : bad.args) *out << " " << arg;
+}
 
 class BadInputTest : public LcmProgramsTest,
                      public ::testing::WithParamInterface<BadInvocation> {};

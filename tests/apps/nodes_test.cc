@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -162,6 +163,10 @@ struct LockstepCase {
   bool ideal;
   double drop_rate;
 };
+
+void PrintTo(const LockstepCase& c, std::ostream* out) {
+  *out << c.controller << (c.ideal ? ", ideal inner loop" : "") << ", drop rate " << c.drop_rate;
+}
 
 class LockstepOverMemq : public LoopOverMemq,
                          public ::testing::WithParamInterface<LockstepCase> {};
