@@ -103,7 +103,8 @@ int main(int argc, char** argv) {
     CLI::App app{"nhms-sim: the hydraulic plant, stepped by MuJoCo with the valve, chamber and "
                  "LuGre plugins"};
     app.add_option("--model", options.model, "MJCF model (default models/nhms.xml)");
-    auto* lcm_url = app.add_option("--lcm-url", options.lcm_url, "LCM provider URL");
+    auto* lcm_url =
+        app.add_option("--lcm-url", options.lcm_url, "LCM provider URL")->capture_default_str();
     auto* prefix = app.add_option("--channel-prefix", options.channel_prefix, "LCM channel prefix")
                        ->capture_default_str();
     auto* mode = app.add_option("--mode", options.mode, "lockstep or realtime")

@@ -36,9 +36,9 @@ std::int64_t RunLockstep(SimNode& node, const LockstepOptions& options) {
     node.PublishSensor();
     int repeats = 0;
     while (!node.done() && !node.stop_requested()) {
-      const bool answered = node.transport().HandleUntil(
-          [&] { return answer.has_value() || node.stop_requested(); }, options.timeout);
-      if (answered && answer) {
+      node.transport().HandleUntil([&] { return answer.has_value() || node.stop_requested(); },
+                                   options.timeout);
+      if (answer) {
         const command_t command = *answer;
         answer.reset();
         repeats = 0;
@@ -47,7 +47,8 @@ std::int64_t RunLockstep(SimNode& node, const LockstepOptions& options) {
       } else if (!node.stop_requested()) {
         if (repeats == options.retries) {
           char text[160];
-          std::snprintf(text, sizeof text, "lockstep: no command for seq %lld at t=%.6g s after %d repeats",
+          std::snprintf(text, sizeof text,
+                        "lockstep: no command for seq %lld at t=%.9g s after %d repeats",
                         static_cast<long long>(node.seq()), node.time(), repeats);
           throw RuntimeFault(text + RefusedSummary(node.gate().counts()));
         }

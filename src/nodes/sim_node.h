@@ -55,7 +55,6 @@ class SimNode {
   bool stop_requested() const { return options_.stop_requested && options_.stop_requested(); }
 
   const SimOptions& options() const { return options_; }
-  const sensor_t& sensor() const { return sensor_; }  // the newest published
   const CommandGate& gate() const { return gate_; }
   LcmTransport& transport() { return transport_; }
   // The status as it will be published; the protocols keep their counts in it (missing,
@@ -72,7 +71,7 @@ class SimNode {
   Subscription<command_t> commands_;
   CommandHandler on_command_;
   std::int64_t seq_ = 0;
-  sensor_t sensor_{};
+  sensor_t sensor_{};  // the newest published, for repeats
   sim_status_t status_{};
   std::int64_t last_applied_seq_ = -1;
   std::chrono::steady_clock::time_point start_;

@@ -323,6 +323,10 @@ TEST_F(LcmProgramsTest, SetpointPublishesOnePositionInMetres) {
   ASSERT_EQ(listener.setpoints().received_count(), 1);
   EXPECT_EQ(listener.setpoints().latest().position, 12.5e-3);
   EXPECT_GT(listener.setpoints().latest().utime, 1'600'000'000'000'000);  // wall clock, us
+  EXPECT_TRUE(RunToEnd(BinPath("nhms-setpoint"), {"-3.25", "--lcm-url", url, "--channel-prefix",
+                                                  "SP_"}).status.ok());
+  listener.transport().HandleUntil([&] { return listener.setpoints().received_count() == 2; }, 2s);
+  EXPECT_EQ(listener.setpoints().latest().position, -3.25e-3);
 }
 
 // A user moving the load from a shell: realtime sim, setpoint controller, nhms-setpoint.
