@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
     app.add_option("--channel-prefix", channel_prefix, "LCM channel prefix")->capture_default_str();
     nhms::ParseCommandLine(app, argc, argv);
 
-    const double position_m = ParsePosition(position_text) / 1000;  // exact for 12.5, -3.25, ...
+    const double position_m = ParsePosition(position_text) / 1000;  // the double nearest the decimal in m
     const nhms::ChannelNames channels(channel_prefix);
     nhms::LcmTransport transport(lcm_url);
     nhms::setpoint_t setpoint{};
