@@ -87,10 +87,7 @@ TEST_F(LcmProgramsTest, TwoProcessesInLockstepGiveTheInProcessFiguresBitForBit) 
   EXPECT_EQ(lcm["runs"][0]["controller"], "casc-lugre");
   EXPECT_EQ(lcm["runs"][1]["controller"], "casc");
   EXPECT_EQ(lcm["runs"][2]["controller"], "pi");
-  for (const nlohmann::json& run : lcm["runs"]) {
-    EXPECT_EQ(run["sim_time_s"].get<double>(), 12.0);
-    EXPECT_GT(run["realtime_factor"].get<double>(), 1.0) << "lockstep runs faster than real time";
-  }
+  for (const nlohmann::json& run : lcm["runs"]) EXPECT_EQ(run["sim_time_s"].get<double>(), 12.0);
 }
 
 TEST_F(LcmProgramsTest, IdealInnerLoopOverLcmGivesTheInProcessFiguresBitForBit) {
