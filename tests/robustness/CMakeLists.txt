@@ -1,11 +1,13 @@
 # The bad-input suite (bad_input_test.cc lists every case and where it is tested): the real
-# programs from NHMS_BIN_DIR on bad files, diverging runs, and messages that do not decode.
+# programs from NHMS_BIN_DIR on bad files, diverging runs, and messages that do not decode, in
+# memory and over udpm (ports 7680-7689, one per test).
 nhms_add_test(robustness_test
   SOURCES
     bad_input_test.cc
     divergence_test.cc
+    live_traffic_test.cc
     robustness_support.cc
     undecodable_message_test.cc
     ../plant/plant_test_support.cc
-  LIBS nhms_plant nhms_control nhms_transport nhms_monitor)
-add_dependencies(robustness_test nhms-sim nhms-run)
+  LIBS nhms_plant nhms_control nhms_transport nhms_monitor nhms_program_test_support)
+add_dependencies(robustness_test nhms-sim nhms-ctrl nhms-run)

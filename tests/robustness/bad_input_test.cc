@@ -24,10 +24,19 @@
 //                                        ReportTest.ATruncatedLogExitsWith2NamingTheOffset
 //   diverging plant (nhms-sim)         tests/plant/sim_input_test.cc
 //                                        SimInput.DivergingStateStopsWithTimeAndState
-//   diverging plant (nhms-run)         divergence_test.cc
-//   bytes that do not decode           undecodable_message_test.cc; live_traffic_test.cc (LCM)
-//   NaN, infinite, out-of-range u      live_traffic_test.cc (over LCM, the real nhms-sim)
-//   commands at 20x the rate           live_traffic_test.cc
+//   diverging plant (nhms-run)         divergence_test.cc (in process and over LCM)
+//   NaN, infinite, out-of-range u      tests/apps/lcm_realtime_test.cc (the real nhms-sim over udpm)
+//     over LCM                           RealtimeLoopTest.BadCommandsAndAFloodNeverReachTheValve;
+//                                      lockstep: tests/apps/nodes_test.cc
+//                                        LoopOverMemq.LockstepNeverAppliesARefusedCommand
+//   bytes that do not decode (cut,     tests/apps/lcm_realtime_test.cc
+//     padded, other type, noise)         RealtimeLoopTest.BadCommandsAndAFloodNeverReachTheValve;
+//                                      tests/transport/test_subscription.cc
+//                                        MemqTest.CountsBytesThatDoNotDecodeAndKeepsTheLatestGoodMessage
+//   bytes that do not decode (string   undecodable_message_test.cc (every type with a string);
+//     length that cannot be one)       live_traffic_test.cc (the real nhms-sim and nhms-ctrl)
+//   commands at 20x the rate           tests/apps/lcm_realtime_test.cc
+//                                        RealtimeLoopTest.BadCommandsAndAFloodNeverReachTheValve
 
 #include <gtest/gtest.h>
 

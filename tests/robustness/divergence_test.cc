@@ -1,14 +1,17 @@
 // A run that goes unstable stops with exit code 3 and one line giving the time of the fault and
-// the last finite state, never a table or a JSON summary of NaN. nhms-run in process here; the
-// same through nhms-sim alone: tests/plant/sim_input_test.cc SimInput.DivergingStateStopsWithTimeAndState.
+// the last finite state, never a table or a JSON summary of NaN: nhms-run in process, and over
+// LCM, where nhms-sim says it and nhms-run names the child that died. nhms-sim alone:
+// tests/plant/sim_input_test.cc SimInput.DivergingStateStopsWithTimeAndState.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <regex>
 #include <string>
 
+#include "../apps/program_test_support.h"
 #include "robustness_support.h"
 
 namespace nhms::robustness {
@@ -26,22 +29,29 @@ double ValueOf(const std::string& text, const std::string& name, std::size_t fro
   return std::strtod(text.c_str() + at + name.size() + 2, nullptr);
 }
 
-// The fault's time, then the last finite state at an earlier time with every state finite.
-void ExpectFaultWithLastFiniteState(const ProgramRun& run) {
-  ExpectOneLineError(run, "nhms-run", 3, {"last finite state at t="});
-  EXPECT_EQ(run.out, "") << "a summary of a run that diverged";
+// `line` (one line of stderr, "PROGRAM: ...") gives the fault's time, then the last finite state
+// at an earlier time with every state finite.
+void ExpectTimeAndLastFiniteState(const std::string& line, const std::string& program) {
   std::smatch times;
-  ASSERT_TRUE(std::regex_search(run.err, times,
-                                std::regex(R"(^nhms-run: t=([0-9.e+-]+) s: .*last finite state at t=([0-9.e+-]+) s:)")))
-      << run.err;
+  ASSERT_TRUE(std::regex_search(
+      line, times,
+      std::regex("^" + program +
+                 R"(: t=([0-9.e+-]+) s: .*; last finite state at t=([0-9.e+-]+) s: [^\n]*$)")))
+      << line;
   const double fault = std::stod(times[1]), last = std::stod(times[2]);
   EXPECT_GT(fault, 0);
   EXPECT_LT(last, fault);
   EXPECT_LT(fault, 12.0);  // within the paper scenario
-  const std::size_t state = run.err.find("last finite state");
+  const std::size_t state = line.find("last finite state");
   for (const char* name : {"y", "v", "z", "x_v", "w_v", "p_a", "p_b"}) {
-    EXPECT_TRUE(std::isfinite(ValueOf(run.err, name, state))) << name << " in " << run.err;
+    EXPECT_TRUE(std::isfinite(ValueOf(line, name, state))) << name << " in " << line;
   }
+}
+
+void ExpectFaultWithLastFiniteState(const ProgramRun& run) {
+  ExpectOneLineError(run, "nhms-run", 3, {"last finite state at t="});
+  EXPECT_EQ(run.out, "") << "a summary of a run that diverged";
+  ExpectTimeAndLastFiniteState(run.err.substr(0, run.err.find('\n')), "nhms-run");
 }
 
 // Backstepping gains 1e4 times the shipped ones, with the pressure loop ideal (no valve
@@ -59,14 +69,34 @@ TEST(Divergence, HugeControllerGainStopsTheRunWithExit3) {
                    "--ideal-inner-loop", "--json"}));
 }
 
+std::string StiffModel(const TempDir& dir) {
+  return dir.Write("stiff.xml", WithNumeric(DefaultModelText(), "bulk_modulus", "7e14"));
+}
+
 // A bulk modulus 1e6 times too large puts the hydraulic mode far outside RK4's stability
 // region at 0.1 ms: the plant itself diverges under the shipped controller.
 TEST(Divergence, StiffPlantStopsTheRunWithExit3) {
   const TempDir dir;
-  const std::string model = dir.Write(
-      "stiff.xml", WithNumeric(DefaultModelText(), "bulk_modulus", "7e14"));
-  ExpectFaultWithLastFiniteState(
-      RunProgram("nhms-run", {"--model", model, "--controller", "casc-lugre", "--json"}));
+  ExpectFaultWithLastFiniteState(RunProgram(
+      "nhms-run", {"--model", StiffModel(dir), "--controller", "casc-lugre", "--json"}));
+}
+
+// The same plant behind LCM: nhms-sim stops with exit code 3 and its line, nhms-run names it
+// as the child that died and exits 3 itself.
+TEST(Divergence, StiffPlantOverLcmStopsTheSimAndTheRunWithExit3) {
+  ASSERT_TRUE(test::MulticastRoutedThroughLoopback());
+  const TempDir dir;
+  const ProgramRun run =
+      RunProgram("nhms-run", {"--transport", "lcm", "--lcm-url", test::UdpmUrl(7681), "--model",
+                              StiffModel(dir), "--controller", "casc-lugre", "--json"});
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  EXPECT_EQ(run.out, "") << "a summary of a run that diverged";
+  // Two lines: the sim's, then the run's.
+  ASSERT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 2) << run.err;
+  const std::size_t second = run.err.find('\n') + 1;
+  ExpectTimeAndLastFiniteState(run.err.substr(0, second - 1), "nhms-sim");
+  EXPECT_EQ(run.err.rfind("nhms-run: nhms-sim (casc-lugre) died: exit code 3", second), second)
+      << run.err;
 }
 
 }  // namespace
