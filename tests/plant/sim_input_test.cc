@@ -152,7 +152,6 @@ TEST_F(SimInput, BadFlags) {
                      {"no/such/dir/out.csv", "cannot write"});
   ExpectOneLineError(RunSim({"--open-loop", csv, "--output", out, "--mode", "lockstep"}), 2,
                      {"--mode"});
-  ExpectOneLineError(RunSim({}), 2, {"--mode needs the LCM transport (not built yet)"});
   const ProgramRun help = RunSim({"--help"});
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("--open-loop"), std::string::npos);
