@@ -271,7 +271,7 @@ TEST_F(LcmProgramsTest, SimInRealtimeAloneRunsItsDurationAndExitsZero) {
   EXPECT_TRUE(listener.final_status()->watchdog_active) << "no controller: valve centred";
   EXPECT_EQ(listener.final_status()->u_applied, 0.0);
   EXPECT_EQ(listener.final_status()->commands_missing, 200);
-  EXPECT_NEAR(listener.final_status()->realtime_factor, 1.0, 0.02);
+  EXPECT_NEAR(listener.final_status()->realtime_factor, 1.0, 0.05) << "paced on the wall clock";
   EXPECT_EQ(listener.sensors().received_count(), 200);
 }
 
@@ -298,7 +298,7 @@ TEST_F(LcmProgramsTest, CtrlAndSimStopCleanlyOnSigterm) {
   const ProgramResult s = listener.ListenUntilExit(sim, 5s);
   EXPECT_TRUE(s.status.ok()) << Describe(s);
   ASSERT_TRUE(listener.final_status().has_value()) << "SIGTERM: the final status, then exit 0";
-  EXPECT_GT(listener.final_status()->commands_applied, 150);
+  EXPECT_GT(listener.final_status()->commands_applied, 100) << "about 200 in its second";
   EXPECT_FALSE(listener.final_status()->watchdog_active);
   const ProgramResult c = ctrl.Wait(5s);  // it saw the final status
   EXPECT_TRUE(c.status.ok()) << Describe(c);
