@@ -121,17 +121,22 @@ TEST_F(ReportTest, TheLogOfAnInProcessRunGivesItsFiguresBitForBit) {
 }
 
 TEST_F(ReportTest, TheTableNamesTheLogItsRunsAndTheirWindows) {
-  ASSERT_EQ(PaperRun().exit_code, 0) << PaperRun().err;
-  const ProgramResult report = Report({Path("run.lcm")});
+  const ProgramResult run = RunProgram({kBin + "/nhms-run", "--controller", "casc-lugre",
+                                        "--controller", "pi", "--duration", "2", "--log",
+                                        Path("short.lcm")});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const ProgramResult report = Report({Path("short.lcm")});
   ASSERT_EQ(report.exit_code, 0) << report.err;
-  EXPECT_NE(report.out.find("2 run(s); 4800 sensor and 4800 controller-state messages (0 "
+  EXPECT_NE(report.out.find("2 run(s); 800 sensor and 800 controller-state messages (0 "
                             "repeats), 0 unpaired"),
             std::string::npos)
       << report.out;
-  for (const char* row : {"casc-lugre  real   log    0-9", "casc-lugre  real   log    9-11",
-                          "pi          real   log    0-9"}) {
-    EXPECT_NE(report.out.find(row), std::string::npos) << row << "\n" << report.out;
+  // The run's own table, but for the transport.
+  std::string expected = run.out.substr(run.out.find("controller  loop"));
+  for (std::size_t at; (at = expected.find("inproc ")) != std::string::npos;) {
+    expected.replace(at, 7, "log    ");
   }
+  EXPECT_NE(report.out.find(expected), std::string::npos) << report.out << "\n" << expected;
 }
 
 TEST_F(ReportTest, AnIdealInnerLoopRunIsToldByTheSimStatusInTheLog) {
