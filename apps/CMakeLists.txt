@@ -17,7 +17,7 @@ nhms_add_app(nhms-run nhms_run.cc)
 target_link_libraries(nhms-run PRIVATE nhms_experiment nhms_monitor CLI11::CLI11)
 
 nhms_add_app(nhms-spy nhms_spy.cc)
-target_link_libraries(nhms-spy PRIVATE nhms_monitor CLI11::CLI11)
+target_link_libraries(nhms-spy PRIVATE nhms_monitor nhms_nodes CLI11::CLI11)
 
 nhms_add_app(nhms-report nhms_report.cc)
 target_link_libraries(nhms-report PRIVATE nhms_monitor CLI11::CLI11)

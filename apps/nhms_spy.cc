@@ -3,14 +3,12 @@
 // period and jitter, and the latest decoded fields of the selected channel.
 
 #include <CLI/CLI.hpp>
-#include <signal.h>
 #include <sys/time.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -19,6 +17,7 @@
 #include "core/program.h"
 #include "monitor/channel_statistics.h"
 #include "monitor/spy_table.h"
+#include "nodes/stop_signal.h"
 #include "transport/channel_names.h"
 #include "transport/lcm_transport.h"
 #include "transport/lcm_url.h"
@@ -39,9 +38,6 @@ struct Options {
   double duration_s = 0;
   double window_s = 1;
 };
-
-volatile std::sig_atomic_t g_stop = 0;
-void RequestStop(int) { g_stop = 1; }
 
 std::int64_t WallUtime() {
   timeval now{};
@@ -142,8 +138,6 @@ int Run(const Options& options) {
   view.window_s = options.window_s;
   view.selected = options.channel;
 
-  std::signal(SIGINT, RequestStop);
-  std::signal(SIGTERM, RequestStop);
   const Clock::time_point start = Clock::now();
   const auto elapsed_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
 
@@ -151,7 +145,7 @@ int Run(const Options& options) {
     const Clock::time_point end =
         start + std::chrono::duration_cast<Clock::duration>(
                     std::chrono::duration<double>(options.duration_s));
-    while (!g_stop && Clock::now() < end) {
+    while (!nhms::StopRequested() && Clock::now() < end) {
       transport.HandleFor(std::chrono::ceil<std::chrono::milliseconds>(
           std::min<Clock::duration>(end - Clock::now(), kRefreshPeriod)));
     }
@@ -166,12 +160,12 @@ int Run(const Options& options) {
   }
   LiveTerminal terminal;
   Clock::time_point next_refresh = start;
-  while (!g_stop) {
+  for (bool quit = false; !quit && !nhms::StopRequested();) {
     const Clock::time_point now = Clock::now();
     if (now >= next_refresh) {
       std::vector<nhms::ChannelSnapshot> channels = statistics.Snapshot(WallUtime());
       for (const char key : terminal.ReadKeys()) {
-        if (key == 'q') g_stop = 1;
+        if (key == 'q') quit = true;
         if (key == 'n' || key == 'j' || key == 'B' || key == '\t') {
           view.selected = CycleChannel(channels, view.selected, +1);
         }
@@ -196,6 +190,7 @@ int Run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  nhms::InstallStopSignals();  // Ctrl-C ends the view (after LCM's wait, not inside it)
   return nhms::RunProgram("nhms-spy", [&] {
     Options options;
     CLI::App app{"nhms-spy: every LCM channel with type, count, rate, jitter and latest fields"};

@@ -90,6 +90,10 @@ int ChildProcess::Stop() {
   return exit_code_;
 }
 
+void ChildProcess::Signal(int signal) {
+  if (Running()) kill(pid_, signal);
+}
+
 std::string ChildProcess::Stdout() const { return ReadFile(out_path_); }
 std::string ChildProcess::Stderr() const { return ReadFile(err_path_); }
 

@@ -27,6 +27,7 @@ class ChildProcess {
   bool Running();
   // Waits up to `timeout` for the exit; the exit code, or -1 if it did not exit normally in time.
   int Wait(std::chrono::milliseconds timeout);
+  void Signal(int signal);  // to the child alone, e.g. SIGINT as Ctrl-C sends it
   // SIGTERM to the child's group, SIGKILL after 2 s; returns the exit code as Wait does.
   int Stop();
   std::string Stdout() const;

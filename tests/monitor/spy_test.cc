@@ -2,6 +2,7 @@
 // every channel with the rate it is published at, counts bad messages, and shows the fields of
 // the channel asked for. The publisher is this test, at rates it knows.
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <atomic>
 #include <chrono>
@@ -119,6 +120,18 @@ TEST_F(SpyTest, APrefixKeepsToOneExperimentsChannels) {
   ASSERT_EQ(exit_code, 0) << spy.Stderr();
   EXPECT_TRUE(ParseSpyTable(spy.Stdout()).empty()) << spy.Stdout();
   EXPECT_NE(spy.Stdout().find("(no messages yet)"), std::string::npos) << spy.Stdout();
+}
+
+TEST_F(SpyTest, CtrlCEndsTheListeningWithTheSnapshotSoFar) {
+  ChildProcess spy({kBin + "/nhms-spy", "--lcm-url", kUrl, "--duration", "30"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto sent = std::chrono::steady_clock::now();
+  spy.Signal(SIGINT);
+  EXPECT_EQ(spy.Wait(std::chrono::seconds(5)), 0) << spy.Stderr();
+  EXPECT_LT(std::chrono::steady_clock::now() - sent, std::chrono::seconds(1));
+  EXPECT_EQ(spy.Stderr(), "");
+  EXPECT_NE(spy.Stdout().find("nhms-spy  " + std::string(kUrl)), std::string::npos)
+      << spy.Stdout();
 }
 
 TEST_F(SpyTest, BadFlagsExitWith2AndOneLine) {
