@@ -92,8 +92,8 @@ TEST_F(SpyTest, TheSnapshotListsEveryChannelWithItsRateTypeAndBadMessages) {
     EXPECT_EQ(row.type, type_rate.first) << out;
     EXPECT_NEAR(row.rate_hz, type_rate.second, 0.05 * type_rate.second) << channel << "\n" << out;
     EXPECT_NEAR(row.period_ms, 1e3 / type_rate.second, 0.05 * 1e3 / type_rate.second) << out;
+    // Jitter's value depends on the machine's load (its arithmetic is unit-tested exactly).
     EXPECT_GE(row.jitter_ms, 0.0);
-    EXPECT_LT(row.jitter_ms, 0.5 * 1e3 / type_rate.second) << channel << "\n" << out;
     EXPECT_GT(row.count, 0);
   }
   // All sent in the 2.2 s the spy listened, give or take the start-up.
