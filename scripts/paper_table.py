@@ -8,7 +8,8 @@ MPA = mean |e|, APA = |mean e| of e = y - y_r over the window (CONTROL.md).
 import json
 import sys
 
-# Seed Table 2 (its plant, not ours), metres.
+# Seed Table 2 (its plant, not ours), metres. The seed's CASC has friction compensation: our
+# casc-lugre.
 SEED = {("BS2", "0-9"): (7.88e-4, 1.71e-4), ("BS2", "9-11"): (2.10e-3, 1.59e-4),
         ("CASC", "0-9"): (3.90e-4, 7.10e-5), ("CASC", "9-11"): (8.77e-4, 3.64e-5)}
 WINDOWS = ("0-9", "9-11")
@@ -29,12 +30,12 @@ def main():
     print("| controller | inner loop | plant | window | MPA [m] | APA [m] | RMS [m] | max [m] |")
     print("|---|---|---|---|---|---|---|---|")
     for (name, window), (mpa, apa) in SEED.items():
-        print(f"| {name} (seed) | perfect | seed's | {window} s | {mpa:.3g} | {apa:.3g} | | |")
+        print(f"| {name} (seed) | perfect | seed's | {window} s | {mpa:.2e} | {apa:.2e} | | |")
     for name, loop, run in rows:
         for window in WINDOWS:
             w = run["windows"][window]
-            print(f"| {name} | {loop} | nhms | {window} s | {w['mpa']:.3g} | {w['apa']:.3g} "
-                  f"| {w['rms']:.3g} | {w['max']:.3g} |")
+            print(f"| {name} | {loop} | nhms | {window} s | {w['mpa']:.2e} | {w['apa']:.2e} "
+                  f"| {w['rms']:.2e} | {w['max']:.2e} |")
     print()
     by = {(name, loop): run for name, loop, run in rows}
     for loop in ("real", "ideal"):

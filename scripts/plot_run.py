@@ -3,8 +3,8 @@
 
 Usage: plot_run.py TRACE.csv OUT_DIR
 
-Writes position.png (y against y_r), tracking_error.png, valve_voltage.png and load_pressure.png
-(p_L against the desired p_Ld). One line per run; a run is a controller on one inner loop.
+Writes position.png (y against y_r), tracking_error.png, valve_voltage.png (runs on the real
+inner loop only) and load_pressure.png (p_L against the desired p_Ld). One line per run; a run is a controller on one inner loop.
 """
 import csv
 import os
@@ -79,14 +79,15 @@ def main():
     axes[0].legend(loc="upper right", fontsize=8)
     save(fig, out_dir, "tracking_error.png")
 
-    fig, ax = plt.subplots(figsize=(10, 4))
-    for key, run in runs.items():
-        if not key[1]:  # an ideal inner loop does not drive the valve
+    driven = {key: run for key, run in runs.items() if not key[1]}  # ideal: u drives no valve
+    if driven:
+        fig, ax = plt.subplots(figsize=(10, 4))
+        for key, run in driven.items():
             ax.plot(run["t"], run["u"], label=label(key), **style(key))
-    ax.set(xlabel="time [s]", ylabel="valve voltage u [V]", title="Valve input voltage")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="upper right", fontsize=8)
-    save(fig, out_dir, "valve_voltage.png")
+        ax.set(xlabel="time [s]", ylabel="valve voltage u [V]", title="Valve input voltage")
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+        save(fig, out_dir, "valve_voltage.png")
 
     fig, axes = plt.subplots(len(runs), 1, figsize=(10, 2.6 * len(runs)), sharex=True, squeeze=False)
     for ax, (key, run) in zip(axes[:, 0], runs.items()):
