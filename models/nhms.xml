@@ -13,8 +13,12 @@
 <mujoco model="nhms">
   <compiler angle="radian"/>
 
-  <!-- The cylinder lies horizontal: gravity (default -z) is normal to the stroke. -->
-  <option timestep="1e-4" integrator="RK4"/>
+  <!-- The cylinder lies horizontal: gravity (default -z) is normal to the stroke. Nothing can
+       touch anything (one geom, contype="0" conaffinity="0"), so collision detection is off:
+       it found no contact ever and cost a sixth of every step (docs/profile.md). -->
+  <option timestep="1e-4" integrator="RK4">
+    <flag contact="disable"/>
+  </option>
 
   <custom>
     <!-- Cylinder and chambers -->

@@ -19,7 +19,6 @@ struct Routes {
 struct RegistryState {
   std::mutex mutex;
   std::unordered_map<const mjModel*, std::unique_ptr<const Routes>> routes;  // under mutex
-  std::atomic<std::uint64_t> generation{1};  // changed only under mutex
 };
 
 RegistryState& State() {
@@ -27,28 +26,41 @@ RegistryState& State() {
   return state;
 }
 
+// Changed only under the registry's mutex, read on every callback: at namespace scope it is
+// constant-initialised, so reading it needs no static-initialisation guard.
+std::atomic<std::uint64_t> routing_generation{1};
+
+// The thread's last lookup: one model's routing table as a plain array (m->nu entries; null when
+// nobody registered the model), valid while routing_generation has not changed.
 struct LookupCache {
   const mjModel* model = nullptr;
-  const Routes* routes = nullptr;
+  const ActuatorPlugin* const* by_actuator = nullptr;
+  int size = 0;
   std::uint64_t generation = 0;  // 0: never valid
 };
+thread_local LookupCache last_lookup;
 
-const ActuatorPlugin* Owner(const mjModel* m, int actuator) {
-  thread_local LookupCache cache;
+// The slow path, once per thread and model or after a registration changed.
+[[gnu::noinline]] void Refresh(const mjModel* m) {
   RegistryState& state = State();
-  if (cache.model != m || cache.generation != state.generation.load(std::memory_order_acquire)) {
-    std::lock_guard<std::mutex> lock(state.mutex);
-    const auto found = state.routes.find(m);
-    cache.model = m;
-    cache.routes = found == state.routes.end() ? nullptr : found->second.get();
-    cache.generation = state.generation.load(std::memory_order_relaxed);
+  std::lock_guard<std::mutex> lock(state.mutex);
+  const auto found = state.routes.find(m);
+  const Routes* routes = found == state.routes.end() ? nullptr : found->second.get();
+  last_lookup.model = m;
+  last_lookup.by_actuator = routes == nullptr ? nullptr : routes->by_actuator.data();
+  last_lookup.size = routes == nullptr ? 0 : static_cast<int>(routes->by_actuator.size());
+  last_lookup.generation = routing_generation.load(std::memory_order_relaxed);
+}
+
+// On the hot path (RK4 asks at four stages of every step): a hit is two compares, one atomic
+// load and an array read.
+inline const ActuatorPlugin* Owner(const mjModel* m, int actuator) {
+  if (last_lookup.model != m ||
+      last_lookup.generation != routing_generation.load(std::memory_order_acquire)) {
+    Refresh(m);
   }
-  const Routes* routes = cache.routes;
-  if (routes == nullptr || actuator < 0 ||
-      actuator >= static_cast<int>(routes->by_actuator.size())) {
-    return nullptr;
-  }
-  return routes->by_actuator[actuator];
+  if (static_cast<unsigned>(actuator) >= static_cast<unsigned>(last_lookup.size)) return nullptr;
+  return last_lookup.by_actuator[actuator];
 }
 
 // MuJoCo reads the callback pointers without synchronisation, so they are written once, during
@@ -73,7 +85,7 @@ void Unregister(const mjModel* m) {
   RegistryState& state = State();
   std::lock_guard<std::mutex> lock(state.mutex);
   state.routes.erase(m);
-  state.generation.fetch_add(1, std::memory_order_release);
+  routing_generation.fetch_add(1, std::memory_order_release);
 }
 
 }  // namespace
@@ -97,7 +109,7 @@ CallbackRegistry::Registration CallbackRegistry::Register(
   if (!state.routes.emplace(m, std::move(routes)).second) {
     throw std::logic_error("CallbackRegistry: model registered twice");
   }
-  state.generation.fetch_add(1, std::memory_order_release);
+  routing_generation.fetch_add(1, std::memory_order_release);
   return Registration(m);
 }
 
