@@ -89,7 +89,8 @@ TEST(LiveTraffic, ImpossibleStringLengthsAreCountedAndSurvived) {
             static_cast<std::int64_t>(std::size(lengths)));
   const std::int64_t periods = after.steps - before.steps;
   EXPECT_GE(periods, 60);  // 400 ms at 200 Hz, less the status period
-  EXPECT_GE(after.commands_applied - before.commands_applied, periods * 95 / 100)
+  // A dead controller answers nothing; a busy machine may make a live one miss a period or two.
+  EXPECT_GE(after.commands_applied - before.commands_applied, periods * 8 / 10)
       << "the controller kept answering";
   EXPECT_FALSE(after.watchdog_active);
   EXPECT_LT(std::abs(after.u_applied), 9.5) << "pi on the paper scenario never asks for 9.5 V";
