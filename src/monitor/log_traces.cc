@@ -5,6 +5,7 @@
 #include "core/errors.h"
 #include "monitor/event_log_reader.h"
 #include "monitor/message_fields.h"
+#include "transport/decode_exactly.h"
 #include "transport/messages.h"
 
 namespace nhms {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string_view>
 
+#include "transport/decode_exactly.h"
 #include "transport/messages.h"
 
 namespace nhms {

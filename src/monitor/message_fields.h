@@ -3,7 +3,6 @@
 // told by the fingerprint (messages.h), the bytes must decode exactly (no short or trailing bytes).
 
 #include <cstdint>
-#include <exception>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,17 +13,6 @@ struct MessageField {
   std::string name;   // as in lcm_types/*.lcm; array elements as "theta_hat[0]"
   std::string value;  // integers exactly, doubles with 6 significant digits, strings quoted
 };
-
-// Decodes `message` from exactly `size` bytes: false on another type's fingerprint, short bytes,
-// trailing bytes, or a corrupt string length (lcm-gen's decode throws on that one).
-template <class Msg>
-bool DecodeExactly(Msg& message, const std::uint8_t* data, int size) {
-  try {
-    return message.decode(data, 0, size) == size;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
 
 // Nothing when the bytes carry none of the nhms types or do not decode as the one they name.
 std::optional<std::vector<MessageField>> DecodeMessageFields(const std::uint8_t* data, int size);

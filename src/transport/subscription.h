@@ -5,12 +5,12 @@
 // counted and otherwise ignored: they never replace the latest message.
 
 #include <cstdint>
-#include <exception>
 #include <functional>
 #include <optional>
 #include <string>
 #include <utility>
 
+#include "transport/decode_exactly.h"
 #include "transport/lcm_transport.h"
 #include "transport/subscription_base.h"
 
@@ -48,7 +48,7 @@ class Subscription final : public internal::SubscriptionBase {
   void OnReceive(const std::string&, const std::uint8_t* data, int size,
                  std::int64_t receive_utime) override {
     Msg message{};
-    if (!Decodes(message, data, size)) {
+    if (!DecodeExactly(message, data, size)) {
       ++undecodable_count_;
       return;
     }
@@ -57,16 +57,6 @@ class Subscription final : public internal::SubscriptionBase {
     has_new_ = true;
     ++received_count_;
     if (on_message_) on_message_(latest_);
-  }
-
-  // lcm-gen's decode returns < 0 on a wrong fingerprint or short buffer, and throws
-  // std::length_error on a corrupt string length. Trailing bytes also mean "not a Msg".
-  static bool Decodes(Msg& message, const std::uint8_t* data, int size) {
-    try {
-      return message.decode(data, 0, size) == size;
-    } catch (const std::exception&) {
-      return false;
-    }
   }
 
   std::string channel_;
