@@ -10,6 +10,7 @@ function(nhms_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(plant)
 add_subdirectory(control)
 add_subdirectory(transport)

@@ -4,12 +4,11 @@ nhms_add_test(trace_assembler_test SOURCES trace_assembler_test.cc LIBS nhms_exp
 nhms_add_test(nodes_test SOURCES nodes_test.cc LIBS nhms_nodes nhms_experiment)
 
 # The real programs over udpm (ports 7620-7659, one per test), run from NHMS_BIN_DIR.
-add_library(nhms_program_test_support STATIC program_test_support.cc)
-target_link_libraries(nhms_program_test_support PUBLIC nhms_experiment GTest::gtest)
-target_compile_definitions(nhms_program_test_support PRIVATE NHMS_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 set(NHMS_PROGRAMS nhms-sim nhms-ctrl nhms-setpoint nhms-run)
 
-nhms_add_test(lcm_programs_test SOURCES lcm_programs_test.cc LIBS nhms_program_test_support)
+nhms_add_test(lcm_programs_test SOURCES lcm_programs_test.cc process_table.cc
+  LIBS nhms_experiment nhms_test_support)
 add_dependencies(lcm_programs_test ${NHMS_PROGRAMS})
-nhms_add_test(lcm_realtime_test SOURCES lcm_realtime_test.cc LIBS nhms_program_test_support)
+nhms_add_test(lcm_realtime_test SOURCES lcm_realtime_test.cc
+  LIBS nhms_experiment nhms_test_support)
 add_dependencies(lcm_realtime_test ${NHMS_PROGRAMS})

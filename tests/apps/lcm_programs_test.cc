@@ -15,7 +15,9 @@
 #include <thread>
 #include <vector>
 
-#include "program_test_support.h"
+#include "process_table.h"
+#include "support/background_program.h"
+#include "support/loopback_route.h"
 #include "transport/channel_names.h"
 #include "transport/lcm_transport.h"
 #include "transport/messages.h"
@@ -38,6 +40,13 @@ class LcmProgramsTest : public ::testing::Test {
   void SetUp() override { ASSERT_TRUE(test::MulticastRoutedThroughLoopback()); }
 };
 
+// The lines of a text, the last one without its newline counted too.
+int CountLines(const std::string& text) {
+  int lines = 0;
+  for (char c : text) lines += c == '\n';
+  return lines + (!text.empty() && text.back() != '\n');
+}
+
 std::string Describe(const ProgramResult& r) {
   return r.status.Describe() + ", stderr: " + r.err;
 }
@@ -46,7 +55,7 @@ nlohmann::json RunJson(const std::vector<std::string>& args,
                        const std::vector<std::string>& env = {}) {
   const ProgramResult r = RunToEnd(BinPath("nhms-run"), args, env);
   EXPECT_TRUE(r.status.ok()) << Describe(r);
-  EXPECT_EQ(test::CountLines(r.out), 1) << "--json prints the summary, nothing else: " << r.out;
+  EXPECT_EQ(CountLines(r.out), 1) << "--json prints the summary, nothing else: " << r.out;
   return nlohmann::json::parse(r.out, nullptr, /*allow_exceptions=*/false);
 }
 
@@ -385,7 +394,7 @@ TEST_P(BadInputTest, ExitsTwoWithOneLine) {
   const ProgramResult r = RunToEnd(BinPath(bad.program), bad.args, {}, 20s);
   EXPECT_EQ(r.status.code, 2) << Describe(r);
   EXPECT_FALSE(r.status.signaled);
-  EXPECT_EQ(test::CountLines(r.err), 1) << r.err;
+  EXPECT_EQ(CountLines(r.err), 1) << r.err;
   EXPECT_EQ(r.err.rfind(bad.program + ": ", 0), 0u) << r.err;
   EXPECT_NE(r.err.find(bad.says), std::string::npos) << r.err;
 }

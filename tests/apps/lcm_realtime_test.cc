@@ -13,7 +13,8 @@
 #include <thread>
 #include <vector>
 
-#include "program_test_support.h"
+#include "support/background_program.h"
+#include "support/loopback_route.h"
 #include "transport/channel_names.h"
 #include "transport/lcm_transport.h"
 #include "transport/messages.h"

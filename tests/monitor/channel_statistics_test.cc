@@ -8,17 +8,13 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "support/encode.h"
 #include "transport/messages.h"
 
 namespace nhms {
 namespace {
 
-template <class Msg>
-std::vector<std::uint8_t> Encode(const Msg& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  return bytes;
-}
+using test::Encode;
 
 constexpr std::int64_t kStart = 1'700'000'000'000'000;  // us, a wall-clock time
 

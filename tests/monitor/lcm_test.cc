@@ -3,7 +3,7 @@
 // lcm-logplayer replays nhms-run's log into lcm-logger without loss; nhms-spy reports the rates a
 // realtime nhms-sim and nhms-ctrl really publish.
 #include <gtest/gtest.h>
-#include <unistd.h>
+#include <signal.h>
 
 #include <nlohmann/json.hpp>
 
@@ -14,8 +14,10 @@
 #include <thread>
 #include <vector>
 
-#include "child_process.h"
 #include "spy_output.h"
+#include "support/background_program.h"
+#include "support/loopback_route.h"
+#include "support/temp_dir.h"
 #include "transport/channel_names.h"
 #include "transport/lcm_transport.h"
 #include "transport/messages.h"
@@ -26,32 +28,18 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-using testing::ChildProcess;
-using testing::ProgramResult;
-using testing::RunProgram;
-
-constexpr char kGroup[] = "239.255.76.67";
-const std::string kBin = NHMS_BIN_DIR;
-
-std::string Url(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
+using test::BackgroundProgram;
+using test::BinPath;
+using test::ProgramResult;
+using test::RunToEnd;
+using test::UdpmUrl;
 
 class LcmMonitorTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const std::string route = testing::IpRouteGet(kGroup);
-    ASSERT_NE((" " + route).find(" dev lo "), std::string::npos)
-        << "multicast must be routed through loopback before any udpm test runs; `ip route get "
-        << kGroup << "` says: " << route
-        << "fix: sudo ip link set lo multicast on && sudo ip route replace 224.0.0.0/4 dev lo";
-    dir_ = fs::temp_directory_path() /
-           ("nhms_lcm_monitor_test_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  void SetUp() override { ASSERT_TRUE(test::MulticastRoutedThroughLoopback()); }
+  std::string Path(const std::string& name) const { return dir_.Path(name); }
 
-  fs::path dir_;
+  test::TempDir dir_;
 };
 
 // The stock lcm-logger as a child on `url`, recording every channel into `path`.
@@ -59,14 +47,14 @@ class StockLogger {
  public:
   StockLogger(const std::string& url, const std::string& path)
       : path_(path),
-        logger_({"lcm-logger", "-q", "-f", "--flush-interval=10", "--lcm-url", url, path}),
+        logger_("lcm-logger", {"-q", "-f", "--flush-interval=10", "--lcm-url", url, path}),
         probe_(url) {
     probe_.SetDropFilter({});
   }
   // Until the logger has written a probe message: it is subscribed. False after `timeout`.
   bool WaitUntilRecording(std::chrono::milliseconds timeout) {
     const auto deadline = Clock::now() + timeout;
-    while (Clock::now() < deadline && logger_.Running()) {
+    while (Clock::now() < deadline && !logger_.Exited()) {
       probe_.Publish("NHMS_TEST_PROBE", setpoint_t{});
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       std::error_code error;
@@ -74,16 +62,17 @@ class StockLogger {
     }
     return false;
   }
-  // SIGTERM: lcm-logger writes what it has and exits with 0.
-  int Stop() {
+  // SIGTERM: lcm-logger writes what it has and exits with 0 (SIGKILL after 2 s).
+  ProgramResult Stop() {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last messages in flight
-    return logger_.Stop();
+    logger_.Signal(SIGTERM);
+    return logger_.Wait(std::chrono::seconds(2));
   }
   std::string Stderr() const { return logger_.Stderr(); }
 
  private:
   std::string path_;
-  ChildProcess logger_;
+  BackgroundProgram logger_;
   LcmTransport probe_;
 };
 
@@ -100,45 +89,48 @@ void ExpectSameFigures(const nlohmann::json& run, const nlohmann::json& report) 
 }
 
 TEST_F(LcmMonitorTest, ALockstepRunRecordedByTheStockLoggerGivesTheRunsOwnFigures) {
-  const std::string url = Url(7662);
+  const std::string url = UdpmUrl(7662);
   StockLogger logger(url, Path("stock.lcm"));
   ASSERT_TRUE(logger.WaitUntilRecording(std::chrono::seconds(5))) << logger.Stderr();
   // lcm-logger 1.3.1 keeps LCM's default queue of 30 messages, a few ms of a lockstep run: a
   // logger that waits longer for the CPU loses messages. The run yields the CPU to it.
   const ProgramResult run =
-      RunProgram({"nice", "-n", "10", kBin + "/nhms-run", "--transport", "lcm", "--lcm-url", url,
-                  "--controller", "casc-lugre", "--json", "--log", Path("own.lcm")});
-  ASSERT_EQ(logger.Stop(), 0) << logger.Stderr();
-  ASSERT_EQ(run.exit_code, 0) << run.err;
+      RunToEnd("nice", {"-n", "10", BinPath("nhms-run"), "--transport", "lcm", "--lcm-url", url,
+                        "--controller", "casc-lugre", "--json", "--log", Path("own.lcm")});
+  const ProgramResult logged = logger.Stop();
+  ASSERT_EQ(logged.exit_code(), 0) << logged.err;
+  ASSERT_EQ(run.exit_code(), 0) << run.err;
   const nlohmann::json figures = nlohmann::json::parse(run.out);
   ASSERT_EQ(figures["runs"][0]["transport"], "lcm");
   ASSERT_EQ(figures["runs"][0]["sim_time_s"], 12.0);
 
   for (const char* log : {"stock.lcm", "own.lcm"}) {
     SCOPED_TRACE(log);
-    const ProgramResult report = RunProgram({kBin + "/nhms-report", Path(log), "--json"});
-    ASSERT_EQ(report.exit_code, 0) << report.err;
+    const ProgramResult report = RunToEnd(BinPath("nhms-report"), {Path(log), "--json"});
+    ASSERT_EQ(report.exit_code(), 0) << report.err;
     EXPECT_EQ(report.err, "") << "the log misses messages";
     ExpectSameFigures(figures, nlohmann::json::parse(report.out));
   }
 }
 
 TEST_F(LcmMonitorTest, TheStockLogplayerReplaysNhmsRunsLogIntoTheStockLoggerWithoutLoss) {
-  const ProgramResult run = RunProgram({kBin + "/nhms-run", "--controller", "casc", "--duration",
-                                        "1", "--json", "--log", Path("inproc.lcm")});
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  const std::string url = Url(7663);
+  const ProgramResult run = RunToEnd(
+      BinPath("nhms-run"), {"--controller", "casc", "--duration", "1", "--json", "--log",
+                            Path("inproc.lcm")});
+  ASSERT_EQ(run.exit_code(), 0) << run.err;
+  const std::string url = UdpmUrl(7663);
   StockLogger logger(url, Path("replayed.lcm"));
   ASSERT_TRUE(logger.WaitUntilRecording(std::chrono::seconds(5))) << logger.Stderr();
   // The log's clock is simulation time: 1 s of it, replayed at twice the speed.
   const ProgramResult play =
-      RunProgram({"lcm-logplayer", "-s", "2", "--lcm-url", url, Path("inproc.lcm")});
-  ASSERT_EQ(logger.Stop(), 0) << logger.Stderr();
-  ASSERT_EQ(play.exit_code, 0) << play.err;
+      RunToEnd("lcm-logplayer", {"-s", "2", "--lcm-url", url, Path("inproc.lcm")});
+  const ProgramResult logged = logger.Stop();
+  ASSERT_EQ(logged.exit_code(), 0) << logged.err;
+  ASSERT_EQ(play.exit_code(), 0) << play.err;
 
-  const ProgramResult original = RunProgram({kBin + "/nhms-report", Path("inproc.lcm")});
-  const ProgramResult replayed = RunProgram({kBin + "/nhms-report", Path("replayed.lcm")});
-  ASSERT_EQ(replayed.exit_code, 0) << replayed.err;
+  const ProgramResult original = RunToEnd(BinPath("nhms-report"), {Path("inproc.lcm")});
+  const ProgramResult replayed = RunToEnd(BinPath("nhms-report"), {Path("replayed.lcm")});
+  ASSERT_EQ(replayed.exit_code(), 0) << replayed.err;
   // The same 200 periods of every channel, the probe messages aside.
   EXPECT_NE(original.out.find("1 run(s); 200 sensor and 200 controller-state messages (0 "
                               "repeats), 0 unpaired"),
@@ -148,7 +140,8 @@ TEST_F(LcmMonitorTest, TheStockLogplayerReplaysNhmsRunsLogIntoTheStockLoggerWith
                               "repeats), 0 unpaired"),
             std::string::npos)
       << replayed.out;
-  const ProgramResult figures = RunProgram({kBin + "/nhms-report", Path("replayed.lcm"), "--json"});
+  const ProgramResult figures =
+      RunToEnd(BinPath("nhms-report"), {Path("replayed.lcm"), "--json"});
   ExpectSameFigures(nlohmann::json::parse(run.out), nlohmann::json::parse(figures.out));
 }
 
@@ -160,7 +153,7 @@ struct SimRates {
 };
 
 TEST_F(LcmMonitorTest, TheSpyReportsTheRatesARealtimeRunPublishes) {
-  const std::string url = Url(7661);
+  const std::string url = UdpmUrl(7661);
   LcmTransport transport(url);
   transport.SetDropFilter({});
   const ChannelNames channels;
@@ -170,22 +163,24 @@ TEST_F(LcmMonitorTest, TheSpyReportsTheRatesARealtimeRunPublishes) {
     if (spying) statuses.emplace_back(status.latest_receive_utime(), s.sensors_sent);
   });
 
-  ChildProcess ctrl({kBin + "/nhms-ctrl", "--lcm-url", url, "--scenario", "setpoint"});
-  ChildProcess sim({kBin + "/nhms-sim", "--lcm-url", url, "--mode", "realtime", "--duration", "4"});
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--lcm-url", url, "--scenario", "setpoint"});
+  BackgroundProgram sim(BinPath("nhms-sim"),
+                        {"--lcm-url", url, "--mode", "realtime", "--duration", "4"});
   constexpr double kSetpointHz = 10;  // published by this test
   const auto start = Clock::now();
-  std::unique_ptr<ChildProcess> spy;
+  std::unique_ptr<BackgroundProgram> spy;
   long k = 0;
-  for (auto next = start; sim.Running() && Clock::now() - start < std::chrono::seconds(8);
+  for (auto next = start; !sim.Exited() && Clock::now() - start < std::chrono::seconds(8);
        next += std::chrono::milliseconds(100), ++k) {
     setpoint_t setpoint{};
     setpoint.position = (k / 10) % 2 == 0 ? 0.0 : 0.01;  // m, a square wave of 2 s
     transport.Publish(channels.setpoint, setpoint);
     if (!spy && Clock::now() - start > std::chrono::milliseconds(800)) {
-      spy = std::make_unique<ChildProcess>(std::vector<std::string>{
-          kBin + "/nhms-spy", "--lcm-url", url, "--duration", "2", "--channel", "NHMS_SENSOR"});
+      const std::vector<std::string> args = {"--lcm-url", url, "--duration", "2", "--channel",
+                                             "NHMS_SENSOR"};
+      spy = std::make_unique<BackgroundProgram>(BinPath("nhms-spy"), args);
     }
-    spying = spy && spy->Running();
+    spying = spy && !spy->Exited();
     const auto period_end = next + std::chrono::milliseconds(100);
     while (Clock::now() < period_end) {
       transport.HandleFor(std::chrono::ceil<std::chrono::milliseconds>(period_end - Clock::now()));
@@ -193,9 +188,12 @@ TEST_F(LcmMonitorTest, TheSpyReportsTheRatesARealtimeRunPublishes) {
   }
   const double loop_s = std::chrono::duration<double>(Clock::now() - start).count();
   ASSERT_TRUE(spy);
-  ASSERT_EQ(spy->Wait(std::chrono::seconds(5)), 0) << spy->Stderr();
-  EXPECT_EQ(sim.Wait(std::chrono::seconds(5)), 0) << sim.Stderr();
-  EXPECT_EQ(ctrl.Wait(std::chrono::seconds(5)), 0) << ctrl.Stderr();
+  const ProgramResult spied = spy->Wait(std::chrono::seconds(5));
+  ASSERT_EQ(spied.exit_code(), 0) << spied.err;
+  const ProgramResult simulated = sim.Wait(std::chrono::seconds(5));
+  EXPECT_EQ(simulated.exit_code(), 0) << simulated.err;
+  const ProgramResult controlled = ctrl.Wait(std::chrono::seconds(5));
+  EXPECT_EQ(controlled.exit_code(), 0) << controlled.err;
 
   ASSERT_GE(statuses.size(), 20u) << "the sim's status while the spy ran";
   const double span_s = (statuses.back().first - statuses.front().first) * 1e-6;
@@ -206,7 +204,7 @@ TEST_F(LcmMonitorTest, TheSpyReportsTheRatesARealtimeRunPublishes) {
   EXPECT_NEAR(sim_rates.sensor_hz, 200, 10);
   EXPECT_NEAR(sim_rates.status_hz, 20, 1);
 
-  const std::string out = spy->Stdout();
+  const std::string& out = spied.out;
   const auto rows = testing::ParseSpyTable(out);
   const std::map<std::string, double> expected = {
       {channels.sensor, sim_rates.sensor_hz},       {channels.plant_state, sim_rates.sensor_hz},

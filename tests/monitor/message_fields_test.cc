@@ -7,17 +7,13 @@
 #include <vector>
 
 #include "monitor/spy_table.h"
+#include "support/encode.h"
 #include "transport/messages.h"
 
 namespace nhms {
 namespace {
 
-template <class Msg>
-std::vector<std::uint8_t> Encode(const Msg& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  return bytes;
-}
+using test::Encode;
 
 std::map<std::string, std::string> AsMap(const std::vector<MessageField>& fields) {
   std::map<std::string, std::string> out;

@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "child_process.h"
+#include "support/background_program.h"
 
 namespace nhms {
 namespace {
@@ -115,9 +115,9 @@ TEST(ProgressLineTest, NhmsRunShowsEachControllerOnATerminalButNotWithJson) {
   EXPECT_EQ(json.find('\033'), std::string::npos) << json;
   EXPECT_EQ(json.rfind("{\"scenario\":\"paper\"", 0), 0u) << json;
 
-  const testing::ProgramResult piped =
-      testing::RunProgram({kBin + "/nhms-run", "--controller", "pi", "--duration", "2"});
-  EXPECT_EQ(piped.exit_code, 0);
+  const test::ProgramResult piped =
+      test::RunToEnd(kBin + "/nhms-run", {"--controller", "pi", "--duration", "2"});
+  EXPECT_EQ(piped.exit_code(), 0);
   EXPECT_EQ(piped.err, "") << "no progress into a file";
 }
 

@@ -13,20 +13,20 @@
 #include <string>
 #include <vector>
 
-#include "child_process.h"
 #include "control/controller.h"
 #include "experiment/event_log_writer.h"
+#include "support/background_program.h"
+#include "support/read_file.h"
 #include "transport/messages.h"
 
 namespace nhms {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::ProgramResult;
-using testing::ReadFile;
-using testing::RunProgram;
-
-const std::string kBin = NHMS_BIN_DIR;
+using test::BinPath;
+using test::ProgramResult;
+using test::ReadFile;
+using test::RunToEnd;
 
 // Every figure of a run but where it ran and how long that took.
 void ExpectSameFigures(const nlohmann::json& run, const nlohmann::json& report) {
@@ -65,21 +65,20 @@ class ReportTest : public ::testing::Test {
   // process, by the tests that need it.
   static const ProgramResult& PaperRun() {
     static const ProgramResult run =
-        RunProgram({kBin + "/nhms-run", "--controller", "casc-lugre", "--controller", "pi",
-                    "--json", "--log", Path("run.lcm"), "--csv", Path("run.csv"), "--plot",
-                    Path("run_figures")});
+        RunToEnd(BinPath("nhms-run"), {"--controller", "casc-lugre", "--controller", "pi",
+                                       "--json", "--log", Path("run.lcm"), "--csv",
+                                       Path("run.csv"), "--plot", Path("run_figures")});
     return run;
   }
 
   static std::string Path(const std::string& name) { return (dir_ / name).string(); }
-  static ProgramResult Report(std::vector<std::string> args) {
-    args.insert(args.begin(), kBin + "/nhms-report");
-    return RunProgram(args);
+  static ProgramResult Report(const std::vector<std::string>& args) {
+    return RunToEnd(BinPath("nhms-report"), args);
   }
   // exit 2, nothing on stdout, one line on stderr that begins with the program and the file.
   static void ExpectRefused(const ProgramResult& r, const std::string& path,
                             const std::string& says) {
-    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.exit_code(), 2) << r.err;
     EXPECT_EQ(r.out, "");
     EXPECT_EQ(r.err.rfind("nhms-report: " + path + ": ", 0), 0u) << r.err;
     EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
@@ -93,10 +92,10 @@ fs::path ReportTest::dir_;
 
 TEST_F(ReportTest, TheLogOfAnInProcessRunGivesItsFiguresBitForBit) {
   const ProgramResult& paper = PaperRun();
-  ASSERT_EQ(paper.exit_code, 0) << paper.err;
+  ASSERT_EQ(paper.exit_code(), 0) << paper.err;
   const ProgramResult report = Report({Path("run.lcm"), "--json", "--csv", Path("report.csv"),
                                        "--plot", Path("report_figures")});
-  ASSERT_EQ(report.exit_code, 0) << report.err;
+  ASSERT_EQ(report.exit_code(), 0) << report.err;
   const nlohmann::json run = nlohmann::json::parse(paper.out);
   ExpectSameFigures(run, nlohmann::json::parse(report.out));
   ASSERT_EQ(run["runs"].size(), 2u);
@@ -121,12 +120,12 @@ TEST_F(ReportTest, TheLogOfAnInProcessRunGivesItsFiguresBitForBit) {
 }
 
 TEST_F(ReportTest, TheTableNamesTheLogItsRunsAndTheirWindows) {
-  const ProgramResult run = RunProgram({kBin + "/nhms-run", "--controller", "casc-lugre",
-                                        "--controller", "pi", "--duration", "2", "--log",
-                                        Path("short.lcm")});
-  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const ProgramResult run =
+      RunToEnd(BinPath("nhms-run"), {"--controller", "casc-lugre", "--controller", "pi",
+                                     "--duration", "2", "--log", Path("short.lcm")});
+  ASSERT_EQ(run.exit_code(), 0) << run.err;
   const ProgramResult report = Report({Path("short.lcm")});
-  ASSERT_EQ(report.exit_code, 0) << report.err;
+  ASSERT_EQ(report.exit_code(), 0) << report.err;
   EXPECT_NE(report.out.find("2 run(s); 800 sensor and 800 controller-state messages (0 "
                             "repeats), 0 unpaired"),
             std::string::npos)
@@ -140,12 +139,12 @@ TEST_F(ReportTest, TheTableNamesTheLogItsRunsAndTheirWindows) {
 }
 
 TEST_F(ReportTest, AnIdealInnerLoopRunIsToldByTheSimStatusInTheLog) {
-  const ProgramResult run = RunProgram({kBin + "/nhms-run", "--ideal-inner-loop", "--controller",
-                                        "casc", "--duration", "2", "--json", "--log",
-                                        Path("ideal.lcm")});
-  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const ProgramResult run =
+      RunToEnd(BinPath("nhms-run"), {"--ideal-inner-loop", "--controller", "casc", "--duration",
+                                     "2", "--json", "--log", Path("ideal.lcm")});
+  ASSERT_EQ(run.exit_code(), 0) << run.err;
   const ProgramResult report = Report({Path("ideal.lcm"), "--json"});
-  ASSERT_EQ(report.exit_code, 0) << report.err;
+  ASSERT_EQ(report.exit_code(), 0) << report.err;
   const nlohmann::json figures = nlohmann::json::parse(report.out);
   EXPECT_EQ(figures["runs"][0]["ideal_inner_loop"], true);
   ExpectSameFigures(nlohmann::json::parse(run.out), figures);
@@ -165,7 +164,7 @@ TEST_F(ReportTest, ARunWithLostPeriodsIsReportedWithAWarning) {
     }
   }
   const ProgramResult report = Report({Path("lossy.lcm"), "--json"});
-  EXPECT_EQ(report.exit_code, 0) << report.err;
+  EXPECT_EQ(report.exit_code(), 0) << report.err;
   EXPECT_EQ(report.err, "nhms-report: warning: " + Path("lossy.lcm") +
                             ": run 1 (casc) misses 1 of its 400 periods: the recorder lost "
                             "messages; its figures are over the periods it has\n");
@@ -214,7 +213,7 @@ TEST_F(ReportTest, ALogWithoutNhmsRunsExitsWith2SayingSo) {
   ExpectRefused(Report({Path("nhms.lcm"), "--channel-prefix", "RIG2_"}), Path("nhms.lcm"),
                 "0 messages on RIG2_SENSOR");
   const ProgramResult nhms = Report({Path("nhms.lcm"), "--json"});
-  EXPECT_EQ(nhms.exit_code, 0) << "the same log has a run on NHMS_: " << nhms.err;
+  EXPECT_EQ(nhms.exit_code(), 0) << "the same log has a run on NHMS_: " << nhms.err;
 }
 
 }  // namespace

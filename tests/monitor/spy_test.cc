@@ -12,8 +12,10 @@
 #include <thread>
 #include <vector>
 
-#include "child_process.h"
 #include "spy_output.h"
+#include "support/background_program.h"
+#include "support/loopback_route.h"
+#include "support/one_line_error.h"
 #include "transport/channel_names.h"
 #include "transport/lcm_transport.h"
 #include "transport/messages.h"
@@ -21,23 +23,17 @@
 namespace nhms {
 namespace {
 
-using testing::ChildProcess;
+using test::BackgroundProgram;
+using test::BinPath;
+using test::ProgramResult;
 using testing::ParseSpyTable;
 using testing::SpyRow;
 
-constexpr char kGroup[] = "239.255.76.67";
 constexpr char kUrl[] = "udpm://239.255.76.67:7660?ttl=0";  // this test's own port
-const std::string kBin = NHMS_BIN_DIR;
 
 class SpyTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const std::string route = testing::IpRouteGet(kGroup);
-    ASSERT_NE((" " + route).find(" dev lo "), std::string::npos)
-        << "multicast must be routed through loopback before any udpm test runs; `ip route get "
-        << kGroup << "` says: " << route
-        << "fix: sudo ip link set lo multicast on && sudo ip route replace 224.0.0.0/4 dev lo";
-  }
+  void SetUp() override { ASSERT_TRUE(test::MulticastRoutedThroughLoopback()); }
 };
 
 // Publishes the six channels at their own rates, paced on absolute deadlines, until stopped.
@@ -67,15 +63,15 @@ void PublishSixChannels(const std::atomic<bool>& stop, std::atomic<long>& sensor
 TEST_F(SpyTest, TheSnapshotListsEveryChannelWithItsRateTypeAndBadMessages) {
   std::atomic<bool> stop{false};
   std::atomic<long> sensors_sent{0};
-  ChildProcess spy({kBin + "/nhms-spy", "--lcm-url", kUrl, "--duration", "2.5", "--channel",
-                    "NHMS_COMMAND"});
+  BackgroundProgram spy(BinPath("nhms-spy"),
+                        {"--lcm-url", kUrl, "--duration", "2.5", "--channel", "NHMS_COMMAND"});
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the spy subscribes
   std::thread publisher(PublishSixChannels, std::cref(stop), std::ref(sensors_sent));
-  const int exit_code = spy.Wait(std::chrono::seconds(10));
+  const ProgramResult spied = spy.Wait(std::chrono::seconds(10));
   stop = true;
   publisher.join();
-  ASSERT_EQ(exit_code, 0) << spy.Stderr();
-  const std::string out = spy.Stdout();
+  ASSERT_EQ(spied.exit_code(), 0) << spied.err;
+  const std::string& out = spied.out;
   const std::map<std::string, SpyRow> rows = ParseSpyTable(out);
 
   const std::map<std::string, std::pair<std::string, double>> expected = {
@@ -110,40 +106,38 @@ TEST_F(SpyTest, TheSnapshotListsEveryChannelWithItsRateTypeAndBadMessages) {
 TEST_F(SpyTest, APrefixKeepsToOneExperimentsChannels) {
   std::atomic<bool> stop{false};
   std::atomic<long> sent{0};
-  ChildProcess spy({kBin + "/nhms-spy", "--lcm-url", kUrl, "--duration", "1", "--channel-prefix",
-                    "RIG2_"});
+  BackgroundProgram spy(BinPath("nhms-spy"),
+                        {"--lcm-url", kUrl, "--duration", "1", "--channel-prefix", "RIG2_"});
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   std::thread publisher(PublishSixChannels, std::cref(stop), std::ref(sent));
-  const int exit_code = spy.Wait(std::chrono::seconds(10));
+  const ProgramResult spied = spy.Wait(std::chrono::seconds(10));
   stop = true;
   publisher.join();
-  ASSERT_EQ(exit_code, 0) << spy.Stderr();
-  EXPECT_TRUE(ParseSpyTable(spy.Stdout()).empty()) << spy.Stdout();
-  EXPECT_NE(spy.Stdout().find("(no messages yet)"), std::string::npos) << spy.Stdout();
+  ASSERT_EQ(spied.exit_code(), 0) << spied.err;
+  EXPECT_TRUE(ParseSpyTable(spied.out).empty()) << spied.out;
+  EXPECT_NE(spied.out.find("(no messages yet)"), std::string::npos) << spied.out;
 }
 
 TEST_F(SpyTest, CtrlCEndsTheListeningWithTheSnapshotSoFar) {
-  ChildProcess spy({kBin + "/nhms-spy", "--lcm-url", kUrl, "--duration", "30"});
+  BackgroundProgram spy(BinPath("nhms-spy"), {"--lcm-url", kUrl, "--duration", "30"});
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   const auto sent = std::chrono::steady_clock::now();
   spy.Signal(SIGINT);
-  EXPECT_EQ(spy.Wait(std::chrono::seconds(5)), 0) << spy.Stderr();
+  const ProgramResult spied = spy.Wait(std::chrono::seconds(5));
+  EXPECT_EQ(spied.exit_code(), 0) << spied.err;
   EXPECT_LT(std::chrono::steady_clock::now() - sent, std::chrono::seconds(1));
-  EXPECT_EQ(spy.Stderr(), "");
-  EXPECT_NE(spy.Stdout().find("nhms-spy  " + std::string(kUrl)), std::string::npos)
-      << spy.Stdout();
+  EXPECT_EQ(spied.err, "");
+  EXPECT_NE(spied.out.find("nhms-spy  " + std::string(kUrl)), std::string::npos) << spied.out;
 }
 
 TEST_F(SpyTest, BadFlagsExitWith2AndOneLine) {
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"--duration", "-1"}, {"--window", "0", "--duration", "1"},
         {"--channel-prefix", "NO SPACES"}, {"--lcm-url", "udpm://239.255.76.67:7660?ttl=1"}}) {
-    std::vector<std::string> argv = {kBin + "/nhms-spy"};
-    argv.insert(argv.end(), args.begin(), args.end());
-    const testing::ProgramResult r = testing::RunProgram(argv, std::chrono::seconds(10));
-    EXPECT_EQ(r.exit_code, 2) << args[0] << ": " << r.err;
-    EXPECT_EQ(r.err.rfind("nhms-spy: ", 0), 0u) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    SCOPED_TRACE(args[0]);
+    const ProgramResult r =
+        test::RunToEnd(BinPath("nhms-spy"), args, {}, std::chrono::seconds(10));
+    test::ExpectOneLineError(r, "nhms-spy", 2, {});
   }
 }
 

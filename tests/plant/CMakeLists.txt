@@ -6,6 +6,6 @@ nhms_add_test(plant_test
     numerics_test.cc
     plant_test_support.cc
     sim_input_test.cc
-  LIBS nhms_plant nhms_experiment)
+  LIBS nhms_plant nhms_experiment nhms_test_support)
 # sim_input_test runs the real program.
 add_dependencies(plant_test nhms-sim)

@@ -9,9 +9,15 @@
 #include "plant/hydraulic_actuator.h"
 #include "plant/plant.h"
 #include "plant_test_support.h"
+#include "support/model_text.h"
+#include "support/temp_dir.h"
 
 namespace nhms::testing {
 namespace {
+
+using test::DefaultModelText;
+using test::Replace;
+using test::TempDir;
 
 constexpr double kPi = 3.14159265358979323846;
 

@@ -7,9 +7,16 @@
 
 #include "plant/plant.h"
 #include "plant_test_support.h"
+#include "support/model_text.h"
+#include "support/temp_dir.h"
 
 namespace nhms::testing {
 namespace {
+
+using test::DefaultModelText;
+using test::Replace;
+using test::TempDir;
+using test::WithNumeric;
 
 // G(v) written out from MODEL.md, independent of the plugin's code.
 double StribeckForce(const PlantParameters& p, double v) {

@@ -13,9 +13,16 @@
 #include "plant/callback_registry.h"
 #include "plant/plant.h"
 #include "plant_test_support.h"
+#include "support/model_text.h"
+#include "support/temp_dir.h"
 
 namespace nhms::testing {
 namespace {
+
+using test::DefaultModelText;
+using test::Replace;
+using test::TempDir;
+using test::WithNumeric;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kPeriod = 0.005;  // s, 200 Hz

@@ -7,31 +7,43 @@
 #include <string>
 
 #include "plant_test_support.h"
+#include "support/background_program.h"
+#include "support/model_text.h"
+#include "support/one_line_error.h"
+#include "support/read_file.h"
+#include "support/temp_dir.h"
 
 namespace nhms::testing {
 namespace {
 
-// Fails unless the run printed exactly one line on stderr, "nhms-sim: ...", containing each
-// fragment, and exited with `code`.
-void ExpectOneLineError(const ProgramRun& run, int code, const std::vector<std::string>& fragments) {
-  EXPECT_EQ(run.exit_code, code) << run.err;
-  EXPECT_EQ(run.err.rfind("nhms-sim: ", 0), 0u) << run.err;
-  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-  for (const std::string& fragment : fragments) {
-    EXPECT_NE(run.err.find(fragment), std::string::npos)
-        << "stderr lacks '" << fragment << "': " << run.err;
-  }
+using test::DefaultModelText;
+using test::ProgramResult;
+using test::ReadFile;
+using test::Replace;
+using test::ReplaceAll;
+using test::TempDir;
+using test::WithNumeric;
+
+// The real nhms-sim, run to its end.
+ProgramResult RunSim(const std::vector<std::string>& args) {
+  return test::RunToEnd(test::BinPath("nhms-sim"), args);
+}
+
+// nhms-sim's way of refusing bad input.
+void ExpectOneLineError(const ProgramResult& run, int code,
+                        const std::vector<std::string>& fragments) {
+  test::ExpectOneLineError(run, "nhms-sim", code, fragments);
 }
 
 class SimInput : public ::testing::Test {
  protected:
   // Runs an open-loop experiment of model text `model` on schedule text `csv`.
-  ProgramRun Sim(const std::string& model, const std::string& csv = "t,u\n0,1\n0.05,0\n") {
+  ProgramResult Sim(const std::string& model, const std::string& csv = "t,u\n0,1\n0.05,0\n") {
     model_path_ = dir_.Write("model.xml", model);
     csv_path_ = dir_.Write("in.csv", csv);
     return RunSim({"--model", model_path_, "--open-loop", csv_path_, "--output", dir_.Path("out.csv")});
   }
-  ProgramRun SimCsv(const std::string& csv) { return Sim(DefaultModelText(), csv); }
+  ProgramResult SimCsv(const std::string& csv) { return Sim(DefaultModelText(), csv); }
 
   TempDir dir_;
   std::string model_path_, csv_path_;
@@ -152,8 +164,8 @@ TEST_F(SimInput, BadFlags) {
                      {"no/such/dir/out.csv", "cannot write"});
   ExpectOneLineError(RunSim({"--open-loop", csv, "--output", out, "--mode", "lockstep"}), 2,
                      {"--mode"});
-  const ProgramRun help = RunSim({"--help"});
-  EXPECT_EQ(help.exit_code, 0);
+  const ProgramResult help = RunSim({"--help"});
+  EXPECT_EQ(help.exit_code(), 0);
   EXPECT_NE(help.out.find("--open-loop"), std::string::npos);
 }
 
@@ -161,7 +173,7 @@ TEST_F(SimInput, BadFlags) {
 // ~1.6e5 rad/s, far outside RK4's stability region at 0.1 ms) diverges: exit 3, one line with
 // the time and the last finite state.
 TEST_F(SimInput, DivergingStateStopsWithTimeAndState) {
-  const ProgramRun run =
+  const ProgramResult run =
       Sim(WithNumeric(DefaultModelText(), "bulk_modulus", "7e14"), "t,u\n0,2\n0.5,2\n");
   ExpectOneLineError(run, 3, {"t=", " s: ", "last finite state at t=", "y=", "v=", "z=", "x_v=",
                               "w_v=", "p_a=", "p_b="});
@@ -172,8 +184,8 @@ TEST_F(SimInput, DivergingStateStopsWithTimeAndState) {
 TEST_F(SimInput, OpenLoopOutputIsPerPeriodAndRepeatable) {
   const std::string csv = dir_.Write("in.csv", "t,u\n0,2\n0.25,-2\n0.5,0\n");
   const std::string first = dir_.Path("first.csv"), second = dir_.Path("second.csv");
-  ASSERT_EQ(RunSim({"--open-loop", csv, "--output", first}).exit_code, 0);
-  ASSERT_EQ(RunSim({"--open-loop", csv, "--output", second}).exit_code, 0);
+  ASSERT_EQ(RunSim({"--open-loop", csv, "--output", first}).exit_code(), 0);
+  ASSERT_EQ(RunSim({"--open-loop", csv, "--output", second}).exit_code(), 0);
   const std::string text = ReadFile(first);
   EXPECT_EQ(text, ReadFile(second));
   EXPECT_EQ(text.rfind("t,y,v,z,x_v,w_v,p_a,p_b,f_friction,f_hydraulic\n0,0,0,0,0,0,", 0), 0u);

@@ -6,8 +6,6 @@ nhms_add_test(robustness_test
     bad_input_test.cc
     divergence_test.cc
     live_traffic_test.cc
-    robustness_support.cc
     undecodable_message_test.cc
-    ../plant/plant_test_support.cc
-  LIBS nhms_plant nhms_control nhms_transport nhms_monitor nhms_program_test_support)
+  LIBS nhms_plant nhms_control nhms_transport nhms_monitor nhms_experiment nhms_test_support)
 add_dependencies(robustness_test nhms-sim nhms-ctrl nhms-run)

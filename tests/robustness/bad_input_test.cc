@@ -47,32 +47,40 @@
 
 #include "control/controller_config.h"
 #include "core/errors.h"
-#include "robustness_support.h"
+#include "support/background_program.h"
+#include "support/model_text.h"
+#include "support/one_line_error.h"
+#include "support/read_file.h"
+#include "support/temp_dir.h"
 
 namespace nhms::robustness {
 namespace {
 
-using nhms::testing::DefaultModelText;
-using nhms::testing::ReadFile;
-using nhms::testing::Replace;
-using nhms::testing::TempDir;
+using test::BinPath;
+using test::DefaultModelText;
+using test::ExpectOneLineError;
+using test::ProgramResult;
+using test::ReadFile;
+using test::Replace;
+using test::RunToEnd;
+using test::TempDir;
 
 const std::string kValidCsv = "t,u\n0,1\n0.05,-1.5\n";
 
 class BadInput : public ::testing::Test {
  protected:
   // nhms-sim's open-loop experiment on model text `model` and schedule text `csv`.
-  ProgramRun Sim(const std::string& model, const std::string& csv = kValidCsv) {
+  ProgramResult Sim(const std::string& model, const std::string& csv = kValidCsv) {
     model_path_ = dir_.Write("model.xml", model);
     csv_path_ = dir_.Write("in.csv", csv);
-    return RunProgram("nhms-sim", {"--model", model_path_, "--open-loop", csv_path_, "--output",
-                                   dir_.Path("out.csv")});
+    return RunToEnd(BinPath("nhms-sim"), {"--model", model_path_, "--open-loop", csv_path_,
+                                          "--output", dir_.Path("out.csv")});
   }
   // nhms-run of the pi controller for one period on controller config text `yaml`.
-  ProgramRun Run(const std::string& yaml) {
+  ProgramResult Run(const std::string& yaml) {
     config_path_ = dir_.Write("controllers.yaml", yaml);
-    return RunProgram("nhms-run", {"--config", config_path_, "--controller", "pi", "--duration",
-                                   "0.005", "--json"});
+    return RunToEnd(BinPath("nhms-run"), {"--config", config_path_, "--controller", "pi",
+                                          "--duration", "0.005", "--json"});
   }
 
   TempDir dir_;
@@ -108,9 +116,9 @@ TEST_F(BadInput, CsvCutAnywhere) {
   for (std::size_t length = 0; length < kValidCsv.size(); ++length) {
     const std::string cut = kValidCsv.substr(0, length);
     SCOPED_TRACE("first " + std::to_string(length) + " bytes: '" + cut + "'");
-    const ProgramRun run = Sim(DefaultModelText(), cut);
+    const ProgramResult run = Sim(DefaultModelText(), cut);
     if (complete.count(length)) {
-      EXPECT_EQ(run.exit_code, 0) << run.err;
+      EXPECT_EQ(run.exit_code(), 0) << run.err;
       EXPECT_EQ(run.err, "");
     } else {
       ExpectOneLineError(run, "nhms-sim", 2, {csv_path_});
@@ -122,7 +130,7 @@ TEST_F(BadInput, CsvCutAnywhere) {
 // fuzz/controller_config_fuzz.cc). The program and the library both keep it on one line.
 TEST_F(BadInput, MalformedYamlQuotingANewline) {
   const std::string text = std::string("aa: 2&xlomc:1\x0f\0\n", 16);
-  const ProgramRun run = Run(text);
+  const ProgramResult run = Run(text);
   ExpectOneLineError(run, "nhms-run", 2, {config_path_ + ":2:1: malformed YAML"});
   EXPECT_EQ(run.out, "");
   try {
@@ -155,8 +163,8 @@ TEST_F(BadInput, YamlCutAnywhere) {
     SCOPED_TRACE("cut at byte " + std::to_string(cut) + " after '" +
                  text.substr(text.rfind('\n', cut - 1) + 1, cut - text.rfind('\n', cut - 1) - 1) +
                  "'");
-    const ProgramRun run = Run(text.substr(0, cut));
-    if (run.exit_code == 0) {
+    const ProgramResult run = Run(text.substr(0, cut));
+    if (run.exit_code() == 0) {
       ++ran;
       continue;
     }

@@ -11,16 +11,24 @@
 #include <regex>
 #include <string>
 
-#include "../apps/program_test_support.h"
-#include "robustness_support.h"
+#include "support/background_program.h"
+#include "support/loopback_route.h"
+#include "support/model_text.h"
+#include "support/one_line_error.h"
+#include "support/read_file.h"
+#include "support/temp_dir.h"
 
 namespace nhms::robustness {
 namespace {
 
-using nhms::testing::DefaultModelText;
-using nhms::testing::ReadFile;
-using nhms::testing::TempDir;
-using nhms::testing::WithNumeric;
+using test::BinPath;
+using test::DefaultModelText;
+using test::ExpectOneLineError;
+using test::ProgramResult;
+using test::ReadFile;
+using test::RunToEnd;
+using test::TempDir;
+using test::WithNumeric;
 
 // The value after "NAME=" at or after `from` in `text`, parsed; NaN if absent.
 double ValueOf(const std::string& text, const std::string& name, std::size_t from = 0) {
@@ -48,7 +56,7 @@ void ExpectTimeAndLastFiniteState(const std::string& line, const std::string& pr
   }
 }
 
-void ExpectFaultWithLastFiniteState(const ProgramRun& run) {
+void ExpectFaultWithLastFiniteState(const ProgramResult& run) {
   ExpectOneLineError(run, "nhms-run", 3, {"last finite state at t="});
   EXPECT_EQ(run.out, "") << "a summary of a run that diverged";
   ExpectTimeAndLastFiniteState(run.err.substr(0, run.err.find('\n')), "nhms-run");
@@ -64,9 +72,10 @@ TEST(Divergence, HugeControllerGainStopsTheRunWithExit3) {
   config = std::regex_replace(config, std::regex(R"(\n    l2: 70 )"), "\n    l2: 7e5 ");
   ASSERT_NE(config.find("l1: 7e5"), std::string::npos);
   ASSERT_NE(config.find("l2: 7e5"), std::string::npos);
-  ExpectFaultWithLastFiniteState(RunProgram(
-      "nhms-run", {"--config", dir.Write("huge_gain.yaml", config), "--controller", "casc-lugre",
-                   "--ideal-inner-loop", "--json"}));
+  ExpectFaultWithLastFiniteState(
+      RunToEnd(BinPath("nhms-run"), {"--config", dir.Write("huge_gain.yaml", config),
+                                     "--controller", "casc-lugre", "--ideal-inner-loop",
+                                     "--json"}));
 }
 
 std::string StiffModel(const TempDir& dir) {
@@ -77,8 +86,8 @@ std::string StiffModel(const TempDir& dir) {
 // region at 0.1 ms: the plant itself diverges under the shipped controller.
 TEST(Divergence, StiffPlantStopsTheRunWithExit3) {
   const TempDir dir;
-  ExpectFaultWithLastFiniteState(RunProgram(
-      "nhms-run", {"--model", StiffModel(dir), "--controller", "casc-lugre", "--json"}));
+  ExpectFaultWithLastFiniteState(RunToEnd(
+      BinPath("nhms-run"), {"--model", StiffModel(dir), "--controller", "casc-lugre", "--json"}));
 }
 
 // The same plant behind LCM: nhms-sim stops with exit code 3 and its line, nhms-run names it
@@ -86,10 +95,11 @@ TEST(Divergence, StiffPlantStopsTheRunWithExit3) {
 TEST(Divergence, StiffPlantOverLcmStopsTheSimAndTheRunWithExit3) {
   ASSERT_TRUE(test::MulticastRoutedThroughLoopback());
   const TempDir dir;
-  const ProgramRun run =
-      RunProgram("nhms-run", {"--transport", "lcm", "--lcm-url", test::UdpmUrl(7681), "--model",
-                              StiffModel(dir), "--controller", "casc-lugre", "--json"});
-  EXPECT_EQ(run.exit_code, 3) << run.err;
+  const ProgramResult run =
+      RunToEnd(BinPath("nhms-run"), {"--transport", "lcm", "--lcm-url", test::UdpmUrl(7681),
+                                     "--model", StiffModel(dir), "--controller", "casc-lugre",
+                                     "--json"});
+  EXPECT_EQ(run.exit_code(), 3) << run.err;
   EXPECT_EQ(run.out, "") << "a summary of a run that diverged";
   // Two lines: the sim's, then the run's.
   ASSERT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 2) << run.err;

@@ -20,7 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "../apps/program_test_support.h"
+#include "support/background_program.h"
+#include "support/loopback_route.h"
 #include "transport/channel_names.h"
 #include "transport/lcm_transport.h"
 #include "transport/messages.h"

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "monitor/message_fields.h"
+#include "support/encode.h"
 #include "transport/lcm_transport.h"
 #include "transport/messages.h"
 #include "transport/subscription.h"
@@ -26,12 +27,7 @@ namespace {
 
 constexpr char kProbe[] = "robustness-probe";
 
-template <class Msg>
-std::vector<std::uint8_t> Encode(const Msg& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  bytes.resize(static_cast<std::size_t>(message.encode(bytes.data(), 0, static_cast<int>(bytes.size()))));
-  return bytes;
-}
+using test::Encode;
 
 // `bytes` with the int32 length field of the string kProbe set to `length` (big-endian).
 std::vector<std::uint8_t> WithStringLength(std::vector<std::uint8_t> bytes, std::int32_t length) {

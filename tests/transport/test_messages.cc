@@ -11,6 +11,7 @@
 
 #include "control/controller.h"
 #include "plant/plant.h"
+#include "support/encode.h"
 #include "transport/messages.h"
 
 namespace nhms {
@@ -29,13 +30,7 @@ std::uint64_t Bits(double x) {
 
 #define EXPECT_SAME_DOUBLE(a, b) EXPECT_EQ(Bits(a), Bits(b)) << #a " = " << (a) << ", " #b " = " << (b)
 
-template <class Msg>
-std::vector<std::uint8_t> Encode(const Msg& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  EXPECT_EQ(message.encode(bytes.data(), 0, static_cast<int>(bytes.size())),
-            static_cast<int>(bytes.size()));
-  return bytes;
-}
+using test::Encode;
 
 // Decodes what `message` encodes to, and checks the decoded message encodes to the same bytes:
 // then every field, arrays and strings included, made the trip.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "support/encode.h"
 #include "transport/lcm_transport.h"
 #include "transport/messages.h"
 #include "transport/raw_subscription.h"
@@ -26,12 +27,7 @@ sensor_t Sensor(std::int64_t seq) {
   return ToSensorMessage(sample, seq);
 }
 
-template <class Msg>
-std::vector<std::uint8_t> Encode(const Msg& message) {
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  message.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  return bytes;
-}
+using test::Encode;
 
 class MemqTest : public ::testing::Test {
  protected:

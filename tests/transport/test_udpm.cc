@@ -2,13 +2,11 @@
 // message makes the round trip between two LCM instances on this test's own port.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <chrono>
-#include <cstdio>
-#include <memory>
 #include <string>
 #include <thread>
 
+#include "support/loopback_route.h"
 #include "transport/lcm_transport.h"
 #include "transport/messages.h"
 #include "transport/multicast_route.h"
@@ -17,35 +15,19 @@
 namespace nhms {
 namespace {
 
-constexpr char kGroup[] = "239.255.76.67";
-constexpr char kUrl[] = "udpm://239.255.76.67:7611?ttl=0";  // this test's own port
-
-std::string IpRouteGet(const std::string& group) {
-  std::string output;
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(("ip route get " + group + " 2>&1").c_str(), "r"),
-                                             pclose);
-  if (!pipe) return output;
-  std::array<char, 256> line{};
-  while (fgets(line.data(), static_cast<int>(line.size()), pipe.get()) != nullptr) {
-    output += line.data();
-  }
-  return output;
-}
+const std::string kUrl = test::UdpmUrl(7611);  // this test's own port
 
 class UdpmTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    route_ = IpRouteGet(kGroup);
-    ASSERT_NE((" " + route_).find(" dev lo "), std::string::npos)
-        << "multicast must be routed through loopback before any udpm test runs; `ip route get "
-        << kGroup << "` says: " << route_
-        << "fix: sudo ip link set lo multicast on && sudo ip route replace 224.0.0.0/4 dev lo";
+    ASSERT_TRUE(test::MulticastRoutedThroughLoopback());
+    route_ = test::IpRouteGet();
   }
   std::string route_;
 };
 
 TEST_F(UdpmTest, NetlinkRouteAgreesWithIpRouteGet) {
-  const MulticastRoute route = QueryMulticastRoute(kGroup);
+  const MulticastRoute route = QueryMulticastRoute(test::kMulticastGroup);
   EXPECT_EQ(route.device, "lo");
   EXPECT_TRUE(route.multicast);
   EXPECT_NE(route_.find("dev " + route.device + " "), std::string::npos) << route_;
