@@ -60,6 +60,7 @@ std::vector<std::string> ExpandControllers(const std::vector<std::string>& reque
         throw nhms::InputError("--controller pi: has no pressure loop to make ideal "
                                "(--ideal-inner-loop runs casc-lugre and casc)");
       }
+      nhms::RequireControllerName(name);  // before any child process starts
       names.push_back(name);
       continue;
     }
@@ -120,21 +121,24 @@ int Run(const Options& options) {
   const std::vector<std::string> names =
       ExpandControllers(options.controllers, options.ideal_inner_loop);
   for (std::size_t i = 0; i < names.size(); ++i) {
-    const auto node = nhms::MakeControlNode(names[i], options.scenario, config);
-    nhms::ClosedLoopOptions loop;
-    loop.duration_s = duration;
-    loop.ideal_inner_loop = options.ideal_inner_loop;
-    loop.on_progress = [&](double fraction) {
+    const auto on_progress = [&](double fraction) {
       progress.Update(names[i], static_cast<int>(i + 1), static_cast<int>(names.size()), fraction);
     };
-    if (recorder) {
-      recorder->BeginRun(node->controller().name(), options.ideal_inner_loop);
-      loop.on_step = [&](const nhms::ClosedLoopStep& step) { recorder->Record(step); };
+    if (over_lcm) {
+      traces.push_back(RunOverLcm(names[i], options, config, duration, log.get(), on_progress));
+    } else {
+      const auto node = nhms::MakeControlNode(names[i], options.scenario, config);
+      nhms::ClosedLoopOptions loop;
+      loop.duration_s = duration;
+      loop.ideal_inner_loop = options.ideal_inner_loop;
+      loop.on_progress = on_progress;
+      if (recorder) {
+        recorder->BeginRun(names[i], options.ideal_inner_loop);
+        loop.on_step = [&](const nhms::ClosedLoopStep& step) { recorder->Record(step); };
+      }
+      traces.push_back(nhms::RunClosedLoop(*plant, *node, loop));
+      if (recorder) recorder->EndRun();
     }
-    traces.push_back(over_lcm ? RunOverLcm(names[i], options, config, duration, log.get(),
-                                           loop.on_progress)
-                              : nhms::RunClosedLoop(*plant, *node, loop));
-    if (recorder) recorder->EndRun();
     summaries.push_back(nhms::Summarize(traces.back(), plant->parameters().u_max));
   }
   progress.Clear();

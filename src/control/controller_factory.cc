@@ -1,5 +1,7 @@
 #include "control/controller_factory.h"
 
+#include <algorithm>
+
 #include "control/cascade_controller.h"
 #include "control/pi_position_controller.h"
 #include "core/errors.h"
@@ -11,8 +13,17 @@ const std::vector<std::string>& ControllerNames() {
   return kNames;
 }
 
+void RequireControllerName(const std::string& name) {
+  const std::vector<std::string>& names = ControllerNames();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  std::string valid;
+  for (const std::string& n : names) valid += (valid.empty() ? "" : ", ") + n;
+  throw InputError("unknown controller '" + name + "' (valid: " + valid + ")");
+}
+
 std::unique_ptr<Controller> MakeController(const std::string& name,
                                            const ControllerConfig& config) {
+  RequireControllerName(name);
   if (name == "casc-lugre" || name == "casc") {
     const auto friction = name == "casc-lugre" ? BacksteppingController::Friction::kLuGre
                                                : BacksteppingController::Friction::kViscousOnly;
@@ -21,10 +32,7 @@ std::unique_ptr<Controller> MakeController(const std::string& name,
         BacksteppingController(config.DesignModel(), config.backstepping, friction, config.period),
         PressurePid(config.pressure_pid, config.period));
   }
-  if (name == "pi") return std::make_unique<PiPositionController>(config.pi, config.period);
-  std::string valid;
-  for (const std::string& n : ControllerNames()) valid += (valid.empty() ? "" : ", ") + n;
-  throw InputError("unknown controller '" + name + "' (valid: " + valid + ")");
+  return std::make_unique<PiPositionController>(config.pi, config.period);
 }
 
 }  // namespace nhms

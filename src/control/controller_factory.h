@@ -14,6 +14,9 @@ namespace nhms {
 const std::vector<std::string>& ControllerNames();
 
 // Throws InputError naming `name` and the valid names if it is not one of them.
+void RequireControllerName(const std::string& name);
+
+// Throws as RequireControllerName does.
 std::unique_ptr<Controller> MakeController(const std::string& name, const ControllerConfig& config);
 
 }  // namespace nhms
