@@ -2,22 +2,19 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <regex>
 #include <string>
 
 #include "control/controller_factory.h"
 #include "core/errors.h"
+#include "support/read_file.h"
 
 namespace nhms {
 namespace {
 
 const std::string kShippedConfig = std::string(NHMS_SOURCE_DIR) + "/config/controllers.yaml";
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using test::ReadFile;
 
 // The shipped config with one line replaced (the first line that matches `pattern`).
 std::string Edited(const std::string& pattern, const std::string& replacement) {
