@@ -1,7 +1,7 @@
-# One executable per program of INTERFACES.md; all land in build/bin/.
+# One executable per program of INTERFACES.md; all land in build/bin/. Default files (models/,
+# config/, scripts/) are found through core/project_files.h.
 function(nhms_add_app name)
   add_executable(${name} ${ARGN})
-  target_compile_definitions(${name} PRIVATE NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
 
 nhms_add_app(nhms-sim nhms_sim.cc)

@@ -8,12 +8,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "core/errors.h"
 #include "core/program.h"
+#include "core/project_files.h"
 #include "experiment/open_loop_experiment.h"
 #include "experiment/voltage_schedule.h"
 #include "nodes/lockstep_sim.h"
@@ -28,7 +28,7 @@
 namespace {
 
 struct SimOptions {
-  std::string model;  // empty: DefaultModel()
+  std::string model;  // empty: models/nhms.xml (ProjectFile)
   std::string lcm_url = nhms::kDefaultLcmUrl;
   std::string channel_prefix = nhms::kDefaultChannelPrefix;
   std::string mode = "realtime";
@@ -49,13 +49,6 @@ void RequireNumber(const char* flag, double value, bool ok, const char* rule) {
     std::snprintf(text, sizeof text, "%s must be %s (got %g)", flag, rule, value);
     throw nhms::InputError(text);
   }
-}
-
-// models/nhms.xml below the working directory, else the source tree's.
-std::string DefaultModel() {
-  const std::string relative = "models/nhms.xml";
-  if (std::filesystem::exists(relative)) return relative;
-  return std::string(NHMS_SOURCE_DIR) + "/" + relative;
 }
 
 int RunOpenLoop(const SimOptions& options) {
@@ -149,7 +142,7 @@ int main(int argc, char** argv) {
                   ">= 0");
     RequireNumber("--watchdog-ms", options.watchdog_ms, options.watchdog_ms >= 1, ">= 1");
 
-    if (options.model.empty()) options.model = DefaultModel();
+    if (options.model.empty()) options.model = nhms::ProjectFile("models/nhms.xml");
     return options.open_loop_csv.empty() ? RunLcm(options) : RunOpenLoop(options);
   });
 }
