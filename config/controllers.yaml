@@ -18,6 +18,7 @@ nominal_plant:
   f_static: 200        # F_s, N
   v_stribeck: 0.001    # v_s, m/s
   u_max: 10            # V, valve input range; the inner loop and pi clamp to +-u_max
+  stroke: 0.05         # m, half the cylinder stroke (the joint range +-0.05 m)
 
 # The controller's model is nominal x factor (seed section 4: M* = 0.9 M, A* = 1.1 A, ...).
 model_error:
@@ -36,19 +37,24 @@ casc:
   backstepping:
     l1: 70                    # 1/s, seed section 4
     l2: 70                    # 1/s, seed section 4
-    gamma_theta: [50, 50]     # Gamma = diag(50, 50), seed section 4
-    gamma_beta0: 50           # gamma_0, seed section 4
-    gamma_beta1: 50           # gamma_1, seed section 4
-    # gamma, adaptation of rho = M/A (kg s^2/m^4). Not in the seed. Scanned 0 .. 1e7 with the
-    # PID below: MPA(0-9 s) of casc-lugre, real inner loop
-    #   gamma   0: 3.94e-4   1e3: 3.46e-4   1e4: 1.92e-4   3e4: diverges (rho_hat drifts to
-    #   6.7e6 and the outer loop outruns the inner one)
-    # and the friction-compensation ratio APA(casc-lugre)/APA(casc), 0-9 s:
-    #   gamma   0: 0.40      1e3: 0.44      1e4: 0.75
-    # 1e3 keeps a factor 30 to the real loop's stability limit (the ideal loop, Lyapunov-stable
-    # for every gamma > 0, runs to 3e6), moves rho_hat from 35460 to 38800 (true 43340) over
-    # the 12 s run, and leaves the friction terms to do the friction's work.
-    gamma_rho: 1.0e3
+  adaptation:
+    scales:                   # what "large" is for each regressor and for z2
+      position: 0.01          # m
+      velocity: 0.1           # m/s
+      acceleration: 10        # m/s^2
+      bristle: 0.03           # m
+    gains:                    # normalised, 1/s
+      theta: [3.5475e-5, 0.018842]
+      rho: 0.0282
+      beta0: 0.0705
+      beta1: 1.42
+    bounds:                   # [lower, upper] x the prior (the initial estimate)
+      theta_stiffness: [0.1, 5]
+      theta_damping: [0.1, 5]
+      rho: [0.5, 2]
+      beta0: [0.2, 3]
+      beta1: [0.2, 3]
+    end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop
   # Inner loop: u = k_v v + K_P e + K_I int e + K_D de/dt, e = p_Ld - p_L (Pa).
   # Method: grid search over K_P (2.5e-7 .. 6e-6), K_I (0 .. 1e-3), K_D (0 .. 2e-8) and the
   # derivative filter (0 .. 10 ms), then a robustness check of the chosen point: each gain x2

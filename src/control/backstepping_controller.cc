@@ -14,24 +14,34 @@ double ExactRelaxationStep(double x, double r, double f, double period) {
 
 }  // namespace
 
+BacksteppingEstimates BacksteppingEstimates::Prior(const LoadModel& m) {
+  BacksteppingEstimates e;
+  e.theta = {-m.stiffness / m.mass, -(m.damping + m.sigma1 + m.sigma2) / m.mass};
+  e.rho = m.mass / m.area;
+  e.beta0 = m.sigma0 / m.mass;
+  e.beta1 = m.sigma1 / m.mass;
+  return e;
+}
+
 BacksteppingController::BacksteppingController(const LoadModel& model,
-                                               const BacksteppingGains& gains, Friction friction,
+                                               const BacksteppingGains& gains,
+                                               const EstimateBounds& bounds, Friction friction,
                                                double period_s)
-    : model_(model), gains_(gains), friction_(friction), period_(period_s) {
+    : model_(model), gains_(gains), bounds_(bounds), friction_(friction), period_(period_s) {
   Reset();
 }
 
 void BacksteppingController::Reset() {
-  const LoadModel& m = model_;
-  theta_hat_ = {-m.stiffness / m.mass, -(m.damping + m.sigma1 + m.sigma2) / m.mass};
-  rho_hat_ = m.mass / m.area;
-  beta0_hat_ = m.sigma0 / m.mass;
-  beta1_hat_ = m.sigma1 / m.mass;
+  const BacksteppingEstimates prior = BacksteppingEstimates::Prior(model_);
+  theta_hat_ = prior.theta;
+  rho_hat_ = prior.rho;
+  beta0_hat_ = prior.beta0;
+  beta1_hat_ = prior.beta1;
   zf0_hat_ = zf1_hat_ = 0.0;
 }
 
 double BacksteppingController::Update(const SensorSample& sensor, const Reference& ref,
-                                      ControllerState* state) {
+                                      bool adapt, ControllerState* state) {
   const double x1 = sensor.y, x2 = sensor.v;
   const bool lugre = friction_ == Friction::kLuGre;
 
@@ -62,18 +72,21 @@ double BacksteppingController::Update(const SensorSample& sensor, const Referenc
     state->p_l_desired = p_l_desired;
   }
 
-  // Update laws (seed eqs. 15-20), all right-hand sides at t_k.
+  // Update laws (seed eqs. 15-20), all right-hand sides at t_k, each estimate projected.
   const double T = period_;
-  theta_hat_[0] += T * gains_.gamma_theta[0] * x1 * z2;
-  theta_hat_[1] += T * gains_.gamma_theta[1] * x2 * z2;
-  rho_hat_ += -T * gains_.gamma_rho * demand * z2;
+  adapt = adapt && std::fabs(x1) <= bounds_.adaptation_stroke;
+  if (adapt) {
+    theta_hat_[0] = bounds_.theta[0].Project(theta_hat_[0] + T * gains_.gamma_theta[0] * x1 * z2);
+    theta_hat_[1] = bounds_.theta[1].Project(theta_hat_[1] + T * gains_.gamma_theta[1] * x2 * z2);
+    rho_hat_ = bounds_.rho.Project(rho_hat_ - T * gains_.gamma_rho * demand * z2);
+  }
   if (lugre) {
-    const double beta0_rate = -gains_.gamma_beta0 * zf0_hat_ * z2;
-    const double beta1_rate = gains_.gamma_beta1 * zf1_hat_ * r_g * z2;
+    if (adapt) {
+      beta0_hat_ = bounds_.beta0.Project(beta0_hat_ - T * gains_.gamma_beta0 * zf0_hat_ * z2);
+      beta1_hat_ = bounds_.beta1.Project(beta1_hat_ + T * gains_.gamma_beta1 * zf1_hat_ * r_g * z2);
+    }
     zf0_hat_ = ExactRelaxationStep(zf0_hat_, r_g, x2 - z2, T);
     zf1_hat_ = ExactRelaxationStep(zf1_hat_, r_g, x2 + r_g * z2, T);
-    beta0_hat_ += T * beta0_rate;
-    beta1_hat_ += T * beta1_rate;
   }
   return p_l_desired;
 }

@@ -19,7 +19,8 @@ void CascadeController::Reset() {
 ControlOutput CascadeController::Update(const SensorSample& sensor, const Reference& reference) {
   state_.t = sensor.t;
   state_.reference = reference;
-  const double p_l_desired = outer_.Update(sensor, reference, &state_);
+  // The last command's saturation pauses the adaptation: the error it leaves is the valve's.
+  const double p_l_desired = outer_.Update(sensor, reference, !inner_.saturated(), &state_);
   state_.u = inner_.Update(p_l_desired, sensor.load_pressure(), sensor.v);
   return {state_.u, p_l_desired};
 }

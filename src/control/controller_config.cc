@@ -41,6 +41,8 @@ std::string LineOf(const YAML::Node& node) {
   return mark.line >= 0 ? " (line " + std::to_string(mark.line + 1) + ")" : "";
 }
 
+constexpr bool kInclusive = true, kExclusive = false;
+
 // Reads one YAML mapping whose keys must be exactly the ones asked for.
 class MapReader {
  public:
@@ -82,6 +84,16 @@ class MapReader {
     }
     return {CheckNumber(node[0], Path(key) + "[0]", lo, lo_inclusive, kInf),
             CheckNumber(node[1], Path(key) + "[1]", lo, lo_inclusive, kInf)};
+  }
+
+  // [lower, upper] factors of a prior, 0 < lower <= 1 <= upper.
+  std::array<double, 2> FactorBox(const std::string& key) {
+    const std::array<double, 2> f = Pair(key, 0, kExclusive);
+    if (!(f[0] <= 1.0 && 1.0 <= f[1])) {
+      Fail("key '" + Path(key) + "'", "must be [lower, upper] with lower <= 1 <= upper",
+           node_[key]);
+    }
+    return f;
   }
 
   [[noreturn]] void Fail(const std::string& what, const std::string& problem,
@@ -137,9 +149,7 @@ class MapReader {
   std::vector<std::string> asked_;
 };
 
-constexpr bool kInclusive = true, kExclusive = false;
-
-LoadModel ReadNominal(MapReader map, double* u_max) {
+LoadModel ReadNominal(MapReader map, double* u_max, double* stroke) {
   LoadModel m;
   m.mass = map.Number("mass", 0, kExclusive);
   m.area = map.Number("area", 0, kExclusive);
@@ -152,6 +162,7 @@ LoadModel ReadNominal(MapReader map, double* u_max) {
   m.f_static = map.Number("f_static", 0, kExclusive);
   m.v_stribeck = map.Number("v_stribeck", 0, kExclusive);
   *u_max = map.Number("u_max", 0, kExclusive);
+  *stroke = map.Number("stroke", 0, kExclusive);
   map.Finish();
   return m;
 }
@@ -169,16 +180,58 @@ ModelErrorFactors ReadFactors(MapReader map) {
   return f;
 }
 
-BacksteppingGains ReadBackstepping(MapReader map) {
-  BacksteppingGains g;
-  g.l1 = map.Number("l1", 0, kExclusive);
-  g.l2 = map.Number("l2", 0, kExclusive);
-  g.gamma_theta = map.Pair("gamma_theta", 0, kInclusive);
-  g.gamma_rho = map.Number("gamma_rho", 0, kInclusive);
-  g.gamma_beta0 = map.Number("gamma_beta0", 0, kInclusive);
-  g.gamma_beta1 = map.Number("gamma_beta1", 0, kInclusive);
+void ReadErrorGains(MapReader map, BacksteppingGains* g) {
+  g->l1 = map.Number("l1", 0, kExclusive);
+  g->l2 = map.Number("l2", 0, kExclusive);
   map.Finish();
-  return g;
+}
+
+// The scales that make the update laws' regressors and the error z2 dimensionless.
+struct AdaptationScales {
+  double position = 0, velocity = 0, acceleration = 0, bristle = 0;  // m, m/s, m/s^2, m
+};
+
+// The adaptation section: gains normalised, boxes as factors of the prior, the end-stop margin.
+// A normalised gain g (1/s) is the relative rate of change of an estimate while its regressor
+// and z2 are at their scales: d(theta / |theta_0|)/dt = g (phi / s_phi) (z2 / s_v), so the SI
+// gain of the update law is g |theta_0| / (s_phi s_v).
+void ReadAdaptation(MapReader map, const BacksteppingEstimates& prior, double stroke,
+                    BacksteppingGains* g, EstimateBounds* bounds) {
+  MapReader scales_map = map.Map("scales");
+  AdaptationScales s;
+  s.position = scales_map.Number("position", 0, kExclusive);
+  s.velocity = scales_map.Number("velocity", 0, kExclusive);
+  s.acceleration = scales_map.Number("acceleration", 0, kExclusive);
+  s.bristle = scales_map.Number("bristle", 0, kExclusive);
+  scales_map.Finish();
+
+  MapReader gains = map.Map("gains");
+  const std::array<double, 2> theta = gains.Pair("theta", 0, kInclusive);
+  const auto si = [&](double normalised, double estimate, double regressor_scale) {
+    return normalised * std::fabs(estimate) / (regressor_scale * s.velocity);
+  };
+  g->gamma_theta = {si(theta[0], prior.theta[0], s.position),
+                    si(theta[1], prior.theta[1], s.velocity)};
+  g->gamma_rho = si(gains.Number("rho", 0, kInclusive), prior.rho, s.acceleration);
+  g->gamma_beta0 = si(gains.Number("beta0", 0, kInclusive), prior.beta0, s.bristle);
+  g->gamma_beta1 = si(gains.Number("beta1", 0, kInclusive), prior.beta1, s.velocity);
+  gains.Finish();
+
+  MapReader box = map.Map("bounds");
+  const auto interval = [&](const std::string& key, double estimate) {
+    const std::array<double, 2> f = box.FactorBox(key);
+    const double a = f[0] * estimate, b = f[1] * estimate;
+    return Interval{std::fmin(a, b), std::fmax(a, b)};
+  };
+  bounds->theta[0] = interval("theta_stiffness", prior.theta[0]);
+  bounds->theta[1] = interval("theta_damping", prior.theta[1]);
+  bounds->rho = interval("rho", prior.rho);
+  bounds->beta0 = interval("beta0", prior.beta0);
+  bounds->beta1 = interval("beta1", prior.beta1);
+  box.Finish();
+
+  bounds->adaptation_stroke = stroke - map.Number("end_stop_margin", 0, kInclusive, stroke);
+  map.Finish();
 }
 
 PressurePidGains ReadPressurePid(MapReader map) {
@@ -220,10 +273,12 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
   c.period = top.Number("control_period", 0, kExclusive, 1.0);
   const double nyquist = kPi / c.period;
   c.bessel_cutoff = top.Number("bessel_cutoff", 0, kExclusive, nyquist);
-  c.nominal = ReadNominal(top.Map("nominal_plant"), &c.u_max);
+  c.nominal = ReadNominal(top.Map("nominal_plant"), &c.u_max, &c.stroke);
   c.model_error = ReadFactors(top.Map("model_error"));
   MapReader casc = top.Map("casc");
-  c.backstepping = ReadBackstepping(casc.Map("backstepping"));
+  ReadErrorGains(casc.Map("backstepping"), &c.backstepping);
+  ReadAdaptation(casc.Map("adaptation"), BacksteppingEstimates::Prior(c.DesignModel()), c.stroke,
+                 &c.backstepping, &c.estimate_bounds);
   c.pressure_pid = ReadPressurePid(casc.Map("pid"));
   casc.Finish();
   c.pi = ReadPi(top.Map("pi"));

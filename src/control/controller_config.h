@@ -18,8 +18,10 @@ struct ControllerConfig {
   double bessel_cutoff = 0;        // trajectory initialisation, rad/s
   LoadModel nominal;               // what the designer knows of the plant (MODEL.md defaults)
   double u_max = 0;                // valve input limit, V
+  double stroke = 0;               // half the cylinder stroke (the joint range), m
   ModelErrorFactors model_error;   // the controller's model = model_error.Apply(nominal)
-  BacksteppingGains backstepping;
+  BacksteppingGains backstepping;  // adaptation gains in SI, from the normalised ones read
+  EstimateBounds estimate_bounds;  // SI, from the factors of the prior read
   PressurePidGains pressure_pid;   // u_max is copied from u_max above
   PiGains pi;                      // u_max is copied from u_max above
 

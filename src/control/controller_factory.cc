@@ -29,7 +29,8 @@ std::unique_ptr<Controller> MakeController(const std::string& name,
                                                : BacksteppingController::Friction::kViscousOnly;
     return std::make_unique<CascadeController>(
         name,
-        BacksteppingController(config.DesignModel(), config.backstepping, friction, config.period),
+        BacksteppingController(config.DesignModel(), config.backstepping, config.estimate_bounds,
+                               friction, config.period),
         PressurePid(config.pressure_pid, config.period));
   }
   return std::make_unique<PiPositionController>(config.pi, config.period);

@@ -9,4 +9,4 @@ nhms_add_test(control_test
     pressure_pid_test.cc
     scenario_test.cc
     trajectory_test.cc
-  LIBS nhms_control nhms_test_support)
+  LIBS nhms_control nhms_test_support yaml-cpp)

@@ -113,6 +113,17 @@ struct LyapunovRun {
   double v_end = 0;
   double z1_max_last = 0; // max |z1| over the last second
   double z1_max = 0;
+  // Where each estimate went: theta_hat[0], theta_hat[1], rho_hat, beta0_hat, beta1_hat.
+  std::array<double, 5> lowest, highest;
+  long samples_on_bound = 0;  // samples with some estimate on a face of the law's box
+
+  bool StayedIn(const EstimateBounds& b) const {
+    const Interval box[] = {b.theta[0], b.theta[1], b.rho, b.beta0, b.beta1};
+    for (int i = 0; i < 5; ++i) {
+      if (!box[i].Contains(lowest[i]) || !box[i].Contains(highest[i])) return false;
+    }
+    return true;
+  }
 };
 
 struct Sine {
@@ -123,9 +134,10 @@ constexpr Sine kPaperFast{0.005, 5.0};  // the paper's 5 Hz sine: |v| to 0.16 m/
 
 // 2 mm off at t = 0, then the filtered sine, for `duration` s.
 LyapunovRun Closed(const LoadModel& plant, const LoadModel& design, double period, Sine sine,
-                   double duration = 4.0) {
-  const BacksteppingGains gains = SeedGains();
-  BacksteppingController law(design, gains, BacksteppingController::Friction::kLuGre, period);
+                   double duration = 4.0, const BacksteppingGains& gains = SeedGains(),
+                   const EstimateBounds& bounds = {}) {
+  BacksteppingController law(design, gains, bounds, BacksteppingController::Friction::kLuGre,
+                             period);
   BesselTrajectory trajectory(150.0, period);
   LoadWithLuGre load(plant, 0.002);
   LyapunovRun run;
@@ -138,7 +150,7 @@ LyapunovRun Closed(const LoadModel& plant, const LoadModel& design, double perio
     s.y = load.y();
     s.v = load.v();
     ControllerState state;
-    const double p_l = law.Update(s, trajectory.output(), &state);
+    const double p_l = law.Update(s, trajectory.output(), true, &state);
     const double v = Lyapunov(plant, gains, state, load.z());
     const double rate = Dissipation(plant, gains, state, load.v(), load.z());
     if (k > 0) run.dissipated += period * (last_rate + rate) / 2;  // trapezoidal rule
@@ -150,6 +162,17 @@ LyapunovRun Closed(const LoadModel& plant, const LoadModel& design, double perio
     }
     last = v;
     run.z1_max = std::max(run.z1_max, std::fabs(state.z1));
+    const Interval box[] = {bounds.theta[0], bounds.theta[1], bounds.rho, bounds.beta0,
+                            bounds.beta1};
+    const double estimate[] = {state.theta_hat[0], state.theta_hat[1], state.rho_hat,
+                               state.beta0_hat, state.beta1_hat};
+    bool on_bound = false;
+    for (int i = 0; i < 5; ++i) {
+      run.lowest[i] = k == 0 ? estimate[i] : std::min(run.lowest[i], estimate[i]);
+      run.highest[i] = k == 0 ? estimate[i] : std::max(run.highest[i], estimate[i]);
+      on_bound = on_bound || estimate[i] == box[i].lower || estimate[i] == box[i].upper;
+    }
+    run.samples_on_bound += on_bound;
     if (t >= duration - 1.0) run.z1_max_last = std::max(run.z1_max_last, std::fabs(state.z1));
     trajectory.Step(sine.amplitude * std::sin(2 * kPi * sine.frequency * t));
     load.Advance(p_l, period);
@@ -205,11 +228,78 @@ TEST(BacksteppingController, WhatGrowthThereIsIsDiscretisationAndVanishesWithThe
   EXPECT_LT(fine.z1_max_last, coarse.z1_max_last / 5);  // 7.0e-5 -> 7.6e-6 m
 }
 
+// The box between each prior and the true value, a little wider: the estimates start inside,
+// the true parameters are inside, and fast adaptation overshoots onto the faces.
+EstimateBounds BoxAroundPriorAndTruth(const LoadModel& plant, const LoadModel& design) {
+  const BacksteppingEstimates truth = BacksteppingEstimates::Prior(plant);
+  const BacksteppingEstimates prior = BacksteppingEstimates::Prior(design);
+  const auto box = [](double a, double b) {
+    const double lo = std::min(a, b), hi = std::max(a, b), margin = 0.02 * (hi - lo);
+    return Interval{lo - margin, hi + margin};
+  };
+  EstimateBounds bounds;
+  bounds.theta[0] = box(truth.theta[0], prior.theta[0]);
+  bounds.theta[1] = box(truth.theta[1], prior.theta[1]);
+  bounds.rho = box(truth.rho, prior.rho);
+  bounds.beta0 = box(truth.beta0, prior.beta0);
+  bounds.beta1 = box(truth.beta1, prior.beta1);
+  return bounds;
+}
+
+TEST(BacksteppingController, ProjectionKeepsTheEstimatesInTheirBoxAndVStillFalls) {
+  // The design model with the seed's errors, adapting 100x faster than the seed so that the
+  // estimates reach the faces; at 0.5 ms the sampled law is close to the continuous one.
+  const LoadModel plant = Nominal(), design = EstimateErrorsWithKnownG().Apply(plant);
+  BacksteppingGains fast = SeedGains();
+  fast.gamma_theta = {5e7, 5e4};
+  fast.gamma_rho = 1e6;
+  fast.gamma_beta0 = fast.gamma_beta1 = 5e3;
+  const EstimateBounds bounds = BoxAroundPriorAndTruth(plant, design);
+  const LyapunovRun free = Closed(plant, design, 0.0005, kPaperFast, 4.0, fast);
+  const LyapunovRun boxed = Closed(plant, design, 0.0005, kPaperFast, 4.0, fast, bounds);
+  ASSERT_FALSE(free.StayedIn(bounds));  // unprojected, some estimate leaves the box
+  EXPECT_TRUE(boxed.StayedIn(bounds));
+  EXPECT_GT(boxed.samples_on_bound, 100);  // the projection acted
+  // V' <= -(L1 z1^2 + L2 z2^2 + ...) still holds: V(t) - V(0) + dissipated <= the sampled
+  // law's first-order error (as in the unprojected test, 8 % of what was dissipated).
+  EXPECT_LT(boxed.v_end - boxed.v0 + boxed.dissipated, 0.08 * boxed.dissipated);
+  EXPECT_LT(boxed.growth, 0.01 * boxed.v0 + free.growth);
+  EXPECT_LT(boxed.z1_max_last, 2 * free.z1_max_last + 1e-6);
+}
+
+TEST(BacksteppingController, AdaptationHoldsWhilePausedAndNearTheEndStop) {
+  const LoadModel m = Nominal();
+  EstimateBounds bounds;
+  bounds.adaptation_stroke = 0.048;
+  BacksteppingController law(m, SeedGains(), bounds, BacksteppingController::Friction::kLuGre,
+                             0.005);
+  const BacksteppingEstimates prior = BacksteppingEstimates::Prior(m);
+  SensorSample s;
+  s.y = 0.01;
+  s.v = 0.05;
+  Reference r;
+  ControllerState state;
+  law.Update(s, r, false, &state);  // paused: the valve saturated
+  law.Update(s, r, false, &state);
+  EXPECT_EQ(state.rho_hat, prior.rho);
+  EXPECT_EQ(state.theta_hat, prior.theta);
+  EXPECT_NE(state.zf0_hat, 0.0);  // the bristle observers still run
+  s.y = 0.049;  // inside the end-stop margin
+  law.Update(s, r, true, &state);
+  law.Update(s, r, true, &state);
+  EXPECT_EQ(state.rho_hat, prior.rho);
+  EXPECT_EQ(state.beta0_hat, prior.beta0);
+  s.y = 0.01;
+  law.Update(s, r, true, &state);
+  law.Update(s, r, true, &state);
+  EXPECT_NE(state.rho_hat, prior.rho);
+}
+
 TEST(BacksteppingController, InitialEstimatesComeFromTheDesignModel) {
   const LoadModel d = ModelErrorFactors{0.9, 1.1, 0.8, 0.8, 0.8, 1.2, 0.9}.Apply(Nominal());
-  BacksteppingController law(d, SeedGains(), BacksteppingController::Friction::kLuGre, 0.005);
+  BacksteppingController law(d, SeedGains(), EstimateBounds{}, BacksteppingController::Friction::kLuGre, 0.005);
   ControllerState s;
-  law.Update(SensorSample{}, Reference{}, &s);
+  law.Update(SensorSample{}, Reference{}, true, &s);
   EXPECT_DOUBLE_EQ(s.theta_hat[0], -0.8 * 65000 / (0.9 * 41));
   EXPECT_DOUBLE_EQ(s.theta_hat[1], -(0.8 * 500 + 1.2 * 108 + 0.9 * 500) / (0.9 * 41));
   EXPECT_DOUBLE_EQ(s.rho_hat, 0.9 * 41 / (1.1 * 946e-6));
@@ -238,9 +328,9 @@ TEST(BacksteppingController, DesiredPressureFollowsTheStabilisingFunction) {
   const double expected = m.mass / m.area * (alpha2 + 0.5);
   for (auto friction :
        {BacksteppingController::Friction::kLuGre, BacksteppingController::Friction::kViscousOnly}) {
-    BacksteppingController law(m, SeedGains(), friction, 0.005);
+    BacksteppingController law(m, SeedGains(), EstimateBounds{}, friction, 0.005);
     ControllerState state;
-    const double p_l_desired = law.Update(s, r, &state);
+    const double p_l_desired = law.Update(s, r, true, &state);
     EXPECT_NEAR(p_l_desired, expected, 1e-9 * std::fabs(expected));
     EXPECT_EQ(state.p_l_desired, p_l_desired);
     EXPECT_NEAR(state.z1, 1e-3, 1e-15);
@@ -250,8 +340,8 @@ TEST(BacksteppingController, DesiredPressureFollowsTheStabilisingFunction) {
 
 TEST(BacksteppingController, CascWithoutFrictionCompensationKeepsNoFrictionEstimates) {
   const LoadModel m = Nominal();
-  BacksteppingController lugre(m, SeedGains(), BacksteppingController::Friction::kLuGre, 0.005);
-  BacksteppingController viscous(m, SeedGains(), BacksteppingController::Friction::kViscousOnly,
+  BacksteppingController lugre(m, SeedGains(), EstimateBounds{}, BacksteppingController::Friction::kLuGre, 0.005);
+  BacksteppingController viscous(m, SeedGains(), EstimateBounds{}, BacksteppingController::Friction::kViscousOnly,
                                  0.005);
   SensorSample s;
   s.y = 0.001;
@@ -259,8 +349,8 @@ TEST(BacksteppingController, CascWithoutFrictionCompensationKeepsNoFrictionEstim
   Reference r;
   ControllerState a, b;
   for (int k = 0; k < 20; ++k) {
-    lugre.Update(s, r, &a);
-    viscous.Update(s, r, &b);
+    lugre.Update(s, r, true, &a);
+    viscous.Update(s, r, true, &b);
   }
   EXPECT_NE(a.zf0_hat, 0.0);
   EXPECT_NE(a.zf1_hat, 0.0);
@@ -282,13 +372,13 @@ TEST(BacksteppingController, BristleObserversUseTheExactStepAndStayStableWhenFas
   BacksteppingGains g = SeedGains();
   g.gamma_theta = {0, 0};
   g.gamma_rho = g.gamma_beta0 = g.gamma_beta1 = 0;
-  BacksteppingController law(m, g, BacksteppingController::Friction::kLuGre, 0.005);
+  BacksteppingController law(m, g, EstimateBounds{}, BacksteppingController::Friction::kLuGre, 0.005);
   SensorSample s;
   s.v = 10.0;
   Reference r;
   r.dy = 10.0;  // z2 = x2 - dy_r + L1 z1 = 0 at y = y_r
   ControllerState state;
-  for (int k = 0; k < 50; ++k) law.Update(s, r, &state);
+  for (int k = 0; k < 50; ++k) law.Update(s, r, true, &state);
   const double gv = (m.f_coulomb + (m.f_static - m.f_coulomb) * std::exp(-10.0 / m.v_stribeck)) /
                     m.sigma0;
   const double r_g = 10.0 / gv;
@@ -297,8 +387,8 @@ TEST(BacksteppingController, BristleObserversUseTheExactStepAndStayStableWhenFas
   EXPECT_NEAR(state.zf1_hat, 10.0 / r_g, 1e-12);
   // From zero, monotonically: after one step zf = (1 - exp(-r_g T)) x2 / r_g.
   law.Reset();
-  law.Update(s, r, &state);
-  law.Update(s, r, &state);
+  law.Update(s, r, true, &state);
+  law.Update(s, r, true, &state);
   EXPECT_NEAR(state.zf0_hat, -std::expm1(-r_g * 0.005) * 10.0 / r_g, 1e-12);
 }
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
 #include <regex>
 #include <string>
 
@@ -63,13 +66,25 @@ TEST(ControllerConfig, ShippedConfigHasTheSeedValues) {
   EXPECT_DOUBLE_EQ(d.sigma2, 0.9 * 500);
   EXPECT_EQ(d.f_coulomb, 100.0);
   EXPECT_EQ(d.f_static, 200.0);
-  EXPECT_EQ(c.backstepping.l1, 70.0);
-  EXPECT_EQ(c.backstepping.l2, 70.0);
-  EXPECT_EQ(c.backstepping.gamma_theta[0], 50.0);
-  EXPECT_EQ(c.backstepping.gamma_theta[1], 50.0);
-  EXPECT_EQ(c.backstepping.gamma_beta0, 50.0);
-  EXPECT_EQ(c.backstepping.gamma_beta1, 50.0);
-  EXPECT_GT(c.backstepping.gamma_rho, 0.0);
+  EXPECT_EQ(c.stroke, 0.05);
+  // Normalised gains become the update laws' SI gains: g |prior| / (s_phi s_v).
+  const BacksteppingEstimates prior = BacksteppingEstimates::Prior(d);
+  const YAML::Node adaptation = YAML::LoadFile(kShippedConfig)["casc"]["adaptation"];
+  const YAML::Node scales = adaptation["scales"], gains = adaptation["gains"];
+  const double s_v = scales["velocity"].as<double>();
+  EXPECT_DOUBLE_EQ(c.backstepping.gamma_rho, gains["rho"].as<double>() * prior.rho /
+                                                 (scales["acceleration"].as<double>() * s_v));
+  EXPECT_DOUBLE_EQ(c.backstepping.gamma_theta[0], gains["theta"][0].as<double>() *
+                                                      std::fabs(prior.theta[0]) /
+                                                      (scales["position"].as<double>() * s_v));
+  EXPECT_DOUBLE_EQ(c.backstepping.gamma_beta1,
+                   gains["beta1"].as<double>() * prior.beta1 / (s_v * s_v));
+  // Boxes are factors of the prior, ordered also for the negative theta.
+  EXPECT_DOUBLE_EQ(c.estimate_bounds.rho.lower, 0.5 * prior.rho);
+  EXPECT_LT(c.estimate_bounds.theta[0].lower, prior.theta[0]);
+  EXPECT_GT(c.estimate_bounds.theta[0].upper, prior.theta[0]);
+  EXPECT_LT(c.estimate_bounds.theta[0].upper, 0.0);
+  EXPECT_DOUBLE_EQ(c.estimate_bounds.adaptation_stroke, 0.05 - 0.002);
 }
 
 TEST(ControllerConfig, DefaultPathFindsTheShippedConfig) {
@@ -101,10 +116,12 @@ TEST(ControllerConfig, WrongTypesAreRefused) {
                   "key 'casc.pid.kp' must be a number");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    kp: [^\n]*)", "\n    kp: 1 V/bar")),
                   "key 'casc.pid.kp' must be a number (got '1 V/bar')");
-  EXPECT_CONTAINS(ErrorOf(Edited(R"(gamma_theta: \[50, 50\])", "gamma_theta: [50]")),
-                  "key 'casc.backstepping.gamma_theta' must be a list of 2 numbers");
-  EXPECT_CONTAINS(ErrorOf(Edited(R"(gamma_theta: \[50, 50\])", "gamma_theta: [50, x]")),
-                  "key 'casc.backstepping.gamma_theta[1]' must be a number (got 'x')");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(theta: \[[^\]]*\])", "theta: [50]")),
+                  "key 'casc.adaptation.gains.theta' must be a list of 2 numbers");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(theta: \[[^\]]*\])", "theta: [50, x]")),
+                  "key 'casc.adaptation.gains.theta[1]' must be a number (got 'x')");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(rho: \[0.5, [^\]]*\])", "rho: [1.5, 2]")),
+                  "key 'casc.adaptation.bounds.rho' must be [lower, upper] with lower <= 1 <= upper");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\nmodel_error:)", "\nmodel_error: 3\nunused:")),
                   "key 'model_error' must be a mapping");
   EXPECT_CONTAINS(ErrorOf("- 1\n- 2\n"), "the top level must be a mapping");
@@ -145,12 +162,12 @@ TEST(ControllerConfig, MalformedAndTruncatedYamlGiveTheLine) {
   EXPECT_CONTAINS(e, "cfg.yaml:4:");
   // Cut after a key: the key without its value is named.
   const std::string text = ReadFile(kShippedConfig);
-  const std::string cut = text.substr(0, text.find("gamma_rho:") + 10);
-  EXPECT_CONTAINS(ErrorOf(cut), "key 'casc.backstepping.gamma_rho' must be a number");
+  const std::string cut = text.substr(0, text.find("end_stop_margin:") + 16);
+  EXPECT_CONTAINS(ErrorOf(cut), "key 'casc.adaptation.end_stop_margin' must be a number");
   // Cut in the middle of a key: YAML reads the stub as part of the line before it, and the
   // key is missing.
-  EXPECT_CONTAINS(ErrorOf(text.substr(0, text.find("gamma_rho:") + 5)),
-                  "key 'casc.backstepping.gamma_rho' is missing");
+  EXPECT_CONTAINS(ErrorOf(text.substr(0, text.find("end_stop_margin:") + 5)),
+                  "key 'casc.adaptation.end_stop_margin' is missing");
   EXPECT_CONTAINS(ErrorOf(""), "cfg.yaml: empty controller config");
   EXPECT_CONTAINS(ErrorOf("# only a comment\n"), "cfg.yaml: empty controller config");
 }
