@@ -30,25 +30,48 @@ model_error:
   sigma1: 1.2
   sigma2: 0.9
 
-# CASC: casc-lugre and casc share these. Tuned in a throwaway prototype of MODEL.md's plant
-# (RK4 at 1e-4 s, zero-order hold at 5 ms, the real nhms_control code) on the paper scenario;
+# CASC: casc-lugre and casc share these. Tuned on the real plant with nhms-run (in process,
+# 200 Hz, real inner loop) on the paper scenario over the 15 robustness cases of CONTROL.md;
 # figures of merit as CONTROL.md defines them (MPA = mean|e|, APA = |mean e|, metres).
+#
+# Method (2026-12-15): a grid over K_P, K_I, L1, L2 and the rho gain, then a seeded random
+# search (about 150 points) over those and the theta, beta gains and the rho box, keeping the
+# points stable (CONTROL.md "Stability, honestly") on the hard cases beta x0.5 and x1.5, spool
+# omega x0.5, k x2, M x2 and x4, K_v x0.7 and x1.4, then checking the winner on all 15 and on
+# points between and beyond them. What binds is the inner loop: a PID at 200 Hz behind a
+# 5 ms hold and the spool (about 5.3 ms of delay) keeps its margin over a factor ~3 of
+# pressure-loop gain, and beta x0.5 halves that gain while beta x1.5 and K_v x1.4 raise it.
+# Every point found with nominal MPA(0-9 s) < 2.5e-4 lost beta x0.5 (the outer loop outran a
+# half-speed inner loop); e.g. L1 90, L2 80, rho gain 0.06: 2.0e-4 nominal, beta x0.5 and
+# spool x0.5 unstable. The point below: nominal 2.56e-4, all 15 cases stable.
 casc:
   backstepping:
-    l1: 70                    # 1/s, seed section 4
+    l1: 90                    # 1/s (seed: 70); 110 loses beta x0.5
     l2: 70                    # 1/s, seed section 4
+  # Adaptation (CONTROL.md "Adaptation that cannot run away"). The update laws' regressors are
+  # in metres: with the seed's Gamma = 50 theta_hat moves by 1e-3 of itself over the run. So
+  # the gains are normalised: g (1/s) is the relative rate of change of an estimate while its
+  # regressor and z2 sit at their scales, d(theta/|theta_0|)/dt = g (phi/s_phi)(z2/s_v); the
+  # update law's SI gain is g |theta_0| / (s_phi s_v). The seed's gains are theta [3.5e-5,
+  # 0.019], beta0 0.07, beta1 1.42 in these units; the old gamma_rho = 1e3 is rho 0.028.
   adaptation:
     scales:                   # what "large" is for each regressor and for z2
-      position: 0.01          # m
-      velocity: 0.1           # m/s
-      acceleration: 10        # m/s^2
-      bristle: 0.03           # m
+      position: 0.01          # m: the paper's steps and sine
+      velocity: 0.1           # m/s: the sine's peak is 0.17 m/s
+      acceleration: 10        # m/s^2: the sine's peak is 5.4 m/s^2
+      bristle: 0.03           # m: F_s / sigma_0, the bristle's largest deflection
     gains:                    # normalised, 1/s
-      theta: [3.5475e-5, 0.018842]
+      # theta: 0.3 lets the stiffness estimate follow k x0.5 .. x2 (k x2: -1409 -> -2353 over
+      # the run, true -3170); 3 and more drift (the inner loop's lag looks like a stiffness).
+      theta: [0.3, 0.03]
+      # rho: 0.028 (the old 1e3 SI); 0.06 gains 15 % nominal MPA but loses beta x0.5.
       rho: 0.0282
-      beta0: 0.0705
-      beta1: 1.42
-    bounds:                   # [lower, upper] x the prior (the initial estimate)
+      beta0: 1                # 0.3 .. 3 alike; 1 gives the lowest APA ratio
+      beta1: 1.42             # the seed's 50 in SI
+    # Boxes, [lower, upper] x the prior (CONTROL.md's physical priors): rho = M/A for a load
+    # of half to twice the design mass (M x4 sits on the face: stable, slower); theta and
+    # beta over the stiffness, damping and mass ranges of the robustness cases.
+    bounds:
       theta_stiffness: [0.1, 5]
       theta_damping: [0.1, 5]
       rho: [0.5, 2]
@@ -69,16 +92,16 @@ casc:
   #   valve's rated flow (40 L/min at 35 bar per land at 10 V -> 7.97e-5 m^3/s/V at the
   #   50 bar drop of p_L = 0): k_v = A u_max / Q_rated = 11.9 V s/m. The PID is then left
   #   with the compressibility and gain errors only.
-  # - With it: K_P = 1e-6 (0.1 V/bar), K_I = 1.5e-4 (PI zero at 150 rad/s) give
-  #   casc-lugre MPA 3.46e-4 (0-9 s) / 3.6e-5 (9-11 s), casc 5.14e-4 / 6.1e-5,
-  #   APA ratio 0.44, |u| <= 5.2 V (never saturated); ideal inner loop 3.21e-4. All 12
-  #   robustness cases stay within 4.5e-4 (0-9 s), none saturates.
+  # - With it, first round: K_P = 1e-6, K_I = 1.5e-4 (casc-lugre 3.46e-4, beta x0.5
+  #   unstable). Retuned with the outer loop above (2026-12-15): K_P = 1.35e-6 puts the
+  #   pressure loop's crossover near 125 rad/s, where beta x1.5 and spool x0.5 keep about
+  #   30 degrees of phase margin and beta x0.5 still runs at ~60 rad/s.
   # - K_D = 0: no K_D > 0 tried improved MPA by more than 1 %, and it costs margin (with
   #   K_P 1.5e-6, K_D 5e-9: MPA x3.5 and saturation at beta x1.3); the lead it adds at
   #   150-300 rad/s is eaten by the hold and the spool.
   pid:
-    kp: 1.0e-6                 # V/Pa
-    ki: 1.5e-4                 # V/(Pa s)
+    kp: 1.35e-6                # V/Pa (was 1e-6: pressure-loop crossover ~125 rad/s)
+    ki: 1.0e-4                 # V/(Pa s) (was 1.5e-4; 1.5e-4 loses beta x1.5 and spool x0.5)
     kd: 0                      # V s/Pa
     derivative_filter: 0.0025  # s, time constant of the derivative's low-pass (with kd > 0)
     velocity_feedforward: 11.9 # V s/m, k_v
