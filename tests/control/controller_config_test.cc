@@ -138,7 +138,7 @@ TEST(ControllerConfig, NonFiniteValuesAreRefused) {
 TEST(ControllerConfig, OutOfRangeValuesAreRefused) {
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    kp: [^\n]*)", "\n    kp: -1e-6")),
                   "key 'casc.pid.kp' must be >= 0 (got -1e-06)");
-  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    l1: 70)", "\n    l1: 0")),
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    l1: 90)", "\n    l1: 0")),
                   "key 'casc.backstepping.l1' must be > 0 (got 0)");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\n  area: 1.1)", "\n  area: -1.1")),
                   "key 'model_error.area' must be > 0");

@@ -51,12 +51,44 @@ const WindowMetrics& Window(const RunSummary& run, const std::string& label) {
   return none;
 }
 
-TEST(PaperScenario, CascWithFrictionCompensationMeetsTheTrackingBounds) {
+// The README's table (scripts/run-paper), each figure within 10 % either way: a change that
+// makes any controller better or worse by more than that must update the README too.
+struct ReadmeFigures {
+  const char* controller;
+  bool ideal_inner_loop;
+  double mpa_0_9, apa_0_9, mpa_9_11, apa_9_11;  // m
+};
+constexpr ReadmeFigures kReadme[] = {
+    {"casc-lugre", false, 2.555e-4, 1.036e-4, 2.674e-5, 1.203e-5},
+    {"casc", false, 3.049e-4, 1.749e-4, 7.136e-5, 5.814e-5},
+    {"pi", false, 1.470e-3, 6.836e-6, 1.148e-4, 2.810e-6},
+    {"casc-lugre", true, 1.501e-4, 7.654e-5, 8.280e-6, 7.576e-6},
+    {"casc", true, 2.174e-4, 1.261e-4, 9.255e-5, 9.255e-5},
+};
+
+TEST(PaperScenario, EveryControllerMatchesTheReadmeWithin10Percent) {
+  for (const ReadmeFigures& f : kReadme) {
+    const RunSummary& run = Paper(f.controller, f.ideal_inner_loop);
+    const std::string which =
+        std::string(f.controller) + (f.ideal_inner_loop ? " (ideal inner loop)" : "");
+    const std::pair<double, double> checks[] = {{Window(run, "0-9").mpa, f.mpa_0_9},
+                                                {Window(run, "0-9").apa, f.apa_0_9},
+                                                {Window(run, "9-11").mpa, f.mpa_9_11},
+                                                {Window(run, "9-11").apa, f.apa_9_11}};
+    for (const auto& [measured, readme] : checks) {
+      EXPECT_NEAR(measured, readme, 0.1 * readme) << which;
+    }
+    EXPECT_EQ(Window(run, "0-9").samples, 1800) << which;
+    EXPECT_EQ(Window(run, "9-11").samples, 400) << which;
+  }
+}
+
+TEST(PaperScenario, CascLugreMeetsTheAccuracyTheSeedClaimsItsOwn) {
   const RunSummary& run = Paper("casc-lugre", false);
-  EXPECT_LE(Window(run, "0-9").mpa, 1.5e-3);
-  EXPECT_LE(Window(run, "9-11").mpa, 3e-4);
-  EXPECT_EQ(Window(run, "0-9").samples, 1800);
-  EXPECT_EQ(Window(run, "9-11").samples, 400);
+  // Seed Table 2 (its plant): CASC 3.90e-4 over 0-9 s, 8.77e-4 over 9-11 s.
+  EXPECT_LE(Window(run, "0-9").mpa, 3.90e-4);
+  EXPECT_LE(Window(run, "9-11").mpa, 6e-5);
+  EXPECT_LT(run.u_max_abs, 10.0);  // never saturated on the nominal plant
 }
 
 TEST(PaperScenario, FrictionCompensationHalvesTheBias) {
@@ -77,7 +109,6 @@ TEST(PaperScenario, EveryControllerStaysStable) {
 TEST(PaperScenario, IdealInnerLoopGivesTheOuterLoopAlone) {
   const RunSummary& ideal = Paper("casc-lugre", true);
   EXPECT_TRUE(ideal.stable);
-  EXPECT_LE(Window(ideal, "0-9").mpa, 4.5e-4);
   // The real inner loop can only add error to what the outer loop leaves.
   EXPECT_LE(Window(ideal, "0-9").mpa, Window(Paper("casc-lugre", false), "0-9").mpa);
 }

@@ -68,8 +68,8 @@ void ExpectFaultWithLastFiniteState(const ProgramResult& run) {
 TEST(Divergence, HugeControllerGainStopsTheRunWithExit3) {
   const TempDir dir;
   std::string config = ReadFile(std::string(NHMS_SOURCE_DIR) + "/config/controllers.yaml");
-  config = std::regex_replace(config, std::regex(R"(\n    l1: 70 )"), "\n    l1: 7e5 ");
-  config = std::regex_replace(config, std::regex(R"(\n    l2: 70 )"), "\n    l2: 7e5 ");
+  config = std::regex_replace(config, std::regex(R"(\n    l1: \d+ )"), "\n    l1: 7e5 ");
+  config = std::regex_replace(config, std::regex(R"(\n    l2: \d+ )"), "\n    l2: 7e5 ");
   ASSERT_NE(config.find("l1: 7e5"), std::string::npos);
   ASSERT_NE(config.find("l2: 7e5"), std::string::npos);
   ExpectFaultWithLastFiniteState(
