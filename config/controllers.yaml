@@ -41,12 +41,17 @@ model_error:
 # points between and beyond them. What binds is the inner loop: a PID at 200 Hz behind a
 # 5 ms hold and the spool (about 5.3 ms of delay) keeps its margin over a factor ~3 of
 # pressure-loop gain, and beta x0.5 halves that gain while beta x1.5 and K_v x1.4 raise it.
-# Every point found with nominal MPA(0-9 s) < 2.5e-4 lost beta x0.5 (the outer loop outran a
-# half-speed inner loop); e.g. L1 90, L2 80, rho gain 0.06: 2.0e-4 nominal, beta x0.5 and
-# spool x0.5 unstable. The point below: nominal 2.56e-4, all 15 cases stable.
+# With the rho box [0.5, 2] every point with nominal MPA(0-9 s) < 2.5e-4 lost beta x0.5: rho_hat
+# climbs on the inner loop's lag until the outer loop outruns a half-speed inner loop (beta
+# x0.5 is unstable even with rho_hat held at the true M/A). The box [0.8, 1.25], the seed's
+# +-20 % model error, caps that gain and lets rho adapt 10x faster. The point below: nominal
+# 1.81e-4 (9-11 s: 2.0e-5), APA ratio 0.53, |u| <= 5.3 V; all 15 cases stable, worst M x4
+# 9.7e-4. Beyond the box: beta x0.4 and spool x0.4 are unstable, and so are corners where two
+# cases move the pressure loop the same way (beta x0.5 with M x2 or spool x0.5; beta x1.5 with
+# K_v x1.4 or spool x0.5).
 casc:
   backstepping:
-    l1: 90                    # 1/s (seed: 70); 110 loses beta x0.5
+    l1: 100                   # 1/s (seed: 70); 110 with L2 85 loses beta x0.5
     l2: 70                    # 1/s, seed section 4
   # Adaptation (CONTROL.md "Adaptation that cannot run away"). The update laws' regressors are
   # in metres: with the seed's Gamma = 50 theta_hat moves by 1e-3 of itself over the run. So
@@ -61,20 +66,21 @@ casc:
       acceleration: 10        # m/s^2: the sine's peak is 5.4 m/s^2
       bristle: 0.03           # m: F_s / sigma_0, the bristle's largest deflection
     gains:                    # normalised, 1/s
-      # theta: 0.3 lets the stiffness estimate follow k x0.5 .. x2 (k x2: -1409 -> -2353 over
-      # the run, true -3170); 3 and more drift (the inner loop's lag looks like a stiffness).
-      theta: [0.3, 0.03]
-      # rho: 0.028 (the old 1e3 SI); 0.06 gains 15 % nominal MPA but loses beta x0.5.
-      rho: 0.0282
-      beta0: 1                # 0.3 .. 3 alike; 1 gives the lowest APA ratio
+      # theta: 0.05 .. 0.3 lower MPA by 1-10 % but raise casc-lugre's APA (0.1: ratio 0.58,
+      # 0.3: 0.74); 3 and more drift (the inner loop's lag looks like a stiffness).
+      theta: [0.05, 0.03]
+      # rho: 0.28 (1e4 SI); 0.1: nominal 2.1e-4, 0.028 (the old 1e3 SI): 2.6e-4.
+      rho: 0.28
+      beta0: 3                # 0.3 .. 3 alike within 1 %
       beta1: 1.42             # the seed's 50 in SI
-    # Boxes, [lower, upper] x the prior (CONTROL.md's physical priors): rho = M/A for a load
-    # of half to twice the design mass (M x4 sits on the face: stable, slower); theta and
-    # beta over the stiffness, damping and mass ranges of the robustness cases.
+    # Boxes, [lower, upper] x the prior (CONTROL.md's physical priors): rho = M/A within the
+    # seed's +-20 % model error of M* and A* (the true nominal rho is 1.22 x the prior; M x2
+    # and x4 sit on the upper face: stable, slower); theta and beta over the stiffness,
+    # damping and mass ranges of the robustness cases.
     bounds:
       theta_stiffness: [0.1, 5]
       theta_damping: [0.1, 5]
-      rho: [0.5, 2]
+      rho: [0.8, 1.25]
       beta0: [0.2, 3]
       beta1: [0.2, 3]
     end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop

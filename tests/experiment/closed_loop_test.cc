@@ -59,11 +59,11 @@ struct ReadmeFigures {
   double mpa_0_9, apa_0_9, mpa_9_11, apa_9_11;  // m
 };
 constexpr ReadmeFigures kReadme[] = {
-    {"casc-lugre", false, 2.555e-4, 1.036e-4, 2.674e-5, 1.203e-5},
-    {"casc", false, 3.049e-4, 1.749e-4, 7.136e-5, 5.814e-5},
+    {"casc-lugre", false, 1.805e-4, 6.664e-5, 1.973e-5, 6.900e-6},
+    {"casc", false, 2.356e-4, 1.251e-4, 5.296e-5, 4.218e-5},
     {"pi", false, 1.470e-3, 6.836e-6, 1.148e-4, 2.810e-6},
-    {"casc-lugre", true, 1.501e-4, 7.654e-5, 8.280e-6, 7.576e-6},
-    {"casc", true, 2.174e-4, 1.261e-4, 9.255e-5, 9.255e-5},
+    {"casc-lugre", true, 8.705e-5, 5.639e-5, 3.431e-6, 3.079e-6},
+    {"casc", true, 1.827e-4, 1.108e-4, 6.392e-5, 6.392e-5},
 };
 
 TEST(PaperScenario, EveryControllerMatchesTheReadmeWithin10Percent) {
@@ -83,10 +83,9 @@ TEST(PaperScenario, EveryControllerMatchesTheReadmeWithin10Percent) {
   }
 }
 
-TEST(PaperScenario, CascLugreMeetsTheAccuracyTheSeedClaimsItsOwn) {
+TEST(PaperScenario, CascLugreMeetsTheAccuracyOfIssue9) {
   const RunSummary& run = Paper("casc-lugre", false);
-  // Seed Table 2 (its plant): CASC 3.90e-4 over 0-9 s, 8.77e-4 over 9-11 s.
-  EXPECT_LE(Window(run, "0-9").mpa, 3.90e-4);
+  EXPECT_LE(Window(run, "0-9").mpa, 2.0e-4);  // the seed's Table 2, its plant: 3.90e-4
   EXPECT_LE(Window(run, "9-11").mpa, 6e-5);
   EXPECT_LT(run.u_max_abs, 10.0);  // never saturated on the nominal plant
 }
