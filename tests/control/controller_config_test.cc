@@ -80,7 +80,9 @@ TEST(ControllerConfig, ShippedConfigHasTheSeedValues) {
   EXPECT_DOUBLE_EQ(c.backstepping.gamma_beta1,
                    gains["beta1"].as<double>() * prior.beta1 / (s_v * s_v));
   // Boxes are factors of the prior, ordered also for the negative theta.
-  EXPECT_DOUBLE_EQ(c.estimate_bounds.rho.lower, 0.5 * prior.rho);
+  const YAML::Node rho_box = adaptation["bounds"]["rho"];
+  EXPECT_DOUBLE_EQ(c.estimate_bounds.rho.lower, rho_box[0].as<double>() * prior.rho);
+  EXPECT_DOUBLE_EQ(c.estimate_bounds.rho.upper, rho_box[1].as<double>() * prior.rho);
   EXPECT_LT(c.estimate_bounds.theta[0].lower, prior.theta[0]);
   EXPECT_GT(c.estimate_bounds.theta[0].upper, prior.theta[0]);
   EXPECT_LT(c.estimate_bounds.theta[0].upper, 0.0);
@@ -120,7 +122,7 @@ TEST(ControllerConfig, WrongTypesAreRefused) {
                   "key 'casc.adaptation.gains.theta' must be a list of 2 numbers");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(theta: \[[^\]]*\])", "theta: [50, x]")),
                   "key 'casc.adaptation.gains.theta[1]' must be a number (got 'x')");
-  EXPECT_CONTAINS(ErrorOf(Edited(R"(rho: \[0.5, [^\]]*\])", "rho: [1.5, 2]")),
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(rho: \[[^\]]*\])", "rho: [1.5, 2]")),
                   "key 'casc.adaptation.bounds.rho' must be [lower, upper] with lower <= 1 <= upper");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\nmodel_error:)", "\nmodel_error: 3\nunused:")),
                   "key 'model_error' must be a mapping");
@@ -138,7 +140,7 @@ TEST(ControllerConfig, NonFiniteValuesAreRefused) {
 TEST(ControllerConfig, OutOfRangeValuesAreRefused) {
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    kp: [^\n]*)", "\n    kp: -1e-6")),
                   "key 'casc.pid.kp' must be >= 0 (got -1e-06)");
-  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    l1: 90)", "\n    l1: 0")),
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    l1: \d+)", "\n    l1: 0")),
                   "key 'casc.backstepping.l1' must be > 0 (got 0)");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\n  area: 1.1)", "\n  area: -1.1")),
                   "key 'model_error.area' must be > 0");
