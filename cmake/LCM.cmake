@@ -1,7 +1,22 @@
 # Debian's LCM 1.3.1 ships no CMake package: find the header, library and generator by path.
 find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp REQUIRED)
 find_library(LCM_LIBRARY lcm REQUIRED)
-find_program(LCM_GEN lcm-gen REQUIRED)
+
+# The tools come from the LCM installation the library belongs to, never from whatever is first on
+# PATH: another LCM's lcm-gen writes other headers (1.5 puts the .lcm comments into doc comments),
+# another lcm-logger a differently queued recording. The library is <prefix>/lib/liblcm.so or
+# <prefix>/lib/<multiarch>/liblcm.so; a user with the tools elsewhere sets LCM_GEN etc. by hand.
+get_filename_component(_lcm_lib_dir "${LCM_LIBRARY}" REALPATH)
+get_filename_component(_lcm_lib_dir "${_lcm_lib_dir}" DIRECTORY)
+get_filename_component(_lcm_prefix_1 "${_lcm_lib_dir}/.." ABSOLUTE)
+get_filename_component(_lcm_prefix_2 "${_lcm_lib_dir}/../.." ABSOLUTE)
+set(LCM_TOOL_DIRS "${_lcm_prefix_1}/bin" "${_lcm_prefix_2}/bin")
+foreach(_tool IN ITEMS gen logger logplayer)
+  string(TOUPPER "${_tool}" _var)
+  find_program(LCM_${_var} lcm-${_tool} PATHS ${LCM_TOOL_DIRS} NO_DEFAULT_PATH REQUIRED
+               DOC "lcm-${_tool} of the LCM installation beside ${LCM_LIBRARY}")
+endforeach()
+message(STATUS "LCM tools: ${LCM_GEN}, ${LCM_LOGGER}, ${LCM_LOGPLAYER}")
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GLIB REQUIRED IMPORTED_TARGET glib-2.0)
 add_library(lcm::lcm INTERFACE IMPORTED)

@@ -7,6 +7,16 @@ set(NHMS_LCM_TYPE_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/sim_status_t.lcm
   ${CMAKE_CURRENT_SOURCE_DIR}/setpoint_t.lcm)
 
+# lcm-gen 1.5 copies each comment into a /** ... */ doc comment of the generated code: a "*/" or
+# "/*" in a .lcm comment (e.g. "M*/A*") would end or nest it and break the build with that version.
+foreach(type_file IN LISTS NHMS_LCM_TYPE_FILES)
+  file(READ ${type_file} text)
+  if(text MATCHES "\\*/|/\\*")
+    message(FATAL_ERROR "${type_file}: '*/' or '/*' in a comment breaks lcm-gen 1.5's headers; "
+                        "write e.g. 'M* / A*'")
+  endif()
+endforeach()
+
 nhms_lcm_gen_cpp(TARGET nhms_lcm_types PACKAGE nhms TYPES ${NHMS_LCM_TYPE_FILES})
 
 # The jar lands where scripts/lcm-spy looks for it: <build>/share/java/nhms_lcm_types.jar.

@@ -1,5 +1,17 @@
 include(GoogleTest)
 
+# Every test runs with a foreign LCM's tools first on PATH: scripts named lcm-gen, lcm-logger,
+# lcm-logplayer and lcm-spy that fail loudly. A test that started a tool from PATH rather than the
+# configured LCM_LOGGER etc. (cmake/LCM.cmake) fails instead of silently using another LCM.
+set(NHMS_FOREIGN_LCM_TOOLS ${CMAKE_BINARY_DIR}/foreign-lcm-tools)
+foreach(tool IN ITEMS lcm-gen lcm-logger lcm-logplayer lcm-spy)
+  file(WRITE ${NHMS_FOREIGN_LCM_TOOLS}/${tool}
+       "#!/bin/sh\necho \"foreign ${tool} from PATH ($0): the tests must use the configured one\" >&2\nexit 97\n")
+  file(CHMOD ${NHMS_FOREIGN_LCM_TOOLS}/${tool} PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE
+       GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+endforeach()
+set(NHMS_TEST_PATH "${NHMS_FOREIGN_LCM_TOOLS}:$ENV{PATH}")
+
 # nhms_add_test(NAME SOURCES... LIBS...): one gtest executable, its tests registered with ctest.
 function(nhms_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -7,7 +19,8 @@ function(nhms_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" NHMS_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 300 ENVIRONMENT "PATH=${NHMS_TEST_PATH}")
 endfunction()
 
 add_subdirectory(support)
@@ -18,3 +31,9 @@ add_subdirectory(experiment)
 add_subdirectory(apps)
 add_subdirectory(monitor)
 add_subdirectory(robustness)
+
+# A fresh configure with the foreign tools first on PATH still finds LCM's own (cmake/LCM.cmake).
+add_test(NAME build_ignores_foreign_lcm_tools
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-foreign-lcm-tools
+          ${CMAKE_BINARY_DIR}/check-foreign-lcm-tools)
+set_tests_properties(build_ignores_foreign_lcm_tools PROPERTIES TIMEOUT 300)

@@ -47,7 +47,7 @@ class StockLogger {
  public:
   StockLogger(const std::string& url, const std::string& path)
       : path_(path),
-        logger_("lcm-logger", {"-q", "-f", "--flush-interval=10", "--lcm-url", url, path}),
+        logger_(LCM_LOGGER_PROGRAM, {"-q", "-f", "--flush-interval=10", "--lcm-url", url, path}),
         probe_(url) {
     probe_.SetDropFilter({});
   }
@@ -62,9 +62,17 @@ class StockLogger {
     }
     return false;
   }
-  // SIGTERM: lcm-logger writes what it has and exits with 0 (SIGKILL after 2 s).
+  // Once a probe published now is in the file, so is every message sent before it (one loopback
+  // socket receives in order); then SIGTERM: lcm-logger writes what it has and exits with 0
+  // (SIGKILL after 2 s; the destructor kills it if a test fails before).
   ProgramResult Stop() {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last messages in flight
+    std::error_code error;
+    const auto recorded = fs::file_size(path_, error);
+    probe_.Publish("NHMS_TEST_PROBE", setpoint_t{});
+    const auto deadline = Clock::now() + std::chrono::seconds(2);
+    while (Clock::now() < deadline && !logger_.Exited() && fs::file_size(path_, error) <= recorded) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
     logger_.Signal(SIGTERM);
     return logger_.Wait(std::chrono::seconds(2));
   }
@@ -123,7 +131,7 @@ TEST_F(LcmMonitorTest, TheStockLogplayerReplaysNhmsRunsLogIntoTheStockLoggerWith
   ASSERT_TRUE(logger.WaitUntilRecording(std::chrono::seconds(5))) << logger.Stderr();
   // The log's clock is simulation time: 1 s of it, replayed at twice the speed.
   const ProgramResult play =
-      RunToEnd("lcm-logplayer", {"-s", "2", "--lcm-url", url, Path("inproc.lcm")});
+      RunToEnd(LCM_LOGPLAYER_PROGRAM, {"-s", "2", "--lcm-url", url, Path("inproc.lcm")});
   const ProgramResult logged = logger.Stop();
   ASSERT_EQ(logged.exit_code(), 0) << logged.err;
   ASSERT_EQ(play.exit_code(), 0) << play.err;
