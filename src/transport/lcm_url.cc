@@ -59,11 +59,12 @@ void ParseUdpm(const std::string& rest, LcmUrl& url) {
 
 }  // namespace
 
-std::string ResolveLcmUrl(const std::string& url) {
-  if (!url.empty()) return url;
+std::string DefaultLcmUrl() {
   const char* env = std::getenv("LCM_DEFAULT_URL");
   return env != nullptr && *env != '\0' ? env : kDefaultLcmUrl;
 }
+
+std::string ResolveLcmUrl(const std::string& url) { return url.empty() ? DefaultLcmUrl() : url; }
 
 LcmUrl ParseLcmUrl(const std::string& text) {
   LcmUrl url;

@@ -17,7 +17,11 @@ struct LcmUrl {
   int ttl = 0;           // udpm; LCM's default when the URL has no ttl option is 0
 };
 
-// "" resolves as LCM resolves it: $LCM_DEFAULT_URL, else kDefaultLcmUrl.
+// The default of every program's --lcm-url, as LCM's own tools have it (INTERFACES.md):
+// $LCM_DEFAULT_URL when set and not empty, else kDefaultLcmUrl. The one place that reads it.
+std::string DefaultLcmUrl();
+
+// "" resolves as LCM resolves it: DefaultLcmUrl(); any other URL is itself.
 std::string ResolveLcmUrl(const std::string& url);
 
 // Parses and applies the stay-on-this-machine rule; throws a one-line InputError naming the URL

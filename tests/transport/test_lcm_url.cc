@@ -50,6 +50,17 @@ TEST(LcmUrlTest, EmptyResolvesAsLcmDoes) {
   unsetenv("LCM_DEFAULT_URL");
 }
 
+TEST(LcmUrlTest, TheDefaultIsTheVariableWhenSetAndNotEmpty) {
+  unsetenv("LCM_DEFAULT_URL");
+  EXPECT_EQ(DefaultLcmUrl(), kDefaultLcmUrl);
+  setenv("LCM_DEFAULT_URL", "", 1);
+  EXPECT_EQ(DefaultLcmUrl(), kDefaultLcmUrl);
+  setenv("LCM_DEFAULT_URL", "udpm://239.255.76.67:7612?ttl=0", 1);
+  EXPECT_EQ(DefaultLcmUrl(), "udpm://239.255.76.67:7612?ttl=0");
+  EXPECT_EQ(ResolveLcmUrl("memq://"), "memq://");
+  unsetenv("LCM_DEFAULT_URL");
+}
+
 TEST(LcmUrlTest, AcceptsMemqAndFile) {
   EXPECT_EQ(ParseLcmUrl("memq://").provider, "memq");
   EXPECT_EQ(ParseLcmUrl("file:///tmp/log.lcm?mode=r").provider, "file");
