@@ -32,7 +32,7 @@ struct CtrlOptions {
   std::string controller = "casc-lugre";
   std::string config_path;
   std::string scenario = "paper";
-  std::string lcm_url = nhms::kDefaultLcmUrl;
+  std::string lcm_url = nhms::DefaultLcmUrl();
   std::string channel_prefix = nhms::kDefaultChannelPrefix;
   double duration_s = 0;
 };
@@ -84,9 +84,9 @@ int main(int argc, char** argv) {
     app.add_option("--duration", options.duration_s,
                    "answer sensor messages up to this simulated time, s, then exit (0 = until "
                    "the sim finishes or a signal)")
-        ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     nhms::ParseCommandLine(app, argc, argv);
+    nhms::RequireFlagValue("--duration", options.duration_s, options.duration_s >= 0, ">= 0 s");
     return Run(options);
   });
 }

@@ -21,6 +21,8 @@
 #include "experiment/closed_loop_recorder.h"
 #include "experiment/event_log_writer.h"
 #include "experiment/lcm_experiment.h"
+#include "experiment/output_paths.h"
+#include "experiment/run_limits.h"
 #include "experiment/run_report.h"
 #include "experiment/run_summary.h"
 #include "monitor/progress_line.h"
@@ -37,13 +39,14 @@ struct Options {
   std::string transport = "inproc";
   bool ideal_inner_loop = false;
   bool json = false;
-  double duration_s = 0;
+  double duration_s = 0;  // s, when duration_given; else the scenario's
+  bool duration_given = false;
   std::string model_path;
   std::string config_path;
   std::string csv_path;
   std::string plot_dir;
   std::string log_path;
-  std::string lcm_url = nhms::kDefaultLcmUrl;
+  std::string lcm_url = nhms::DefaultLcmUrl();
   std::string channel_prefix = nhms::kDefaultChannelPrefix;
 };
 
@@ -95,18 +98,33 @@ nhms::RunTrace RunOverLcm(const std::string& controller, const Options& options,
   return nhms::RunLcmExperiment(controller, lcm).trace;
 }
 
+// --transport lcm: the URL two processes can meet on.
+void RequireSharedUrl(const std::string& url) {
+  const nhms::LcmUrl parsed = nhms::ParseLcmUrl(url);
+  if (parsed.provider != "udpm") {
+    throw nhms::InputError("--lcm-url " + parsed.text + ": --transport lcm runs nhms-sim and "
+                           "nhms-ctrl as two processes, which meet only on udpm:// (" +
+                           parsed.provider + ":// stays inside one process)");
+  }
+}
+
 int Run(const Options& options) {
   const bool over_lcm = options.transport == "lcm";
+  if (over_lcm) RequireSharedUrl(options.lcm_url);
+  if (!options.plot_dir.empty()) nhms::PrepareOutputDirectory("--plot", options.plot_dir);
   if (over_lcm) nhms::InstallStopSignals();  // Ctrl-C stops the children, then nhms-run
   const nhms::ControllerConfig config = nhms::LoadControllerConfig(
       options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
   const auto plant = nhms::Plant::FromFile(options.model_path);
-  const double duration = options.duration_s > 0
+  nhms::RequireWholeTimesteps(config.source + ": control_period", config.period,
+                              plant->timestep(), options.model_path);
+  const double duration = options.duration_given
                               ? options.duration_s
                               : nhms::MakeScenario(options.scenario)->duration();
-  if (duration <= 0) {
+  if (duration <= 0 && !options.duration_given) {
     throw nhms::InputError("--scenario " + options.scenario + " is open-ended: give --duration");
   }
+  nhms::RequireRunDuration("--duration", duration, config.period, config.source);
 
   std::unique_ptr<nhms::EventLogWriter> log;
   std::optional<nhms::ClosedLoopRecorder> recorder;
@@ -180,6 +198,7 @@ int main(int argc, char** argv) {
     app.add_option("--channel-prefix", options.channel_prefix, "LCM channel prefix")
         ->capture_default_str();
     nhms::ParseCommandLine(app, argc, argv);
+    options.duration_given = app.count("--duration") > 0;
     return Run(options);
   });
 }

@@ -32,7 +32,7 @@ double ParsePosition(const std::string& text) {
 int main(int argc, char** argv) {
   return nhms::RunProgram("nhms-setpoint", [&] {
     std::string position_text;
-    std::string lcm_url = nhms::kDefaultLcmUrl;
+    std::string lcm_url = nhms::DefaultLcmUrl();
     std::string channel_prefix = nhms::kDefaultChannelPrefix;
     CLI::App app{"nhms-setpoint: a new position for nhms-ctrl --scenario setpoint"};
     app.add_option("POSITION_MM", position_text, "target load position, mm")->required();

@@ -15,6 +15,8 @@
 #include "core/program.h"
 #include "core/project_files.h"
 #include "experiment/open_loop_experiment.h"
+#include "experiment/output_paths.h"
+#include "experiment/run_limits.h"
 #include "experiment/voltage_schedule.h"
 #include "nodes/lockstep_sim.h"
 #include "nodes/realtime_sim.h"
@@ -29,7 +31,7 @@ namespace {
 
 struct SimOptions {
   std::string model;  // empty: models/nhms.xml (ProjectFile)
-  std::string lcm_url = nhms::kDefaultLcmUrl;
+  std::string lcm_url = nhms::DefaultLcmUrl();
   std::string channel_prefix = nhms::kDefaultChannelPrefix;
   std::string mode = "realtime";
   double rate_hz = 200;
@@ -43,16 +45,17 @@ struct SimOptions {
   std::string output_csv;
 };
 
-void RequireNumber(const char* flag, double value, bool ok, const char* rule) {
-  if (!std::isfinite(value) || !ok) {
-    char text[128];
-    std::snprintf(text, sizeof text, "%s must be %s (got %g)", flag, rule, value);
-    throw nhms::InputError(text);
-  }
-}
-
 int RunOpenLoop(const SimOptions& options) {
+  nhms::RequireDistinctFiles("--open-loop", options.open_loop_csv, "--output", options.output_csv);
   const auto plant = nhms::Plant::FromFile(options.model);
+  nhms::RequireWholeTimesteps("--rate: period", 1 / options.rate_hz, plant->timestep(),
+                              options.model);
+  if (options.duration_s > nhms::kMaxScheduleTimeS) {
+    throw nhms::InputError("--duration " + std::to_string(options.duration_s) +
+                           ": an open-loop experiment lasts at most " +
+                           std::to_string(nhms::kMaxScheduleTimeS) + " s");
+  }
+  // The whole input is checked before the output exists: a refused schedule leaves no file.
   const auto schedule = nhms::VoltageSchedule::FromFile(options.open_loop_csv);
   std::ofstream out(options.output_csv);
   if (!out) throw nhms::InputError(options.output_csv + ": cannot write the output");
@@ -66,6 +69,8 @@ int RunLcm(const SimOptions& options) {
   nhms::InstallStopSignals();
   nhms::StopWithParent();
   const auto plant = nhms::Plant::FromFile(options.model);
+  nhms::RequireWholeTimesteps("--rate: period", 1 / options.rate_hz, plant->timestep(),
+                              options.model);
   nhms::LcmTransport transport(options.lcm_url);
   const nhms::ChannelNames channels(options.channel_prefix);
   nhms::SimOptions sim;
@@ -133,14 +138,16 @@ int main(int argc, char** argv) {
       open_loop->excludes(lcm_only);
     }
     nhms::ParseCommandLine(app, argc, argv);
-    RequireNumber("--rate", options.rate_hz, options.rate_hz > 0, "> 0");
-    RequireNumber("--duration", options.duration_s, options.duration_s >= 0, ">= 0");
-    RequireNumber("--realtime-factor", options.realtime_factor, options.realtime_factor > 0, "> 0");
-    RequireNumber("--lockstep-timeout-ms", options.lockstep_timeout_ms,
-                  options.lockstep_timeout_ms >= 1, ">= 1");
-    RequireNumber("--lockstep-retries", options.lockstep_retries, options.lockstep_retries >= 0,
-                  ">= 0");
-    RequireNumber("--watchdog-ms", options.watchdog_ms, options.watchdog_ms >= 1, ">= 1");
+    nhms::RequireFlagValue("--rate", options.rate_hz, options.rate_hz > 0, "> 0");
+    nhms::RequireFlagValue("--duration", options.duration_s, options.duration_s >= 0, ">= 0");
+    nhms::RequireFlagValue("--realtime-factor", options.realtime_factor,
+                           options.realtime_factor > 0, "> 0");
+    nhms::RequireFlagValue("--lockstep-timeout-ms", options.lockstep_timeout_ms,
+                           options.lockstep_timeout_ms >= 1, ">= 1");
+    nhms::RequireFlagValue("--lockstep-retries", options.lockstep_retries,
+                           options.lockstep_retries >= 0, ">= 0");
+    nhms::RequireFlagValue("--watchdog-ms", options.watchdog_ms, options.watchdog_ms >= 1,
+                           ">= 1");
 
     if (options.model.empty()) options.model = nhms::ProjectFile("models/nhms.xml");
     return options.open_loop_csv.empty() ? RunLcm(options) : RunOpenLoop(options);

@@ -32,7 +32,7 @@ constexpr std::chrono::milliseconds kRefreshPeriod(250);  // ~4 Hz, as lcm-spy
 constexpr char kLcmSelfTest[] = "LCM_SELF_TEST";
 
 struct Options {
-  std::string url = nhms::kDefaultLcmUrl;
+  std::string url = nhms::DefaultLcmUrl();
   std::string prefix;  // "": every channel
   std::string channel;
   double duration_s = 0;
@@ -121,7 +121,6 @@ std::string CycleChannel(const std::vector<nhms::ChannelSnapshot>& channels,
 }
 
 int Run(const Options& options) {
-  if (options.duration_s < 0) throw nhms::InputError("--duration must be >= 0 s");
   const std::string regex =
       options.prefix.empty() ? ".*" : nhms::ChannelNames(options.prefix).prefix + ".*";
   nhms::ChannelStatistics statistics(
@@ -205,6 +204,7 @@ int main(int argc, char** argv) {
     app.add_option("--window", options.window_s, "s: sliding window of rate and jitter")
         ->capture_default_str();
     nhms::ParseCommandLine(app, argc, argv);
+    nhms::RequireFlagValue("--duration", options.duration_s, options.duration_s >= 0, ">= 0 s");
     return Run(options);
   });
 }

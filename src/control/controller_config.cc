@@ -217,7 +217,10 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
   ControllerConfig c;
   c.source = source;
   MapReader top(root, "", source);
-  c.period = top.Number("control_period", 0, kExclusive, 1.0);
+  // 0.1 ms to 100 ms: beyond either end the period is a unit slip (1e-9 would be 10^9 periods a
+  // simulated second), not a controller's rate. Whether it is a whole number of the model's
+  // timesteps is checked where the model is known (nhms-run).
+  c.period = top.Number("control_period", kMinControlPeriodS, kInclusive, kMaxControlPeriodS);
   const double nyquist = kPi / c.period;
   c.bessel_cutoff = top.Number("bessel_cutoff", 0, kExclusive, nyquist);
   c.nominal = ReadNominal(top.Map("nominal_plant"), &c.u_max);

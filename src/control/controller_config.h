@@ -12,6 +12,10 @@
 
 namespace nhms {
 
+// The range control_period must lie in, s.
+inline constexpr double kMinControlPeriodS = 1e-4;
+inline constexpr double kMaxControlPeriodS = 0.1;
+
 struct ControllerConfig {
   std::string source;              // where it was read from, for messages
   double period = 0;               // control period T, s

@@ -3,8 +3,11 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "core/errors.h"
 
@@ -32,8 +35,13 @@ int RunProgram(const std::string& name, const std::function<int()>& body) {
     return Report(name, e.what(), kExitBadInput);
   } catch (const RuntimeFault& e) {
     return Report(name, e.what(), kExitFault);
+  } catch (const std::bad_alloc&) {
+    return Report(name, "bug: out of memory (std::bad_alloc escaped; an input that needs this "
+                        "much should have been refused up front)", kExitFault);
   } catch (const std::exception& e) {
-    return Report(name, std::string("internal error: ") + e.what(), 1);
+    return Report(name, std::string("bug: an exception escaped: ") + e.what(), kExitFault);
+  } catch (...) {
+    return Report(name, "bug: an exception of unknown type escaped", kExitFault);
   }
 }
 
@@ -48,6 +56,14 @@ void ParseCommandLine(CLI::App& app, int argc, const char* const* argv) {
     throw ProgramExit{kExitOk};
   } catch (const CLI::ParseError& e) {
     throw InputError(e.what());
+  }
+}
+
+void RequireFlagValue(const char* flag, double value, bool ok, const char* rule) {
+  if (!std::isfinite(value) || !ok) {
+    char text[160];
+    std::snprintf(text, sizeof text, "%s must be %s (got %g)", flag, rule, value);
+    throw InputError(text);
   }
 }
 

@@ -26,13 +26,20 @@ struct ProgramExit {
 };
 
 // Runs body and returns its exit code. InputError prints "NAME: message" on stderr and gives 2,
-// RuntimeFault gives 3, ProgramExit its code; anything else is a bug: "NAME: internal error: ..."
-// and 1. Messages are printed on one line.
+// RuntimeFault gives 3, ProgramExit its code. Anything else is a bug (INTERFACES.md: never exit 1):
+// "NAME: bug: an exception escaped: ..." and 3, a fault, since the run did not finish. Every
+// documented bad input is an InputError before it gets there (tests/robustness/bad_input_test.cc).
+// Messages are printed on one line.
 int RunProgram(const std::string& name, const std::function<int()>& body);
 
 // Parses argv. --help prints the help on stdout and ends the program with 0; any parse error
 // (unknown flag, bad value, missing argument) is an InputError with CLI11's message, so it exits
 // with 2 rather than CLI11's own codes.
 void ParseCommandLine(CLI::App& app, int argc, const char* const* argv);
+
+// After parsing: InputError "FLAG must be RULE (got VALUE)" unless value is finite and ok, e.g.
+// RequireFlagValue("--rate", rate_hz, rate_hz > 0, "> 0"). Short, unlike CLI11's range checks,
+// whose message prints the whole range of a double.
+void RequireFlagValue(const char* flag, double value, bool ok, const char* rule);
 
 }  // namespace nhms

@@ -7,6 +7,8 @@ add_library(nhms_experiment STATIC
   figures.cc
   lcm_experiment.cc
   open_loop_experiment.cc
+  output_paths.cc
+  run_limits.cc
   run_report.cc
   run_summary.cc
   trace_assembler.cc

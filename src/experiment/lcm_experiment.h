@@ -18,7 +18,7 @@
 namespace nhms {
 
 struct LcmExperimentOptions {
-  std::string lcm_url = kDefaultLcmUrl;
+  std::string lcm_url = DefaultLcmUrl();
   std::string channel_prefix = kDefaultChannelPrefix;
   std::string scenario = "paper";
   double duration_s = 0;          // simulated, s; > 0

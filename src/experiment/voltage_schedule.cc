@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
@@ -42,6 +43,12 @@ double ParseNumber(const std::string& field, const std::string& where, const cha
   return value;
 }
 
+std::string Bound(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
 }  // namespace
 
 VoltageSchedule VoltageSchedule::FromFile(const std::string& path) {
@@ -74,6 +81,14 @@ VoltageSchedule VoltageSchedule::FromCsv(std::istream& in, const std::string& so
     }
     const Row row{ParseNumber(fields[0], where, "t"), ParseNumber(fields[1], where, "u")};
     if (row.t < 0) throw InputError(where + ": t must be >= 0 (got " + fields[0] + ")");
+    if (row.t > kMaxScheduleTimeS) {
+      throw InputError(where + ": t must be <= " + Bound(kMaxScheduleTimeS) + " s (got " +
+                       fields[0] + ")");
+    }
+    if (std::abs(row.u) > kMaxAbsScheduleVoltage) {
+      throw InputError(where + ": |u| must be <= " + Bound(kMaxAbsScheduleVoltage) + " V (got " +
+                       fields[1] + ")");
+    }
     if (!rows.empty() && !(row.t > rows.back().t)) {
       throw InputError(where + ": t must increase strictly (got " + fields[0] + " after " +
                        previous_t + ")");

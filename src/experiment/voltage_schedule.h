@@ -9,6 +9,13 @@
 
 namespace nhms {
 
+// An open-loop experiment lasts at most an hour of simulated time (its output streams to the
+// file, ~70 MB at 200 Hz); a t beyond is a unit slip (ms for s) or a run that would never end.
+inline constexpr double kMaxScheduleTimeS = 3600;
+// The valve saturates at u_max (10 V in models/nhms.xml); a |u| beyond 1 kV is no voltage but a
+// wrong unit or column, refused rather than clipped.
+inline constexpr double kMaxAbsScheduleVoltage = 1000;
+
 class VoltageSchedule {
  public:
   struct Row {
@@ -17,8 +24,8 @@ class VoltageSchedule {
   };
 
   // Throws InputError "FILE:LINE: ..." for a missing or wrong header, a row without exactly two
-  // numbers, a non-finite value, t < 0, or t not strictly increasing; "FILE: ..." for an
-  // unreadable file or one without rows.
+  // numbers, a non-finite value, t < 0 or > kMaxScheduleTimeS, |u| > kMaxAbsScheduleVoltage, or t
+  // not strictly increasing; "FILE: ..." for an unreadable file or one without rows.
   static VoltageSchedule FromFile(const std::string& path);
   static VoltageSchedule FromCsv(std::istream& in, const std::string& source);
 

@@ -100,6 +100,11 @@ Plant::Plant(mjModel* model, const std::string& source) : model_(model) {
     if (model_->opt.integrator != mjINT_RK4) {
       throw InputError(source + ": option integrator must be \"RK4\" (MODEL.md, Numerics)");
     }
+    // MuJoCo accepts timestep="0" and then steps a frozen plant forever.
+    if (!(model_->opt.timestep > 0) || !std::isfinite(model_->opt.timestep)) {
+      throw InputError(source + ": option timestep must be a finite number of seconds > 0 (got " +
+                       std::to_string(model_->opt.timestep) + ")");
+    }
     params_ = PlantParameters::FromModel(model_, source);
     impl_ = std::make_unique<Impl>();
     impl_->source = source;

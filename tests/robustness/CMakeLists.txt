@@ -5,7 +5,8 @@ nhms_add_test(robustness_test
   SOURCES
     bad_input_test.cc
     divergence_test.cc
+    exit_code_contract_test.cc
     live_traffic_test.cc
     undecodable_message_test.cc
   LIBS nhms_plant nhms_control nhms_transport nhms_monitor nhms_experiment nhms_test_support)
-add_dependencies(robustness_test nhms-sim nhms-ctrl nhms-run)
+add_dependencies(robustness_test nhms-sim nhms-ctrl nhms-run nhms-report nhms-spy)

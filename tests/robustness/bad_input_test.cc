@@ -20,8 +20,8 @@
 //   truncated YAML (program)           here                            YamlCutAnywhere
 //   empty, garbage or missing log      tests/monitor/report_test.cc
 //                                        ReportTest.EmptyGarbageAndMissingFilesExitWith2NamingThem
-//   truncated log                      tests/monitor/report_test.cc
-//                                        ReportTest.ATruncatedLogExitsWith2NamingTheOffset
+//   truncated log (read to the cut)    tests/monitor/report_test.cc
+//                                        ReportTest.ALogCutInsideAnEventIsReadToTheEventBefore...
 //   diverging plant (nhms-sim)         tests/plant/sim_input_test.cc
 //                                        SimInput.DivergingStateStopsWithTimeAndState
 //   diverging plant (nhms-run)         divergence_test.cc (in process and over LCM)
