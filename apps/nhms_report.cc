@@ -11,6 +11,7 @@
 #include "core/errors.h"
 #include "core/program.h"
 #include "core/project_files.h"
+#include "experiment/output_paths.h"
 #include "experiment/run_report.h"
 #include "experiment/run_summary.h"
 #include "monitor/log_traces.h"
@@ -29,9 +30,28 @@ struct Options {
   std::string plot_dir;
 };
 
+// A run's JSON as ToJson has it, plus whether the log holds it to its end. In a run the log cut
+// short, a window without samples (the log stopped before it) is null, never zeros.
+void MarkCompleteness(nlohmann::ordered_json& run, const nhms::RunSummary& summary,
+                      bool complete) {
+  run["complete"] = complete;
+  if (complete) return;
+  for (const auto& [window, metrics] : summary.windows) {
+    if (metrics.samples == 0) run["windows"][window.label] = nullptr;
+  }
+}
+
 int Run(const Options& options) {
+  if (!options.plot_dir.empty()) nhms::PrepareOutputDirectory("--plot", options.plot_dir);
   const nhms::ChannelNames channels(options.prefix);
   const nhms::LogTraces log = nhms::ReadLogTraces(options.log_path, channels);
+  if (log.lost_bytes > 0) {
+    std::fprintf(stderr,
+                 "nhms-report: warning: %s: truncated: the last %lld bytes, from byte %lld, are "
+                 "an event cut off; read the %lld intact events before it\n",
+                 options.log_path.c_str(), static_cast<long long>(log.lost_bytes),
+                 static_cast<long long>(log.intact_bytes), static_cast<long long>(log.events));
+  }
   // The valve's limit, to judge saturation and stability as the run itself did.
   const double u_max = nhms::Plant::FromFile(options.model_path)->parameters().u_max;
 
@@ -39,6 +59,14 @@ int Run(const Options& options) {
   for (std::size_t i = 0; i < log.traces.size(); ++i) {
     const nhms::RunTrace& trace = log.traces[i];
     summaries.push_back(nhms::Summarize(trace, u_max));
+    if (!log.complete[i]) {
+      std::fprintf(stderr,
+                   "nhms-report: warning: %s: run %zu (%s) is incomplete: the log ends at t = %.3f "
+                   "s, before its sim's final status; windows after that have no samples (null "
+                   "in --json)\n",
+                   options.log_path.c_str(), i + 1, trace.controller.c_str(),
+                   trace.samples.back().sensor.t);
+    }
     if (log.missing_periods[i] > 0) {
       std::fprintf(stderr,
                    "nhms-report: warning: %s: run %zu (%s) misses %lld of its %lld periods: the "
@@ -51,7 +79,11 @@ int Run(const Options& options) {
   }
   nhms::WriteTraceOutputs(log.traces, options.csv_path, options.plot_dir);
   if (options.json) {
-    std::cout << nhms::ToJson(options.scenario, summaries).dump() << "\n";
+    nlohmann::ordered_json json = nhms::ToJson(options.scenario, summaries);
+    for (std::size_t i = 0; i < summaries.size(); ++i) {
+      MarkCompleteness(json["runs"][i], summaries[i], log.complete[i]);
+    }
+    std::cout << json.dump() << "\n";
     return nhms::kExitOk;
   }
   std::printf("%s: %lld events, %zu run(s); %lld sensor and %lld controller-state messages "

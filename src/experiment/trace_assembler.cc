@@ -60,11 +60,15 @@ void TraceAssembler::AddControllerState(const controller_state_t& message,
 void TraceAssembler::AddSimStatus(const sim_status_t& message) {
   if (epochs_.size() <= sensor_stream_.epoch) epochs_.resize(sensor_stream_.epoch + 1);
   epochs_[sensor_stream_.epoch].ideal_inner_loop = message.ideal_inner_loop;
+  epochs_[sensor_stream_.epoch].status_seen = true;
+  if (message.finished) epochs_[sensor_stream_.epoch].finished = true;
 }
 
-std::vector<RunTrace> TraceAssembler::Traces() const {
+std::vector<RunTrace> TraceAssembler::Traces(std::vector<bool>* complete) const {
   std::vector<RunTrace> runs;
+  if (complete != nullptr) complete->clear();
   for (const Epoch& epoch : epochs_) {
+    const std::size_t first_of_epoch = runs.size();
     bool open = false;  // runs.back() is this epoch's and still taking samples
     WallSpan span;
     const auto close_run = [&] {
@@ -87,6 +91,10 @@ std::vector<RunTrace> TraceAssembler::Traces() const {
       span.Add(state->second.receive_utime);
     }
     close_run();
+    if (complete != nullptr) {
+      complete->resize(runs.size(), !epoch.status_seen);
+      if (epoch.finished && runs.size() > first_of_epoch) complete->back() = true;
+    }
   }
   return runs;
 }

@@ -42,8 +42,11 @@ class TraceAssembler {
   void AddSimStatus(const sim_status_t& message);
 
   // Every run so far: epochs in order, within an epoch the controllers in the order of their
-  // seqs. Runs without a paired sample are left out.
-  std::vector<RunTrace> Traces() const;
+  // seqs. Runs without a paired sample are left out. With `complete`, also per run whether it
+  // is there to its end: false for the last run of an epoch whose sim published statuses but
+  // not its final one (finished = true), and for the runs a controller handed over; true where
+  // no status came to tell (messages written by hand).
+  std::vector<RunTrace> Traces(std::vector<bool>* complete = nullptr) const;
 
   // Seqs so far with one of the two messages only (e.g. the sensor a run ended on, unanswered).
   std::int64_t CountUnpaired() const;
@@ -64,6 +67,8 @@ class TraceAssembler {
     std::map<std::int64_t, StampedSensor> sensors;  // by seq
     std::map<std::int64_t, StampedState> states;    // by seq
     bool ideal_inner_loop = false;
+    bool status_seen = false;  // a status of this epoch's sim came
+    bool finished = false;     // its final one came
   };
   // Where one stream is: its epoch and the highest seq it has seen there.
   struct StreamPosition {

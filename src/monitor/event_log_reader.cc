@@ -32,7 +32,7 @@ class LogReader {
     if (!file_) throw InputError(path + ": cannot open LCM log: " + std::strerror(errno));
   }
 
-  std::int64_t ReadAll(const std::function<void(const LoggedEvent&)>& on_event) {
+  EventLogExtent ReadAll(const std::function<void(const LoggedEvent&)>& on_event) {
     std::uint8_t header[kHeaderBytes];
     std::string channel;
     std::vector<std::uint8_t> data;
@@ -41,7 +41,7 @@ class LogReader {
       const int head = static_cast<int>(std::min<std::int64_t>(available, kHeaderBytes));
       Read(header, head);
       if (!StartsWithSync(header, head)) Corrupt(At() + " does not start an event");
-      if (head < kHeaderBytes) Truncated();
+      if (head < kHeaderBytes) return Truncated();
       const auto channel_bytes = static_cast<std::int32_t>(BigEndian(header + 20, 4));
       const auto data_bytes = static_cast<std::int32_t>(BigEndian(header + 24, 4));
       if (channel_bytes <= 0 || channel_bytes >= kMaxChannelBytes || data_bytes < 0) {
@@ -49,7 +49,7 @@ class LogReader {
                 std::to_string(channel_bytes) + " and a data length of " +
                 std::to_string(data_bytes) + " bytes");
       }
-      if (kHeaderBytes + channel_bytes + data_bytes > available) Truncated();
+      if (kHeaderBytes + channel_bytes + data_bytes > available) return Truncated();
       channel.resize(static_cast<std::size_t>(channel_bytes));
       data.resize(static_cast<std::size_t>(data_bytes));
       Read(reinterpret_cast<std::uint8_t*>(channel.data()), channel_bytes);
@@ -60,7 +60,7 @@ class LogReader {
       offset_ += kHeaderBytes + channel_bytes + data_bytes;
       ++events_;
     }
-    return events_;
+    return {events_, offset_, 0};
   }
 
  private:
@@ -91,9 +91,13 @@ class LogReader {
     }
     throw InputError(path_ + ": corrupt LCM log: " + what + EventsBefore());
   }
-  [[noreturn]] void Truncated() const {
-    throw InputError(path_ + ": truncated LCM log: the event at " + At() + " of " +
-                     std::to_string(size_) + " is cut off" + EventsBefore());
+  // The event at offset_ is cut off by the end of the file: the log ends before it.
+  EventLogExtent Truncated() const {
+    if (events_ == 0) {
+      throw InputError(path_ + ": truncated LCM log: its first event is cut off at byte " +
+                       std::to_string(size_));
+    }
+    return {events_, offset_, size_ - offset_};
   }
 
   std::string path_;
@@ -105,8 +109,8 @@ class LogReader {
 
 }  // namespace
 
-std::int64_t ReadEventLog(const std::string& path,
-                          const std::function<void(const LoggedEvent&)>& on_event) {
+EventLogExtent ReadEventLog(const std::string& path,
+                            const std::function<void(const LoggedEvent&)>& on_event) {
   std::error_code error;
   const auto size = static_cast<std::int64_t>(std::filesystem::file_size(path, error));
   if (error) throw InputError(path + ": cannot read LCM log: " + error.message());

@@ -42,7 +42,7 @@ Msg DecodeLogged(const std::string& path, const LoggedEvent& event, const char* 
 LogTraces ReadLogTraces(const std::string& path, const ChannelNames& channels) {
   TraceAssembler assembler("log");
   LogTraces out;
-  out.events = ReadEventLog(path, [&](const LoggedEvent& event) {
+  const EventLogExtent extent = ReadEventLog(path, [&](const LoggedEvent& event) {
     if (event.channel == channels.sensor) {
       assembler.AddSensor(DecodeLogged<sensor_t>(path, event, "nhms.sensor_t"), event.timestamp);
     } else if (event.channel == channels.controller_state) {
@@ -53,7 +53,10 @@ LogTraces ReadLogTraces(const std::string& path, const ChannelNames& channels) {
       assembler.AddSimStatus(DecodeLogged<sim_status_t>(path, event, "nhms.sim_status_t"));
     }
   });
-  out.traces = assembler.Traces();
+  out.events = extent.events;
+  out.intact_bytes = extent.intact_bytes;
+  out.lost_bytes = extent.lost_bytes;
+  out.traces = assembler.Traces(&out.complete);
   for (const RunTrace& trace : out.traces) out.missing_periods.push_back(MissingPeriods(trace));
   out.unpaired = assembler.CountUnpaired();
   out.assembled = assembler.stats();

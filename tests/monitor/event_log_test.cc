@@ -103,20 +103,33 @@ TEST_F(EventLogTest, EmptyMissingAndGarbageFilesAreRefusedByName) {
   EXPECT_NE(ReadError().find(path_ + ": cannot read"), std::string::npos) << ReadError();
 }
 
-TEST_F(EventLogTest, ATruncatedLastEventIsRefusedWithItsOffset) {
+TEST_F(EventLogTest, ALogCutInItsLastEventIsReadToTheEventBefore) {
   WriteThreeEvents();
   const std::vector<Event> events = ReadAll();
   const std::string whole = Bytes();
-  for (const std::size_t cut : {std::size_t{1}, std::size_t{20}, whole.size() -
-                                                                     static_cast<std::size_t>(events[2].offset) - 2}) {
-    Overwrite(whole.substr(0, whole.size() - cut));
-    const std::string error = ReadError();
-    EXPECT_NE(error.find(path_ + ": truncated LCM log: the event at byte " +
-                         std::to_string(events[2].offset)),
-              std::string::npos)
-        << "cut " << cut << ": " << error;
-    EXPECT_NE(error.find("2 events read before it"), std::string::npos) << error;
+  const auto last = static_cast<std::size_t>(events[2].offset);
+  // Cut in the last event's data, its channel, its header, and after its sync word's first byte.
+  for (const std::size_t keep : {whole.size() - 1, last + 30, last + 20, last + 1}) {
+    Overwrite(whole.substr(0, keep));
+    std::int64_t read = 0;
+    const EventLogExtent extent = ReadEventLog(path_, [&](const LoggedEvent&) { ++read; });
+    EXPECT_EQ(read, 2) << "kept " << keep;
+    EXPECT_EQ(extent.events, 2) << "kept " << keep;
+    EXPECT_EQ(extent.intact_bytes, events[2].offset) << "kept " << keep;
+    EXPECT_EQ(extent.lost_bytes, static_cast<std::int64_t>(keep - last)) << "kept " << keep;
   }
+  Overwrite(whole.substr(0, last));  // cut on the boundary: a whole log of two events
+  const EventLogExtent extent = ReadEventLog(path_, [](const LoggedEvent&) {});
+  EXPECT_EQ(extent.events, 2);
+  EXPECT_EQ(extent.lost_bytes, 0);
+}
+
+TEST_F(EventLogTest, ALogCutInItsFirstEventIsRefused) {
+  WriteThreeEvents();
+  Overwrite(Bytes().substr(0, 30));
+  EXPECT_NE(ReadError().find(path_ + ": truncated LCM log: its first event is cut off at byte 30"),
+            std::string::npos)
+      << ReadError();
 }
 
 TEST_F(EventLogTest, BytesBetweenEventsAreRefusedNotSkipped) {

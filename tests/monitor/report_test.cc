@@ -15,6 +15,7 @@
 
 #include "control/controller.h"
 #include "experiment/event_log_writer.h"
+#include "monitor/event_log_reader.h"
 #include "support/background_program.h"
 #include "support/read_file.h"
 #include "transport/messages.h"
@@ -53,6 +54,13 @@ std::set<std::string> Pngs(const fs::path& dir) {
   return names;
 }
 
+// Where the events of a log start, bytes.
+std::vector<std::int64_t> EventOffsets(const std::string& path) {
+  std::vector<std::int64_t> offsets;
+  ReadEventLog(path, [&](const LoggedEvent& e) { offsets.push_back(e.offset); });
+  return offsets;
+}
+
 class ReportTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -83,6 +91,32 @@ class ReportTest : public ::testing::Test {
     EXPECT_EQ(r.err.rfind("nhms-report: " + path + ": ", 0), 0u) << r.err;
     EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+
+  // The paper run's log cut a third of the way in, `extra_bytes` into an event: in casc-lugre's
+  // run at about t = 8 s. Returns its path.
+  static std::string CutPaperLog(const std::string& name, std::int64_t extra_bytes) {
+    EXPECT_EQ(PaperRun().exit_code(), 0) << PaperRun().err;
+    const std::vector<std::int64_t> offsets = EventOffsets(Path("run.lcm"));
+    const std::int64_t cut = offsets[offsets.size() / 3] + extra_bytes;
+    fs::copy_file(Path("run.lcm"), Path(name), fs::copy_options::overwrite_existing);
+    fs::resize_file(Path(name), static_cast<std::uintmax_t>(cut));
+    return Path(name);
+  }
+  // One incomplete casc-lugre run that ends before 9 s: 0-9 has figures, 9-11 is null.
+  static void ExpectIncompleteRun(const ProgramResult& report, const std::string& log) {
+    ASSERT_EQ(report.exit_code(), 0) << report.err;
+    EXPECT_NE(report.err.find("nhms-report: warning: " + log + ": run 1 (casc-lugre) is "
+                              "incomplete: the log ends at t = "),
+              std::string::npos)
+        << report.err;
+    const nlohmann::json json = nlohmann::json::parse(report.out);
+    ASSERT_EQ(json["runs"].size(), 1u) << report.out;
+    const nlohmann::json& run = json["runs"][0];
+    EXPECT_EQ(run["complete"], false);
+    EXPECT_TRUE(run["windows"]["9-11"].is_null()) << run.dump();
+    EXPECT_TRUE(run["windows"]["0-9"].is_object()) << run.dump();
+    EXPECT_GT(run["windows"]["0-9"]["mpa"].get<double>(), 0);
   }
 
   static fs::path dir_;
@@ -180,19 +214,35 @@ TEST_F(ReportTest, EmptyGarbageAndMissingFilesExitWith2NamingThem) {
   ExpectRefused(Report({Path("missing.lcm")}), Path("missing.lcm"), "cannot read LCM log");
 }
 
-TEST_F(ReportTest, ATruncatedLogExitsWith2NamingTheOffset) {
-  std::int64_t last_event = 0;  // offset of the last event: 103 bytes each (header, channel, data)
-  {
-    EventLogWriter log(Path("truncated.lcm"));
-    for (int k = 0; k < 10; ++k) {
-      log.Write("NHMS_SENSOR", 5000 * k, ToSensorMessage(SensorSample{0.005 * k}, k));
-    }
-    last_event = 9 * 103;
-  }
-  fs::resize_file(Path("truncated.lcm"), static_cast<std::uintmax_t>(last_event + 50));
-  ExpectRefused(Report({Path("truncated.lcm"), "--json"}), Path("truncated.lcm"),
-                "truncated LCM log: the event at byte " + std::to_string(last_event) + " of " +
-                    std::to_string(last_event + 50) + " is cut off (9 events read before it)");
+TEST_F(ReportTest, ALogCutInsideAnEventIsReadToTheEventBeforeAndSaysWhatWasLost) {
+  const std::string log = CutPaperLog("cut_inside.lcm", 10);
+  const auto cut = static_cast<std::int64_t>(fs::file_size(log));
+  const ProgramResult report = Report({log, "--json"});
+  EXPECT_NE(report.err.find("nhms-report: warning: " + log + ": truncated: the last 10 bytes, "
+                            "from byte " + std::to_string(cut - 10) + ", are an event cut off"),
+            std::string::npos)
+      << report.err;
+  ExpectIncompleteRun(report, log);
+}
+
+TEST_F(ReportTest, ALogCutOnAnEventBoundaryIsMarkedIncompleteWithNullWindows) {
+  const std::string log = CutPaperLog("cut_boundary.lcm", 0);
+  const ProgramResult report = Report({log, "--json"});
+  EXPECT_EQ(report.err.find("truncated"), std::string::npos) << report.err;
+  ExpectIncompleteRun(report, log);
+  const ProgramResult table = Report({log});
+  EXPECT_EQ(table.exit_code(), 0) << table.err;
+  EXPECT_NE(table.err.find("is incomplete"), std::string::npos) << table.err;
+}
+
+TEST_F(ReportTest, AWholeLogsRunsAreComplete) {
+  ASSERT_EQ(PaperRun().exit_code(), 0) << PaperRun().err;
+  const ProgramResult report = Report({Path("run.lcm"), "--json"});
+  ASSERT_EQ(report.exit_code(), 0) << report.err;
+  EXPECT_EQ(report.err, "");
+  const nlohmann::json json = nlohmann::json::parse(report.out);
+  ASSERT_EQ(json["runs"].size(), 2u);
+  for (const auto& run : json["runs"]) EXPECT_EQ(run["complete"], true) << run.dump();
 }
 
 TEST_F(ReportTest, ALogWithoutNhmsRunsExitsWith2SayingSo) {
