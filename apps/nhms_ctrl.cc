@@ -18,6 +18,7 @@
 #include "core/errors.h"
 #include "core/program.h"
 #include "nodes/control_responder.h"
+#include "nodes/realtime_priority.h"
 #include "nodes/stop_signal.h"
 #include "transport/channel_names.h"
 #include "transport/lcm_transport.h"
@@ -35,6 +36,7 @@ struct CtrlOptions {
   std::string lcm_url = nhms::DefaultLcmUrl();
   std::string channel_prefix = nhms::kDefaultChannelPrefix;
   double duration_s = 0;
+  int realtime_priority = 0;  // SCHED_FIFO priority; 0: an ordinary process
 };
 
 int Run(const CtrlOptions& options) {
@@ -44,6 +46,7 @@ int Run(const CtrlOptions& options) {
       options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
   const auto node = nhms::MakeControlNode(options.controller, options.scenario, config);
   nhms::LcmTransport transport(options.lcm_url);
+  if (options.realtime_priority > 0) nhms::EnterRealtimePriority(options.realtime_priority);
   nhms::ControlResponderOptions responder_options;
   responder_options.duration_s = options.duration_s;
   responder_options.follow_setpoints = options.scenario == "setpoint";
@@ -85,8 +88,14 @@ int main(int argc, char** argv) {
                    "answer sensor messages up to this simulated time, s, then exit (0 = until "
                    "the sim finishes or a signal)")
         ->capture_default_str();
+    app.add_option("--realtime-priority", options.realtime_priority,
+                   "run under SCHED_FIFO at this priority (1-99), memory locked; 0: an ordinary "
+                   "process")
+        ->capture_default_str();
     nhms::ParseCommandLine(app, argc, argv);
     nhms::RequireFlagValue("--duration", options.duration_s, options.duration_s >= 0, ">= 0 s");
+    nhms::RequireFlagValue("--realtime-priority", options.realtime_priority,
+                           options.realtime_priority >= 0, ">= 0 (0: off)");
     return Run(options);
   });
 }

@@ -19,6 +19,7 @@
 #include "experiment/run_limits.h"
 #include "experiment/voltage_schedule.h"
 #include "nodes/lockstep_sim.h"
+#include "nodes/realtime_priority.h"
 #include "nodes/realtime_sim.h"
 #include "nodes/sim_node.h"
 #include "nodes/stop_signal.h"
@@ -41,6 +42,7 @@ struct SimOptions {
   int lockstep_timeout_ms = 10;
   int lockstep_retries = 500;
   int watchdog_ms = 50;
+  int realtime_priority = 0;  // SCHED_FIFO priority; 0: an ordinary process
   std::string open_loop_csv;
   std::string output_csv;
 };
@@ -48,8 +50,9 @@ struct SimOptions {
 int RunOpenLoop(const SimOptions& options) {
   nhms::RequireDistinctFiles("--open-loop", options.open_loop_csv, "--output", options.output_csv);
   const auto plant = nhms::Plant::FromFile(options.model);
-  nhms::RequireWholeTimesteps("--rate: period", 1 / options.rate_hz, plant->timestep(),
-                              options.model);
+  char rate[64];
+  std::snprintf(rate, sizeof rate, "control rate %g Hz (--rate): period", options.rate_hz);
+  nhms::RequireWholeTimesteps(rate, 1 / options.rate_hz, plant->timestep(), options.model);
   if (options.duration_s > nhms::kMaxScheduleTimeS) {
     throw nhms::InputError("--duration " + std::to_string(options.duration_s) +
                            ": an open-loop experiment lasts at most " +
@@ -69,10 +72,9 @@ int RunLcm(const SimOptions& options) {
   nhms::InstallStopSignals();
   nhms::StopWithParent();
   const auto plant = nhms::Plant::FromFile(options.model);
-  nhms::RequireWholeTimesteps("--rate: period", 1 / options.rate_hz, plant->timestep(),
-                              options.model);
   nhms::LcmTransport transport(options.lcm_url);
   const nhms::ChannelNames channels(options.channel_prefix);
+  if (options.realtime_priority > 0) nhms::EnterRealtimePriority(options.realtime_priority);
   nhms::SimOptions sim;
   sim.period_s = 1 / options.rate_hz;
   sim.duration_s = options.duration_s;
@@ -128,13 +130,18 @@ int main(int argc, char** argv) {
     auto* watchdog = app.add_option("--watchdog-ms", options.watchdog_ms,
                                     "realtime: no command for this long puts the valve to 0 V, ms")
                          ->capture_default_str();
+    auto* priority = app.add_option("--realtime-priority", options.realtime_priority,
+                                    "realtime: run under SCHED_FIFO at this priority (1-99), "
+                                    "memory locked; 0: an ordinary process")
+                         ->capture_default_str();
     auto* open_loop = app.add_option("--open-loop", options.open_loop_csv,
                                      "open-loop experiment, no LCM: voltage schedule CSV 't,u'");
     auto* output = app.add_option("--output", options.output_csv,
                                   "open-loop experiment: output CSV, one row per control period");
     open_loop->needs(output);
     output->needs(open_loop);
-    for (CLI::Option* lcm_only : {lcm_url, prefix, mode, factor, ideal, timeout, retries, watchdog}) {
+    for (CLI::Option* lcm_only : {lcm_url, prefix, mode, factor, ideal, timeout, retries, watchdog,
+                                   priority}) {
       open_loop->excludes(lcm_only);
     }
     nhms::ParseCommandLine(app, argc, argv);
@@ -146,6 +153,8 @@ int main(int argc, char** argv) {
                            options.lockstep_timeout_ms >= 1, ">= 1");
     nhms::RequireFlagValue("--lockstep-retries", options.lockstep_retries,
                            options.lockstep_retries >= 0, ">= 0");
+    nhms::RequireFlagValue("--realtime-priority", options.realtime_priority,
+                           options.realtime_priority >= 0, ">= 0 (0: off)");
     nhms::RequireFlagValue("--watchdog-ms", options.watchdog_ms, options.watchdog_ms >= 1,
                            ">= 1");
 

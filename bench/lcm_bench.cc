@@ -4,7 +4,10 @@
 //      path: two child processes) beside the in-process closed loop, per controller;
 //   2. nhms-sim --mode realtime with nhms-ctrl for --seconds: the period jitter of the sensor
 //      messages and the command latency (sensor message -> its command), both as a third
-//      process on the same URL receives them (LCM's receive timestamps).
+//      process on the same URL receives them (LCM's receive timestamps), and the share of periods
+//      the sim simulated without their command and its watchdog trips (its own status counts).
+//      --realtime-only skips part 1; --realtime-priority N runs both programs under SCHED_FIFO
+//      (scripts/realtime-bench runs it with and without priority and load).
 // Runs nhms-sim and nhms-ctrl from its own directory (build/bin).
 
 #include <CLI/CLI.hpp>
@@ -14,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +43,8 @@ struct Options {
   std::vector<std::string> controllers{"casc-lugre", "casc", "pi"};
   int repeats = 3;
   double seconds = 10;
+  bool realtime_only = false;
+  int realtime_priority = 0;
   std::string lcm_url = "udpm://239.255.76.67:7670?ttl=0";  // a port of its own
 };
 
@@ -125,13 +131,29 @@ void RealtimeJitterAndLatency(const Options& options) {
     }
   });
 
-  nhms::ChildProcess ctrl("nhms-ctrl", ctrl_program, {"--controller", "casc-lugre", "--lcm-url", options.lcm_url});
-  nhms::ChildProcess sim("nhms-sim", sim_program, {"--mode", "realtime", "--lcm-url", options.lcm_url});
+  std::optional<nhms::sim_status_t> first_status, last_status;
+  bool measuring = false;
+  nhms::Subscription<nhms::sim_status_t> status(transport, channels.sim_status,
+                                                [&](const nhms::sim_status_t& m) {
+    if (!measuring) return;
+    if (!first_status) first_status = m;
+    last_status = m;
+  });
+
+  const std::vector<std::string> priority = {"--realtime-priority",
+                                             std::to_string(options.realtime_priority)};
+  std::vector<std::string> ctrl_args = {"--controller", "casc-lugre", "--lcm-url", options.lcm_url};
+  std::vector<std::string> sim_args = {"--mode", "realtime", "--lcm-url", options.lcm_url};
+  ctrl_args.insert(ctrl_args.end(), priority.begin(), priority.end());
+  sim_args.insert(sim_args.end(), priority.begin(), priority.end());
+  nhms::ChildProcess ctrl("nhms-ctrl", ctrl_program, ctrl_args);
+  nhms::ChildProcess sim("nhms-sim", sim_program, sim_args);
   // Let both settle, then measure.
   const auto settle = Clock::now() + std::chrono::milliseconds(500);
   transport.HandleUntil([&] { return Clock::now() >= settle; }, std::chrono::seconds(2));
   periods_ms.clear();
   latencies_ms.clear();
+  measuring = true;
   const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                       std::chrono::duration<double>(options.seconds));
   transport.HandleUntil([&] { return Clock::now() >= end || nhms::StopRequested(); },
@@ -144,9 +166,18 @@ void RealtimeJitterAndLatency(const Options& options) {
   double total_ms = 0;
   for (double p : periods_ms) total_ms += p;
   const double mean_period = periods_ms.empty() ? 0.0 : total_ms / periods_ms.size();
-  std::printf("realtime mode, 200 Hz, %.0f s: %zu periods, rate %.3f Hz (load average %s)\n",
-              options.seconds, periods_ms.size(), mean_period > 0 ? 1e3 / mean_period : 0.0,
-              LoadAverage().c_str());
+  std::printf("realtime mode, 200 Hz, %.0f s, priority %d: %zu periods, rate %.3f Hz (load "
+              "average %s)\n",
+              options.seconds, options.realtime_priority, periods_ms.size(),
+              mean_period > 0 ? 1e3 / mean_period : 0.0, LoadAverage().c_str());
+  if (first_status && last_status) {
+    const auto steps = last_status->steps - first_status->steps;
+    const auto missing = last_status->commands_missing - first_status->commands_missing;
+    std::printf("  periods without their command   %lld of %lld (%.3f %%)   watchdog trips %lld\n",
+                static_cast<long long>(missing), static_cast<long long>(steps),
+                steps > 0 ? 100.0 * static_cast<double>(missing) / static_cast<double>(steps) : 0.0,
+                static_cast<long long>(last_status->watchdog_trips - first_status->watchdog_trips));
+  }
   std::printf("  period jitter |T_k - 5 ms|   median %7.3f ms   p99 %7.3f ms   max %7.3f ms\n",
               Median(jitter_ms), Quantile(jitter_ms, 0.99),
               jitter_ms.empty() ? 0.0 : *std::max_element(jitter_ms.begin(), jitter_ms.end()));
@@ -171,9 +202,14 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     app.add_option("--lcm-url", options.lcm_url, "LCM URL (udpm on loopback)")->capture_default_str();
+    app.add_flag("--realtime-only", options.realtime_only, "skip the lockstep part");
+    app.add_option("--realtime-priority", options.realtime_priority,
+                   "realtime part: nhms-sim and nhms-ctrl under SCHED_FIFO at this priority "
+                   "(0: ordinary processes)")
+        ->capture_default_str();
     nhms::ParseCommandLine(app, argc, argv);
     nhms::InstallStopSignals();
-    LockstepBesideInProcess(options);
+    if (!options.realtime_only) LockstepBesideInProcess(options);
     RealtimeJitterAndLatency(options);
     return nhms::kExitOk;
   });

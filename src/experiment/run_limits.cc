@@ -39,8 +39,9 @@ void RequireWholeTimesteps(const std::string& what, double period_s, double time
                            const std::string& model) {
   const double steps = std::round(period_s / timestep_s);
   if (steps < 1 || std::abs(steps * timestep_s - period_s) > 1e-6 * timestep_s) {
-    throw InputError(what + " " + Number(period_s) + " s is not a whole number of the model's "
-                     "timesteps (" + Number(timestep_s) + " s, " + model + ")");
+    throw InputError(what + " " + Number(period_s) +
+                     " s is not a whole number of the model's MuJoCo timesteps (" +
+                     Number(timestep_s) + " s, " + model + ")");
   }
 }
 

@@ -6,6 +6,7 @@ add_library(nhms_nodes STATIC
   control_responder.cc
   deadline_clock.cc
   lockstep_sim.cc
+  realtime_priority.cc
   realtime_sim.cc
   sim_node.cc
   stop_signal.cc)

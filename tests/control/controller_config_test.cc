@@ -126,7 +126,7 @@ TEST(ControllerConfig, OutOfRangeValuesAreRefused) {
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\n  area: 1.1)", "\n  area: -1.1")),
                   "key 'model_error.area' must be > 0");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\ncontrol_period: [^\n]*)", "\ncontrol_period: 5")),
-                  "key 'control_period' must be > 0 and <= 1 (got 5)");
+                  "key 'control_period' must be >= 0.0001 and <= 0.1 (got 5)");
   // Above the Nyquist frequency pi / T = 628 rad/s the filter cannot be sampled.
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\nbessel_cutoff: [^\n]*)", "\nbessel_cutoff: 1000")),
                   "key 'bessel_cutoff' must be > 0 and <= 628.3");

@@ -154,7 +154,7 @@ TEST_F(SimInput, BadFlags) {
   const std::string csv = dir_.Write("in.csv", "t,u\n0,1\n0.1,0\n");
   const std::string out = dir_.Path("out.csv");
   ExpectOneLineError(RunSim({"--open-loop", csv, "--output", out, "--rate", "300"}), 2,
-                     {"control rate 300 Hz", "not a whole number of MuJoCo timesteps"});
+                     {"control rate 300 Hz", "not a whole number of the model's MuJoCo timesteps"});
   ExpectOneLineError(RunSim({"--open-loop", csv, "--output", out, "--rate", "0"}), 2, {"--rate"});
   ExpectOneLineError(RunSim({"--open-loop", csv, "--output", out, "--rate", "abc"}), 2,
                      {"--rate"});

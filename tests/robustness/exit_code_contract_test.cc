@@ -140,6 +140,14 @@ TEST(ExitCodeContract, ANumberFlagThatIsNoNumberGetsAShortMessage) {
   ExpectRefused({"nhms-ctrl", {"--duration", "-1"}, {"--duration must be >= 0 s (got -1)"}});
 }
 
+TEST(ExitCodeContract, ARealtimePriorityOutsideSchedFifosRangeIsRefused) {
+  ExpectRefused({"nhms-sim", {"--lcm-url", "memq://", "--realtime-priority", "100"},
+                 {"--realtime-priority 100", "SCHED_FIFO priorities are 1 to 99"}});
+  ExpectRefused({"nhms-ctrl", {"--lcm-url", "memq://", "--realtime-priority", "100"},
+                 {"--realtime-priority 100", "SCHED_FIFO priorities are 1 to 99"}});
+  ExpectRefused({"nhms-ctrl", {"--realtime-priority", "-1"}, {"--realtime-priority must be >= 0"}});
+}
+
 // The handler itself: what escapes is named as a bug, with exit 3, never 1.
 TEST(ExitCodeContract, AnEscapedExceptionIsABugWithExit3) {
   testing::internal::CaptureStderr();
