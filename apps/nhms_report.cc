@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "experiment/output_paths.h"
 #include "experiment/run_report.h"
 #include "experiment/run_summary.h"
+#include "monitor/event_log_reader.h"
 #include "monitor/log_traces.h"
 #include "plant/plant.h"
 #include "transport/channel_names.h"
@@ -41,9 +43,34 @@ void MarkCompleteness(nlohmann::ordered_json& run, const nhms::RunSummary& summa
   }
 }
 
-int Run(const Options& options) {
+// The prefixes of the experiments in the log: those of its channels that end in SENSOR.
+std::set<std::string> ExperimentPrefixes(const std::string& path) {
+  const std::string suffix = "SENSOR";
+  std::set<std::string> prefixes;
+  nhms::ReadEventLog(path, [&](const nhms::LoggedEvent& event) {
+    const std::string& c = event.channel;
+    const bool sensor = c.size() >= suffix.size() &&
+                        c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0;
+    if (sensor) prefixes.insert(c.substr(0, c.size() - suffix.size()));
+  });
+  return prefixes;
+}
+
+// --channel-prefix, or the one experiment the log holds (nhms-run --transport lcm names its
+// channels NHMS_RUN<pid>_*); several are listed and refused.
+std::string ChooseChannelPrefix(const Options& options, bool prefix_given) {
+  if (prefix_given) return options.prefix;
+  const std::set<std::string> prefixes = ExperimentPrefixes(options.log_path);
+  if (prefixes.size() <= 1) return prefixes.empty() ? options.prefix : *prefixes.begin();
+  std::string list;
+  for (const std::string& p : prefixes) list += (list.empty() ? "" : ", ") + p;
+  throw nhms::InputError(options.log_path + ": holds several experiments (channel prefixes " +
+                         list + "): choose one with --channel-prefix");
+}
+
+int Run(const Options& options, bool prefix_given) {
   if (!options.plot_dir.empty()) nhms::PrepareOutputDirectory("--plot", options.plot_dir);
-  const nhms::ChannelNames channels(options.prefix);
+  const nhms::ChannelNames channels(ChooseChannelPrefix(options, prefix_given));
   const nhms::LogTraces log = nhms::ReadLogTraces(options.log_path, channels);
   if (log.lost_bytes > 0) {
     std::fprintf(stderr,
@@ -106,7 +133,8 @@ int main(int argc, char** argv) {
     CLI::App app{"nhms-report: figures of merit, CSV and figures of the runs in an LCM log"};
     app.add_option("LOG", options.log_path, "LCM event log (nhms-run --log, lcm-logger)")
         ->required();
-    app.add_option("--channel-prefix", options.prefix, "channels of the experiment")
+    app.add_option("--channel-prefix", options.prefix,
+                   "channels of the experiment (default: the log's one experiment, else NHMS_)")
         ->capture_default_str();
     app.add_option("--scenario", options.scenario, "scenario label of the JSON summary")
         ->capture_default_str();
@@ -116,6 +144,6 @@ int main(int argc, char** argv) {
     app.add_option("--csv", options.csv_path, "write the traces as CSV");
     app.add_option("--plot", options.plot_dir, "write PNG figures into this folder");
     nhms::ParseCommandLine(app, argc, argv);
-    return Run(options);
+    return Run(options, app.count("--channel-prefix") > 0);
   });
 }

@@ -2,6 +2,7 @@
 // scenario, in process or as two processes over LCM, and reports the figures of merit.
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
 
 #include <cstdio>
 #include <functional>
@@ -195,10 +196,16 @@ int main(int argc, char** argv) {
                    "write an LCM event log of every channel (read it with nhms-report)");
     app.add_option("--lcm-url", options.lcm_url, "--transport lcm: LCM provider URL")
         ->capture_default_str();
-    app.add_option("--channel-prefix", options.channel_prefix, "LCM channel prefix")
+    app.add_option("--channel-prefix", options.channel_prefix,
+                   "LCM channel prefix (--transport lcm: default NHMS_RUN<pid>_, the run's own)")
         ->capture_default_str();
     nhms::ParseCommandLine(app, argc, argv);
     options.duration_given = app.count("--duration") > 0;
+    // Over LCM, channels of this run's own unless told otherwise (INTERFACES.md, Isolation): a
+    // rig on NHMS_ on the same URL is left alone. Monitors find them by their suffixes.
+    if (options.transport == "lcm" && app.count("--channel-prefix") == 0) {
+      options.channel_prefix = "NHMS_RUN" + std::to_string(getpid()) + "_";
+    }
     return Run(options);
   });
 }
