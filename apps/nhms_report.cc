@@ -5,14 +5,17 @@
 
 #include <cstdio>
 #include <iostream>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "core/errors.h"
 #include "core/program.h"
 #include "core/project_files.h"
+#include "experiment/output_paths.h"
 #include "experiment/run_report.h"
 #include "experiment/run_summary.h"
+#include "monitor/event_log_reader.h"
 #include "monitor/log_traces.h"
 #include "plant/plant.h"
 #include "transport/channel_names.h"
@@ -29,9 +32,53 @@ struct Options {
   std::string plot_dir;
 };
 
-int Run(const Options& options) {
-  const nhms::ChannelNames channels(options.prefix);
+// A run's JSON as ToJson has it, plus whether the log holds it to its end. In a run the log cut
+// short, a window without samples (the log stopped before it) is null, never zeros.
+void MarkCompleteness(nlohmann::ordered_json& run, const nhms::RunSummary& summary,
+                      bool complete) {
+  run["complete"] = complete;
+  if (complete) return;
+  for (const auto& [window, metrics] : summary.windows) {
+    if (metrics.samples == 0) run["windows"][window.label] = nullptr;
+  }
+}
+
+// The prefixes of the experiments in the log: those of its channels that end in SENSOR.
+std::set<std::string> ExperimentPrefixes(const std::string& path) {
+  const std::string suffix = "SENSOR";
+  std::set<std::string> prefixes;
+  nhms::ReadEventLog(path, [&](const nhms::LoggedEvent& event) {
+    const std::string& c = event.channel;
+    const bool sensor = c.size() >= suffix.size() &&
+                        c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0;
+    if (sensor) prefixes.insert(c.substr(0, c.size() - suffix.size()));
+  });
+  return prefixes;
+}
+
+// --channel-prefix, or the one experiment the log holds (nhms-run --transport lcm names its
+// channels NHMS_RUN<pid>_*); several are listed and refused.
+std::string ChooseChannelPrefix(const Options& options, bool prefix_given) {
+  if (prefix_given) return options.prefix;
+  const std::set<std::string> prefixes = ExperimentPrefixes(options.log_path);
+  if (prefixes.size() <= 1) return prefixes.empty() ? options.prefix : *prefixes.begin();
+  std::string list;
+  for (const std::string& p : prefixes) list += (list.empty() ? "" : ", ") + p;
+  throw nhms::InputError(options.log_path + ": holds several experiments (channel prefixes " +
+                         list + "): choose one with --channel-prefix");
+}
+
+int Run(const Options& options, bool prefix_given) {
+  if (!options.plot_dir.empty()) nhms::PrepareOutputDirectory("--plot", options.plot_dir);
+  const nhms::ChannelNames channels(ChooseChannelPrefix(options, prefix_given));
   const nhms::LogTraces log = nhms::ReadLogTraces(options.log_path, channels);
+  if (log.lost_bytes > 0) {
+    std::fprintf(stderr,
+                 "nhms-report: warning: %s: truncated: the last %lld bytes, from byte %lld, are "
+                 "an event cut off; read the %lld intact events before it\n",
+                 options.log_path.c_str(), static_cast<long long>(log.lost_bytes),
+                 static_cast<long long>(log.intact_bytes), static_cast<long long>(log.events));
+  }
   // The valve's limit, to judge saturation and stability as the run itself did.
   const double u_max = nhms::Plant::FromFile(options.model_path)->parameters().u_max;
 
@@ -39,6 +86,14 @@ int Run(const Options& options) {
   for (std::size_t i = 0; i < log.traces.size(); ++i) {
     const nhms::RunTrace& trace = log.traces[i];
     summaries.push_back(nhms::Summarize(trace, u_max));
+    if (!log.complete[i]) {
+      std::fprintf(stderr,
+                   "nhms-report: warning: %s: run %zu (%s) is incomplete: the log ends at t = %.3f "
+                   "s, before its sim's final status; windows after that have no samples (null "
+                   "in --json)\n",
+                   options.log_path.c_str(), i + 1, trace.controller.c_str(),
+                   trace.samples.back().sensor.t);
+    }
     if (log.missing_periods[i] > 0) {
       std::fprintf(stderr,
                    "nhms-report: warning: %s: run %zu (%s) misses %lld of its %lld periods: the "
@@ -51,7 +106,11 @@ int Run(const Options& options) {
   }
   nhms::WriteTraceOutputs(log.traces, options.csv_path, options.plot_dir);
   if (options.json) {
-    std::cout << nhms::ToJson(options.scenario, summaries).dump() << "\n";
+    nlohmann::ordered_json json = nhms::ToJson(options.scenario, summaries);
+    for (std::size_t i = 0; i < summaries.size(); ++i) {
+      MarkCompleteness(json["runs"][i], summaries[i], log.complete[i]);
+    }
+    std::cout << json.dump() << "\n";
     return nhms::kExitOk;
   }
   std::printf("%s: %lld events, %zu run(s); %lld sensor and %lld controller-state messages "
@@ -74,7 +133,8 @@ int main(int argc, char** argv) {
     CLI::App app{"nhms-report: figures of merit, CSV and figures of the runs in an LCM log"};
     app.add_option("LOG", options.log_path, "LCM event log (nhms-run --log, lcm-logger)")
         ->required();
-    app.add_option("--channel-prefix", options.prefix, "channels of the experiment")
+    app.add_option("--channel-prefix", options.prefix,
+                   "channels of the experiment (default: the log's one experiment, else NHMS_)")
         ->capture_default_str();
     app.add_option("--scenario", options.scenario, "scenario label of the JSON summary")
         ->capture_default_str();
@@ -84,6 +144,6 @@ int main(int argc, char** argv) {
     app.add_option("--csv", options.csv_path, "write the traces as CSV");
     app.add_option("--plot", options.plot_dir, "write PNG figures into this folder");
     nhms::ParseCommandLine(app, argc, argv);
-    return Run(options);
+    return Run(options, app.count("--channel-prefix") > 0);
   });
 }

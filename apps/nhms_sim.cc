@@ -15,8 +15,11 @@
 #include "core/program.h"
 #include "core/project_files.h"
 #include "experiment/open_loop_experiment.h"
+#include "experiment/output_paths.h"
+#include "experiment/run_limits.h"
 #include "experiment/voltage_schedule.h"
 #include "nodes/lockstep_sim.h"
+#include "nodes/realtime_priority.h"
 #include "nodes/realtime_sim.h"
 #include "nodes/sim_node.h"
 #include "nodes/stop_signal.h"
@@ -29,7 +32,7 @@ namespace {
 
 struct SimOptions {
   std::string model;  // empty: models/nhms.xml (ProjectFile)
-  std::string lcm_url = nhms::kDefaultLcmUrl;
+  std::string lcm_url = nhms::DefaultLcmUrl();
   std::string channel_prefix = nhms::kDefaultChannelPrefix;
   std::string mode = "realtime";
   double rate_hz = 200;
@@ -39,20 +42,23 @@ struct SimOptions {
   int lockstep_timeout_ms = 10;
   int lockstep_retries = 500;
   int watchdog_ms = 50;
+  int realtime_priority = 0;  // SCHED_FIFO priority; 0: an ordinary process
   std::string open_loop_csv;
   std::string output_csv;
 };
 
-void RequireNumber(const char* flag, double value, bool ok, const char* rule) {
-  if (!std::isfinite(value) || !ok) {
-    char text[128];
-    std::snprintf(text, sizeof text, "%s must be %s (got %g)", flag, rule, value);
-    throw nhms::InputError(text);
-  }
-}
-
 int RunOpenLoop(const SimOptions& options) {
+  nhms::RequireDistinctFiles("--open-loop", options.open_loop_csv, "--output", options.output_csv);
   const auto plant = nhms::Plant::FromFile(options.model);
+  char rate[64];
+  std::snprintf(rate, sizeof rate, "control rate %g Hz (--rate): period", options.rate_hz);
+  nhms::RequireWholeTimesteps(rate, 1 / options.rate_hz, plant->timestep(), options.model);
+  if (options.duration_s > nhms::kMaxScheduleTimeS) {
+    throw nhms::InputError("--duration " + std::to_string(options.duration_s) +
+                           ": an open-loop experiment lasts at most " +
+                           std::to_string(nhms::kMaxScheduleTimeS) + " s");
+  }
+  // The whole input is checked before the output exists: a refused schedule leaves no file.
   const auto schedule = nhms::VoltageSchedule::FromFile(options.open_loop_csv);
   std::ofstream out(options.output_csv);
   if (!out) throw nhms::InputError(options.output_csv + ": cannot write the output");
@@ -68,6 +74,7 @@ int RunLcm(const SimOptions& options) {
   const auto plant = nhms::Plant::FromFile(options.model);
   nhms::LcmTransport transport(options.lcm_url);
   const nhms::ChannelNames channels(options.channel_prefix);
+  if (options.realtime_priority > 0) nhms::EnterRealtimePriority(options.realtime_priority);
   nhms::SimOptions sim;
   sim.period_s = 1 / options.rate_hz;
   sim.duration_s = options.duration_s;
@@ -123,24 +130,33 @@ int main(int argc, char** argv) {
     auto* watchdog = app.add_option("--watchdog-ms", options.watchdog_ms,
                                     "realtime: no command for this long puts the valve to 0 V, ms")
                          ->capture_default_str();
+    auto* priority = app.add_option("--realtime-priority", options.realtime_priority,
+                                    "realtime: run under SCHED_FIFO at this priority (1-99), "
+                                    "memory locked; 0: an ordinary process")
+                         ->capture_default_str();
     auto* open_loop = app.add_option("--open-loop", options.open_loop_csv,
                                      "open-loop experiment, no LCM: voltage schedule CSV 't,u'");
     auto* output = app.add_option("--output", options.output_csv,
                                   "open-loop experiment: output CSV, one row per control period");
     open_loop->needs(output);
     output->needs(open_loop);
-    for (CLI::Option* lcm_only : {lcm_url, prefix, mode, factor, ideal, timeout, retries, watchdog}) {
+    for (CLI::Option* lcm_only : {lcm_url, prefix, mode, factor, ideal, timeout, retries, watchdog,
+                                   priority}) {
       open_loop->excludes(lcm_only);
     }
     nhms::ParseCommandLine(app, argc, argv);
-    RequireNumber("--rate", options.rate_hz, options.rate_hz > 0, "> 0");
-    RequireNumber("--duration", options.duration_s, options.duration_s >= 0, ">= 0");
-    RequireNumber("--realtime-factor", options.realtime_factor, options.realtime_factor > 0, "> 0");
-    RequireNumber("--lockstep-timeout-ms", options.lockstep_timeout_ms,
-                  options.lockstep_timeout_ms >= 1, ">= 1");
-    RequireNumber("--lockstep-retries", options.lockstep_retries, options.lockstep_retries >= 0,
-                  ">= 0");
-    RequireNumber("--watchdog-ms", options.watchdog_ms, options.watchdog_ms >= 1, ">= 1");
+    nhms::RequireFlagValue("--rate", options.rate_hz, options.rate_hz > 0, "> 0");
+    nhms::RequireFlagValue("--duration", options.duration_s, options.duration_s >= 0, ">= 0");
+    nhms::RequireFlagValue("--realtime-factor", options.realtime_factor,
+                           options.realtime_factor > 0, "> 0");
+    nhms::RequireFlagValue("--lockstep-timeout-ms", options.lockstep_timeout_ms,
+                           options.lockstep_timeout_ms >= 1, ">= 1");
+    nhms::RequireFlagValue("--lockstep-retries", options.lockstep_retries,
+                           options.lockstep_retries >= 0, ">= 0");
+    nhms::RequireFlagValue("--realtime-priority", options.realtime_priority,
+                           options.realtime_priority >= 0, ">= 0 (0: off)");
+    nhms::RequireFlagValue("--watchdog-ms", options.watchdog_ms, options.watchdog_ms >= 1,
+                           ">= 1");
 
     if (options.model.empty()) options.model = nhms::ProjectFile("models/nhms.xml");
     return options.open_loop_csv.empty() ? RunLcm(options) : RunOpenLoop(options);
