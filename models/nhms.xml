@@ -45,6 +45,22 @@
     <numeric name="f_coulomb" data="100"/>          <!-- F_c, N: seed Table 1 -->
     <numeric name="f_static" data="200"/>           <!-- F_s, N: seed Table 1 -->
     <numeric name="v_stribeck" data="0.001"/>       <!-- v_s, m/s: seed Table 1 -->
+
+    <!-- Sensors (MODEL.md, Sensors): Gaussian noise of standard deviation *_std added, then
+         rounded to whole *_quantum; 0 = off, so by default the sensors read the truth. The
+         pressure values apply to p_A and p_B each. The noise repeats for a given sensor_seed (a
+         whole number). Realistic values, e.g. for a robustness case: position quantum 1e-6 m
+         (1 um, a typical incremental encoder or magnetostrictive transducer), velocity noise
+         1e-3 m/s (1 mm/s, a velocity differentiated from that position), pressure noise 5e3 Pa
+         (0.05 bar, 0.1 % of a 250 bar transducer's range class). These are optional: a model
+         without them has ideal sensors. -->
+    <numeric name="sensor_position_std" data="0"/>      <!-- m -->
+    <numeric name="sensor_velocity_std" data="0"/>      <!-- m/s -->
+    <numeric name="sensor_pressure_std" data="0"/>      <!-- Pa -->
+    <numeric name="sensor_position_quantum" data="0"/>  <!-- m -->
+    <numeric name="sensor_velocity_quantum" data="0"/>  <!-- m/s -->
+    <numeric name="sensor_pressure_quantum" data="0"/>  <!-- Pa -->
+    <numeric name="sensor_seed" data="1"/>              <!-- whole number -->
   </custom>
 
   <worldbody>

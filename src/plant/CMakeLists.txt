@@ -7,6 +7,7 @@ add_library(nhms_plant STATIC
   lugre_friction.cc
   mujoco_warnings.cc
   plant.cc
+  plant_overrides.cc
   plant_parameters.cc
 )
 target_link_libraries(nhms_plant PUBLIC nhms_core mujoco::mujoco PRIVATE Threads::Threads)

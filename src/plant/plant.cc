@@ -80,7 +80,7 @@ struct Plant::Impl {
   std::normal_distribution<double> normal;
 };
 
-std::unique_ptr<Plant> Plant::FromFile(const std::string& path) {
+std::unique_ptr<Plant> Plant::FromFile(const std::string& path, const PlantOverrides& overrides) {
   CaptureMujocoWarnings();
   if (!std::ifstream(path)) throw InputError(path + ": cannot read the model file");
   char error[1024] = "";
@@ -92,6 +92,12 @@ std::unique_ptr<Plant> Plant::FromFile(const std::string& path) {
   }
   TakeMujocoWarning();  // load-time warnings; the checks below judge the values themselves
   if (m == nullptr) throw InputError(path + ": " + OneLine(error));
+  try {
+    ApplyOverrides(m, overrides, path);
+  } catch (...) {
+    mj_deleteModel(m);
+    throw;
+  }
   return std::unique_ptr<Plant>(new Plant(m, path));
 }
 
@@ -103,6 +109,7 @@ Plant::Plant(mjModel* model, const std::string& source) : model_(model) {
     params_ = PlantParameters::FromModel(model_, source);
     impl_ = std::make_unique<Impl>();
     impl_->source = source;
+    impl_->noise = params_.sensor_noise;
     impl_->friction = LuGreFriction::Create(model_, params_, source);
     impl_->hydraulics = HydraulicActuator::Create(model_, params_, source);
     const int joint = mj_name2id(model_, mjOBJ_JOINT, kLoadJoint);

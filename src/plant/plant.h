@@ -10,6 +10,8 @@
 
 #include "core/signals.h"
 #include "plant/plant_parameters.h"
+#include "plant/plant_overrides.h"
+#include "plant/sensor_noise.h"
 
 namespace nhms {
 
@@ -24,17 +26,12 @@ struct PlantState {
   double f_hydraulic = 0;   // N, A p_L (the held A p_L while the inner loop is ideal)
 };
 
-// Optional sensor imperfections, off by default; seeded so runs repeat.
-struct SensorNoise {
-  double position_std = 0, velocity_std = 0, pressure_std = 0;                 // SI
-  double position_quantum = 0, velocity_quantum = 0, pressure_quantum = 0;     // SI, 0 = none
-  unsigned seed = 1;
-};
-
 class Plant {
  public:
-  // Loads and validates the model; throws InputError naming the file and the problem.
-  static std::unique_ptr<Plant> FromFile(const std::string& path);
+  // Loads the model, applies the overrides (none: the file exactly as written) and validates
+  // the result; throws InputError naming the file and the problem.
+  static std::unique_ptr<Plant> FromFile(const std::string& path,
+                                         const PlantOverrides& overrides = {});
   ~Plant();
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;
@@ -60,7 +57,8 @@ class Plant {
   SensorSample Sense();  // at the current time, with SensorNoise applied
   PlantState Truth() const;
 
-  // InputError if a deviation or quantum is negative or not finite.
+  // Replaces the model's sensor noise. InputError if a deviation or quantum is negative or not
+  // finite.
   void SetSensorNoise(const SensorNoise& noise);
   const PlantParameters& parameters() const { return params_; }
   double timestep() const;                // MuJoCo's, s

@@ -42,6 +42,25 @@ constexpr CustomNumeric kCustomNumerics[] = {
     {"v_stribeck", &PlantParameters::v_stribeck, Bound::kPositive, "v_s, m/s"},
 };
 
+// The sensor imperfections: optional, 0 (off) when absent.
+struct SensorNumeric {
+  const char* name;
+  double SensorNoise::*field;
+};
+
+constexpr SensorNumeric kSensorNumerics[] = {
+    {"sensor_position_std", &SensorNoise::position_std},
+    {"sensor_velocity_std", &SensorNoise::velocity_std},
+    {"sensor_pressure_std", &SensorNoise::pressure_std},
+    {"sensor_position_quantum", &SensorNoise::position_quantum},
+    {"sensor_velocity_quantum", &SensorNoise::velocity_quantum},
+    {"sensor_pressure_quantum", &SensorNoise::pressure_quantum},
+};
+
+// The noise generator's seed, a whole number; 1 when absent.
+constexpr char kSensorSeed[] = "sensor_seed";
+constexpr double kSeedLimit = 4294967296.0;  // 2^32: the seed is an unsigned 32-bit number
+
 std::string Number(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", x);
@@ -50,6 +69,13 @@ std::string Number(double x) {
 
 const CustomNumeric* FindKnown(const std::string& name) {
   for (const CustomNumeric& known : kCustomNumerics) {
+    if (name == known.name) return &known;
+  }
+  return nullptr;
+}
+
+const SensorNumeric* FindSensor(const std::string& name) {
+  for (const SensorNumeric& known : kSensorNumerics) {
     if (name == known.name) return &known;
   }
   return nullptr;
@@ -76,7 +102,8 @@ void ReadCustomNumerics(const mjModel* m, const std::string& source, PlantParame
   for (int i = 0; i < m->nnumeric; ++i) {
     const std::string name = m->names + m->name_numericadr[i];
     const CustomNumeric* known = FindKnown(name);
-    if (known == nullptr) {
+    const SensorNumeric* sensor = FindSensor(name);
+    if (known == nullptr && sensor == nullptr && name != kSensorSeed) {
       throw InputError(source + ": unknown custom numeric '" + name +
                        "' (not a plant parameter of MODEL.md)");
     }
@@ -86,6 +113,20 @@ void ReadCustomNumerics(const mjModel* m, const std::string& source, PlantParame
                        std::to_string(m->numeric_size[i]) + ")");
     }
     const double value = m->numeric_data[m->numeric_adr[i]];
+    if (sensor != nullptr) {
+      CheckBound(source, what, value, Bound::kNonNegative);
+      p.sensor_noise.*(sensor->field) = value;
+      continue;
+    }
+    if (known == nullptr) {  // the seed
+      CheckBound(source, what, value, Bound::kNonNegative);
+      if (value != std::floor(value) || value >= kSeedLimit) {
+        throw InputError(source + ": " + what + " must be a whole number below 2^32 (got " +
+                         Number(value) + ")");
+      }
+      p.sensor_noise.seed = static_cast<unsigned>(value);
+      continue;
+    }
     CheckBound(source, what, value, known->bound);
     p.*(known->field) = value;
     seen[known - kCustomNumerics] = true;

@@ -1,11 +1,13 @@
 #pragma once
 // Every parameter of the plant (MODEL.md), read from the MJCF model so that one file describes
 // the whole plant. Mass, stiffness and damping come from the body and joint; the rest from
-// <custom><numeric name="..."/></custom>.
+// <custom><numeric name="..."/></custom>, all required but the sensor imperfections.
 
 #include <mujoco/mujoco.h>
 
 #include <string>
+
+#include "plant/sensor_noise.h"
 
 namespace nhms {
 
@@ -40,6 +42,9 @@ struct PlantParameters {
   double f_coulomb = 0;  // F_c, N
   double f_static = 0;   // F_s, N
   double v_stribeck = 0; // v_s, m/s
+
+  // Sensors: the optional custom numerics sensor_*; absent means off (seed 1).
+  SensorNoise sensor_noise;
 
   // Reads and validates all of the above; throws InputError naming the parameter and the file.
   static PlantParameters FromModel(const mjModel* m, const std::string& source);

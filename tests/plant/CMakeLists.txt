@@ -4,7 +4,9 @@ nhms_add_test(plant_test
     hydraulic_actuator_test.cc
     lugre_friction_test.cc
     numerics_test.cc
+    plant_overrides_test.cc
     plant_test_support.cc
+    sensor_parameters_test.cc
     sim_input_test.cc
   LIBS nhms_plant nhms_experiment nhms_test_support)
 # sim_input_test runs the real program.
