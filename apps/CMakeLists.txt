@@ -21,3 +21,6 @@ target_link_libraries(nhms-spy PRIVATE nhms_monitor nhms_nodes CLI11::CLI11)
 
 nhms_add_app(nhms-report nhms_report.cc)
 target_link_libraries(nhms-report PRIVATE nhms_monitor CLI11::CLI11)
+
+nhms_add_app(nhms-sweep nhms_sweep.cc)
+target_link_libraries(nhms-sweep PRIVATE nhms_sweep CLI11::CLI11)
