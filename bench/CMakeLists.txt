@@ -22,3 +22,8 @@ target_link_libraries(nhms-bench-scenario PRIVATE nhms_experiment benchmark::ben
 target_compile_definitions(nhms-bench-scenario PRIVATE NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   NHMS_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 add_dependencies(nhms-bench-scenario nhms-sim nhms-ctrl)
+
+# Runs per second of nhms-sweep's local engine, one thread against every core.
+add_executable(nhms-bench-sweep sweep_bench.cc)
+target_link_libraries(nhms-bench-sweep PRIVATE nhms_sweep benchmark::benchmark)
+target_compile_definitions(nhms-bench-sweep PRIVATE NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
