@@ -18,6 +18,12 @@
 //                                        ControllerConfig.MalformedAndTruncatedYamlGiveTheLine
 //   malformed YAML (program)           here                            MalformedYamlQuotingANewline
 //   truncated YAML (program)           here                            YamlCutAnywhere
+//   malformed sweep spec, unknown      tests/sweep/sweep_program_test.cc
+//     override or sensor parameter       SweepProgram.ABadSpecIsOneLineNamingTheFileAndTheKey
+//   unknown or out-of-range override   tests/plant/plant_overrides_test.cc
+//                                        PlantOverrides.AnUnknownNameIsRefusedNamingIt
+//   sensor noise negative, non-finite  tests/plant/sensor_parameters_test.cc
+//                                        SensorParameters.NegativeOrNonFiniteValuesAreRefused
 //   empty, garbage or missing log      tests/monitor/report_test.cc
 //                                        ReportTest.EmptyGarbageAndMissingFilesExitWith2NamingThem
 //   truncated log                      tests/monitor/report_test.cc
