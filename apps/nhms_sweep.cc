@@ -109,7 +109,10 @@ int main(int argc, char** argv) {
     app.add_option("--jsonl", options.jsonl_path, "write one row per run as JSON lines");
     app.add_option("--plot", options.plot_dir, "write a heatmap PNG per pair of grid parameters");
     nhms::ParseCommandLine(app, argc, argv);
-    if (!options.run_case.empty()) return RunCase(options.run_case);
+    if (!options.run_case.empty()) {
+      if (!options.spec_path.empty()) throw nhms::InputError("give a spec or --run-case, not both");
+      return RunCase(options.run_case);
+    }
     if (options.spec_path.empty()) throw nhms::InputError("give a sweep spec (or --run-case JSON)");
     if (!options.scheduler.empty() && options.engine != "dask") {
       throw nhms::InputError("--scheduler needs --engine dask");
