@@ -1,7 +1,9 @@
 // nhms-ctrl: the controller process (INTERFACES.md). Answers each sensor message with one update of
 // the controller and publishes the command and the controller state (nodes/control_responder.h);
 // a repeated sensor message gets the same answer again. With --scenario setpoint it follows
-// NHMS_SETPOINT (e.g. from nhms-setpoint).
+// NHMS_SETPOINT (e.g. from nhms-setpoint); --scenario FILE.csv reads the reference from a file.
+// A controller whose command or state goes non-finite stops answering and exits 3, the time and
+// its last finite state on stderr; the sim's watchdog takes over.
 //
 // It exits 0 when the sim it serves publishes its final status (finished), on SIGINT/SIGTERM, or
 // with --duration S once the sim has gone past S s of simulated time.
@@ -75,8 +77,8 @@ int main(int argc, char** argv) {
     app.add_option("--config", options.config_path,
                    "controller YAML (default config/controllers.yaml)");
     app.add_option("--scenario", options.scenario,
-                   "paper | setpoint (setpoint: follow NHMS_SETPOINT messages)")
-        ->check(CLI::IsMember({"paper", "setpoint"}))
+                   "paper | setpoint | FILE.csv (setpoint: follow NHMS_SETPOINT messages; "
+                   "FILE.csv: header t,r in s and m)")
         ->capture_default_str();
     app.add_option("--lcm-url", options.lcm_url, "LCM provider URL")->capture_default_str();
     app.add_option("--channel-prefix", options.channel_prefix, "LCM channel prefix")

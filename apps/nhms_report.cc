@@ -23,6 +23,7 @@ struct Options {
   std::string log_path;
   std::string prefix = nhms::kDefaultChannelPrefix;
   std::string scenario = "paper";
+  std::string windows = "0-9,9-11";
   std::string model_path;
   bool json = false;
   std::string csv_path;
@@ -34,11 +35,12 @@ int Run(const Options& options) {
   const nhms::LogTraces log = nhms::ReadLogTraces(options.log_path, channels);
   // The valve's limit, to judge saturation and stability as the run itself did.
   const double u_max = nhms::Plant::FromFile(options.model_path)->parameters().u_max;
+  const std::vector<nhms::TimeWindow> windows = nhms::ParseTimeWindows(options.windows, "--windows");
 
   std::vector<nhms::RunSummary> summaries;
   for (std::size_t i = 0; i < log.traces.size(); ++i) {
     const nhms::RunTrace& trace = log.traces[i];
-    summaries.push_back(nhms::Summarize(trace, u_max));
+    summaries.push_back(nhms::Summarize(trace, u_max, windows));
     if (log.missing_periods[i] > 0) {
       std::fprintf(stderr,
                    "nhms-report: warning: %s: run %zu (%s) misses %lld of its %lld periods: the "
@@ -80,6 +82,10 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--model", options.model_path, "MJCF model: the valve limit u_max for the "
                    "stability judgement")->capture_default_str();
+    app.add_option("--windows", options.windows,
+                   "figure-of-merit windows A-B in s, comma-separated (a log does not say its "
+                   "scenario: give the whole run's, e.g. 0-10, for a CSV scenario)")
+        ->capture_default_str();
     app.add_flag("--json", options.json, "print the JSON summary on stdout, nothing else");
     app.add_option("--csv", options.csv_path, "write the traces as CSV");
     app.add_option("--plot", options.plot_dir, "write PNG figures into this folder");

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "control/control_node.h"
 #include "control/controller_config.h"
 #include "control/controller_factory.h"
 #include "control/scenario.h"
@@ -33,6 +35,7 @@ namespace {
 
 struct Options {
   std::string scenario = "paper";
+  std::string windows;  // "0-9,9-11"; empty: the scenario's
   std::vector<std::string> controllers;
   std::string transport = "inproc";
   bool ideal_inner_loop = false;
@@ -79,7 +82,10 @@ nhms::RunTrace RunOverLcm(const std::string& controller, const Options& options,
   nhms::LcmExperimentOptions lcm;
   lcm.lcm_url = options.lcm_url;
   lcm.channel_prefix = options.channel_prefix;
-  lcm.scenario = options.scenario;
+  // The child may start elsewhere: a scenario file by its absolute path.
+  lcm.scenario = nhms::IsScenarioFile(options.scenario)
+                     ? std::filesystem::absolute(options.scenario).string()
+                     : options.scenario;
   lcm.duration_s = duration;
   lcm.period_s = config.period;
   lcm.ideal_inner_loop = options.ideal_inner_loop;
@@ -101,12 +107,16 @@ int Run(const Options& options) {
   const nhms::ControllerConfig config = nhms::LoadControllerConfig(
       options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
   const auto plant = nhms::Plant::FromFile(options.model_path);
-  const double duration = options.duration_s > 0
-                              ? options.duration_s
-                              : nhms::MakeScenario(options.scenario)->duration();
+  nhms::CheckSetpointStroke(config, plant->parameters().stroke, options.model_path);
+  // Read here too (over LCM the child reads it again): a malformed file fails before any run.
+  const auto scenario = nhms::MakeScenario(options.scenario, nhms::ScenarioLimitsOf(config));
+  const double duration = options.duration_s > 0 ? options.duration_s : scenario->duration();
   if (duration <= 0) {
     throw nhms::InputError("--scenario " + options.scenario + " is open-ended: give --duration");
   }
+  const std::vector<nhms::TimeWindow> windows =
+      options.windows.empty() ? scenario->windows(duration)
+                              : nhms::ParseTimeWindows(options.windows, "--windows");
 
   std::unique_ptr<nhms::EventLogWriter> log;
   std::optional<nhms::ClosedLoopRecorder> recorder;
@@ -139,7 +149,7 @@ int Run(const Options& options) {
       traces.push_back(nhms::RunClosedLoop(*plant, *node, loop));
       if (recorder) recorder->EndRun();
     }
-    summaries.push_back(nhms::Summarize(traces.back(), plant->parameters().u_max));
+    summaries.push_back(nhms::Summarize(traces.back(), plant->parameters().u_max, windows));
   }
   progress.Clear();
 
@@ -159,7 +169,12 @@ int main(int argc, char** argv) {
     Options options;
     options.model_path = nhms::ProjectFile("models/nhms.xml");
     CLI::App app{"nhms-run: a whole experiment, plant and controller in closed loop"};
-    app.add_option("--scenario", options.scenario, "paper | setpoint")->capture_default_str();
+    app.add_option("--scenario", options.scenario,
+                   "paper | setpoint | FILE.csv (header t,r in s and m; the run ends at the last row)")
+        ->capture_default_str();
+    app.add_option("--windows", options.windows,
+                   "figure-of-merit windows A-B in s, comma-separated, e.g. 0-9,9-11 (default: the "
+                   "scenario's: paper 0-9,9-11, others the whole run)");
     app.add_option("--controller", options.controllers,
                    "casc-lugre | casc | pi | all (repeatable; default all)");
     app.add_option("--transport", options.transport, "inproc | lcm")

@@ -53,7 +53,7 @@ void ControllerUpdate(benchmark::State& state, const std::string& name) {
 void BesselStep(benchmark::State& state) {
   const nhms::ControllerConfig& config = Config();
   nhms::BesselTrajectory trajectory(config.bessel_cutoff, config.period);
-  const auto scenario = nhms::MakeScenario("paper");
+  const auto scenario = nhms::MakeScenario("paper", {});
   std::vector<double> raw;  // r(t_k) of the whole run, so that only the filter is timed
   for (double t = 0; t < scenario->duration(); t += config.period) {
     raw.push_back(scenario->RawReference(t));

@@ -6,6 +6,7 @@ add_library(nhms_control STATIC
   control_node.cc
   controller_config.cc
   controller_factory.cc
+  csv_scenario.cc
   figures_of_merit.cc
   pi_position_controller.cc
   pressure_pid.cc

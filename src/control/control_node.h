@@ -19,26 +19,36 @@ class ControlNode {
 
   // One period: reference at t_k from the filter state, control law, then the filter advances
   // with r(t_k) held. Call exactly once per sample k. A sample that is not finite is refused
-  // with InputError (it can only come from a message that should not have been sent).
+  // with InputError (it can only come from a message that should not have been sent). A command
+  // or controller state that is not finite is a fault (CONTROL.md): RuntimeFault naming the
+  // time, the controller and its last finite state, which state() still holds.
   ControlOutput Step(const SensorSample& sensor);
   void Reset();
 
-  const ControllerState& state() const { return controller_->state(); }
+  // After the last update, with the setpoints the scenario has refused so far.
+  const ControllerState& state() const { return state_; }
   Scenario& scenario() { return *scenario_; }
+  // The scenario when it is the setpoint one, else nullptr.
+  SetpointScenario* setpoint_scenario() { return setpoints_; }
   const Controller& controller() const { return *controller_; }
   double period() const { return period_; }
 
  private:
   std::unique_ptr<Scenario> scenario_;
+  SetpointScenario* setpoints_;
   std::unique_ptr<Controller> controller_;
   BesselTrajectory trajectory_;
   double period_;
+  ControllerState state_;
 };
 
 // The node of `nhms-ctrl --controller NAME --scenario NAME`, built from a config; InputError
-// naming an unknown controller or scenario.
+// naming an unknown controller or scenario, or a malformed scenario file.
 std::unique_ptr<ControlNode> MakeControlNode(const std::string& controller,
                                              const std::string& scenario,
                                              const ControllerConfig& config);
+
+// The limits the config sets on its scenarios (control period, setpoint range).
+ScenarioLimits ScenarioLimitsOf(const ControllerConfig& config);
 
 }  // namespace nhms

@@ -22,6 +22,9 @@ struct ControllerState {
   double zf0_hat = 0, zf1_hat = 0;      // filtered bristle estimates, m
   double p_l_desired = 0;        // Pa
   double u = 0;                  // V
+  // Setpoints the scenario refused so far (beyond the stroke less its margin, or not finite):
+  // filled in by the ControlNode, not the control law.
+  long setpoints_refused = 0;
 };
 
 class Controller {

@@ -200,6 +200,19 @@ PiGains ReadPi(MapReader map) {
   return g;
 }
 
+SetpointRange ReadSetpoint(MapReader map) {
+  SetpointRange r;
+  r.stroke = map.Number("stroke", 0, kExclusive);
+  r.margin = map.Number("margin", 0, kInclusive);
+  if (r.margin >= r.stroke) {
+    std::ostringstream got;
+    got << " (got " << r.margin << " against stroke " << r.stroke << ")";
+    map.Fail("key 'setpoint.margin'", "must be less than setpoint.stroke" + got.str(), {});
+  }
+  map.Finish();
+  return r;
+}
+
 }  // namespace
 
 ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::string& source) {
@@ -220,6 +233,7 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
   c.period = top.Number("control_period", 0, kExclusive, 1.0);
   const double nyquist = kPi / c.period;
   c.bessel_cutoff = top.Number("bessel_cutoff", 0, kExclusive, nyquist);
+  c.setpoint = ReadSetpoint(top.Map("setpoint"));
   c.nominal = ReadNominal(top.Map("nominal_plant"), &c.u_max);
   c.model_error = ReadFactors(top.Map("model_error"));
   MapReader casc = top.Map("casc");
@@ -231,6 +245,15 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
   c.pressure_pid.u_max = c.u_max;
   c.pi.u_max = c.u_max;
   return c;
+}
+
+void CheckSetpointStroke(const ControllerConfig& config, double model_stroke_m,
+                         const std::string& model_source) {
+  if (config.setpoint.stroke <= model_stroke_m) return;
+  std::ostringstream what;
+  what << config.source << ": key 'setpoint.stroke' (" << config.setpoint.stroke
+       << " m) must not exceed the stroke of " << model_source << " (" << model_stroke_m << " m)";
+  throw InputError(what.str());
 }
 
 ControllerConfig LoadControllerConfig(const std::string& path) {

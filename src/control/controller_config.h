@@ -12,6 +12,15 @@
 
 namespace nhms {
 
+// Where the setpoint scenario accepts targets: |target| <= stroke - margin (CONTROL.md
+// "Setpoints"). nhms-ctrl does not load the model, so the stroke is the config's; where the model
+// is loaded too (nhms-run) the stroke must lie within the model's (CheckSetpointStroke).
+struct SetpointRange {
+  double stroke = 0;  // m, half-width of the joint range
+  double margin = 0;  // m, kept clear of each end stop
+  double limit() const { return stroke - margin; }  // m, largest |target| accepted
+};
+
 struct ControllerConfig {
   std::string source;              // where it was read from, for messages
   double period = 0;               // control period T, s
@@ -22,12 +31,18 @@ struct ControllerConfig {
   BacksteppingGains backstepping;
   PressurePidGains pressure_pid;   // u_max is copied from u_max above
   PiGains pi;                      // u_max is copied from u_max above
+  SetpointRange setpoint;
 
   LoadModel DesignModel() const { return model_error.Apply(nominal); }
 };
 
 // Parses YAML text; `source` names it in messages (a file path, or "<test>").
 ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::string& source);
+
+// InputError unless the config's setpoint stroke lies within the model's joint range
+// (model_stroke_m: its half-width; model_source names the model in the message).
+void CheckSetpointStroke(const ControllerConfig& config, double model_stroke_m,
+                         const std::string& model_source);
 
 // Reads and parses a file; InputError if it cannot be read.
 ControllerConfig LoadControllerConfig(const std::string& path);

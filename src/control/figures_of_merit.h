@@ -20,6 +20,13 @@ struct TimeWindow {
 // The two windows of the seed's Table 2.
 std::vector<TimeWindow> PaperWindows();
 
+// One window over a whole run of duration_s, labelled "0-D".
+std::vector<TimeWindow> WholeRunWindow(double duration_s);
+
+// "0-9,9-11": windows [A, B) in seconds, each labelled as written, 0 <= A < B, labels distinct.
+// Anything else is an InputError naming `flag` (e.g. "--windows").
+std::vector<TimeWindow> ParseTimeWindows(const std::string& text, const std::string& flag);
+
 // Accumulates samples; cheap enough to run online.
 class FiguresOfMerit {
  public:

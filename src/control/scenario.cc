@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "control/csv_scenario.h"
 #include "core/errors.h"
 
 namespace nhms {
@@ -26,17 +27,25 @@ class PaperScenario : public Scenario {
   }
 
   double duration() const override { return 12.0; }
+  std::vector<TimeWindow> windows(double) const override { return PaperWindows(); }
 };
 
 }  // namespace
 
-std::unique_ptr<Scenario> MakeScenario(const std::string& name) {
-  if (name == "paper") return std::make_unique<PaperScenario>();
-  if (name == "setpoint") return std::make_unique<SetpointScenario>();
-  throw InputError("unknown scenario '" + name + "' (valid: paper, setpoint)");
+bool IsScenarioFile(const std::string& name) {
+  constexpr char kSuffix[] = ".csv";
+  constexpr std::size_t kLength = sizeof kSuffix - 1;
+  return name.size() > kLength && name.compare(name.size() - kLength, kLength, kSuffix) == 0;
 }
 
-SetpointScenario::SetpointScenario(double target_m) : target_(0.0) { SetTarget(target_m); }
+std::unique_ptr<Scenario> MakeScenario(const std::string& name, const ScenarioLimits& limits) {
+  if (name == "paper") return std::make_unique<PaperScenario>();
+  if (name == "setpoint") return std::make_unique<SetpointScenario>(limits.setpoint_limit_m);
+  if (IsScenarioFile(name)) return std::make_unique<CsvScenario>(name, limits.period_s);
+  throw InputError("unknown scenario '" + name + "' (valid: paper, setpoint, FILE.csv)");
+}
+
+SetpointScenario::SetpointScenario(double limit_m) : limit_(limit_m) {}
 
 const std::string& SetpointScenario::name() const {
   static const std::string kName = "setpoint";
@@ -45,12 +54,13 @@ const std::string& SetpointScenario::name() const {
 
 double SetpointScenario::RawReference(double) const { return target_; }
 
-void SetpointScenario::SetTarget(double target_m) {
-  if (!std::isfinite(target_m)) {
-    throw InputError("setpoint: target position must be finite (got " + std::to_string(target_m) +
-                     ")");
+bool SetpointScenario::Offer(double target_m) {
+  if (!(std::fabs(target_m) <= limit_)) {  // NaN fails this too
+    ++refused_;
+    return false;
   }
   target_ = target_m;
+  return true;
 }
 
 }  // namespace nhms

@@ -17,10 +17,20 @@ std::string FormatSummaryTable(const std::vector<RunSummary>& runs) {
   out += line;
   for (const RunSummary& r : runs) {
     for (const auto& [window, m] : r.windows) {
-      std::snprintf(line, sizeof(line), "%-11s %-6s %-6s %-6s %10.3e %10.3e %10.3e %10.3e %7.2f %s\n",
+      // A window without samples has no figures: "-", never zeros.
+      char figures[4][16];
+      const double values[4] = {m.mpa, m.apa, m.rms, m.max};
+      for (int i = 0; i < 4; ++i) {
+        if (m.samples > 0) {
+          std::snprintf(figures[i], sizeof figures[i], "%10.3e", values[i]);
+        } else {
+          std::snprintf(figures[i], sizeof figures[i], "%10s", "-");
+        }
+      }
+      std::snprintf(line, sizeof(line), "%-11s %-6s %-6s %-6s %s %s %s %s %7.2f %s\n",
                     r.controller.c_str(), r.ideal_inner_loop ? "ideal" : "real",
-                    r.transport.c_str(), window.label.c_str(), m.mpa, m.apa, m.rms, m.max,
-                    r.u_max_abs, r.stable ? "yes" : "NO");
+                    r.transport.c_str(), window.label.c_str(), figures[0], figures[1], figures[2],
+                    figures[3], r.u_max_abs, r.stable ? "yes" : "NO");
       out += line;
     }
   }

@@ -57,7 +57,7 @@ std::vector<MessageField> Fields(const controller_state_t& m) {
       .Add("theta_hat[0]", m.theta_hat[0]).Add("theta_hat[1]", m.theta_hat[1])
       .Add("rho_hat", m.rho_hat).Add("beta0_hat", m.beta0_hat).Add("beta1_hat", m.beta1_hat)
       .Add("zf0_hat", m.zf0_hat).Add("zf1_hat", m.zf1_hat).Add("p_l_desired", m.p_l_desired)
-      .Add("u", m.u)
+      .Add("u", m.u).Add("setpoints_refused", m.setpoints_refused)
       .Take();
 }
 

@@ -30,8 +30,7 @@ ControlResponder::ControlResponder(LcmTransport& transport, const ChannelNames& 
         if (m.finished && stats_.answered > 0) finished_ = true;
       }) {
   if (options_.follow_setpoints) {
-    setpoint_scenario_ = dynamic_cast<SetpointScenario*>(&node_.scenario());
-    if (setpoint_scenario_ == nullptr) {
+    if (node_.setpoint_scenario() == nullptr) {
       throw InputError("controller node: following setpoints needs the setpoint scenario (has '" +
                        node_.scenario().name() + "')");
     }
@@ -93,13 +92,13 @@ void ControlResponder::Publish() {
 }
 
 void ControlResponder::OnSetpoint(const setpoint_t& setpoint) {
-  if (setpoint_scenario_ == nullptr) return;
-  if (!std::isfinite(setpoint.position)) {
+  if (!options_.follow_setpoints) return;
+  // The scenario refuses (and counts, for the controller state) what the stroke cannot take.
+  if (node_.setpoint_scenario()->Offer(setpoint.position)) {
+    ++stats_.setpoints_taken;
+  } else {
     ++stats_.setpoints_refused;
-    return;
   }
-  setpoint_scenario_->SetTarget(setpoint.position);
-  ++stats_.setpoints_taken;
 }
 
 }  // namespace nhms

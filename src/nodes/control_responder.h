@@ -29,7 +29,7 @@ struct ControlResponderStats {
   std::int64_t sensors_refused = 0;  // not finite: ignored
   std::int64_t runs = 0;             // sim runs served (seq back to 0 starts one)
   std::int64_t setpoints_taken = 0;
-  std::int64_t setpoints_refused = 0;  // position not finite
+  std::int64_t setpoints_refused = 0;  // beyond the stroke less its margin, or not finite
 };
 
 class ControlResponder {
@@ -37,7 +37,8 @@ class ControlResponder {
   // controller: the name the messages carry. InputError if follow_setpoints is asked of a node
   // whose scenario is not a SetpointScenario. Handling the transport throws InputError when the
   // sim's sensor messages are not one controller period apart (nhms-sim --rate against the
-  // config's control_period).
+  // config's control_period), and RuntimeFault, with nothing published for that message, when
+  // the controller's command or state goes non-finite (ControlNode::Step).
   ControlResponder(LcmTransport& transport, const ChannelNames& channels, ControlNode& node,
                    std::string controller, const ControlResponderOptions& options = {});
 
@@ -61,7 +62,6 @@ class ControlResponder {
   ControlNode& node_;
   std::string controller_;
   ControlResponderOptions options_;
-  SetpointScenario* setpoint_scenario_ = nullptr;  // when following setpoints
   ControlResponderStats stats_;
   bool finished_ = false;
   std::optional<std::int64_t> answered_seq_;

@@ -73,6 +73,7 @@ controller_state_t ToControllerStateMessage(const ControllerState& state, std::i
   message.zf1_hat = state.zf1_hat;
   message.p_l_desired = state.p_l_desired;
   message.u = state.u;
+  message.setpoints_refused = state.setpoints_refused;
   return message;
 }
 
@@ -92,6 +93,7 @@ ControllerState ToControllerState(const controller_state_t& message) {
   state.zf1_hat = message.zf1_hat;
   state.p_l_desired = message.p_l_desired;
   state.u = message.u;
+  state.setpoints_refused = static_cast<long>(message.setpoints_refused);
   return state;
 }
 

@@ -25,7 +25,7 @@ SensorSample AtRest(double t) {
 TEST(ControlNode, ReferenceAtTkComesFromTheFilterBeforeItAdvances) {
   auto node = MakeControlNode("casc-lugre", "paper", Shipped());
   BesselTrajectory expected(150.0, 0.005);
-  const auto paper = MakeScenario("paper");
+  const auto paper = MakeScenario("paper", {});
   for (int k = 0; k < 400; ++k) {
     const double t = k * 0.005;
     node->Step(AtRest(t));
@@ -96,7 +96,7 @@ TEST(ControlNode, NonFiniteSampleIsRefused) {
 
 TEST(ControlNode, SetpointScenarioCanBeRetargetedThroughTheNode) {
   auto node = MakeControlNode("pi", "setpoint", Shipped());
-  dynamic_cast<SetpointScenario&>(node->scenario()).SetTarget(0.002);
+  ASSERT_TRUE(node->setpoint_scenario()->Offer(0.002));
   for (int k = 0; k < 200; ++k) node->Step(AtRest(k * 0.005));
   EXPECT_NEAR(node->state().reference.y, 0.002, 1e-12);
 }

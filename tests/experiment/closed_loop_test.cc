@@ -1,5 +1,5 @@
 // The closed loop on the real plant, in process: the paper scenario's figures of merit as a
-// regression against the bounds of issue 3, and determinism.
+// regression against the bounds of issue 3, determinism, and `stable` telling a limit cycle.
 
 #include <gtest/gtest.h>
 
@@ -12,6 +12,8 @@
 #include "experiment/closed_loop.h"
 #include "experiment/run_summary.h"
 #include "plant/plant.h"
+#include "support/model_text.h"
+#include "support/temp_dir.h"
 
 namespace nhms {
 namespace {
@@ -36,7 +38,7 @@ const RunSummary& Paper(const std::string& controller, bool ideal_inner_loop) {
   if (it == cache.end()) {
     const auto plant = Plant::FromFile(kModel);
     it = cache.emplace(key, Summarize(RunPaper(controller, ideal_inner_loop),
-                                      plant->parameters().u_max))
+                                      plant->parameters().u_max, PaperWindows()))
              .first;
   }
   return it->second;
@@ -80,6 +82,22 @@ TEST(PaperScenario, IdealInnerLoopGivesTheOuterLoopAlone) {
   EXPECT_LE(Window(ideal, "0-9").mpa, 4.5e-4);
   // The real inner loop can only add error to what the outer loop leaves.
   EXPECT_LE(Window(ideal, "0-9").mpa, Window(Paper("casc-lugre", false), "0-9").mpa);
+}
+
+// pi on twice the mass limit-cycles at 6-8.5 V (it does from M x1.6 on) without saturating the
+// valve: a run that is not stable, though its |u| stays below u_max.
+TEST(PaperScenario, PiOnTwiceTheMassLimitCyclesAndIsNotStable) {
+  const test::TempDir dir;
+  const auto heavy = Plant::FromFile(
+      dir.Write("heavy.xml", test::Replace(test::DefaultModelText(), "mass=\"41\"", "mass=\"82\"")));
+  const auto node = MakeControlNode("pi", "paper", LoadControllerConfig(kConfig));
+  ClosedLoopOptions options;
+  options.duration_s = 12.0;
+  const RunSummary run =
+      Summarize(RunClosedLoop(*heavy, *node, options), heavy->parameters().u_max, PaperWindows());
+  EXPECT_FALSE(run.stable) << "|u| max " << run.u_max_abs << " V, saturated "
+                           << run.saturated_share;
+  EXPECT_TRUE(Paper("pi", false).stable);
 }
 
 TEST(PaperScenario, TheSameRunTwiceIsBitIdentical) {

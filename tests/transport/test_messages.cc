@@ -91,7 +91,9 @@ TEST(MessagesTest, ControllerStateRoundTripIsExact) {
                       &m.zf0_hat, &m.zf1_hat,   &m.p_l_desired};
   for (std::size_t i = 0; i < std::size(fields); ++i) *fields[i] = values[i];
   m.u = -10.0 * kThird;
+  m.setpoints_refused = 7;
   const controller_state_t d = RoundTrip(m);
+  EXPECT_EQ(d.setpoints_refused, 7);
   EXPECT_EQ(d.seq, 1800);
   EXPECT_EQ(d.controller, "pi");
   EXPECT_SAME_DOUBLE(d.theta_hat[0], m.theta_hat[0]);
@@ -207,6 +209,7 @@ TEST(MessagesTest, ControllerStateConversionCarriesEveryField) {
   s.zf1_hat = -1e-6;
   s.p_l_desired = 2.2e6;
   s.u = 9.99;
+  s.setpoints_refused = 3;
   const controller_state_t m = ToControllerStateMessage(s, 1801, "casc-lugre");
   EXPECT_EQ(m.seq, 1801);
   EXPECT_EQ(m.utime, 9005000);
@@ -227,6 +230,7 @@ TEST(MessagesTest, ControllerStateConversionCarriesEveryField) {
   EXPECT_SAME_DOUBLE(b.zf1_hat, s.zf1_hat);
   EXPECT_SAME_DOUBLE(b.p_l_desired, s.p_l_desired);
   EXPECT_SAME_DOUBLE(b.u, s.u);
+  EXPECT_EQ(b.setpoints_refused, 3);
 }
 
 TEST(MessagesTest, PlantStateConversionCarriesEveryField) {
