@@ -35,7 +35,7 @@ namespace {
 
 struct Options {
   std::string scenario = "paper";
-  std::string windows;  // "0-9,9-11"; empty: the scenario's
+  std::optional<std::string> windows;  // "0-9,9-11"; none: the scenario's
   std::vector<std::string> controllers;
   std::string transport = "inproc";
   bool ideal_inner_loop = false;
@@ -115,8 +115,8 @@ int Run(const Options& options) {
     throw nhms::InputError("--scenario " + options.scenario + " is open-ended: give --duration");
   }
   const std::vector<nhms::TimeWindow> windows =
-      options.windows.empty() ? scenario->windows(duration)
-                              : nhms::ParseTimeWindows(options.windows, "--windows");
+      options.windows ? nhms::ParseTimeWindows(*options.windows, "--windows")
+                      : scenario->windows(duration);
 
   std::unique_ptr<nhms::EventLogWriter> log;
   std::optional<nhms::ClosedLoopRecorder> recorder;

@@ -12,3 +12,5 @@ add_dependencies(lcm_programs_test ${NHMS_PROGRAMS})
 nhms_add_test(lcm_realtime_test SOURCES lcm_realtime_test.cc
   LIBS nhms_experiment nhms_test_support)
 add_dependencies(lcm_realtime_test ${NHMS_PROGRAMS})
+nhms_add_test(scenario_file_test SOURCES scenario_file_test.cc LIBS nhms_experiment nhms_test_support)
+add_dependencies(scenario_file_test ${NHMS_PROGRAMS})

@@ -73,18 +73,14 @@ void ExpectSameFigures(const nlohmann::json& lcm, const nlohmann::json& inproc,
     EXPECT_EQ(b["transport"], "inproc");
     EXPECT_EQ(a["controller"], b["controller"]);
     EXPECT_EQ(a["ideal_inner_loop"], b["ideal_inner_loop"]) << name;
-    for (const char* window : {"0-9", "9-11"}) {
-      for (const char* figure : {"mpa", "apa", "rms", "max"}) {
-        EXPECT_EQ(a["windows"][window][figure].get<double>(),
-                  b["windows"][window][figure].get<double>())
-            << name << " " << window << " " << figure;
-      }
-    }
+    // Every window, those without samples (null) too.
+    EXPECT_EQ(a["windows"], b["windows"]) << name;
     EXPECT_EQ(a["u_max_abs"].get<double>(), b["u_max_abs"].get<double>()) << name;
     EXPECT_EQ(a["saturated_share"].get<double>(), b["saturated_share"].get<double>()) << name;
     EXPECT_EQ(a["stable"], b["stable"]) << name;
     EXPECT_EQ(a["sim_time_s"].get<double>(), b["sim_time_s"].get<double>()) << name;
-    EXPECT_GT(a["windows"]["0-9"]["mpa"].get<double>(), 0.0) << name << ": a run that tracked";
+    ASSERT_FALSE(a["windows"].empty()) << name;
+    EXPECT_GT(a["windows"].begin().value()["mpa"].get<double>(), 0.0) << name << ": a run that tracked";
   }
 }
 

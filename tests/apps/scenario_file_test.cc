@@ -1,0 +1,212 @@
+// Scenario files and figure-of-merit windows through the real programs: config/scenarios/steps.csv
+// over LCM in lockstep giving the in-process run bit for bit and settling every step, malformed
+// files and windows refused with exit 2, a controller gone non-finite stopping the run with exit 3.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/background_program.h"
+#include "support/loopback_route.h"
+#include "support/one_line_error.h"
+#include "support/read_file.h"
+#include "support/temp_dir.h"
+
+namespace nhms {
+namespace {
+
+using test::BinPath;
+using test::ExpectOneLineError;
+using test::ProgramResult;
+using test::RunToEnd;
+using test::TempDir;
+using test::UdpmUrl;
+
+const std::string kSteps = std::string(NHMS_SOURCE_DIR) + "/config/scenarios/steps.csv";
+const std::string kConfig = std::string(NHMS_SOURCE_DIR) + "/config/controllers.yaml";
+
+// The raw reference of steps.csv and where each step has settled: [t_i + 1 s, t_i+1).
+constexpr double kStepTimes[] = {0, 2, 4, 6, 8, 10};
+constexpr double kStepTargets[] = {0, 0.045, 0.005, -0.040, 0};
+constexpr double kSettledWithin = 1e-4;  // m, |y - r|
+
+class ScenarioFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(test::MulticastRoutedThroughLoopback()); }
+};
+
+ProgramResult RunNhmsRun(const std::vector<std::string>& args) {
+  return RunToEnd(BinPath("nhms-run"), args, {}, std::chrono::seconds(120));
+}
+
+// The trace CSV's rows, transport column blanked: the in-process and LCM runs compare equal.
+struct TraceRows {
+  std::vector<std::string> rows;
+  std::vector<double> t, y;
+};
+
+TraceRows ReadTrace(const std::string& path) {
+  std::istringstream in(test::ReadFile(path));
+  std::string line;
+  std::getline(in, line);  // header: controller,transport,ideal_inner_loop,t,y_r,dy_r,ddy_r,y,...
+  TraceRows trace;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    trace.t.push_back(std::stod(cells.at(3)));
+    trace.y.push_back(std::stod(cells.at(7)));
+    cells[1].clear();
+    std::string joined;
+    for (const std::string& c : cells) joined += c + ",";
+    trace.rows.push_back(joined);
+  }
+  return trace;
+}
+
+TEST_F(ScenarioFileTest, StepsOverLcmGiveTheInProcessRunAndSettleEveryStep) {
+  const TempDir dir;
+  for (const std::string controller : {"casc-lugre", "casc", "pi"}) {
+    SCOPED_TRACE(controller);
+    const std::vector<std::string> common = {"--scenario", kSteps, "--controller", controller,
+                                             "--json"};
+    std::vector<std::string> lcm_args = common, inproc_args = common;
+    lcm_args.insert(lcm_args.end(), {"--transport", "lcm", "--lcm-url", UdpmUrl(7650), "--csv",
+                                     dir.Path(controller + "-lcm.csv")});
+    inproc_args.insert(inproc_args.end(), {"--csv", dir.Path(controller + "-inproc.csv")});
+    const ProgramResult lcm = RunNhmsRun(lcm_args);
+    const ProgramResult inproc = RunNhmsRun(inproc_args);
+    ASSERT_TRUE(lcm.status.ok()) << lcm.status.Describe() << ": " << lcm.err;
+    ASSERT_TRUE(inproc.status.ok()) << inproc.status.Describe() << ": " << inproc.err;
+
+    nlohmann::json a = nlohmann::json::parse(lcm.out)["runs"][0];
+    nlohmann::json b = nlohmann::json::parse(inproc.out)["runs"][0];
+    EXPECT_EQ(nlohmann::json::parse(lcm.out)["scenario"], kSteps);
+    ASSERT_TRUE(a["windows"].contains("0-10")) << a;  // one window over the whole run
+    EXPECT_EQ(a["windows"], b["windows"]);
+    EXPECT_EQ(a["stable"], b["stable"]);
+    EXPECT_EQ(a["sim_time_s"].get<double>(), 10.0);
+    EXPECT_TRUE(a["stable"].get<bool>()) << a;
+
+    const TraceRows over_lcm = ReadTrace(dir.Path(controller + "-lcm.csv"));
+    const TraceRows in_process = ReadTrace(dir.Path(controller + "-inproc.csv"));
+    ASSERT_EQ(over_lcm.rows.size(), 2000u);
+    EXPECT_EQ(over_lcm.rows, in_process.rows) << "lockstep over LCM is the in-process run";
+    for (std::size_t i = 0; i + 1 < std::size(kStepTimes); ++i) {
+      double worst = 0;
+      for (std::size_t k = 0; k < over_lcm.t.size(); ++k) {
+        if (over_lcm.t[k] < kStepTimes[i] + 1 - 1e-9 || over_lcm.t[k] >= kStepTimes[i + 1] - 1e-9) {
+          continue;
+        }
+        worst = std::max(worst, std::fabs(over_lcm.y[k] - kStepTargets[i]));
+      }
+      EXPECT_LE(worst, kSettledWithin) << "max |y - r| over [" << kStepTimes[i] + 1 << ", "
+                                       << kStepTimes[i + 1] << ") s";
+    }
+  }
+}
+
+TEST_F(ScenarioFileTest, WindowsAreTakenAsGivenAndAnEmptyOneIsNull) {
+  const ProgramResult r = RunNhmsRun({"--controller", "pi", "--duration", "2", "--windows",
+                               "0-1,1-2,9-11", "--json"});
+  ASSERT_TRUE(r.status.ok()) << r.err;
+  const nlohmann::json windows = nlohmann::json::parse(r.out)["runs"][0]["windows"];
+  EXPECT_GT(windows["0-1"]["mpa"].get<double>(), 0.0);
+  EXPECT_GT(windows["1-2"]["mpa"].get<double>(), 0.0);
+  EXPECT_TRUE(windows["9-11"].is_null()) << windows;
+  // The paper's windows by default; its 9-11 s has no samples in a 2 s run.
+  const ProgramResult table = RunNhmsRun({"--controller", "pi", "--duration", "2"});
+  ASSERT_TRUE(table.status.ok()) << table.err;
+  const std::size_t row = table.out.find(" 9-11 ");
+  ASSERT_NE(row, std::string::npos) << table.out;
+  const std::string line = table.out.substr(row, table.out.find('\n', row) - row);
+  EXPECT_NE(line.find("         -          -          -          -"), std::string::npos) << line;
+  EXPECT_EQ(line.find("e+00"), std::string::npos) << line;
+}
+
+TEST_F(ScenarioFileTest, MalformedWindowsAreRefused) {
+  for (const std::string bad : {"", "0-9,", "9", "a-b", "9-0", "0-9,0-9", "-1-2", "0-inf",
+                                "0-nan"}) {
+    SCOPED_TRACE(bad);
+    ExpectOneLineError(RunNhmsRun({"--controller", "pi", "--windows", bad}), "nhms-run", 2,
+                       {"--windows"});
+  }
+}
+
+struct BadFile {
+  std::string text;
+  int line;
+  std::string says;
+};
+
+TEST_F(ScenarioFileTest, MalformedScenarioFilesAreRefusedNamingFileAndLine) {
+  const TempDir dir;
+  const BadFile bad_files[] = {
+      {"", 0, "empty file"},
+      {"time,r\n0,0\n1,0\n", 1, "header"},
+      {"t,r,u\n0,0\n1,0\n", 1, "header"},
+      {"t,r\n0,0\n", 2, "at least two rows"},
+      {"t,r\n0.5,0\n1,0\n", 2, "t = 0"},
+      {"t,r\n0,0\n1,abc\n2,0\n", 3, "two finite numbers"},
+      {"t,r\n0,0\n1,nan\n2,0\n", 3, "two finite numbers"},
+      {"t,r\n0,0\ninf,0\n", 3, "two finite numbers"},
+      {"t,r\n0,0\n1,1e999\n2,0\n", 3, "two finite numbers"},
+      {"t,r\n0,0\n1,0,0\n2,0\n", 3, "two finite numbers"},
+      {"t,r\n0,0\n\n2,0\n", 3, "two finite numbers"},
+      {"t,r\n0,0\n2,0.01\n1,0\n", 4, "increase"},
+      {"t,r\n0,0\n2,0.01\n2,0\n", 4, "increase"},
+      {"t,r\n0,0\n2,0.01\n2.001,0\n", 4, "one control period"},
+  };
+  int index = 0;
+  for (const BadFile& bad : bad_files) {
+    const std::string path = dir.Write("bad" + std::to_string(index++) + ".csv", bad.text);
+    SCOPED_TRACE(path + ": " + bad.text);
+    const std::string where = path + ":" + std::to_string(bad.line) + ": ";
+    ExpectOneLineError(RunNhmsRun({"--controller", "pi", "--scenario", path}), "nhms-run", 2,
+                       {where, bad.says});
+    ExpectOneLineError(RunToEnd(BinPath("nhms-ctrl"), {"--scenario", path}), "nhms-ctrl", 2,
+                       {where, bad.says});
+  }
+  ExpectOneLineError(RunNhmsRun({"--scenario", dir.Path("missing.csv")}), "nhms-run", 2,
+                     {"missing.csv", "cannot open"});
+  // One control period after the row before is enough: the last row ends the run there.
+  const ProgramResult shortest =
+      RunNhmsRun({"--controller", "pi", "--json", "--scenario",
+           dir.Write("shortest.csv", "t,r\r\n0,0\r\n0.995,0.001\r\n1,0\r\n")});
+  ASSERT_TRUE(shortest.status.ok()) << shortest.err;
+  EXPECT_EQ(nlohmann::json::parse(shortest.out)["runs"][0]["sim_time_s"].get<double>(), 1.0);
+}
+
+// CONTROL.md: a non-finite controller state is a fault. Gains that overflow (finite, but
+// theta_hat reaches 1e300 in a few periods) make one.
+TEST_F(ScenarioFileTest, AControllerGoneNonFiniteStopsTheRunWithExit3) {
+  const TempDir dir;
+  std::string config = test::ReadFile(kConfig);
+  const std::string gains = "gamma_theta: [50, 50]";
+  ASSERT_NE(config.find(gains), std::string::npos);
+  config.replace(config.find(gains), gains.size(), "gamma_theta: [1e300, 1e300]");
+  const std::string path = dir.Write("overflowing.yaml", config);
+
+  const ProgramResult inproc = RunNhmsRun({"--controller", "casc", "--config", path});
+  ExpectOneLineError(inproc, "nhms-run", 3,
+                     {"controller casc went non-finite at t = ", "last finite state at t = ",
+                      "theta_hat = ["});
+  EXPECT_TRUE(inproc.out.empty()) << inproc.out;
+
+  // Over LCM nhms-ctrl says so and exits 3, and nhms-run with it.
+  const ProgramResult lcm = RunNhmsRun({"--controller", "casc", "--config", path, "--transport", "lcm",
+                                 "--lcm-url", UdpmUrl(7651)});
+  EXPECT_EQ(lcm.exit_code(), 3) << lcm.err;
+  EXPECT_NE(lcm.err.find("nhms-ctrl: controller casc went non-finite at t = "), std::string::npos)
+      << lcm.err;
+  EXPECT_NE(lcm.err.find("nhms-ctrl (casc) died: exit code 3"), std::string::npos) << lcm.err;
+}
+
+}  // namespace
+}  // namespace nhms
