@@ -515,6 +515,60 @@ TEST_F(ResponderOverMemq, FollowsFiniteSetpointsAndRefusesTheRest) {
   EXPECT_NEAR(node->state().reference.y, 0.005, 1e-5);
 }
 
+// CONTROL.md "Setpoints": beyond the stroke less its margin (here 48 mm) is refused like a
+// non-finite target, counted in the controller state, and the load stays at the last valid one.
+TEST_F(LoopOverMemq, SetpointsBeyondTheStrokeAreRefusedCountedAndTheLoadHolds) {
+  TraceListener listener(transport_, channels_);
+  std::vector<controller_state_t> states;
+  Subscription<controller_state_t> state_log(
+      transport_, channels_.controller_state,
+      [&](const controller_state_t& m) { states.push_back(m); });
+  const auto node = MakeControlNode("casc-lugre", "setpoint", Config());
+  ControlResponderOptions options;
+  options.follow_setpoints = true;
+  ControlResponder responder(transport_, channels_, *node, "casc-lugre", options);
+  setpoint_t setpoint{};
+  for (const double target : {0.005, 0.080, 1e300}) {
+    setpoint.position = target;
+    transport_.Publish(channels_.setpoint, setpoint);
+  }
+  transport_.Drain();
+  EXPECT_EQ(responder.stats().setpoints_taken, 1);
+  EXPECT_EQ(responder.stats().setpoints_refused, 2);
+
+  SimOptions sim_options;
+  sim_options.period_s = Config().period;
+  sim_options.duration_s = 2.0;
+  SimNode sim(*plant_, transport_, channels_, "lockstep", sim_options);
+  EXPECT_EQ(RunLockstep(sim, {}), 400);
+  transport_.Drain();
+
+  ASSERT_FALSE(states.empty());
+  EXPECT_EQ(states.back().setpoints_refused, 2);
+  EXPECT_EQ(node->scenario().RawReference(0), 0.005);
+  EXPECT_NEAR(plant_->Truth().y, 0.005, 1e-4) << "the load went to the last valid target";
+}
+
+// A controller gone non-finite answers nothing more: the fault leaves the handler (nhms-ctrl
+// exits 3 with it) before the command is published, and the sim's watchdog takes over.
+TEST_F(ResponderOverMemq, ANonFiniteControllerStopsAnswering) {
+  ControllerConfig overflowing = Config();
+  overflowing.backstepping.gamma_theta = {1e300, 1e300};  // theta_hat overflows in a few periods
+  const auto node = MakeControlNode("casc", "paper", overflowing);
+  ControlResponder responder(transport_, channels_, *node, "casc");
+  std::int64_t k = 0;
+  try {
+    for (; k < 200; ++k) Send(Sensor(k, 1e-3));
+    FAIL() << "no RuntimeFault";
+  } catch (const RuntimeFault& e) {
+    EXPECT_NE(std::string(e.what()).find("went non-finite"), std::string::npos) << e.what();
+  }
+  ASSERT_GT(k, 0);
+  ASSERT_EQ(command_log_.size(), static_cast<std::size_t>(k)) << "no answer to seq " << k;
+  EXPECT_EQ(command_log_.back().seq, k - 1);
+  EXPECT_EQ(responder.stats().answered, k);
+}
+
 TEST_F(ResponderOverMemq, RefusesASimAtAnotherRate) {
   const auto node = MakeControlNode("pi", "paper", Config());
   ControlResponder responder(transport_, channels_, *node, "pi");

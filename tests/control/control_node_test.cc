@@ -101,6 +101,60 @@ TEST(ControlNode, SetpointScenarioCanBeRetargetedThroughTheNode) {
   EXPECT_NEAR(node->state().reference.y, 0.002, 1e-12);
 }
 
+// A control law whose output runs away after a number of updates.
+class RunawayController : public Controller {
+ public:
+  explicit RunawayController(int finite_updates) : finite_updates_(finite_updates) {}
+  const std::string& name() const override {
+    static const std::string kName = "runaway";
+    return kName;
+  }
+  void Reset() override { state_ = {}; }
+  ControlOutput Update(const SensorSample& sensor, const Reference& reference) override {
+    state_.t = sensor.t;
+    state_.reference = reference;
+    state_.rho_hat = updates_ < finite_updates_ ? 1.0 + updates_
+                                                : std::numeric_limits<double>::infinity();
+    state_.u = updates_ < finite_updates_ ? 0.5 : std::numeric_limits<double>::quiet_NaN();
+    ++updates_;
+    ControlOutput out;
+    out.u = state_.u;
+    return out;
+  }
+  const ControllerState& state() const override { return state_; }
+
+ private:
+  int finite_updates_;
+  int updates_ = 0;
+  ControllerState state_;
+};
+
+TEST(ControlNode, ANonFiniteControllerIsAFaultNamingTheLastFiniteState) {
+  ControlNode node(MakeScenario("paper", {}), std::make_unique<RunawayController>(3), 0.005, 150);
+  for (int k = 0; k < 3; ++k) node.Step(AtRest(k * 0.005));
+  try {
+    node.Step(AtRest(0.015));
+    FAIL() << "no RuntimeFault";
+  } catch (const RuntimeFault& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("controller runaway went non-finite at t = 0.015 s"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("last finite state at t = 0.01 s"), std::string::npos) << what;
+    EXPECT_NE(what.find("rho_hat = 3 kg/m^2"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+  EXPECT_EQ(node.state().rho_hat, 3.0) << "the state stays the last finite one";
+}
+
+TEST(ControlNode, CountsTheSetpointsItsScenarioRefused) {
+  auto node = MakeControlNode("pi", "setpoint", Shipped());
+  EXPECT_FALSE(node->setpoint_scenario()->Offer(0.080));
+  EXPECT_FALSE(node->setpoint_scenario()->Offer(1e300));
+  node->Step(AtRest(0.0));
+  EXPECT_EQ(node->state().setpoints_refused, 2);
+  EXPECT_EQ(MakeControlNode("pi", "paper", Shipped())->setpoint_scenario(), nullptr);
+}
+
 TEST(MakeControlNode, UnknownNamesAreInputErrors) {
   EXPECT_THROW(MakeControlNode("bs2", "paper", Shipped()), InputError);
   EXPECT_THROW(MakeControlNode("pi", "sine", Shipped()), InputError);

@@ -132,6 +132,27 @@ TEST(ControllerConfig, OutOfRangeValuesAreRefused) {
                   "key 'bessel_cutoff' must be > 0 and <= 628.3");
 }
 
+TEST(ControllerConfig, SetpointRangeIsTheStrokeLessItsMargin) {
+  const ControllerConfig shipped = LoadControllerConfig(kShippedConfig);
+  EXPECT_EQ(shipped.setpoint.stroke, 0.05);
+  EXPECT_EQ(shipped.setpoint.margin, 0.002);
+  EXPECT_DOUBLE_EQ(shipped.setpoint.limit(), 0.048);
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n  margin: [^\n]*)", "\n  margin: 0.05")),
+                  "key 'setpoint.margin' must be less than setpoint.stroke");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n  stroke: [^\n]*)", "\n  stroke: 0")),
+                  "key 'setpoint.stroke' must be > 0");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\nsetpoint:)", "\nsetpoints:")), "key 'setpoint' is missing");
+  // Where the model is loaded too, its stroke bounds the config's.
+  EXPECT_NO_THROW(CheckSetpointStroke(shipped, 0.05, "models/nhms.xml"));
+  try {
+    CheckSetpointStroke(shipped, 0.03, "short.xml");
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_CONTAINS(std::string(e.what()), "key 'setpoint.stroke' (0.05 m) must not exceed the "
+                                           "stroke of short.xml (0.03 m)");
+  }
+}
+
 TEST(ControllerConfig, DuplicateKeyIsRefused) {
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    ki: )", "\n    kp: 2\n    ki: ")),
                   "key 'casc.pid.kp' appears twice");
