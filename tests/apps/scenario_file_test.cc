@@ -130,6 +130,21 @@ TEST_F(ScenarioFileTest, WindowsAreTakenAsGivenAndAnEmptyOneIsNull) {
   EXPECT_EQ(line.find("e+00"), std::string::npos) << line;
 }
 
+TEST_F(ScenarioFileTest, TheReportTakesWindowsToo) {
+  const TempDir dir;
+  const ProgramResult run = RunNhmsRun({"--controller", "pi", "--duration", "3", "--scenario",
+                                        kSteps, "--log", dir.Path("steps.lcmlog")});
+  ASSERT_TRUE(run.status.ok()) << run.err;
+  const ProgramResult report = RunToEnd(
+      BinPath("nhms-report"), {dir.Path("steps.lcmlog"), "--windows", "0-3,5-6", "--json"});
+  ASSERT_TRUE(report.status.ok()) << report.err;
+  const nlohmann::json windows = nlohmann::json::parse(report.out)["runs"][0]["windows"];
+  EXPECT_GT(windows["0-3"]["mpa"].get<double>(), 0.0) << windows;
+  EXPECT_TRUE(windows["5-6"].is_null()) << windows;
+  ExpectOneLineError(RunToEnd(BinPath("nhms-report"), {dir.Path("steps.lcmlog"), "--windows", "2-1"}),
+                     "nhms-report", 2, {"--windows"});
+}
+
 TEST_F(ScenarioFileTest, MalformedWindowsAreRefused) {
   for (const std::string bad : {"", "0-9,", "9", "a-b", "9-0", "0-9,0-9", "-1-2", "0-inf",
                                 "0-nan"}) {
