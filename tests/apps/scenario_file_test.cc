@@ -1,6 +1,7 @@
-// Scenario files and figure-of-merit windows through the real programs: config/scenarios/steps.csv
+// Scenarios and figure-of-merit windows through the real programs: config/scenarios/steps.csv
 // over LCM in lockstep giving the in-process run bit for bit and settling every step, malformed
-// files and windows refused with exit 2, a controller gone non-finite stopping the run with exit 3.
+// files and windows refused with exit 2, setpoints beyond the stroke refused by nhms-ctrl, and a
+// controller gone non-finite stopping the run with exit 3.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -17,10 +18,15 @@
 #include "support/one_line_error.h"
 #include "support/read_file.h"
 #include "support/temp_dir.h"
+#include "transport/channel_names.h"
+#include "transport/lcm_transport.h"
+#include "transport/messages.h"
+#include "transport/subscription.h"
 
 namespace nhms {
 namespace {
 
+using test::BackgroundProgram;
 using test::BinPath;
 using test::ExpectOneLineError;
 using test::ProgramResult;
@@ -196,6 +202,41 @@ TEST_F(ScenarioFileTest, MalformedScenarioFilesAreRefusedNamingFileAndLine) {
            dir.Write("shortest.csv", "t,r\r\n0,0\r\n0.995,0.001\r\n1,0\r\n")});
   ASSERT_TRUE(shortest.status.ok()) << shortest.err;
   EXPECT_EQ(nlohmann::json::parse(shortest.out)["runs"][0]["sim_time_s"].get<double>(), 1.0);
+}
+
+// From a shell: 5 mm, then 80 mm (beyond the 48 mm the stroke allows) and 1e300 mm (finite, so
+// nhms-setpoint sends it): nhms-ctrl refuses both, counts them, and the load stays at 5 mm.
+TEST_F(ScenarioFileTest, SetpointsBeyondTheStrokeAreRefusedByTheController) {
+  const std::string url = UdpmUrl(7652);
+  const ChannelNames channels;
+  LcmTransport transport(url);
+  Subscription<plant_state_t> plant(transport, channels.plant_state);
+  Subscription<controller_state_t> state(transport, channels.controller_state);
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--scenario", "setpoint", "--lcm-url", url});
+  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--realtime-factor", "4",
+                                              "--duration", "3", "--lcm-url", url});
+  int sent = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!sim.Exited() && std::chrono::steady_clock::now() < deadline) {
+    transport.HandleFor(std::chrono::milliseconds(10));
+    const double t = plant.has_message() ? plant.latest().t : 0.0;
+    if ((sent == 0 && t > 0.5) || (sent == 1 && t > 1.5)) {
+      for (const std::string mm : sent == 0 ? std::vector<std::string>{"5"}
+                                            : std::vector<std::string>{"80", "1e300"}) {
+        EXPECT_TRUE(RunToEnd(BinPath("nhms-setpoint"), {mm, "--lcm-url", url}).status.ok()) << mm;
+      }
+      ++sent;
+    }
+  }
+  transport.HandleFor(std::chrono::milliseconds(100));
+  EXPECT_TRUE(sim.Wait(std::chrono::seconds(1)).status.ok());
+  ASSERT_EQ(sent, 2);
+  ASSERT_TRUE(state.has_message());
+  EXPECT_EQ(state.latest().setpoints_refused, 2);
+  EXPECT_GT(plant.latest().t, 2.9);
+  EXPECT_NEAR(plant.latest().y, 5e-3, 0.2e-3) << "the load stayed at the last valid target";
+  const ProgramResult c = ctrl.Wait(std::chrono::seconds(5));
+  EXPECT_TRUE(c.status.ok()) << c.err;
 }
 
 // CONTROL.md: a non-finite controller state is a fault. Gains that overflow (finite, but
