@@ -2,9 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
-
-#include "core/errors.h"
 
 namespace nhms {
 
@@ -24,13 +21,6 @@ RunTrace RunClosedLoop(Plant& plant, ControlNode& node, const ClosedLoopOptions&
     const SensorSample sensor = plant.Sense();
     const ControlOutput out = node.Step(sensor);
     trace.samples.push_back({sensor, node.state()});
-    const double command = options.ideal_inner_loop ? out.p_l_desired : out.u;
-    if (!std::isfinite(command)) {
-      std::ostringstream what;
-      what << "controller " << trace.controller << " commanded a non-finite value at t = "
-           << sensor.t << " s (y = " << sensor.y << " m, v = " << sensor.v << " m/s)";
-      throw RuntimeFault(what.str());
-    }
     if (options.on_step) options.on_step({k, sensor, plant.Truth(), out, node.state()});
     if (options.ideal_inner_loop) {
       plant.AdvanceLoadPressure(out.p_l_desired, period);

@@ -29,7 +29,7 @@ struct ClosedLoopOptions {
 };
 
 // Resets both, runs, and returns the trace. Throws RuntimeFault when the plant diverges or the
-// controller asks for a non-finite command.
+// controller's command or state goes non-finite (ControlNode::Step, before the plant takes it).
 RunTrace RunClosedLoop(Plant& plant, ControlNode& node, const ClosedLoopOptions& options);
 
 }  // namespace nhms
