@@ -107,7 +107,10 @@ int Run(const Options& options) {
   const nhms::ControllerConfig config = nhms::LoadControllerConfig(
       options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
   const auto plant = nhms::Plant::FromFile(options.model_path);
-  nhms::CheckSetpointStroke(config, plant->parameters().stroke, options.model_path);
+  // Only setpoints use the config's stroke: other scenarios run on any model.
+  if (options.scenario == "setpoint") {
+    nhms::CheckSetpointStroke(config, plant->parameters().stroke, options.model_path);
+  }
   // Read here too (over LCM the child reads it again): a malformed file fails before any run.
   const auto scenario = nhms::MakeScenario(options.scenario, nhms::ScenarioLimitsOf(config));
   const double duration = options.duration_s > 0 ? options.duration_s : scenario->duration();

@@ -7,7 +7,8 @@ bessel_cutoff: 150      # rad/s, trajectory initialisation: 12th-order Bessel, p
 
 # The setpoint scenario accepts targets with |target| <= stroke - margin; others are refused and
 # counted in the controller state (CONTROL.md "Setpoints"). nhms-ctrl does not load the model, so
-# the stroke is given here; nhms-run, which loads both, refuses a stroke beyond the model's.
+# the stroke is given here; nhms-run --scenario setpoint, which loads both, refuses a stroke beyond
+# the model's.
 setpoint:
   stroke: 0.05         # m, half-width of the piston's joint range (models/nhms.xml: -0.05 .. 0.05)
   margin: 0.002        # m, kept clear of each end stop

@@ -14,7 +14,8 @@ namespace nhms {
 
 // Where the setpoint scenario accepts targets: |target| <= stroke - margin (CONTROL.md
 // "Setpoints"). nhms-ctrl does not load the model, so the stroke is the config's; where the model
-// is loaded too (nhms-run) the stroke must lie within the model's (CheckSetpointStroke).
+// is loaded too (nhms-run --scenario setpoint) the stroke must lie within the model's
+// (CheckSetpointStroke).
 struct SetpointRange {
   double stroke = 0;  // m, half-width of the joint range
   double margin = 0;  // m, kept clear of each end stop

@@ -15,6 +15,7 @@
 
 #include "support/background_program.h"
 #include "support/loopback_route.h"
+#include "support/model_text.h"
 #include "support/one_line_error.h"
 #include "support/read_file.h"
 #include "support/temp_dir.h"
@@ -237,6 +238,17 @@ TEST_F(ScenarioFileTest, SetpointsBeyondTheStrokeAreRefusedByTheController) {
   EXPECT_NEAR(plant.latest().y, 5e-3, 0.2e-3) << "the load stayed at the last valid target";
   const ProgramResult c = ctrl.Wait(std::chrono::seconds(5));
   EXPECT_TRUE(c.status.ok()) << c.err;
+}
+
+TEST_F(ScenarioFileTest, NhmsRunRefusesASetpointStrokeBeyondTheModels) {
+  const TempDir dir;
+  const std::string model = dir.Write(
+      "short.xml", test::Replace(test::DefaultModelText(), "range=\"-0.05 0.05\"", "range=\"-0.03 0.03\""));
+  ExpectOneLineError(RunNhmsRun({"--scenario", "setpoint", "--duration", "1", "--controller", "pi",
+                                 "--model", model}),
+                     "nhms-run", 2, {"setpoint.stroke", "short.xml"});
+  EXPECT_TRUE(RunNhmsRun({"--duration", "1", "--controller", "pi", "--model", model}).status.ok())
+      << "the paper scenario has no setpoints to check";
 }
 
 // CONTROL.md: a non-finite controller state is a fault. Gains that overflow (finite, but
