@@ -5,6 +5,14 @@
 control_period: 0.005   # s, T: 200 Hz, the sensor-to-command period of the whole loop
 bessel_cutoff: 150      # rad/s, trajectory initialisation: 12th-order Bessel, phase-normalised
 
+# The setpoint scenario accepts targets with |target| <= stroke - margin; others are refused and
+# counted in the controller state (CONTROL.md "Setpoints"). nhms-ctrl does not load the model, so
+# the stroke is given here; nhms-run --scenario setpoint, which loads both, refuses a stroke beyond
+# the model's.
+setpoint:
+  stroke: 0.05         # m, half-width of the piston's joint range (models/nhms.xml: -0.05 .. 0.05)
+  margin: 0.002        # m, kept clear of each end stop
+
 # What the controller designer knows of the plant: the defaults of MODEL.md (models/nhms.xml).
 nominal_plant:
   mass: 41             # M, kg
@@ -18,7 +26,6 @@ nominal_plant:
   f_static: 200        # F_s, N
   v_stribeck: 0.001    # v_s, m/s
   u_max: 10            # V, valve input range; the inner loop and pi clamp to +-u_max
-  stroke: 0.05         # m, half the cylinder stroke (the joint range +-0.05 m)
 
 # The controller's model is nominal x factor (seed section 4: M* = 0.9 M, A* = 1.1 A, ...).
 model_error:
@@ -83,7 +90,7 @@ casc:
       rho: [0.8, 1.25]
       beta0: [0.2, 3]
       beta1: [0.2, 3]
-    end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop
+    end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop (setpoint.stroke)
   # Inner loop: u = k_v v + K_P e + K_I int e + K_D de/dt, e = p_Ld - p_L (Pa).
   # Method: grid search over K_P (2.5e-7 .. 6e-6), K_I (0 .. 1e-3), K_D (0 .. 2e-8) and the
   # derivative filter (0 .. 10 ms), then a robustness check of the chosen point: each gain x2

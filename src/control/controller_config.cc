@@ -149,7 +149,7 @@ class MapReader {
   std::vector<std::string> asked_;
 };
 
-LoadModel ReadNominal(MapReader map, double* u_max, double* stroke) {
+LoadModel ReadNominal(MapReader map, double* u_max) {
   LoadModel m;
   m.mass = map.Number("mass", 0, kExclusive);
   m.area = map.Number("area", 0, kExclusive);
@@ -162,7 +162,6 @@ LoadModel ReadNominal(MapReader map, double* u_max, double* stroke) {
   m.f_static = map.Number("f_static", 0, kExclusive);
   m.v_stribeck = map.Number("v_stribeck", 0, kExclusive);
   *u_max = map.Number("u_max", 0, kExclusive);
-  *stroke = map.Number("stroke", 0, kExclusive);
   map.Finish();
   return m;
 }
@@ -253,6 +252,19 @@ PiGains ReadPi(MapReader map) {
   return g;
 }
 
+SetpointRange ReadSetpoint(MapReader map) {
+  SetpointRange r;
+  r.stroke = map.Number("stroke", 0, kExclusive);
+  r.margin = map.Number("margin", 0, kInclusive);
+  if (r.margin >= r.stroke) {
+    std::ostringstream got;
+    got << " (got " << r.margin << " against stroke " << r.stroke << ")";
+    map.Fail("key 'setpoint.margin'", "must be less than setpoint.stroke" + got.str(), {});
+  }
+  map.Finish();
+  return r;
+}
+
 }  // namespace
 
 ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::string& source) {
@@ -276,11 +288,13 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
   c.period = top.Number("control_period", kMinControlPeriodS, kInclusive, kMaxControlPeriodS);
   const double nyquist = kPi / c.period;
   c.bessel_cutoff = top.Number("bessel_cutoff", 0, kExclusive, nyquist);
-  c.nominal = ReadNominal(top.Map("nominal_plant"), &c.u_max, &c.stroke);
+  c.setpoint = ReadSetpoint(top.Map("setpoint"));
+  c.nominal = ReadNominal(top.Map("nominal_plant"), &c.u_max);
   c.model_error = ReadFactors(top.Map("model_error"));
   MapReader casc = top.Map("casc");
   ReadErrorGains(casc.Map("backstepping"), &c.backstepping);
-  ReadAdaptation(casc.Map("adaptation"), BacksteppingEstimates::Prior(c.DesignModel()), c.stroke,
+  ReadAdaptation(casc.Map("adaptation"), BacksteppingEstimates::Prior(c.DesignModel()),
+                 c.setpoint.stroke,
                  &c.backstepping, &c.estimate_bounds);
   c.pressure_pid = ReadPressurePid(casc.Map("pid"));
   casc.Finish();
@@ -289,6 +303,15 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
   c.pressure_pid.u_max = c.u_max;
   c.pi.u_max = c.u_max;
   return c;
+}
+
+void CheckSetpointStroke(const ControllerConfig& config, double model_stroke_m,
+                         const std::string& model_source) {
+  if (config.setpoint.stroke <= model_stroke_m) return;
+  std::ostringstream what;
+  what << config.source << ": key 'setpoint.stroke' (" << config.setpoint.stroke
+       << " m) must not exceed the stroke of " << model_source << " (" << model_stroke_m << " m)";
+  throw InputError(what.str());
 }
 
 ControllerConfig LoadControllerConfig(const std::string& path) {

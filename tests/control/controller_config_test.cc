@@ -66,7 +66,6 @@ TEST(ControllerConfig, ShippedConfigHasTheSeedValues) {
   EXPECT_DOUBLE_EQ(d.sigma2, 0.9 * 500);
   EXPECT_EQ(d.f_coulomb, 100.0);
   EXPECT_EQ(d.f_static, 200.0);
-  EXPECT_EQ(c.stroke, 0.05);
   // Normalised gains become the update laws' SI gains: g |prior| / (s_phi s_v).
   const BacksteppingEstimates prior = BacksteppingEstimates::Prior(d);
   const YAML::Node adaptation = YAML::LoadFile(kShippedConfig)["casc"]["adaptation"];
@@ -149,6 +148,27 @@ TEST(ControllerConfig, OutOfRangeValuesAreRefused) {
   // Above the Nyquist frequency pi / T = 628 rad/s the filter cannot be sampled.
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\nbessel_cutoff: [^\n]*)", "\nbessel_cutoff: 1000")),
                   "key 'bessel_cutoff' must be > 0 and <= 628.3");
+}
+
+TEST(ControllerConfig, SetpointRangeIsTheStrokeLessItsMargin) {
+  const ControllerConfig shipped = LoadControllerConfig(kShippedConfig);
+  EXPECT_EQ(shipped.setpoint.stroke, 0.05);
+  EXPECT_EQ(shipped.setpoint.margin, 0.002);
+  EXPECT_DOUBLE_EQ(shipped.setpoint.limit(), 0.048);
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n  margin: [^\n]*)", "\n  margin: 0.05")),
+                  "key 'setpoint.margin' must be less than setpoint.stroke");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n  stroke: [^\n]*)", "\n  stroke: 0")),
+                  "key 'setpoint.stroke' must be > 0");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\nsetpoint:)", "\nsetpoints:")), "key 'setpoint' is missing");
+  // Where the model is loaded too, its stroke bounds the config's.
+  EXPECT_NO_THROW(CheckSetpointStroke(shipped, 0.05, "models/nhms.xml"));
+  try {
+    CheckSetpointStroke(shipped, 0.03, "short.xml");
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_CONTAINS(std::string(e.what()), "key 'setpoint.stroke' (0.05 m) must not exceed the "
+                                           "stroke of short.xml (0.03 m)");
+  }
 }
 
 TEST(ControllerConfig, DuplicateKeyIsRefused) {

@@ -1,0 +1,280 @@
+// Scenarios and figure-of-merit windows through the real programs: config/scenarios/steps.csv
+// over LCM in lockstep giving the in-process run bit for bit and settling every step, malformed
+// files and windows refused with exit 2, setpoints beyond the stroke refused by nhms-ctrl, and a
+// controller gone non-finite stopping the run with exit 3.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/background_program.h"
+#include "support/loopback_route.h"
+#include "support/model_text.h"
+#include "support/one_line_error.h"
+#include "support/read_file.h"
+#include "support/temp_dir.h"
+#include "transport/channel_names.h"
+#include "transport/lcm_transport.h"
+#include "transport/messages.h"
+#include "transport/subscription.h"
+
+namespace nhms {
+namespace {
+
+using test::BackgroundProgram;
+using test::BinPath;
+using test::ExpectOneLineError;
+using test::ProgramResult;
+using test::RunToEnd;
+using test::TempDir;
+using test::UdpmUrl;
+
+const std::string kSteps = std::string(NHMS_SOURCE_DIR) + "/config/scenarios/steps.csv";
+const std::string kConfig = std::string(NHMS_SOURCE_DIR) + "/config/controllers.yaml";
+
+// The raw reference of steps.csv and where each step has settled: [t_i + 1 s, t_i+1).
+constexpr double kStepTimes[] = {0, 2, 4, 6, 8, 10};
+constexpr double kStepTargets[] = {0, 0.045, 0.005, -0.040, 0};
+constexpr double kSettledWithin = 1e-4;  // m, |y - r|
+
+class ScenarioFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(test::MulticastRoutedThroughLoopback()); }
+};
+
+ProgramResult RunNhmsRun(const std::vector<std::string>& args) {
+  return RunToEnd(BinPath("nhms-run"), args, {}, std::chrono::seconds(120));
+}
+
+// The trace CSV's rows, transport column blanked: the in-process and LCM runs compare equal.
+struct TraceRows {
+  std::vector<std::string> rows;
+  std::vector<double> t, y;
+};
+
+TraceRows ReadTrace(const std::string& path) {
+  std::istringstream in(test::ReadFile(path));
+  std::string line;
+  std::getline(in, line);  // header: controller,transport,ideal_inner_loop,t,y_r,dy_r,ddy_r,y,...
+  TraceRows trace;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    trace.t.push_back(std::stod(cells.at(3)));
+    trace.y.push_back(std::stod(cells.at(7)));
+    cells[1].clear();
+    std::string joined;
+    for (const std::string& c : cells) joined += c + ",";
+    trace.rows.push_back(joined);
+  }
+  return trace;
+}
+
+TEST_F(ScenarioFileTest, StepsOverLcmGiveTheInProcessRunAndSettleEveryStep) {
+  const TempDir dir;
+  for (const std::string controller : {"casc-lugre", "casc", "pi"}) {
+    SCOPED_TRACE(controller);
+    const std::vector<std::string> common = {"--scenario", kSteps, "--controller", controller,
+                                             "--json"};
+    std::vector<std::string> lcm_args = common, inproc_args = common;
+    lcm_args.insert(lcm_args.end(), {"--transport", "lcm", "--lcm-url", UdpmUrl(7650), "--csv",
+                                     dir.Path(controller + "-lcm.csv")});
+    inproc_args.insert(inproc_args.end(), {"--csv", dir.Path(controller + "-inproc.csv")});
+    const ProgramResult lcm = RunNhmsRun(lcm_args);
+    const ProgramResult inproc = RunNhmsRun(inproc_args);
+    ASSERT_TRUE(lcm.status.ok()) << lcm.status.Describe() << ": " << lcm.err;
+    ASSERT_TRUE(inproc.status.ok()) << inproc.status.Describe() << ": " << inproc.err;
+
+    nlohmann::json a = nlohmann::json::parse(lcm.out)["runs"][0];
+    nlohmann::json b = nlohmann::json::parse(inproc.out)["runs"][0];
+    EXPECT_EQ(nlohmann::json::parse(lcm.out)["scenario"], kSteps);
+    ASSERT_TRUE(a["windows"].contains("0-10")) << a;  // one window over the whole run
+    EXPECT_EQ(a["windows"], b["windows"]);
+    EXPECT_EQ(a["stable"], b["stable"]);
+    EXPECT_EQ(a["sim_time_s"].get<double>(), 10.0);
+    EXPECT_TRUE(a["stable"].get<bool>()) << a;
+
+    const TraceRows over_lcm = ReadTrace(dir.Path(controller + "-lcm.csv"));
+    const TraceRows in_process = ReadTrace(dir.Path(controller + "-inproc.csv"));
+    ASSERT_EQ(over_lcm.rows.size(), 2000u);
+    EXPECT_EQ(over_lcm.rows, in_process.rows) << "lockstep over LCM is the in-process run";
+    for (std::size_t i = 0; i + 1 < std::size(kStepTimes); ++i) {
+      double worst = 0;
+      for (std::size_t k = 0; k < over_lcm.t.size(); ++k) {
+        if (over_lcm.t[k] < kStepTimes[i] + 1 - 1e-9 || over_lcm.t[k] >= kStepTimes[i + 1] - 1e-9) {
+          continue;
+        }
+        worst = std::max(worst, std::fabs(over_lcm.y[k] - kStepTargets[i]));
+      }
+      EXPECT_LE(worst, kSettledWithin) << "max |y - r| over [" << kStepTimes[i] + 1 << ", "
+                                       << kStepTimes[i + 1] << ") s";
+    }
+  }
+}
+
+TEST_F(ScenarioFileTest, WindowsAreTakenAsGivenAndAnEmptyOneIsNull) {
+  const ProgramResult r = RunNhmsRun({"--controller", "pi", "--duration", "2", "--windows",
+                               "0-1,1-2,9-11", "--json"});
+  ASSERT_TRUE(r.status.ok()) << r.err;
+  const nlohmann::json windows = nlohmann::json::parse(r.out)["runs"][0]["windows"];
+  EXPECT_GT(windows["0-1"]["mpa"].get<double>(), 0.0);
+  EXPECT_GT(windows["1-2"]["mpa"].get<double>(), 0.0);
+  EXPECT_TRUE(windows["9-11"].is_null()) << windows;
+  // The paper's windows by default; its 9-11 s has no samples in a 2 s run.
+  const ProgramResult table = RunNhmsRun({"--controller", "pi", "--duration", "2"});
+  ASSERT_TRUE(table.status.ok()) << table.err;
+  const std::size_t row = table.out.find(" 9-11 ");
+  ASSERT_NE(row, std::string::npos) << table.out;
+  const std::string line = table.out.substr(row, table.out.find('\n', row) - row);
+  EXPECT_NE(line.find("         -          -          -          -"), std::string::npos) << line;
+  EXPECT_EQ(line.find("e+00"), std::string::npos) << line;
+}
+
+TEST_F(ScenarioFileTest, TheReportTakesWindowsToo) {
+  const TempDir dir;
+  const ProgramResult run = RunNhmsRun({"--controller", "pi", "--duration", "3", "--scenario",
+                                        kSteps, "--log", dir.Path("steps.lcmlog")});
+  ASSERT_TRUE(run.status.ok()) << run.err;
+  const ProgramResult report = RunToEnd(
+      BinPath("nhms-report"), {dir.Path("steps.lcmlog"), "--windows", "0-3,5-6", "--json"});
+  ASSERT_TRUE(report.status.ok()) << report.err;
+  const nlohmann::json windows = nlohmann::json::parse(report.out)["runs"][0]["windows"];
+  EXPECT_GT(windows["0-3"]["mpa"].get<double>(), 0.0) << windows;
+  EXPECT_TRUE(windows["5-6"].is_null()) << windows;
+  ExpectOneLineError(RunToEnd(BinPath("nhms-report"), {dir.Path("steps.lcmlog"), "--windows", "2-1"}),
+                     "nhms-report", 2, {"--windows"});
+}
+
+TEST_F(ScenarioFileTest, MalformedWindowsAreRefused) {
+  for (const std::string bad : {"", "0-9,", "9", "a-b", "9-0", "0-9,0-9", "-1-2", "0-inf",
+                                "0-nan"}) {
+    SCOPED_TRACE(bad);
+    ExpectOneLineError(RunNhmsRun({"--controller", "pi", "--windows", bad}), "nhms-run", 2,
+                       {"--windows"});
+  }
+}
+
+struct BadFile {
+  std::string text;
+  int line;
+  std::string says;
+};
+
+TEST_F(ScenarioFileTest, MalformedScenarioFilesAreRefusedNamingFileAndLine) {
+  const TempDir dir;
+  const BadFile bad_files[] = {
+      {"", 0, "empty file"},
+      {"time,r\n0,0\n1,0\n", 1, "header"},
+      {"t,r,u\n0,0\n1,0\n", 1, "header"},
+      {"t,r\n0,0\n", 2, "at least two rows"},
+      {"t,r\n0.5,0\n1,0\n", 2, "t = 0"},
+      {"t,r\n0,0\n1,abc\n2,0\n", 3, "two finite numbers"},
+      {"t,r\n0,0\n1,nan\n2,0\n", 3, "two finite numbers"},
+      {"t,r\n0,0\ninf,0\n", 3, "two finite numbers"},
+      {"t,r\n0,0\n1,1e999\n2,0\n", 3, "two finite numbers"},
+      {"t,r\n0,0\n1,0,0\n2,0\n", 3, "two finite numbers"},
+      {"t,r\n0,0\n\n2,0\n", 3, "two finite numbers"},
+      {"t,r\n0,0\n2,0.01\n1,0\n", 4, "increase"},
+      {"t,r\n0,0\n2,0.01\n2,0\n", 4, "increase"},
+      {"t,r\n0,0\n2,0.01\n2.001,0\n", 4, "one control period"},
+  };
+  int index = 0;
+  for (const BadFile& bad : bad_files) {
+    const std::string path = dir.Write("bad" + std::to_string(index++) + ".csv", bad.text);
+    SCOPED_TRACE(path + ": " + bad.text);
+    const std::string where = path + ":" + std::to_string(bad.line) + ": ";
+    ExpectOneLineError(RunNhmsRun({"--controller", "pi", "--scenario", path}), "nhms-run", 2,
+                       {where, bad.says});
+    ExpectOneLineError(RunToEnd(BinPath("nhms-ctrl"), {"--scenario", path}), "nhms-ctrl", 2,
+                       {where, bad.says});
+  }
+  ExpectOneLineError(RunNhmsRun({"--scenario", dir.Path("missing.csv")}), "nhms-run", 2,
+                     {"missing.csv", "cannot open"});
+  // One control period after the row before is enough: the last row ends the run there.
+  const ProgramResult shortest =
+      RunNhmsRun({"--controller", "pi", "--json", "--scenario",
+           dir.Write("shortest.csv", "t,r\r\n0,0\r\n0.995,0.001\r\n1,0\r\n")});
+  ASSERT_TRUE(shortest.status.ok()) << shortest.err;
+  EXPECT_EQ(nlohmann::json::parse(shortest.out)["runs"][0]["sim_time_s"].get<double>(), 1.0);
+}
+
+// From a shell: 5 mm, then 80 mm (beyond the 48 mm the stroke allows) and 1e300 mm (finite, so
+// nhms-setpoint sends it): nhms-ctrl refuses both, counts them, and the load stays at 5 mm.
+TEST_F(ScenarioFileTest, SetpointsBeyondTheStrokeAreRefusedByTheController) {
+  const std::string url = UdpmUrl(7652);
+  const ChannelNames channels;
+  LcmTransport transport(url);
+  Subscription<plant_state_t> plant(transport, channels.plant_state);
+  Subscription<controller_state_t> state(transport, channels.controller_state);
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--scenario", "setpoint", "--lcm-url", url});
+  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--realtime-factor", "4",
+                                              "--duration", "3", "--lcm-url", url});
+  int sent = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!sim.Exited() && std::chrono::steady_clock::now() < deadline) {
+    transport.HandleFor(std::chrono::milliseconds(10));
+    const double t = plant.has_message() ? plant.latest().t : 0.0;
+    if ((sent == 0 && t > 0.5) || (sent == 1 && t > 1.5)) {
+      for (const std::string mm : sent == 0 ? std::vector<std::string>{"5"}
+                                            : std::vector<std::string>{"80", "1e300"}) {
+        EXPECT_TRUE(RunToEnd(BinPath("nhms-setpoint"), {mm, "--lcm-url", url}).status.ok()) << mm;
+      }
+      ++sent;
+    }
+  }
+  transport.HandleFor(std::chrono::milliseconds(100));
+  EXPECT_TRUE(sim.Wait(std::chrono::seconds(1)).status.ok());
+  ASSERT_EQ(sent, 2);
+  ASSERT_TRUE(state.has_message());
+  EXPECT_EQ(state.latest().setpoints_refused, 2);
+  EXPECT_GT(plant.latest().t, 2.9);
+  EXPECT_NEAR(plant.latest().y, 5e-3, 0.2e-3) << "the load stayed at the last valid target";
+  const ProgramResult c = ctrl.Wait(std::chrono::seconds(5));
+  EXPECT_TRUE(c.status.ok()) << c.err;
+}
+
+TEST_F(ScenarioFileTest, NhmsRunRefusesASetpointStrokeBeyondTheModels) {
+  const TempDir dir;
+  const std::string model = dir.Write(
+      "short.xml", test::Replace(test::DefaultModelText(), "range=\"-0.05 0.05\"", "range=\"-0.03 0.03\""));
+  ExpectOneLineError(RunNhmsRun({"--scenario", "setpoint", "--duration", "1", "--controller", "pi",
+                                 "--model", model}),
+                     "nhms-run", 2, {"setpoint.stroke", "short.xml"});
+  EXPECT_TRUE(RunNhmsRun({"--duration", "1", "--controller", "pi", "--model", model}).status.ok())
+      << "the paper scenario has no setpoints to check";
+}
+
+// CONTROL.md: a non-finite controller state is a fault. Gains that overflow (finite, but
+// theta_hat reaches 1e300 in a few periods) make one.
+TEST_F(ScenarioFileTest, AControllerGoneNonFiniteStopsTheRunWithExit3) {
+  const TempDir dir;
+  std::string config = test::ReadFile(kConfig);
+  const std::string gains = "gamma_theta: [50, 50]";
+  ASSERT_NE(config.find(gains), std::string::npos);
+  config.replace(config.find(gains), gains.size(), "gamma_theta: [1e300, 1e300]");
+  const std::string path = dir.Write("overflowing.yaml", config);
+
+  const ProgramResult inproc = RunNhmsRun({"--controller", "casc", "--config", path});
+  ExpectOneLineError(inproc, "nhms-run", 3,
+                     {"controller casc went non-finite at t = ", "last finite state at t = ",
+                      "theta_hat = ["});
+  EXPECT_TRUE(inproc.out.empty()) << inproc.out;
+
+  // Over LCM nhms-ctrl says so and exits 3, and nhms-run with it.
+  const ProgramResult lcm = RunNhmsRun({"--controller", "casc", "--config", path, "--transport", "lcm",
+                                 "--lcm-url", UdpmUrl(7651)});
+  EXPECT_EQ(lcm.exit_code(), 3) << lcm.err;
+  EXPECT_NE(lcm.err.find("nhms-ctrl: controller casc went non-finite at t = "), std::string::npos)
+      << lcm.err;
+  EXPECT_NE(lcm.err.find("nhms-ctrl (casc) died: exit code 3"), std::string::npos) << lcm.err;
+}
+
+}  // namespace
+}  // namespace nhms
