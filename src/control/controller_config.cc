@@ -69,6 +69,8 @@ class MapReader {
     }
   }
 
+  const YAML::Node& Node() const { return node_; }
+
   MapReader Map(const std::string& key) { return MapReader(Get(key), Path(key), source_); }
 
   // A finite number with lo < x (or lo <= x with lo_inclusive), and x <= hi.
@@ -207,7 +209,12 @@ void ReadAdaptation(MapReader map, const BacksteppingEstimates& prior, double st
   MapReader gains = map.Map("gains");
   const std::array<double, 2> theta = gains.Pair("theta", 0, kInclusive);
   const auto si = [&](double normalised, double estimate, double regressor_scale) {
-    return normalised * std::fabs(estimate) / (regressor_scale * s.velocity);
+    const double gain = normalised * std::fabs(estimate) / (regressor_scale * s.velocity);
+    if (!std::isfinite(gain)) {
+      gains.Fail("key 'casc.adaptation.gains'", "with these scales gives an update-law gain "
+                 "that is not a finite number", map.Node());
+    }
+    return gain;
   };
   g->gamma_theta = {si(theta[0], prior.theta[0], s.position),
                     si(theta[1], prior.theta[1], s.velocity)};

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "control/control_node.h"
+#include "control/controller_config.h"
 #include "control/controller_factory.h"
 #include "control/scenario.h"
 #include "core/errors.h"
@@ -28,9 +30,11 @@ std::vector<SweepRun> PlanRuns(const SweepSpec& spec, double duration_s) {
   for (const std::string& controller : spec.controllers) {
     Checked(spec, "controllers", [&] { RequireControllerName(controller); });
   }
+  const ControllerConfig config_read = LoadControllerConfig(spec.controller_config_path);
   for (const std::string& scenario : spec.scenarios) {
     Checked(spec, "scenarios", [&] {
-      if (MakeScenario(scenario)->duration() <= 0 && duration <= 0) {
+      if (MakeScenario(scenario, ScenarioLimitsOf(config_read))->duration() <= 0 &&
+          duration <= 0) {
         throw InputError("scenario " + scenario + " is open-ended: give a duration");
       }
     });

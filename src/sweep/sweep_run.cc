@@ -37,7 +37,9 @@ SweepRow RunSweepRun(const SweepRun& run, const ControllerConfig& config) {
     throw InputError("scenario " + run.scenario + " is open-ended: give a duration");
   }
   try {
-    const RunSummary summary = Summarize(RunClosedLoop(*plant, *node, loop), plant->parameters().u_max);
+    const RunSummary summary = Summarize(RunClosedLoop(*plant, *node, loop),
+                                         plant->parameters().u_max,
+                                         node->scenario().windows(loop.duration_s));
     for (const auto& [window, m] : summary.windows) row.windows.emplace_back(window.label, m);
     row.u_max_abs = summary.u_max_abs;
     row.saturated_share = summary.saturated_share;

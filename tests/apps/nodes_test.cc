@@ -554,6 +554,7 @@ TEST_F(LoopOverMemq, SetpointsBeyondTheStrokeAreRefusedCountedAndTheLoadHolds) {
 TEST_F(ResponderOverMemq, ANonFiniteControllerStopsAnswering) {
   ControllerConfig overflowing = Config();
   overflowing.backstepping.gamma_theta = {1e300, 1e300};  // theta_hat overflows in a few periods
+  overflowing.estimate_bounds = EstimateBounds{};           // where no box stops it
   const auto node = MakeControlNode("casc", "paper", overflowing);
   ControlResponder responder(transport_, channels_, *node, "casc");
   std::int64_t k = 0;

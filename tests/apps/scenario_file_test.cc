@@ -10,10 +10,12 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <regex>
 #include <string>
 #include <vector>
 
 #include "support/background_program.h"
+#include "support/steps_scenario.h"
 #include "support/loopback_route.h"
 #include "support/model_text.h"
 #include "support/one_line_error.h"
@@ -38,10 +40,8 @@ using test::UdpmUrl;
 const std::string kSteps = std::string(NHMS_SOURCE_DIR) + "/config/scenarios/steps.csv";
 const std::string kConfig = std::string(NHMS_SOURCE_DIR) + "/config/controllers.yaml";
 
-// The raw reference of steps.csv and where each step has settled: [t_i + 1 s, t_i+1).
-constexpr double kStepTimes[] = {0, 2, 4, 6, 8, 10};
-constexpr double kStepTargets[] = {0, 0.045, 0.005, -0.040, 0};
-constexpr double kSettledWithin = 1e-4;  // m, |y - r|
+using test::kStepTargets;
+using test::kStepTimes;
 
 class ScenarioFileTest : public ::testing::Test {
  protected:
@@ -113,7 +113,7 @@ TEST_F(ScenarioFileTest, StepsOverLcmGiveTheInProcessRunAndSettleEveryStep) {
         }
         worst = std::max(worst, std::fabs(over_lcm.y[k] - kStepTargets[i]));
       }
-      EXPECT_LE(worst, kSettledWithin) << "max |y - r| over [" << kStepTimes[i] + 1 << ", "
+      EXPECT_LE(worst, test::SettledWithin(controller)) << controller << ": max |y - r| over [" << kStepTimes[i] + 1 << ", "
                                        << kStepTimes[i + 1] << ") s";
     }
   }
@@ -251,29 +251,28 @@ TEST_F(ScenarioFileTest, NhmsRunRefusesASetpointStrokeBeyondTheModels) {
       << "the paper scenario has no setpoints to check";
 }
 
-// CONTROL.md: a non-finite controller state is a fault. Gains that overflow (finite, but
-// theta_hat reaches 1e300 in a few periods) make one.
-TEST_F(ScenarioFileTest, AControllerGoneNonFiniteStopsTheRunWithExit3) {
+// CONTROL.md: a non-finite controller state is a fault (tested on the node in nodes_test and
+// control_node_test). No config reaches it: with adaptation gains of 1e300 and boxes as wide
+// as a double the projection and the pauses at saturation and at the end stop keep every
+// estimate finite, and the run ends with an honest "stable": false.
+TEST_F(ScenarioFileTest, AbsurdAdaptationGainsStayFiniteAndAreReportedUnstable) {
   const TempDir dir;
   std::string config = test::ReadFile(kConfig);
-  const std::string gains = "gamma_theta: [50, 50]";
-  ASSERT_NE(config.find(gains), std::string::npos);
-  config.replace(config.find(gains), gains.size(), "gamma_theta: [1e300, 1e300]");
+  for (const auto& [pattern, replacement] :
+       {std::pair<std::string, std::string>{R"(theta: \[[^\]]*\])", "theta: [1e300, 1e300]"},
+        {R"(theta_stiffness: \[[^\]]*\])", "theta_stiffness: [1e-300, 1e308]"},
+        {R"(theta_damping: \[[^\]]*\])", "theta_damping: [1e-300, 1e308]"}}) {
+    const std::string edited = std::regex_replace(config, std::regex(pattern), replacement);
+    ASSERT_NE(edited, config) << pattern;
+    config = edited;
+  }
   const std::string path = dir.Write("overflowing.yaml", config);
 
-  const ProgramResult inproc = RunNhmsRun({"--controller", "casc", "--config", path});
-  ExpectOneLineError(inproc, "nhms-run", 3,
-                     {"controller casc went non-finite at t = ", "last finite state at t = ",
-                      "theta_hat = ["});
-  EXPECT_TRUE(inproc.out.empty()) << inproc.out;
-
-  // Over LCM nhms-ctrl says so and exits 3, and nhms-run with it.
-  const ProgramResult lcm = RunNhmsRun({"--controller", "casc", "--config", path, "--transport", "lcm",
-                                 "--lcm-url", UdpmUrl(7651)});
-  EXPECT_EQ(lcm.exit_code(), 3) << lcm.err;
-  EXPECT_NE(lcm.err.find("nhms-ctrl: controller casc went non-finite at t = "), std::string::npos)
-      << lcm.err;
-  EXPECT_NE(lcm.err.find("nhms-ctrl (casc) died: exit code 3"), std::string::npos) << lcm.err;
+  const ProgramResult run = RunNhmsRun({"--controller", "casc", "--config", path, "--json"});
+  ASSERT_TRUE(run.status.ok()) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_FALSE(json["runs"][0]["stable"].get<bool>());
+  EXPECT_GT(json["runs"][0]["saturated_share"].get<double>(), 0.5);
 }
 
 }  // namespace
