@@ -3,6 +3,7 @@
 nhms_add_test(sweep_test
   SOURCES
     dask_engine_test.cc
+    robustness_cases_test.cc
     sweep_cases_test.cc
     sweep_program_test.cc
   LIBS nhms_sweep nhms_test_support)

@@ -1,0 +1,54 @@
+// The robustness cases of CONTROL.md (config/sweeps/robustness.yaml: the 15 public ones and
+// realistic sensors), run for casc-lugre and casc with the shipped config: every run stable
+// as CONTROL.md defines it, none worse over 0-9 s than the worst case before the projection
+// (M x4, 1.19e-3 m), and pi's known limit cycle from M x2 on reported as unstable.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <thread>
+
+#include "control/controller_config.h"
+#include "sweep/local_engine.h"
+#include "sweep/sweep_plan.h"
+#include "sweep/sweep_spec.h"
+
+namespace nhms {
+namespace {
+
+const std::string kSpec = std::string(NHMS_SOURCE_DIR) + "/config/sweeps/robustness.yaml";
+
+double Mpa(const SweepRow& row, const std::string& window) {
+  for (const auto& [label, metrics] : row.windows) {
+    if (label == window) return metrics.mpa;
+  }
+  ADD_FAILURE() << "no window " << window;
+  return 0;
+}
+
+TEST(RobustnessCases, TheCascadesAreStableOnEveryCaseAndPiSaysWhereItIsNot) {
+  const SweepSpec spec = LoadSweepSpec(kSpec);
+  ASSERT_EQ(spec.cases.size(), 16u);  // 15 public cases and realistic sensors
+  const std::vector<SweepRun> runs = PlanRuns(spec, 0);
+  const ControllerConfig config = LoadControllerConfig(spec.controller_config_path);
+  const std::vector<SweepRow> rows =
+      RunLocally(runs, config, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  ASSERT_EQ(rows.size(), 16u * 3);
+  for (const SweepRow& row : rows) {
+    const std::string which = row.controller + " on " + row.case_name;
+    EXPECT_TRUE(row.fault.empty()) << which << ": " << row.fault;
+    if (row.controller == "pi") {
+      const bool heavy = row.case_name == "M x2" || row.case_name == "M x4";
+      EXPECT_EQ(row.stable, !heavy) << which;  // a limit cycle at 6-8 V from M x1.6 on
+      continue;
+    }
+    EXPECT_TRUE(row.stable) << which;
+    EXPECT_EQ(row.saturated_share, 0.0) << which;
+    EXPECT_LE(Mpa(row, "0-9"), 1.19e-3) << which;
+    EXPECT_LE(Mpa(row, "9-11"), 1.2e-4) << which;
+  }
+}
+
+}  // namespace
+}  // namespace nhms
