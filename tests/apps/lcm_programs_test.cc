@@ -11,7 +11,10 @@
 #include <functional>
 #include <optional>
 #include <ostream>
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <utility>
 #include <thread>
 #include <vector>
 
@@ -350,6 +353,36 @@ TEST_F(LcmProgramsTest, ALoadFollowsASetpointFromTheShell) {
   ASSERT_TRUE(sent);
   EXPECT_GT(plant.latest().t, 2.9);
   EXPECT_NEAR(plant.latest().y, 5e-3, 0.2e-3) << "the load went to 5 mm";
+  EXPECT_TRUE(ctrl.Wait(5s).status.ok());
+}
+
+// Issue 9's rig sequence on the wall clock, as a user types it: 5, 45, then 5 mm again. Before
+// the projection casc-lugre oscillated by +-16 mm after it and never settled.
+TEST_F(LcmProgramsTest, TheRigSequenceSettlesWithCascLugre) {
+  const std::string url = UdpmUrl(7637);
+  Listener listener(url, kDefaultChannelPrefix);
+  Subscription<plant_state_t> plant(listener.transport(), ChannelNames().plant_state);
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--controller", "casc-lugre", "--scenario",
+                                                "setpoint", "--lcm-url", url});
+  BackgroundProgram sim(BinPath("nhms-sim"),
+                        {"--mode", "realtime", "--duration", "7", "--lcm-url", url});
+  constexpr std::pair<double, const char*> kSequence[] = {{0.5, "5"}, {2.5, "45"}, {4.5, "5"}};
+  std::size_t sent = 0;
+  double worst_last_second = 0;  // m, max |y - 5 mm| over the last second
+  const ProgramResult s = listener.ListenUntilExit(sim, 15s, [&] {
+    if (!plant.has_message()) return;
+    const plant_state_t& p = plant.latest();
+    if (sent < std::size(kSequence) && p.t > kSequence[sent].first) {
+      EXPECT_TRUE(
+          RunToEnd(BinPath("nhms-setpoint"), {kSequence[sent].second, "--lcm-url", url}).status.ok());
+      ++sent;
+    }
+    if (p.t >= 6.0) worst_last_second = std::max(worst_last_second, std::fabs(p.y - 5e-3));
+  });
+  EXPECT_TRUE(s.status.ok()) << Describe(s);
+  ASSERT_EQ(sent, std::size(kSequence));
+  EXPECT_GT(plant.latest().t, 6.9);
+  EXPECT_LE(worst_last_second, 0.1e-3) << "settled at 5 mm within 0.1 mm";
   EXPECT_TRUE(ctrl.Wait(5s).status.ok());
 }
 
