@@ -6,13 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <optional>
 #include <ostream>
-#include <algorithm>
-#include <cmath>
 #include <string>
 #include <utility>
 #include <thread>
