@@ -15,6 +15,7 @@
 #include "control/controller_config.h"
 #include "control/controller_factory.h"
 #include "control/scenario.h"
+#include "control/op_count.h"
 #include "core/errors.h"
 #include "core/program.h"
 #include "core/project_files.h"
@@ -40,6 +41,7 @@ struct Options {
   std::string transport = "inproc";
   bool ideal_inner_loop = false;
   bool json = false;
+  bool count_ops = false;
   double duration_s = 0;  // s, when duration_given; else the scenario's
   bool duration_given = false;
   std::string model_path;
@@ -51,17 +53,19 @@ struct Options {
   std::string channel_prefix = nhms::kDefaultChannelPrefix;
 };
 
-// The pi baseline drives the valve directly: it has no desired pressure for an ideal inner
-// loop to follow, so "all" means the cascades there and naming pi is refused.
-constexpr char kNoPressureLoop[] = "pi";
+// pi and bs2 drive the valve directly: they have no pressure loop to make ideal, so "all"
+// means the cascades there and naming either is refused.
+bool HasPressureLoop(const std::string& controller) {
+  return controller != "pi" && controller != "bs2";
+}
 
 std::vector<std::string> ExpandControllers(const std::vector<std::string>& requested,
                                            bool ideal_inner_loop) {
   std::vector<std::string> names;
   for (const std::string& name : requested.empty() ? std::vector<std::string>{"all"} : requested) {
     if (name != "all") {
-      if (ideal_inner_loop && name == kNoPressureLoop) {
-        throw nhms::InputError("--controller pi: has no pressure loop to make ideal "
+      if (ideal_inner_loop && !HasPressureLoop(name)) {
+        throw nhms::InputError("--controller " + name + ": has no pressure loop to make ideal "
                                "(--ideal-inner-loop runs casc-lugre and casc)");
       }
       nhms::RequireControllerName(name);  // before any child process starts
@@ -69,7 +73,7 @@ std::vector<std::string> ExpandControllers(const std::vector<std::string>& reque
       continue;
     }
     for (const std::string& n : nhms::ControllerNames()) {
-      if (!(ideal_inner_loop && n == kNoPressureLoop)) names.push_back(n);
+      if (!ideal_inner_loop || HasPressureLoop(n)) names.push_back(n);
     }
   }
   return names;
@@ -85,7 +89,7 @@ nhms::RunTrace RunOverLcm(const std::string& controller, const Options& options,
   lcm.channel_prefix = options.channel_prefix;
   lcm.scenario = options.scenario;
   lcm.duration_s = duration;
-  lcm.period_s = config.period;
+  lcm.period_s = config.PeriodOf(controller);
   lcm.ideal_inner_loop = options.ideal_inner_loop;
   lcm.model_path = options.model_path;
   lcm.config_path = options.config_path;
@@ -117,15 +121,26 @@ int Run(const Options& options) {
   const nhms::ControllerConfig config = nhms::LoadControllerConfig(
       options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
   const auto plant = nhms::Plant::FromFile(options.model_path);
-  nhms::RequireWholeTimesteps(config.source + ": control_period", config.period,
-                              plant->timestep(), options.model_path);
   const double duration = options.duration_given
                               ? options.duration_s
                               : nhms::MakeScenario(options.scenario)->duration();
   if (duration <= 0 && !options.duration_given) {
     throw nhms::InputError("--scenario " + options.scenario + " is open-ended: give --duration");
   }
-  nhms::RequireRunDuration("--duration", duration, config.period, config.source);
+  const std::vector<std::string> names =
+      ExpandControllers(options.controllers, options.ideal_inner_loop);
+  // Each controller at its own period (bs2's is its own), all checked before any run.
+  for (const std::string& name : names) {
+    const double period = config.PeriodOf(name);
+    const std::string key = name == "bs2" ? "bs2.control_period" : "control_period";
+    nhms::RequireWholeTimesteps(config.source + ": " + key, period, plant->timestep(),
+                                options.model_path);
+    nhms::RequireRunDuration("--duration", duration, period, config.source);
+  }
+  if (options.count_ops && over_lcm) {
+    throw nhms::InputError("--count-ops: counts the controller in this process; use "
+                           "--transport inproc");
+  }
 
   std::unique_ptr<nhms::EventLogWriter> log;
   std::optional<nhms::ClosedLoopRecorder> recorder;
@@ -137,8 +152,7 @@ int Run(const Options& options) {
 
   std::vector<nhms::RunTrace> traces;
   std::vector<nhms::RunSummary> summaries;
-  const std::vector<std::string> names =
-      ExpandControllers(options.controllers, options.ideal_inner_loop);
+  std::vector<nhms::OpsPerUpdate> ops;  // --count-ops: one per run
   for (std::size_t i = 0; i < names.size(); ++i) {
     const auto on_progress = [&](double fraction) {
       progress.Update(names[i], static_cast<int>(i + 1), static_cast<int>(names.size()), fraction);
@@ -147,6 +161,8 @@ int Run(const Options& options) {
       traces.push_back(RunOverLcm(names[i], options, config, duration, log.get(), on_progress));
     } else {
       const auto node = nhms::MakeControlNode(names[i], options.scenario, config);
+      node->set_count_ops(options.count_ops);
+      if (options.count_ops) ops.emplace_back(); // filled after the run
       nhms::ClosedLoopOptions loop;
       loop.duration_s = duration;
       loop.ideal_inner_loop = options.ideal_inner_loop;
@@ -156,9 +172,11 @@ int Run(const Options& options) {
         loop.on_step = [&](const nhms::ClosedLoopStep& step) { recorder->Record(step); };
       }
       traces.push_back(nhms::RunClosedLoop(*plant, *node, loop));
+      if (options.count_ops) ops.back() = node->ops_per_update();
       if (recorder) recorder->EndRun();
     }
     summaries.push_back(nhms::Summarize(traces.back(), plant->parameters().u_max));
+    if (options.count_ops) summaries.back().ops_per_update = ops.back();
   }
   progress.Clear();
 
@@ -180,13 +198,16 @@ int main(int argc, char** argv) {
     CLI::App app{"nhms-run: a whole experiment, plant and controller in closed loop"};
     app.add_option("--scenario", options.scenario, "paper | setpoint")->capture_default_str();
     app.add_option("--controller", options.controllers,
-                   "casc-lugre | casc | pi | all (repeatable; default all)");
+                   "casc-lugre | casc | pi | bs2 | all (repeatable; default all)");
     app.add_option("--transport", options.transport, "inproc | lcm")
         ->check(CLI::IsMember({"inproc", "lcm"}))
         ->capture_default_str();
     app.add_flag("--ideal-inner-loop", options.ideal_inner_loop,
                  "the plant's load pressure follows the desired one (valve and chambers bypassed)");
     app.add_flag("--json", options.json, "print the JSON summary on stdout, nothing else");
+    app.add_flag("--count-ops", options.count_ops,
+                 "count each update's operations on a counting scalar (inproc): "
+                 "ops_per_update in the JSON");
     app.add_option("--duration", options.duration_s, "s (default: the scenario's)");
     app.add_option("--model", options.model_path, "MJCF model")->capture_default_str();
     app.add_option("--config", options.config_path, "controller YAML (default config/controllers.yaml)");

@@ -120,3 +120,35 @@ casc:
 pi:
   kp: 400                      # V/m
   ki: 3000                     # V/(m s)
+
+# bs2: full adaptive backstepping to the voltage (CONTROL.md "BS2", docs/bs2.md), five steps:
+# position, velocity, load pressure, valve flow, spool rate. Its mechanical model is
+# model_error x nominal_plant (M*, A*, k*, d*, sigma2*; viscous friction only); u_max is
+# nominal_plant's. The spool is not measured: it is propagated with the exact ZOH model below.
+bs2:
+  control_period: 0.001       # s, its own (nhms-run and nhms-ctrl run it at this period)
+  # Hydraulic design values, the nominal ones of models/nhms.xml (the seed gives no error for
+  # them); the design model takes symmetric chambers at mid stroke, V0 = V_A0 = V_B0.
+  hydraulics:
+    volume: 1.2e-3            # V0, m^3
+    bulk_modulus: 7.0e8       # beta, Pa
+    leakage: 2e-12            # C_l, m^3/(s Pa)
+    flow_gain: 3.56e-7        # K_v, m^3/(s sqrt(Pa)) at full opening
+    supply_pressure: 100e5    # p_S, Pa
+    spool_omega: 502.655      # w_sp, rad/s (2 pi 80 Hz)
+    spool_zeta: 0.7           # zeta_sp
+    sign_width: 0.01          # eps of the smooth sign tanh(x_v / eps) in the flow (spool units)
+  gains:                      # 1/s; L1 = L2 = 70 as the seed, L3..L5 near the hydraulic and
+    l1: 70                    # spool scales (CONTROL.md's hint)
+    l2: 70
+    l3: 150
+    l4: 300
+    l5: 500
+  # theta = k/M by Krstic's tuning functions, the gain normalised as CASC's: the SI gain is
+  # theta x (k*/M*) / (position_scale velocity_scale).
+  adaptation:
+    position_scale: 0.01      # m
+    velocity_scale: 0.1       # m/s
+    theta: 0.05               # 1/s
+    theta_bounds: [0.5, 2]    # x k*/M* (CONTROL.md: [0.5, 2] k*/M*)
+    end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop

@@ -7,6 +7,7 @@ add_library(nhms_control STATIC
   controller_config.cc
   controller_factory.cc
   figures_of_merit.cc
+  full_backstepping_controller.cc
   pi_position_controller.cc
   pressure_pid.cc
   scenario.cc

@@ -7,10 +7,12 @@
 
 namespace nhms {
 
-inline double IntegrateWithinLimit(double integral, double increment, double fixed, double u_max) {
-  const double next = integral + increment;
-  if (increment > 0 && fixed + next > u_max) return std::max(integral, u_max - fixed);
-  if (increment < 0 && fixed + next < -u_max) return std::min(integral, -u_max - fixed);
+// On the controller's scalar S (double, or CountingScalar for the cost count).
+template <typename S>
+S IntegrateWithinLimit(const S& integral, const S& increment, const S& fixed, double u_max) {
+  const S next = integral + increment;
+  if (increment > 0.0 && fixed + next > u_max) return std::max<S>(integral, u_max - fixed);
+  if (increment < 0.0 && fixed + next < -u_max) return std::min<S>(integral, -u_max - fixed);
   return next;
 }
 

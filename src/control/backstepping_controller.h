@@ -49,8 +49,10 @@ class BacksteppingController {
   // the load near an end stop) the estimates hold and only the observers advance: what the
   // error does then says nothing about the parameters. Returns p_Ld, Pa. Fills the
   // backstepping fields of `state`.
-  double Update(const SensorSample& sensor, const Reference& reference, bool adapt,
-                ControllerState* state);
+  // On the scalar S: double, or CountingScalar for the cost count (the same arithmetic).
+  template <typename S = double>
+  S Update(const SensorSample& sensor, const Reference& reference, bool adapt,
+           ControllerState* state);
   void Reset();
 
   Friction friction() const { return friction_; }

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "control/op_count.h"
+
 namespace nhms {
 
 CascadeController::CascadeController(std::string name, const BacksteppingController& outer,
@@ -17,12 +19,23 @@ void CascadeController::Reset() {
 }
 
 ControlOutput CascadeController::Update(const SensorSample& sensor, const Reference& reference) {
+  return UpdateOn<double>(sensor, reference);
+}
+
+ControlOutput CascadeController::CountedUpdate(const SensorSample& sensor,
+                                               const Reference& reference) {
+  return UpdateOn<CountingScalar>(sensor, reference);
+}
+
+template <typename S>
+ControlOutput CascadeController::UpdateOn(const SensorSample& sensor, const Reference& reference) {
   state_.t = sensor.t;
   state_.reference = reference;
   // The last command's saturation pauses the adaptation: the error it leaves is the valve's.
-  const double p_l_desired = outer_.Update(sensor, reference, !inner_.saturated(), &state_);
-  state_.u = inner_.Update(p_l_desired, sensor.load_pressure(), sensor.v);
-  return {state_.u, p_l_desired};
+  const S p_l_desired = outer_.Update<S>(sensor, reference, !inner_.saturated(), &state_);
+  // p_L = p_A - p_B is computed from the measurement: one subtraction of the law's.
+  state_.u = ValueOf(inner_.Update(p_l_desired, S(sensor.p_a) - S(sensor.p_b), S(sensor.v)));
+  return {state_.u, ValueOf(p_l_desired)};
 }
 
 }  // namespace nhms

@@ -19,9 +19,13 @@ class CascadeController : public Controller {
   const std::string& name() const override { return name_; }
   void Reset() override;
   ControlOutput Update(const SensorSample& sensor, const Reference& reference) override;
+  ControlOutput CountedUpdate(const SensorSample& sensor, const Reference& reference) override;
   const ControllerState& state() const override { return state_; }
 
  private:
+  template <typename S>
+  ControlOutput UpdateOn(const SensorSample& sensor, const Reference& reference);
+
   std::string name_;
   BacksteppingController outer_;
   PressurePid inner_;

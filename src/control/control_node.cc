@@ -20,6 +20,14 @@ ControlNode::ControlNode(std::unique_ptr<Scenario> scenario, std::unique_ptr<Con
 void ControlNode::Reset() {
   trajectory_.Reset();
   controller_->Reset();
+  ops_ = OpCount{};
+  counted_ = 0;
+}
+
+OpsPerUpdate ControlNode::ops_per_update() const {
+  if (counted_ == 0) return {};
+  const double n = static_cast<double>(counted_);
+  return {ops_.mul_div / n, ops_.add_sub / n, ops_.functions / n};
 }
 
 ControlOutput ControlNode::Step(const SensorSample& sensor) {
@@ -30,7 +38,16 @@ ControlOutput ControlNode::Step(const SensorSample& sensor) {
          << ", v = " << sensor.v << ", p_a = " << sensor.p_a << ", p_b = " << sensor.p_b << ")";
     throw InputError(what.str());
   }
-  const ControlOutput out = controller_->Update(sensor, trajectory_.output());
+  ControlOutput out;
+  if (count_ops_) {
+    const OpCount before = op_count_tally;
+    out = controller_->CountedUpdate(sensor, trajectory_.output());
+    ops_ += OpCount{op_count_tally.mul_div - before.mul_div, op_count_tally.add_sub - before.add_sub,
+                    op_count_tally.functions - before.functions};
+    ++counted_;
+  } else {
+    out = controller_->Update(sensor, trajectory_.output());
+  }
   // The scenario is read at t_k to the microsecond, the resolution of LCM's utime, so a
   // step at t = 4 s falls on the same sample whether t came from the plant or a message.
   trajectory_.Step(scenario_->RawReference(std::round(sensor.t * 1e6) * 1e-6));
@@ -41,7 +58,7 @@ std::unique_ptr<ControlNode> MakeControlNode(const std::string& controller,
                                              const std::string& scenario,
                                              const ControllerConfig& config) {
   return std::make_unique<ControlNode>(MakeScenario(scenario), MakeController(controller, config),
-                                       config.period, config.bessel_cutoff);
+                                       config.PeriodOf(controller), config.bessel_cutoff);
 }
 
 }  // namespace nhms

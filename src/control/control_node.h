@@ -7,6 +7,7 @@
 
 #include "control/controller.h"
 #include "control/controller_config.h"
+#include "control/op_count.h"
 #include "control/scenario.h"
 #include "control/trajectory.h"
 
@@ -23,6 +24,11 @@ class ControlNode {
   ControlOutput Step(const SensorSample& sensor);
   void Reset();
 
+  // With counting on, Step runs the controller's update on CountingScalar (bit-identical) and
+  // keeps the operations it made; Reset clears them.
+  void set_count_ops(bool on) { count_ops_ = on; }
+  OpsPerUpdate ops_per_update() const;
+
   const ControllerState& state() const { return controller_->state(); }
   Scenario& scenario() { return *scenario_; }
   const Controller& controller() const { return *controller_; }
@@ -33,6 +39,9 @@ class ControlNode {
   std::unique_ptr<Controller> controller_;
   BesselTrajectory trajectory_;
   double period_;
+  bool count_ops_ = false;
+  OpCount ops_;          // summed over the counted updates since Reset
+  long counted_ = 0;     // updates counted
 };
 
 // The node of `nhms-ctrl --controller NAME --scenario NAME`, built from a config; InputError

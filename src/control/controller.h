@@ -27,9 +27,12 @@ struct ControllerState {
 class Controller {
  public:
   virtual ~Controller() = default;
-  virtual const std::string& name() const = 0;  // "casc-lugre", "casc", "pi"
+  virtual const std::string& name() const = 0;  // "casc-lugre", "casc", "pi", "bs2"
   virtual void Reset() = 0;
   virtual ControlOutput Update(const SensorSample& sensor, const Reference& reference) = 0;
+  // The same update, bit for bit, run on CountingScalar: it adds its operations to
+  // op_count_tally (control/op_count.h).
+  virtual ControlOutput CountedUpdate(const SensorSample& sensor, const Reference& reference) = 0;
   virtual const ControllerState& state() const = 0;
 };
 

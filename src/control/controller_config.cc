@@ -11,6 +11,7 @@
 #include <sstream>
 #include <vector>
 
+#include "control/controller_factory.h"
 #include "core/errors.h"
 #include "core/project_files.h"
 
@@ -253,7 +254,60 @@ PiGains ReadPi(MapReader map) {
   return g;
 }
 
+// bs2: its period, the hydraulic design values (nominal, of models/nhms.xml), gains and the
+// adaptation of theta = k/M (normalised gain as CASC's, box as factors of k*/M*).
+FullBacksteppingSettings ReadFullBackstepping(MapReader map, const LoadModel& design,
+                                              double u_max, double stroke) {
+  FullBacksteppingSettings s;
+  s.period = map.Number("control_period", kMinControlPeriodS, kInclusive, kMaxControlPeriodS);
+  FullBacksteppingParameters& p = s.law;
+  MapReader hydraulics = map.Map("hydraulics");
+  const double volume = hydraulics.Number("volume", 0, kExclusive);
+  const double bulk_modulus = hydraulics.Number("bulk_modulus", 0, kExclusive);
+  p.c_l = hydraulics.Number("leakage", 0, kInclusive);
+  p.k_v = hydraulics.Number("flow_gain", 0, kExclusive);
+  p.p_s = hydraulics.Number("supply_pressure", 0, kExclusive);
+  p.omega = hydraulics.Number("spool_omega", 0, kExclusive);
+  p.zeta = hydraulics.Number("spool_zeta", 0, kExclusive);
+  p.eps = hydraulics.Number("sign_width", 0, kExclusive);
+  hydraulics.Finish();
+  MapReader gains = map.Map("gains");
+  p.l1 = gains.Number("l1", 0, kExclusive);
+  p.l2 = gains.Number("l2", 0, kExclusive);
+  p.l3 = gains.Number("l3", 0, kExclusive);
+  p.l4 = gains.Number("l4", 0, kExclusive);
+  p.l5 = gains.Number("l5", 0, kExclusive);
+  gains.Finish();
+  MapReader adaptation = map.Map("adaptation");
+  s.theta_prior = design.stiffness / design.mass;
+  const double position = adaptation.Number("position_scale", 0, kExclusive);
+  const double velocity = adaptation.Number("velocity_scale", 0, kExclusive);
+  p.gamma = adaptation.Number("theta", 0, kInclusive) * s.theta_prior / (position * velocity);
+  const std::array<double, 2> box = adaptation.FactorBox("theta_bounds");
+  s.theta_box = Interval{box[0] * s.theta_prior, box[1] * s.theta_prior};
+  s.adaptation_stroke =
+      stroke - adaptation.Number("end_stop_margin", 0, kInclusive, stroke);
+  adaptation.Finish();
+  map.Finish();
+
+  p.a = (design.damping + design.sigma2) / design.mass;
+  p.b = design.area / design.mass;
+  p.area = design.area;
+  p.h = 2 * bulk_modulus / volume;
+  p.u_max = u_max;
+  p.c3 = p.b * p.b;
+  p.c4 = p.c3 * p.h * p.h;
+  const double flow_scale = p.k_v * std::sqrt(p.p_s / 2);  // dQ/dx_v at p_L = 0, m^3/s
+  p.c5 = p.c4 * flow_scale * flow_scale;
+  return s;
+}
+
 }  // namespace
+
+double ControllerConfig::PeriodOf(const std::string& controller) const {
+  RequireControllerName(controller);
+  return controller == "bs2" ? bs2.period : period;
+}
 
 ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::string& source) {
   YAML::Node root;
@@ -285,6 +339,7 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
   c.pressure_pid = ReadPressurePid(casc.Map("pid"));
   casc.Finish();
   c.pi = ReadPi(top.Map("pi"));
+  c.bs2 = ReadFullBackstepping(top.Map("bs2"), c.DesignModel(), c.u_max, c.stroke);
   top.Finish();
   c.pressure_pid.u_max = c.u_max;
   c.pi.u_max = c.u_max;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "control/backstepping_controller.h"
+#include "control/full_backstepping_controller.h"
 #include "control/load_model.h"
 #include "control/pi_position_controller.h"
 #include "control/pressure_pid.h"
@@ -28,8 +29,12 @@ struct ControllerConfig {
   EstimateBounds estimate_bounds;  // SI, from the factors of the prior read
   PressurePidGains pressure_pid;   // u_max is copied from u_max above
   PiGains pi;                      // u_max is copied from u_max above
+  FullBacksteppingSettings bs2;    // its own period; u_max copied from u_max above
 
   LoadModel DesignModel() const { return model_error.Apply(nominal); }
+  // The control period a controller runs at: bs2's own, the loop's (control_period) for the
+  // others. Throws InputError for an unknown name.
+  double PeriodOf(const std::string& controller) const;
 };
 
 // Parses YAML text; `source` names it in messages (a file path, or "<test>").

@@ -3,13 +3,14 @@
 #include <algorithm>
 
 #include "control/cascade_controller.h"
+#include "control/full_backstepping_controller.h"
 #include "control/pi_position_controller.h"
 #include "core/errors.h"
 
 namespace nhms {
 
 const std::vector<std::string>& ControllerNames() {
-  static const std::vector<std::string> kNames = {"casc-lugre", "casc", "pi"};
+  static const std::vector<std::string> kNames = {"casc-lugre", "casc", "pi", "bs2"};
   return kNames;
 }
 
@@ -33,6 +34,7 @@ std::unique_ptr<Controller> MakeController(const std::string& name,
                                friction, config.period),
         PressurePid(config.pressure_pid, config.period));
   }
+  if (name == "bs2") return std::make_unique<FullBacksteppingController>(config.bs2);
   return std::make_unique<PiPositionController>(config.pi, config.period);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// Builds a controller by its name on the command line (INTERFACES.md: casc-lugre, casc, pi).
+// Builds a controller by its name on the command line (INTERFACES.md: casc-lugre, casc, pi,
+// bs2).
 
 #include <memory>
 #include <string>

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "control/anti_windup.h"
+#include "control/op_count.h"
 
 namespace nhms {
 
@@ -21,14 +22,27 @@ void PiPositionController::Reset() {
 
 ControlOutput PiPositionController::Update(const SensorSample& sensor,
                                            const Reference& reference) {
-  const double e = reference.y - sensor.y;
+  return UpdateOn<double>(sensor, reference);
+}
+
+ControlOutput PiPositionController::CountedUpdate(const SensorSample& sensor,
+                                                  const Reference& reference) {
+  return UpdateOn<CountingScalar>(sensor, reference);
+}
+
+template <typename S>
+ControlOutput PiPositionController::UpdateOn(const SensorSample& sensor,
+                                             const Reference& reference) {
+  const S e = S(reference.y) - S(sensor.y);
   const double u_max = gains_.u_max;
-  integral_ = IntegrateWithinLimit(integral_, gains_.ki * period_ * e, gains_.kp * e, u_max);
+  const S integral =
+      IntegrateWithinLimit<S>(integral_, gains_.ki * period_ * e, gains_.kp * e, u_max);
+  integral_ = ValueOf(integral);
 
   state_.t = sensor.t;
   state_.reference = reference;
-  state_.z1 = -e;
-  state_.u = std::clamp(gains_.kp * e + integral_, -u_max, u_max);
+  state_.z1 = ValueOf(-e);
+  state_.u = ValueOf(std::clamp<S>(gains_.kp * e + integral, -u_max, u_max));
   return {state_.u, 0.0};
 }
 

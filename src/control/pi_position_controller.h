@@ -22,11 +22,15 @@ class PiPositionController : public Controller {
   const std::string& name() const override;
   void Reset() override;
   ControlOutput Update(const SensorSample& sensor, const Reference& reference) override;
+  ControlOutput CountedUpdate(const SensorSample& sensor, const Reference& reference) override;
   const ControllerState& state() const override { return state_; }
 
   double integral() const { return integral_; }  // V
 
  private:
+  template <typename S>
+  ControlOutput UpdateOn(const SensorSample& sensor, const Reference& reference);
+
   PiGains gains_;
   double period_;
   double integral_ = 0;  // V

@@ -5,6 +5,8 @@
 // u_ff = k_v v, the valve voltage whose flow matches the load flow A v, because a PID sampled
 // at 200 Hz cannot be fast against that flow on its own.
 
+#include "control/op_count.h"
+
 namespace nhms {
 
 struct PressurePidGains {
@@ -20,14 +22,20 @@ class PressurePid {
  public:
   PressurePid(const PressurePidGains& gains, double period_s);
 
-  // One period: the voltage held over [t_k, t_k+1), within +-u_max.
+  // One period: the voltage held over [t_k, t_k+1), within +-u_max. On double, or on
+  // CountingScalar for the cost count (the same arithmetic, counted).
   double Update(double p_l_desired, double p_l, double velocity);
+  CountingScalar Update(const CountingScalar& p_l_desired, const CountingScalar& p_l,
+                        const CountingScalar& velocity);
   void Reset();
 
   double integral() const { return integral_; }  // V
   bool saturated() const { return saturated_; }
 
  private:
+  template <typename S>
+  S UpdateOn(const S& p_l_desired, const S& p_l, const S& velocity);
+
   PressurePidGains gains_;
   double period_;
   double integral_ = 0;    // V

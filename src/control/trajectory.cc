@@ -63,7 +63,10 @@ BesselTrajectory::BesselTrajectory(double cutoff_rad_s, double period_s)
 
 Reference BesselTrajectory::output() const {
   const Eigen::Vector3d out = c_ * x_;
-  return {out(0), out(1), out(2)};
+  // In the scaled companion form d^j y_r / dt^j = w0^j x_j exactly (j < 12).
+  const double w = cutoff_;
+  return {out(0), out(1), out(2), {w * w * w * x_(3), w * w * w * w * x_(4),
+                                   w * w * w * w * w * x_(5)}};
 }
 
 void BesselTrajectory::Step(double raw_reference) { x_ = ad_ * x_ + bd_ * raw_reference; }

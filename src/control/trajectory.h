@@ -1,7 +1,8 @@
 #pragma once
 // Trajectory initialisation (CONTROL.md): the raw reference through a 12th-order analog Bessel
 // low-pass (phase-normalised, 150 rad/s), discretised exactly over the control period with the
-// raw reference held. y_r and its first two derivatives are linear outputs of the filter state.
+// raw reference held. y_r and its derivatives up to the 11th are linear outputs of the filter
+// state (relative degree 12); the controllers use up to the 5th (bs2).
 
 #include <Eigen/Dense>
 
@@ -13,6 +14,8 @@ struct Reference {
   double y = 0;    // y_r, m
   double dy = 0;   // dy_r/dt, m/s
   double ddy = 0;  // d2y_r/dt2, m/s^2
+  // d^3 .. d^5 y_r / dt^3 .. dt^5 (m/s^3, m/s^4, m/s^5), for bs2's derivative terms.
+  std::array<double, 3> higher{};
 };
 
 class BesselTrajectory {

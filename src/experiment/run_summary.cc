@@ -59,7 +59,7 @@ nlohmann::ordered_json ToJson(const std::string& scenario, const std::vector<Run
     for (const auto& [window, m] : r.windows) {
       windows[window.label] = {{"mpa", m.mpa}, {"apa", m.apa}, {"rms", m.rms}, {"max", m.max}};
     }
-    out["runs"].push_back({{"controller", r.controller},
+    nlohmann::ordered_json run = {{"controller", r.controller},
                            {"transport", r.transport},
                            {"ideal_inner_loop", r.ideal_inner_loop},
                            {"windows", windows},
@@ -68,7 +68,13 @@ nlohmann::ordered_json ToJson(const std::string& scenario, const std::vector<Run
                            {"stable", r.stable},
                            {"sim_time_s", r.sim_time_s},
                            {"wall_time_s", r.wall_time_s},
-                           {"realtime_factor", r.realtime_factor}});
+                           {"realtime_factor", r.realtime_factor}};
+    if (r.ops_per_update) {
+      run["ops_per_update"] = {{"mul_div", r.ops_per_update->mul_div},
+                               {"add_sub", r.ops_per_update->add_sub},
+                               {"functions", r.ops_per_update->functions}};
+    }
+    out["runs"].push_back(run);
   }
   return out;
 }

@@ -3,10 +3,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "control/figures_of_merit.h"
+#include "control/op_count.h"
 #include "experiment/trace.h"
 
 namespace nhms {
@@ -23,6 +25,7 @@ struct RunSummary {
   double sim_time_s = 0;
   double wall_time_s = 0;
   double realtime_factor = 0;    // sim time / wall time
+  std::optional<OpsPerUpdate> ops_per_update;  // nhms-run --count-ops: averaged over the run
 };
 
 // u_max: the valve's input limit, V (saturation is judged against it).
