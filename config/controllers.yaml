@@ -126,7 +126,7 @@ pi:
 # model_error x nominal_plant (M*, A*, k*, d*, sigma2*; viscous friction only); u_max is
 # nominal_plant's. The spool is not measured: it is propagated with the exact ZOH model below.
 bs2:
-  control_period: 0.001       # s, its own (nhms-run and nhms-ctrl run it at this period)
+  control_period: 0.005       # s, its own (nhms-run and nhms-ctrl run it at this period)
   # Hydraulic design values, the nominal ones of models/nhms.xml (the seed gives no error for
   # them); the design model takes symmetric chambers at mid stroke, V0 = V_A0 = V_B0.
   hydraulics:
@@ -144,11 +144,12 @@ bs2:
     l3: 150
     l4: 300
     l5: 500
+    lyapunov_rate: 200        # 1/s, lambda of the weights c3 = (b / lambda)^2, ... (docs/bs2.md)
   # theta = k/M by Krstic's tuning functions, the gain normalised as CASC's: the SI gain is
   # theta x (k*/M*) / (position_scale velocity_scale).
   adaptation:
     position_scale: 0.01      # m
     velocity_scale: 0.1       # m/s
-    theta: 0.05               # 1/s
+    theta: 0.5                # 1/s
     theta_bounds: [0.5, 2]    # x k*/M* (CONTROL.md: [0.5, 2] k*/M*)
     end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop

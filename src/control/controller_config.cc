@@ -277,6 +277,7 @@ FullBacksteppingSettings ReadFullBackstepping(MapReader map, const LoadModel& de
   p.l3 = gains.Number("l3", 0, kExclusive);
   p.l4 = gains.Number("l4", 0, kExclusive);
   p.l5 = gains.Number("l5", 0, kExclusive);
+  const double weight_rate = gains.Number("lyapunov_rate", 0, kExclusive);
   gains.Finish();
   MapReader adaptation = map.Map("adaptation");
   s.theta_prior = design.stiffness / design.mass;
@@ -295,10 +296,13 @@ FullBacksteppingSettings ReadFullBackstepping(MapReader map, const LoadModel& de
   p.area = design.area;
   p.h = 2 * bulk_modulus / volume;
   p.u_max = u_max;
-  p.c3 = p.b * p.b;
-  p.c4 = p.c3 * p.h * p.h;
+  // Each weight takes the next error to the units of the one before, over weight_rate (1/s):
+  // b z3 is an acceleration, b z3 / weight_rate a velocity like z2 (docs/bs2.md).
   const double flow_scale = p.k_v * std::sqrt(p.p_s / 2);  // dQ/dx_v at p_L = 0, m^3/s
-  p.c5 = p.c4 * flow_scale * flow_scale;
+  const double per_rate = 1 / (weight_rate * weight_rate);
+  p.c3 = p.b * p.b * per_rate;
+  p.c4 = p.c3 * p.h * p.h * per_rate;
+  p.c5 = p.c4 * flow_scale * flow_scale * per_rate;
   return s;
 }
 

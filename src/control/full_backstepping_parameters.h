@@ -18,8 +18,9 @@ struct FullBacksteppingParameters {
   double zeta = 0;   // spool damping ratio
   double eps = 0;    // width of the smooth sign tanh(x_v / eps) in the flow, normalised spool
   double gamma = 0;  // adaptation gain of theta = k/M, 1/(m^2 s^2)
-  // Lyapunov weights V = sum c_i z_i^2 / 2 (c1 = c2 = 1) that make the cross terms cancel:
-  // c3 = b^2, c4 = c3 h^2, c5 = c4 (k_v sqrt(p_s / 2))^2.
+  // Lyapunov weights V = sum c_i z_i^2 / 2 (c1 = c2 = 1); the law cancels the cross terms
+  // for any c > 0. With lambda (1/s): c3 = (b / lambda)^2, c4 = c3 (h / lambda)^2,
+  // c5 = c4 (k_v sqrt(p_s / 2) / lambda)^2 (lambda = 1: CONTROL.md's weights).
   double c3 = 0, c4 = 0, c5 = 0;
   double u_max = 0;  // V
 };

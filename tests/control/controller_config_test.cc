@@ -108,7 +108,29 @@ TEST(ControllerConfig, UnknownKeyIsNamedWithItsLine) {
   EXPECT_CONTAINS(e, "key 'casc.pid.kdd' is not a known key");
   EXPECT_CONTAINS(e, "expected: kp, ki, kd, derivative_filter, velocity_feedforward");
   EXPECT_CONTAINS(e, "(line ");
-  EXPECT_CONTAINS(ErrorOf(Edited(R"(\npi:)", "\nbs2: {}\npi:")), "key 'bs2' is not a known key");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\npi:)", "\nbs3: {}\npi:")), "key 'bs3' is not a known key");
+}
+
+TEST(ControllerConfig, Bs2HasItsOwnPeriodAndTheStarredDesignModel) {
+  const ControllerConfig c = ParseControllerConfig(ReadFile(kShippedConfig), "<test>");
+  EXPECT_EQ(c.PeriodOf("casc-lugre"), c.period);
+  EXPECT_EQ(c.PeriodOf("pi"), c.period);
+  EXPECT_EQ(c.PeriodOf("bs2"), c.bs2.period);
+  const ControllerConfig fast = ParseControllerConfig(
+      Edited(R"(\n  control_period: [^\n]*)", "\n  control_period: 0.0005"), "<test>");
+  EXPECT_EQ(fast.PeriodOf("bs2"), 0.0005);
+  EXPECT_EQ(fast.period, c.period);
+  const LoadModel m = c.DesignModel();
+  EXPECT_DOUBLE_EQ(c.bs2.law.b, m.area / m.mass);
+  EXPECT_DOUBLE_EQ(c.bs2.law.a, (m.damping + m.sigma2) / m.mass);
+  EXPECT_DOUBLE_EQ(c.bs2.theta_prior, m.stiffness / m.mass);
+  EXPECT_DOUBLE_EQ(c.bs2.law.u_max, c.u_max);
+  EXPECT_GT(c.bs2.law.c5, 0.0);
+  EXPECT_TRUE(c.bs2.theta_box.Contains(c.bs2.theta_prior));
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    l5: [^\n]*)", "")), "key 'bs2.gains.l5' is missing");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n  control_period: [^\n]*)", "\n  control_period: 0")),
+                  "key 'bs2.control_period' must be >= 0.0001");
+  EXPECT_THROW(c.PeriodOf("bs3"), InputError);
 }
 
 TEST(ControllerConfig, WrongTypesAreRefused) {
