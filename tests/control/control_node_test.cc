@@ -102,8 +102,42 @@ TEST(ControlNode, SetpointScenarioCanBeRetargetedThroughTheNode) {
 }
 
 TEST(MakeControlNode, UnknownNamesAreInputErrors) {
-  EXPECT_THROW(MakeControlNode("bs2", "paper", Shipped()), InputError);
+  EXPECT_THROW(MakeControlNode("bs3", "paper", Shipped()), InputError);
   EXPECT_THROW(MakeControlNode("pi", "sine", Shipped()), InputError);
+}
+
+}  // namespace
+}  // namespace nhms
+
+namespace nhms {
+namespace {
+
+TEST(MakeControlNode, Bs2RunsAtItsOwnPeriod) {
+  ControllerConfig c = Shipped();
+  c.bs2.period = 0.001;
+  EXPECT_EQ(MakeControlNode("bs2", "paper", c)->period(), 0.001);
+  EXPECT_EQ(MakeControlNode("casc", "paper", c)->period(), c.period);
+  EXPECT_EQ(MakeControlNode("pi", "paper", c)->period(), c.period);
+}
+
+TEST(ControlNode, CountingOpsLeavesTheCommandsAsTheyWere) {
+  const auto plain = MakeControlNode("casc-lugre", "paper", Shipped());
+  const auto counted = MakeControlNode("casc-lugre", "paper", Shipped());
+  counted->set_count_ops(true);
+  SensorSample s;
+  for (int k = 0; k < 100; ++k) {
+    s.t = k * 0.005;
+    s.y = 1e-4 * std::sin(k * 0.1);
+    s.v = 1e-3 * std::cos(k * 0.1);
+    s.p_a = 5e6 + 1e4 * k;
+    s.p_b = 5e6;
+    ASSERT_EQ(plain->Step(s).u, counted->Step(s).u) << "k = " << k;
+  }
+  const OpsPerUpdate ops = counted->ops_per_update();
+  EXPECT_GT(ops.mul_div, 10);
+  EXPECT_GT(ops.add_sub, 10);
+  EXPECT_GT(ops.functions, 2);
+  EXPECT_EQ(plain->ops_per_update().mul_div, 0);  // nothing counted when off
 }
 
 }  // namespace

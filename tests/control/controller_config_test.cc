@@ -211,16 +211,16 @@ TEST(MakeController, BuildsEachNamedController) {
     const auto controller = MakeController(name, c);
     EXPECT_EQ(controller->name(), name);
   }
-  EXPECT_EQ(ControllerNames(), (std::vector<std::string>{"casc-lugre", "casc", "pi"}));
+  EXPECT_EQ(ControllerNames(), (std::vector<std::string>{"casc-lugre", "casc", "pi", "bs2"}));
 }
 
 TEST(MakeController, UnknownNameIsNamedWithTheValidOnes) {
   const ControllerConfig c = LoadControllerConfig(kShippedConfig);
   try {
-    MakeController("bs2", c);
+    MakeController("bs3", c);
     FAIL() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "unknown controller 'bs2' (valid: casc-lugre, casc, pi)");
+    EXPECT_STREQ(e.what(), "unknown controller 'bs3' (valid: casc-lugre, casc, pi, bs2)");
   }
 }
 
