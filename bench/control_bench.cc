@@ -2,7 +2,7 @@
 // initialisation, on the inputs the paper scenario gives them: each controller's own in-process
 // run is recorded once (sensor samples and filtered references), then replayed update by update,
 // the controller reset at the end of the 12 s run as a new run would.
-//   ControllerUpdate/<name>  Controller::Update, one control period (5 ms of the loop)
+//   ControllerUpdate/<name>  Controller::Update, one control period (the controller's own)
 //   BesselStep               BesselTrajectory::Step and output(): 12th-order filter, one period
 
 #include <benchmark/benchmark.h>
@@ -74,6 +74,7 @@ void BesselStep(benchmark::State& state) {
 BENCHMARK_CAPTURE(ControllerUpdate, casc-lugre, std::string("casc-lugre"));
 BENCHMARK_CAPTURE(ControllerUpdate, casc, std::string("casc"));
 BENCHMARK_CAPTURE(ControllerUpdate, pi, std::string("pi"));
+BENCHMARK_CAPTURE(ControllerUpdate, bs2, std::string("bs2"));
 BENCHMARK(BesselStep);
 
 BENCHMARK_MAIN();
