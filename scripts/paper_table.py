@@ -39,10 +39,11 @@ def main():
     print()
     by = {(name, loop): run for name, loop, run in rows}
     for loop in ("real", "ideal"):
-        lugre, casc, pi = by.get(("casc-lugre", loop)), by.get(("casc", loop)), by.get(("pi", loop))
+        lugre = by.get(("casc-lugre", loop))
+        others = [(by.get((n, loop)), n) for n in ("casc", "pi", "bs2")]
         for window in WINDOWS:
             parts = []
-            for other, label in ((casc, "casc"), (pi, "pi")):
+            for other, label in others:
                 if lugre and other:
                     m = other["windows"][window]["mpa"] / lugre["windows"][window]["mpa"]
                     a = other["windows"][window]["apa"] / lugre["windows"][window]["apa"]

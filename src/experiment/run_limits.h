@@ -7,8 +7,8 @@
 
 namespace nhms {
 
-// A run keeps one trace sample (160 B) per control period in memory, and nhms-run keeps every
-// controller's: 10^6 periods is 160 MB a run, 5000 s of simulated time at 200 Hz.
+// A run keeps one trace sample (184 B) per control period in memory, and nhms-run keeps every
+// controller's: 10^6 periods is 184 MB a run, 5000 s of simulated time at 200 Hz.
 inline constexpr std::int64_t kMaxPeriodsPerRun = 1000000;
 
 // InputError naming `flag` unless duration_s is finite, > 0, at least one control period

@@ -436,3 +436,31 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace nhms
+
+namespace nhms {
+namespace {
+
+TEST(NhmsRunCountOps, PutsTheAveragedCountsInTheJsonAndLeavesTheFiguresAlone) {
+  const nlohmann::json counted =
+      RunJson({"--controller", "casc", "--controller", "bs2", "--count-ops", "--json"});
+  const nlohmann::json plain = RunJson({"--controller", "casc", "--controller", "bs2", "--json"});
+  ASSERT_EQ(counted["runs"].size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    const nlohmann::json& ops = counted["runs"][i]["ops_per_update"];
+    EXPECT_GT(ops["mul_div"].get<double>(), 10) << i;
+    EXPECT_GT(ops["add_sub"].get<double>(), 10) << i;
+    EXPECT_GE(ops["functions"].get<double>(), 1) << i;
+    EXPECT_FALSE(plain["runs"][i].contains("ops_per_update"));
+    EXPECT_EQ(counted["runs"][i]["windows"], plain["runs"][i]["windows"]) << i;
+  }
+  // bs2's law is an order of magnitude more arithmetic than casc's.
+  EXPECT_GT(counted["runs"][1]["ops_per_update"]["mul_div"].get<double>(),
+            10 * counted["runs"][0]["ops_per_update"]["mul_div"].get<double>());
+  const ProgramResult over_lcm =
+      RunToEnd(BinPath("nhms-run"), {"--count-ops", "--transport", "lcm", "--json"});
+  EXPECT_EQ(over_lcm.exit_code(), 2) << Describe(over_lcm);
+  EXPECT_NE(over_lcm.err.find("--count-ops"), std::string::npos) << over_lcm.err;
+}
+
+}  // namespace
+}  // namespace nhms
