@@ -8,6 +8,7 @@ add_library(nhms_control STATIC
   controller_factory.cc
   csv_scenario.cc
   figures_of_merit.cc
+  full_backstepping_controller.cc
   pi_position_controller.cc
   pressure_pid.cc
   scenario.cc

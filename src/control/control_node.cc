@@ -49,6 +49,14 @@ void ControlNode::Reset() {
   controller_->Reset();
   state_ = controller_->state();
   state_.setpoints_refused = setpoints_ != nullptr ? setpoints_->refused() : 0;
+  ops_ = OpCount{};
+  counted_ = 0;
+}
+
+OpsPerUpdate ControlNode::ops_per_update() const {
+  if (counted_ == 0) return {};
+  const double n = static_cast<double>(counted_);
+  return {ops_.mul_div / n, ops_.add_sub / n, ops_.functions / n};
 }
 
 ControlOutput ControlNode::Step(const SensorSample& sensor) {
@@ -59,7 +67,16 @@ ControlOutput ControlNode::Step(const SensorSample& sensor) {
          << ", v = " << sensor.v << ", p_a = " << sensor.p_a << ", p_b = " << sensor.p_b << ")";
     throw InputError(what.str());
   }
-  const ControlOutput out = controller_->Update(sensor, trajectory_.output());
+  ControlOutput out;
+  if (count_ops_) {
+    const OpCount before = op_count_tally;
+    out = controller_->CountedUpdate(sensor, trajectory_.output());
+    ops_ += OpCount{op_count_tally.mul_div - before.mul_div, op_count_tally.add_sub - before.add_sub,
+                    op_count_tally.functions - before.functions};
+    ++counted_;
+  } else {
+    out = controller_->Update(sensor, trajectory_.output());
+  }
   if (!(std::isfinite(out.u) && std::isfinite(out.p_l_desired) && IsFinite(controller_->state()))) {
     std::ostringstream what;
     what << "controller " << controller_->name() << " went non-finite at t = " << sensor.t
@@ -86,8 +103,8 @@ std::unique_ptr<ControlNode> MakeControlNode(const std::string& controller,
                                              const std::string& scenario,
                                              const ControllerConfig& config) {
   return std::make_unique<ControlNode>(MakeScenario(scenario, ScenarioLimitsOf(config)),
-                                       MakeController(controller, config), config.period,
-                                       config.bessel_cutoff);
+                                       MakeController(controller, config),
+                                       config.PeriodOf(controller), config.bessel_cutoff);
 }
 
 }  // namespace nhms

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "control/backstepping_controller.h"
+#include "control/full_backstepping_controller.h"
 #include "control/load_model.h"
 #include "control/pi_position_controller.h"
 #include "control/pressure_pid.h"
@@ -37,8 +38,12 @@ struct ControllerConfig {
   PressurePidGains pressure_pid;   // u_max is copied from u_max above
   PiGains pi;                      // u_max is copied from u_max above
   SetpointRange setpoint;
+  FullBacksteppingSettings bs2;    // its own period; u_max copied from u_max above
 
   LoadModel DesignModel() const { return model_error.Apply(nominal); }
+  // The control period a controller runs at: bs2's own, the loop's (control_period) for the
+  // others. Throws InputError for an unknown name.
+  double PeriodOf(const std::string& controller) const;
 };
 
 // Parses YAML text; `source` names it in messages (a file path, or "<test>").
