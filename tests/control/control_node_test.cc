@@ -121,6 +121,9 @@ class RunawayController : public Controller {
     out.u = state_.u;
     return out;
   }
+  ControlOutput CountedUpdate(const SensorSample& sensor, const Reference& reference) override {
+    return Update(sensor, reference);  // nothing here is worth counting
+  }
   const ControllerState& state() const override { return state_; }
 
  private:
