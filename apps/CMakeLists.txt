@@ -1,4 +1,4 @@
-# One executable per program of INTERFACES.md; all land in build/bin/. Default files (models/,
+# One executable per program of docs/interfaces.md; all land in build/bin/. Default files (models/,
 # config/, scripts/) are found through core/project_files.h.
 function(nhms_add_app name)
   add_executable(${name} ${ARGN})

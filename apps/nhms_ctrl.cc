@@ -1,4 +1,4 @@
-// nhms-ctrl: the controller process (INTERFACES.md). Answers each sensor message with one update of
+// nhms-ctrl: the controller process (docs/interfaces.md). Answers each sensor message with one update of
 // the controller and publishes the command and the controller state (nodes/control_responder.h);
 // a repeated sensor message gets the same answer again. With --scenario setpoint it follows
 // NHMS_SETPOINT (e.g. from nhms-setpoint); --scenario FILE.csv reads the reference from a file.

@@ -1,5 +1,5 @@
 // nhms-report: the figures of merit, trace CSV and figures of the closed-loop runs in an LCM
-// event log, written by nhms-run --log or by the stock lcm-logger (INTERFACES.md).
+// event log, written by nhms-run --log or by the stock lcm-logger (docs/interfaces.md).
 
 #include <CLI/CLI.hpp>
 

@@ -1,4 +1,4 @@
-// nhms-run: one command for a whole experiment (INTERFACES.md). Runs each controller on the
+// nhms-run: one command for a whole experiment (docs/interfaces.md). Runs each controller on the
 // scenario, in process or as two processes over LCM, and reports the figures of merit.
 
 #include <CLI/CLI.hpp>
@@ -219,7 +219,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     nhms::ParseCommandLine(app, argc, argv);
     options.duration_given = app.count("--duration") > 0;
-    // Over LCM, channels of this run's own unless told otherwise (INTERFACES.md, Isolation): a
+    // Over LCM, channels of this run's own unless told otherwise (docs/interfaces.md, nhms-run): a
     // rig on NHMS_ on the same URL is left alone. Monitors find them by their suffixes.
     if (options.transport == "lcm" && app.count("--channel-prefix") == 0) {
       options.channel_prefix = "NHMS_RUN" + std::to_string(getpid()) + "_";

@@ -1,4 +1,4 @@
-// nhms-sim: the plant process (INTERFACES.md). Loads the MJCF and steps MuJoCo with the plugins;
+// nhms-sim: the plant process (docs/interfaces.md). Loads the MJCF and steps MuJoCo with the plugins;
 // either open loop from a voltage schedule (--open-loop, no LCM), or as the plant end of the LCM
 // loop (--mode lockstep|realtime; src/nodes/lockstep_sim.h and realtime_sim.h say how).
 // SIGINT/SIGTERM end an LCM run cleanly: the final sim status, then exit 0.

@@ -1,5 +1,5 @@
 // nhms-spy: a terminal monitor in the manner of lcm-spy, for machines without a display
-// (INTERFACES.md). Lists every channel heard with its type, count, undecodable messages, rate,
+// (docs/interfaces.md). Lists every channel heard with its type, count, undecodable messages, rate,
 // period and jitter, and the latest decoded fields of the selected channel.
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-// nhms-sweep: many runs at once (INTERFACES.md): plant variations x controllers x scenarios from
+// nhms-sweep: many runs at once (docs/interfaces.md): plant variations x controllers x scenarios from
 // a YAML spec, on all cores or on Dask's distributed scheduler; one row per run in CSV and JSON
 // lines, heatmaps of the grid. `--run-case JSON` is one run, its row on stdout: what each task of
 // the Dask engine calls.

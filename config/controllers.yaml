@@ -1,4 +1,4 @@
-# Controller configuration for nhms-ctrl / nhms-run (CONTROL.md). SI units throughout.
+# Controller configuration for nhms-ctrl / nhms-run (docs/control.md). SI units throughout.
 # Every key is required; an unknown, missing, non-numeric, non-finite or out-of-range value is
 # refused with one line naming the key (exit code 2).
 
@@ -6,14 +6,14 @@ control_period: 0.005   # s, T: 200 Hz, the sensor-to-command period of the whol
 bessel_cutoff: 150      # rad/s, trajectory initialisation: 12th-order Bessel, phase-normalised
 
 # The setpoint scenario accepts targets with |target| <= stroke - margin; others are refused and
-# counted in the controller state (CONTROL.md "Setpoints"). nhms-ctrl does not load the model, so
+# counted in the controller state (docs/control.md "Setpoints"). nhms-ctrl does not load the model, so
 # the stroke is given here; nhms-run --scenario setpoint, which loads both, refuses a stroke beyond
 # the model's.
 setpoint:
   stroke: 0.05         # m, half-width of the piston's joint range (models/nhms.xml: -0.05 .. 0.05)
   margin: 0.002        # m, kept clear of each end stop
 
-# What the controller designer knows of the plant: the defaults of MODEL.md (models/nhms.xml).
+# What the controller designer knows of the plant: the defaults of docs/model.md (models/nhms.xml).
 nominal_plant:
   mass: 41             # M, kg
   area: 946.0e-6       # A, m^2
@@ -38,12 +38,12 @@ model_error:
   sigma2: 0.9
 
 # CASC: casc-lugre and casc share these. Tuned on the real plant with nhms-run (in process,
-# 200 Hz, real inner loop) on the paper scenario over the 15 robustness cases of CONTROL.md;
-# figures of merit as CONTROL.md defines them (MPA = mean|e|, APA = |mean e|, metres).
+# 200 Hz, real inner loop) on the paper scenario over the 15 robustness cases of docs/control.md;
+# figures of merit as docs/control.md defines them (MPA = mean|e|, APA = |mean e|, metres).
 #
 # Method (2026-12-15): a grid over K_P, K_I, L1, L2 and the rho gain, then a seeded random
 # search (about 150 points) over those and the theta, beta gains and the rho box, keeping the
-# points stable (CONTROL.md "Stability, honestly") on the hard cases beta x0.5 and x1.5, spool
+# points stable (docs/control.md "Stability, as judged") on the hard cases beta x0.5 and x1.5, spool
 # omega x0.5, k x2, M x2 and x4, K_v x0.7 and x1.4, then checking the winner on all 15 and on
 # points between and beyond them. What binds is the inner loop: a PID at 200 Hz behind a
 # 5 ms hold and the spool (about 5.3 ms of delay) keeps its margin over a factor ~3 of
@@ -60,7 +60,7 @@ casc:
   backstepping:
     l1: 100                   # 1/s (seed: 70); 110 with L2 85 loses beta x0.5
     l2: 70                    # 1/s, seed section 4
-  # Adaptation (CONTROL.md "Adaptation that cannot run away"). The update laws' regressors are
+  # Adaptation (docs/control.md "Adaptation as built"). The update laws' regressors are
   # in metres: with the seed's Gamma = 50 theta_hat moves by 1e-3 of itself over the run. So
   # the gains are normalised: g (1/s) is the relative rate of change of an estimate while its
   # regressor and z2 sit at their scales, d(theta/|theta_0|)/dt = g (phi/s_phi)(z2/s_v); the
@@ -80,7 +80,7 @@ casc:
       rho: 0.28
       beta0: 3                # 0.3 .. 3 alike within 1 %
       beta1: 1.42             # the seed's 50 in SI
-    # Boxes, [lower, upper] x the prior (CONTROL.md's physical priors): rho = M/A within the
+    # Boxes, [lower, upper] x the prior (docs/control.md "Adaptation as built"): rho = M/A within the
     # seed's +-20 % model error of M* and A* (the true nominal rho is 1.22 x the prior; M x2
     # and x4 sit on the upper face: stable, slower); theta and beta over the stiffness,
     # damping and mass ranges of the robustness cases.

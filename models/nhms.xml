@@ -1,5 +1,5 @@
 <!--
-  The nonlinear hydraulic-mechanical system (NHMS) of ../../shared/spec/MODEL.md: a load on a
+  The nonlinear hydraulic-mechanical system (NHMS) of docs/model.md: a load on a
   double-rod hydraulic cylinder, driven by a proportional servo valve, with LuGre friction.
 
   MuJoCo steps the load (body "load" on slide joint "piston"). MuJoCo 2.2.2 has no plugin API, so
@@ -46,7 +46,7 @@
     <numeric name="f_static" data="200"/>           <!-- F_s, N: seed Table 1 -->
     <numeric name="v_stribeck" data="0.001"/>       <!-- v_s, m/s: seed Table 1 -->
 
-    <!-- Sensors (MODEL.md, Sensors): Gaussian noise of standard deviation *_std added, then
+    <!-- Sensors (docs/model.md, Sensors): Gaussian noise of standard deviation *_std added, then
          rounded to whole *_quantum; 0 = off, so by default the sensors read the truth. The
          pressure values apply to p_A and p_B each. The noise repeats for a given sensor_seed (a
          whole number). Realistic values, e.g. for a robustness case: position quantum 1e-6 m

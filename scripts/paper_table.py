@@ -3,7 +3,7 @@
 
 Usage: paper_table.py REAL.json [IDEAL.json]
 
-MPA = mean |e|, APA = |mean e| of e = y - y_r over the window (CONTROL.md).
+MPA = mean |e|, APA = |mean e| of e = y - y_r over the window (docs/control.md).
 """
 import json
 import sys

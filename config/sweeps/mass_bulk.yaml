@@ -1,5 +1,5 @@
 # Load mass against effective bulk modulus, the two parameters that set the hydraulic natural
-# frequency (MODEL.md): a 5 x 5 grid of factors on the nominal plant, casc-lugre.
+# frequency (docs/model.md): a 5 x 5 grid of factors on the nominal plant, casc-lugre.
 # Run: nhms-sweep config/sweeps/mass_bulk.yaml --csv mass_bulk.csv --plot mass_bulk/
 controllers: [casc-lugre]
 scenarios: [paper]

@@ -1,5 +1,5 @@
 #pragma once
-// The outer loop of CASC (CONTROL.md, seed section 3.2): adaptive backstepping on the load,
+// The outer loop of CASC (docs/control.md, seed section 3.2): adaptive backstepping on the load,
 // two steps, with the load pressure as its input. Produces the desired load pressure p_Ld.
 
 #include <array>
@@ -23,7 +23,7 @@ struct BacksteppingGains {
   double gamma_beta0 = 50, gamma_beta1 = 50;  // gamma_0 1/(m^2 s), gamma_1 1/m^2
 };
 
-// The initial estimates from the controller's model (CONTROL.md): the priors that the
+// The initial estimates from the controller's model (docs/control.md): the priors that the
 // adaptation starts from and that the config's boxes and normalised gains are relative to.
 struct BacksteppingEstimates {
   std::array<double, 2> theta{};  // [-k/M, -(d + sigma_1 + sigma_2)/M], 1/s^2, 1/s

@@ -20,7 +20,7 @@ class ControlNode {
   // One period: reference at t_k from the filter state, control law, then the filter advances
   // with r(t_k) held. Call exactly once per sample k. A sample that is not finite is refused
   // with InputError (it can only come from a message that should not have been sent). A command
-  // or controller state that is not finite is a fault (CONTROL.md): RuntimeFault naming the
+  // or controller state that is not finite is a fault (docs/control.md): RuntimeFault naming the
   // time, the controller and its last finite state, which state() still holds.
   ControlOutput Step(const SensorSample& sensor);
   void Reset();

@@ -15,7 +15,7 @@ namespace nhms {
 // The range control_period must lie in, s.
 inline constexpr double kMinControlPeriodS = 1e-4;
 inline constexpr double kMaxControlPeriodS = 0.1;
-// Where the setpoint scenario accepts targets: |target| <= stroke - margin (CONTROL.md
+// Where the setpoint scenario accepts targets: |target| <= stroke - margin (docs/control.md
 // "Setpoints"). nhms-ctrl does not load the model, so the stroke is the config's; where the model
 // is loaded too (nhms-run --scenario setpoint) the stroke must lie within the model's
 // (CheckSetpointStroke).
@@ -29,7 +29,7 @@ struct ControllerConfig {
   std::string source;              // where it was read from, for messages
   double period = 0;               // control period T, s
   double bessel_cutoff = 0;        // trajectory initialisation, rad/s
-  LoadModel nominal;               // what the designer knows of the plant (MODEL.md defaults)
+  LoadModel nominal;               // what the designer knows of the plant (docs/model.md defaults)
   double u_max = 0;                // valve input limit, V
   ModelErrorFactors model_error;   // the controller's model = model_error.Apply(nominal)
   BacksteppingGains backstepping;  // adaptation gains in SI, from the normalised ones read

@@ -1,5 +1,5 @@
 #pragma once
-// Builds a controller by its name on the command line (INTERFACES.md: casc-lugre, casc, pi).
+// Builds a controller by its name on the command line (docs/interfaces.md: casc-lugre, casc, pi).
 
 #include <memory>
 #include <string>

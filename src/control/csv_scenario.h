@@ -1,5 +1,5 @@
 #pragma once
-// A scenario from a file (CONTROL.md "Reference"): the header `t,r` (s, m), then one row per
+// A scenario from a file (docs/control.md "Scenarios"): the header `t,r` (s, m), then one row per
 // change of the raw reference, held from the row's t until the next row's. The run ends at the
 // last row's t (its r is never followed), which must come at least one control period after the
 // row before. The first row is at t = 0, so the reference is defined from the start; t strictly

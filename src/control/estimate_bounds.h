@@ -1,5 +1,5 @@
 #pragma once
-// Boxes that keep adaptive estimates physical (CONTROL.md "Adaptation that cannot run away").
+// Boxes that keep adaptive estimates physical (docs/control.md "Adaptation as built").
 //
 // With a diagonal adaptation gain, clamping each Euler-advanced estimate to its interval is the
 // projection onto the box in the Gamma^-1-weighted norm that the Lyapunov function uses. For a

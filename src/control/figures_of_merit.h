@@ -1,5 +1,5 @@
 #pragma once
-// Figures of merit of CONTROL.md over time windows of the tracking error e_k = y_k - y_r,k:
+// Figures of merit of docs/control.md over time windows of the tracking error e_k = y_k - y_r,k:
 // MPA = mean |e|, APA = |mean e|, RMS, max |e|.
 
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The load and friction model a controller is designed with (MODEL.md symbols, SI). The plant
+// The load and friction model a controller is designed with (docs/model.md symbols, SI). The plant
 // keeps the true values; a controller sees nominal values scaled by model-error factors.
 
 namespace nhms {

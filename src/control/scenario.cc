@@ -8,7 +8,7 @@
 namespace nhms {
 namespace {
 
-// CONTROL.md "Reference": a 5 Hz sine, steps between -1 and 10 mm, then a low-load phase near 0.
+// docs/control.md "Scenarios": a 5 Hz sine, steps between -1 and 10 mm, then a low-load phase near 0.
 class PaperScenario : public Scenario {
  public:
   const std::string& name() const override {

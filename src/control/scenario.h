@@ -30,7 +30,7 @@ struct ScenarioLimits {
   double setpoint_limit_m = 0;  // m
 };
 
-// "paper" (CONTROL.md table, 12 s), "setpoint" (a SetpointScenario starting at 0 m), or a file
+// "paper" (docs/control.md table, 12 s), "setpoint" (a SetpointScenario starting at 0 m), or a file
 // whose name ends in ".csv" (CsvScenario). Throws InputError naming the scenario otherwise.
 std::unique_ptr<Scenario> MakeScenario(const std::string& name, const ScenarioLimits& limits);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Trajectory initialisation (CONTROL.md): the raw reference through a 12th-order analog Bessel
+// Trajectory initialisation (docs/control.md): the raw reference through a 12th-order analog Bessel
 // low-pass (phase-normalised, 150 rad/s), discretised exactly over the control period with the
 // raw reference held. y_r and its first two derivatives are linear outputs of the filter state.
 

@@ -1,6 +1,6 @@
 #pragma once
 // The two kinds of failure every nhms program distinguishes, and the exit codes they map to
-// (INTERFACES.md): bad input is the user's to fix, a runtime fault is the experiment's.
+// (docs/interfaces.md): bad input is the user's to fix, a runtime fault is the experiment's.
 #include <stdexcept>
 #include <string>
 

@@ -1,6 +1,6 @@
 #pragma once
 // What every nhms program's main() does around its real work: parse the command line, and turn
-// the two kinds of failure into the exit codes and the one-line messages of INTERFACES.md.
+// the two kinds of failure into the exit codes and the one-line messages of docs/interfaces.md.
 //
 //   int main(int argc, char** argv) {
 //     return nhms::RunProgram("nhms-sim", [&] {
@@ -26,7 +26,7 @@ struct ProgramExit {
 };
 
 // Runs body and returns its exit code. InputError prints "NAME: message" on stderr and gives 2,
-// RuntimeFault gives 3, ProgramExit its code. Anything else is a bug (INTERFACES.md: never exit 1):
+// RuntimeFault gives 3, ProgramExit its code. Anything else is a bug (docs/interfaces.md: never exit 1):
 // "NAME: bug: an exception escaped: ..." and 3, a fault, since the run did not finish. Every
 // documented bad input is an InputError before it gets there (tests/robustness/bad_input_test.cc).
 // Messages are printed on one line.

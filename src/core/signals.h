@@ -5,7 +5,7 @@
 
 namespace nhms {
 
-// What the controller measures at t_k (MODEL.md "Sensors").
+// What the controller measures at t_k (docs/model.md "Sensors").
 struct SensorSample {
   double t = 0;    // simulation time, s
   double y = 0;    // load position, m

@@ -1,5 +1,5 @@
 #pragma once
-// An open-loop experiment for system identification (INTERFACES.md, nhms-sim --open-loop): the
+// An open-loop experiment for system identification (docs/interfaces.md, nhms-sim --open-loop): the
 // plant driven by a voltage schedule, sampled once per control period.
 
 #include <ostream>

@@ -1,5 +1,5 @@
 #pragma once
-// The files and folders a program will write, checked before any work starts (INTERFACES.md:
+// The files and folders a program will write, checked before any work starts (docs/interfaces.md:
 // every flag checked up front), so a run never ends in a failed write after minutes of work.
 
 #include <string>

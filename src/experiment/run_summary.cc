@@ -26,7 +26,7 @@ class Swing {
   double low_ = HUGE_VAL, high_ = -HUGE_VAL;
 };
 
-// CONTROL.md "Stability, honestly", over the samples from `tail_begin` on (see StabilityTail).
+// docs/control.md "Stability, as judged", over the samples from `tail_begin` on (see StabilityTail).
 bool SettledInTail(const RunTrace& trace, std::size_t tail_begin, double u_max) {
   double max_error = 0;
   bool saturated = false;

@@ -1,5 +1,5 @@
 #pragma once
-// The figures of merit of a run and the JSON summary of INTERFACES.md.
+// The figures of merit of a run and the JSON summary of docs/interfaces.md.
 
 #include <nlohmann/json.hpp>
 
@@ -19,13 +19,13 @@ struct RunSummary {
   double u_max_abs = 0;          // V, largest |u| commanded
   double saturated_share = 0;    // share of samples with |u| >= u_max (0 on an ideal inner loop,
                                  // where u reaches no valve)
-  bool stable = false;           // CONTROL.md "Stability, honestly": see StabilityTail
+  bool stable = false;           // docs/control.md "Stability, as judged": see StabilityTail
   double sim_time_s = 0;
   double wall_time_s = 0;
   double realtime_factor = 0;    // sim time / wall time
 };
 
-// The tail of the run over which `stable` is judged, and its bounds (CONTROL.md): every state
+// The tail of the run over which `stable` is judged, and its bounds (docs/control.md): every state
 // finite throughout and, over the last 0.5 s, max |e| <= 1 mm, peak-to-peak u <= 1 V and
 // |u| < u_max at every sample. On an ideal inner loop u reaches no valve: its tail is judged on
 // |e| and on the desired load pressure being steady instead, peak-to-peak p_Ld <= 1 bar (its

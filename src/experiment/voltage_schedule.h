@@ -1,5 +1,5 @@
 #pragma once
-// The valve voltage of an open-loop experiment, read from CSV (INTERFACES.md, nhms-sim
+// The valve voltage of an open-loop experiment, read from CSV (docs/interfaces.md, nhms-sim
 // --open-loop): a header "t,u", then one row per change, t in s, u in V. Each u holds from its t
 // until the next row's; before the first row the valve gets 0 V (spool centred).
 

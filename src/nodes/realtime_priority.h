@@ -1,5 +1,5 @@
 #pragma once
-// --realtime-priority N of nhms-sim and nhms-ctrl (INTERFACES.md, Real time): the process runs
+// --realtime-priority N of nhms-sim and nhms-ctrl (docs/interfaces.md, Realtime protocol): the process runs
 // under SCHED_FIFO at priority N, ahead of every ordinary process, with all its memory locked so
 // that no page fault stalls a period.
 

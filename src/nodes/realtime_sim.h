@@ -1,5 +1,5 @@
 #pragma once
-// Realtime (INTERFACES.md): the sim paces itself on the wall clock, publishing sensor k at the
+// Realtime (docs/interfaces.md): the sim paces itself on the wall clock, publishing sensor k at the
 // absolute deadline start + k T / factor, and holds the newest command taken. Period k is simulated
 // as soon as its answer arrives (so sensor k+1 is ready at its deadline), else at the deadline with
 // the command held (counted missing). A watchdog holds the valve at 0 V (spool centred) while no

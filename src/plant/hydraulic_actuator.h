@@ -1,5 +1,5 @@
 #pragma once
-// Servo valve and double-rod cylinder (MODEL.md), as an ActuatorPlugin. States x_v, w_v, p_A, p_B
+// Servo valve and double-rod cylinder (docs/model.md), as an ActuatorPlugin. States x_v, w_v, p_A, p_B
 // are the activations of actuators "spool_position", "spool_rate", "pressure_a", "pressure_b";
 // the valve voltage is the ctrl of "spool_position"; the force A p_L acts through the stateless
 // actuator "hydraulic_force".

@@ -1,5 +1,5 @@
 #pragma once
-// LuGre friction in the piston (seed eqs. 1-3, MODEL.md), as an ActuatorPlugin: the bristle
+// LuGre friction in the piston (seed eqs. 1-3, docs/model.md), as an ActuatorPlugin: the bristle
 // deflection z is the activation of actuator "lugre_bristle"; the force acts through the
 // stateless actuator "friction_force".
 

@@ -104,7 +104,7 @@ std::unique_ptr<Plant> Plant::FromFile(const std::string& path, const PlantOverr
 Plant::Plant(mjModel* model, const std::string& source) : model_(model) {
   try {
     if (model_->opt.integrator != mjINT_RK4) {
-      throw InputError(source + ": option integrator must be \"RK4\" (MODEL.md, Numerics)");
+      throw InputError(source + ": option integrator must be \"RK4\" (docs/model.md, Numerics)");
     }
     // MuJoCo accepts timestep="0" and then steps a frozen plant forever.
     if (!(model_->opt.timestep > 0) || !std::isfinite(model_->opt.timestep)) {

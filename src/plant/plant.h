@@ -15,7 +15,7 @@
 
 namespace nhms {
 
-// The whole 7-state truth (MODEL.md "States") plus the two forces on the load.
+// The whole 7-state truth (docs/model.md "States") plus the two forces on the load.
 struct PlantState {
   double t = 0;
   double y = 0, v = 0;      // m, m/s
@@ -36,7 +36,7 @@ class Plant {
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;
 
-  // Back to the initial state of MODEL.md: everything at rest, p_A = p_B = p_S / 2; time 0,
+  // Back to the initial state of docs/model.md: everything at rest, p_A = p_B = p_S / 2; time 0,
   // valve mode, sensor noise generator reseeded.
   void Reset();
 

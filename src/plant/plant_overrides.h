@@ -1,6 +1,6 @@
 #pragma once
 // Plant parameters changed from what the model file says, e.g. for the robustness cases of
-// CONTROL.md: any custom numeric by its name, the load's "mass", the joint's "stiffness" and
+// docs/control.md: any custom numeric by its name, the load's "mass", the joint's "stiffness" and
 // "damping", each as a factor (x the file's value) or as a value. They edit the loaded mjModel
 // before the parameters are read and validated, so an override is checked like the file is.
 

@@ -19,7 +19,7 @@ struct CustomNumeric {
   const char* meaning;  // symbol and unit, for "missing" messages
 };
 
-// The custom numerics MODEL.md defines; any other <numeric> in the model is refused.
+// The custom numerics docs/model.md defines; any other <numeric> in the model is refused.
 constexpr CustomNumeric kCustomNumerics[] = {
     {"area", &PlantParameters::area, Bound::kPositive, "A, m^2"},
     {"volume_a0", &PlantParameters::volume_a0, Bound::kPositive, "V_A0, m^3"},
@@ -105,7 +105,7 @@ void ReadCustomNumerics(const mjModel* m, const std::string& source, PlantParame
     const SensorNumeric* sensor = FindSensor(name);
     if (known == nullptr && sensor == nullptr && name != kSensorSeed) {
       throw InputError(source + ": unknown custom numeric '" + name +
-                       "' (not a plant parameter of MODEL.md)");
+                       "' (not a plant parameter of docs/model.md)");
     }
     const std::string what = "custom numeric '" + name + "'";
     if (m->numeric_size[i] != 1) {

@@ -1,5 +1,5 @@
 #pragma once
-// Every parameter of the plant (MODEL.md), read from the MJCF model so that one file describes
+// Every parameter of the plant (docs/model.md), read from the MJCF model so that one file describes
 // the whole plant. Mass, stiffness and damping come from the body and joint; the rest from
 // <custom><numeric name="..."/></custom>, all required but the sensor imperfections.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Optional sensor imperfections (MODEL.md, Sensors): Gaussian noise, then quantisation, per
+// Optional sensor imperfections (docs/model.md, Sensors): Gaussian noise, then quantisation, per
 // sensor; off by default and seeded so runs repeat. Read from the model's custom numerics
 // (sensor_*) with the other plant parameters; Plant::SetSensorNoise replaces them.
 

@@ -1,5 +1,5 @@
 #pragma once
-// What `nhms-sweep SPEC.yaml` runs (INTERFACES.md): plant variations x controllers x scenarios.
+// What `nhms-sweep SPEC.yaml` runs (docs/interfaces.md): plant variations x controllers x scenarios.
 // Strict YAML: unknown keys, missing or malformed values are one InputError line naming the
 // file and the key. The format, with every key but `controllers` optional:
 //

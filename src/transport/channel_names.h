@@ -1,5 +1,5 @@
 #pragma once
-// The LCM channels of one experiment: a common prefix (default "NHMS_", INTERFACES.md) and a fixed
+// The LCM channels of one experiment: a common prefix (default "NHMS_", docs/interfaces.md) and a fixed
 // suffix per message type, so two experiments on one machine can keep apart with two prefixes.
 
 #include <string>

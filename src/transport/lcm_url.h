@@ -17,7 +17,7 @@ struct LcmUrl {
   int ttl = 0;           // udpm; LCM's default when the URL has no ttl option is 0
 };
 
-// The default of every program's --lcm-url, as LCM's own tools have it (INTERFACES.md):
+// The default of every program's --lcm-url, as LCM's own tools have it (docs/interfaces.md):
 // $LCM_DEFAULT_URL when set and not empty, else kDefaultLcmUrl. The one place that reads it.
 std::string DefaultLcmUrl();
 

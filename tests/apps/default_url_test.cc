@@ -1,5 +1,5 @@
 // Every program with --lcm-url takes $LCM_DEFAULT_URL when the flag is not given, as LCM's own
-// tools do (INTERFACES.md). A URL with ttl=1 is refused by name before any traffic, so a program
+// tools do (docs/interfaces.md). A URL with ttl=1 is refused by name before any traffic, so a program
 // that names it has read it; nhms-spy listening on the variable's port shows it positively.
 #include <gtest/gtest.h>
 

@@ -515,7 +515,7 @@ TEST_F(ResponderOverMemq, FollowsFiniteSetpointsAndRefusesTheRest) {
   EXPECT_NEAR(node->state().reference.y, 0.005, 1e-5);
 }
 
-// CONTROL.md "Setpoints": beyond the stroke less its margin (here 48 mm) is refused like a
+// docs/control.md "Setpoints": beyond the stroke less its margin (here 48 mm) is refused like a
 // non-finite target, counted in the controller state, and the load stays at the last valid one.
 TEST_F(LoopOverMemq, SetpointsBeyondTheStrokeAreRefusedCountedAndTheLoadHolds) {
   TraceListener listener(transport_, channels_);

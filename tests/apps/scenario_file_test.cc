@@ -251,7 +251,7 @@ TEST_F(ScenarioFileTest, NhmsRunRefusesASetpointStrokeBeyondTheModels) {
       << "the paper scenario has no setpoints to check";
 }
 
-// CONTROL.md: a non-finite controller state is a fault (tested on the node in nodes_test and
+// docs/control.md: a non-finite controller state is a fault (tested on the node in nodes_test and
 // control_node_test). No config reaches it: with adaptation gains of 1e300 and boxes as wide
 // as a double the projection and the pauses at saturation and at the end stop keep every
 // estimate finite, and the run ends with an honest "stable": false.

@@ -12,7 +12,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// MODEL.md defaults of the load and friction.
+// docs/model.md defaults of the load and friction.
 LoadModel Nominal() {
   LoadModel m;
   m.mass = 41;
@@ -37,7 +37,7 @@ BacksteppingGains SeedGains() {
   return g;
 }
 
-// The load of MODEL.md with the load pressure as its input (ideal inner loop):
+// The load of docs/model.md with the load pressure as its input (ideal inner loop):
 // M dv/dt = -k y - d v + A p_L - F_f, LuGre F_f, integrated by RK4 at 1/50 of a period.
 class LoadWithLuGre {
  public:

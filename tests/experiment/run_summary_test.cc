@@ -1,4 +1,4 @@
-// Summarize on synthetic traces: `stable` as CONTROL.md "Stability, honestly" defines it, and
+// Summarize on synthetic traces: `stable` as docs/control.md "Stability, as judged" defines it, and
 // windows without samples shown as missing, never as zeros.
 
 #include "experiment/run_summary.h"

@@ -55,7 +55,7 @@ TEST(HydraulicActuator, OrificeIsSmoothThroughZeroPressureDrop) {
 
 // A blocked piston (v = 0) with the spool held open: at the first instant
 // dp_A/dt = beta / V_A Q_A with Q_A from the orifice equation, and the same for B, here written
-// out from MODEL.md independently of the plugin. MuJoCo computes act_dot through the registry.
+// out from docs/model.md independently of the plugin. MuJoCo computes act_dot through the registry.
 TEST(HydraulicActuator, BlockedPistonPressureRateFollowsTheOrificeFlow) {
   const auto plant = Plant::FromFile(DefaultModelPath());
   const PlantParameters& p = plant->parameters();
@@ -174,7 +174,7 @@ TEST(HydraulicActuator, OpenValveFreeLoadSettlesAtTheFlowBalanceVelocity) {
   for (int i = 0; i < 200; ++i) (balance(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
   const double v_expected = 0.5 * (lo + hi);
   const double p_l = load_pressure(v_expected);
-  EXPECT_NEAR(v_expected, 0.1485, 0.0005);  // about 0.15 m/s at 2 V, as MODEL.md implies
+  EXPECT_NEAR(v_expected, 0.1485, 0.0005);  // about 0.15 m/s at 2 V, as docs/model.md implies
 
   plant->AdvanceVoltage(u, 2.0);
   const PlantState s = plant->Truth();

@@ -18,7 +18,7 @@ using test::Replace;
 using test::TempDir;
 using test::WithNumeric;
 
-// G(v) written out from MODEL.md, independent of the plugin's code.
+// G(v) written out from docs/model.md, independent of the plugin's code.
 double StribeckForce(const PlantParameters& p, double v) {
   return p.f_coulomb + (p.f_static - p.f_coulomb) * std::exp(-std::abs(v) / p.v_stribeck);
 }

@@ -35,7 +35,7 @@ std::string WithTimestep(const std::string& text, double timestep) {
   return Replace(text, "timestep=\"1e-4\"", step);
 }
 
-// The paper-like input of MODEL.md: about 2 V at 5 Hz.
+// The paper-like input of docs/model.md: about 2 V at 5 Hz.
 double PaperLikeVoltage(double t) { return 2.0 * std::sin(2 * kPi * 5 * t); }
 
 // Largest deviation over the run, each state scaled by its largest magnitude in `reference`.

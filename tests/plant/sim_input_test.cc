@@ -179,7 +179,7 @@ TEST_F(SimInput, DivergingStateStopsWithTimeAndState) {
                               "w_v=", "p_a=", "p_b="});
 }
 
-// The program's output: one row per control period with the INTERFACES.md header, and the same
+// The program's output: one row per control period with the docs/interfaces.md header, and the same
 // experiment twice gives the same bytes.
 TEST_F(SimInput, OpenLoopOutputIsPerPeriodAndRepeatable) {
   const std::string csv = dir_.Write("in.csv", "t,u\n0,2\n0.25,-2\n0.5,0\n");

@@ -1,4 +1,4 @@
-// The exit-code contract (INTERFACES.md): every flag, config value, model and CSV is checked up
+// The exit-code contract (docs/interfaces.md): every flag, config value, model and CSV is checked up
 // front and refused with exit 2 and one line naming what and where; never exit 1, and never the
 // top-level handler's "bug:" line, which is only for an exception nothing documented reaches.
 // Each case below once ran silently, allocated until bad_alloc, froze the plant or exited 1.

@@ -1,6 +1,6 @@
-// The robustness cases of CONTROL.md (config/sweeps/robustness.yaml: the 15 public ones and
+// The robustness cases of docs/control.md (config/sweeps/robustness.yaml: the 15 public ones and
 // realistic sensors), run for casc-lugre and casc with the shipped config: every run stable
-// as CONTROL.md defines it, none worse over 0-9 s than the worst case before the projection
+// as docs/control.md defines it, none worse over 0-9 s than the worst case before the projection
 // (M x4, 1.19e-3 m), and pi's known limit cycle from M x2 on reported as unstable.
 
 #include <gtest/gtest.h>
