@@ -38,3 +38,7 @@ add_test(NAME build_ignores_foreign_lcm_tools
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-foreign-lcm-tools
           ${CMAKE_BINARY_DIR}/check-foreign-lcm-tools)
 set_tests_properties(build_ignores_foreign_lcm_tools PROPERTIES TIMEOUT 300)
+
+# No tracked file cites the specifications outside the repository; docs/ holds the project's own.
+add_test(NAME doc_citations_stay_in_the_repository
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-doc-citations ${CMAKE_SOURCE_DIR})
