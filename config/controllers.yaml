@@ -128,7 +128,7 @@ pi:
   kp: 400                      # V/m
   ki: 3000                     # V/(m s)
 
-# bs2: full adaptive backstepping to the voltage (CONTROL.md "BS2", docs/bs2.md), five steps:
+# bs2: full adaptive backstepping to the voltage (docs/bs2.md), five steps:
 # position, velocity, load pressure, valve flow, spool rate. Its mechanical model is
 # model_error x nominal_plant (M*, A*, k*, d*, sigma2*; viscous friction only); u_max is
 # nominal_plant's. The spool is not measured: it is propagated with the exact ZOH model below.
@@ -146,7 +146,7 @@ bs2:
     spool_zeta: 0.7           # zeta_sp
     sign_width: 0.01          # eps of the smooth sign tanh(x_v / eps) in the flow (spool units)
   gains:                      # 1/s; L1 = L2 = 70 as the seed, L3..L5 near the hydraulic and
-    l1: 70                    # spool scales (CONTROL.md's hint)
+    l1: 70                    # spool scales (docs/bs2.md)
     l2: 70
     l3: 150
     l4: 300
@@ -158,5 +158,5 @@ bs2:
     position_scale: 0.01      # m
     velocity_scale: 0.1       # m/s
     theta: 0.5                # 1/s
-    theta_bounds: [0.5, 2]    # x k*/M* (CONTROL.md: [0.5, 2] k*/M*)
+    theta_bounds: [0.5, 2]    # x k*/M* (docs/bs2.md)
     end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop

@@ -2,7 +2,7 @@
 """Generates src/control/full_backstepping_law.h, the arithmetic of bs2 (docs/bs2.md).
 
 Adaptive backstepping in five steps (position, velocity, load pressure, flow, spool rate) on the
-design model of CONTROL.md "BS2", adaptive to theta = k/M with Krstic's tuning functions. Every
+design model of docs/bs2.md, adaptive to theta = k/M with Krstic's tuning functions. Every
 time derivative of a stabilising function is D(alpha) = sum_i dalpha/dx_i f_i(x, theta_hat) +
 sum_j dalpha/dr_j r_{j+1}, taken here symbolically; the result is common-subexpression
 eliminated and printed as one C++ template on the scalar type.

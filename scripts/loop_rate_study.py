@@ -2,7 +2,7 @@
 """The loop-rate study (issue 13 item 4): every controller on the paper scenario at 200, 500,
 1000 and 2000 Hz, nominal plant, shipped gains (no retuning per rate), in process.
 
-Stable as CONTROL.md "Stability, honestly" defines it: every state finite and, over the last
+Stable as docs/control.md "Stability, as judged" defines it: every state finite and, over the last
 0.5 s, max |e| <= 1 mm, peak-to-peak u <= 1 V and |u| < u_max throughout. Prints a Markdown
 table (MPA/APA over 0-9 s and 9-11 s, metres) and, with --plot PATH, draws MPA 0-9 s against
 the rate.

@@ -4,7 +4,7 @@
 
 namespace nhms {
 
-// Design model of CONTROL.md "BS2", starred where the seed gives a model error, and the gains.
+// Design model of docs/bs2.md, starred where the seed gives a model error, and the gains.
 struct FullBacksteppingParameters {
   double l1 = 0, l2 = 0, l3 = 0, l4 = 0, l5 = 0;  // error-system gains, 1/s
   double a = 0;      // (d* + sigma_2*) / M*, 1/s
@@ -20,7 +20,7 @@ struct FullBacksteppingParameters {
   double gamma = 0;  // adaptation gain of theta = k/M, 1/(m^2 s^2)
   // Lyapunov weights V = sum c_i z_i^2 / 2 (c1 = c2 = 1); the law cancels the cross terms
   // for any c > 0. With lambda (1/s): c3 = (b / lambda)^2, c4 = c3 (h / lambda)^2,
-  // c5 = c4 (k_v sqrt(p_s / 2) / lambda)^2 (lambda = 1: CONTROL.md's weights).
+  // c5 = c4 (k_v sqrt(p_s / 2) / lambda)^2 (lambda = 1: the usual weights).
   double c3 = 0, c4 = 0, c5 = 0;
   double u_max = 0;  // V
 };

@@ -1,5 +1,5 @@
 #pragma once
-// Cost per control law (CONTROL.md, seed Table 3): a scalar that carries a double and counts
+// Cost per control law (seed Table 3): a scalar that carries a double and counts
 // every arithmetic operation and elementary function call made on it. The controllers' updates
 // are templates on their scalar, so the same code runs on double (the real loop) and on this
 // (nhms-run --count-ops), with the same results bit for bit.

@@ -22,7 +22,7 @@ FullBacksteppingSettings Shipped(double period) {
   return c.bs2;
 }
 
-// The design model of CONTROL.md "BS2" with theta = k/M as its one uncertain parameter,
+// The design model of docs/bs2.md with theta = k/M as its one uncertain parameter,
 // p(x) the controller's constants: x' = f(x, u).
 using State = std::array<double, 5>;
 State DesignModelRate(const FullBacksteppingParameters& p, double theta, const State& x,
