@@ -65,7 +65,7 @@ casc:
   # the gains are normalised: g (1/s) is the relative rate of change of an estimate while its
   # regressor and z2 sit at their scales, d(theta/|theta_0|)/dt = g (phi/s_phi)(z2/s_v); the
   # update law's SI gain is g |theta_0| / (s_phi s_v). The seed's gains are theta [3.5e-5,
-  # 0.019], beta0 0.07, beta1 1.42 in these units; the old gamma_rho = 1e3 is rho 0.028.
+  # 0.019], beta0 1.2e-3, beta1 0.14 in these units; the old gamma_rho = 1e3 is rho 0.028.
   adaptation:
     scales:                   # what "large" is for each regressor and for z2
       position: 0.01          # m: the paper's steps and sine
@@ -79,7 +79,7 @@ casc:
       # rho: 0.28 (1e4 SI); 0.1: nominal 2.1e-4, 0.028 (the old 1e3 SI): 2.6e-4.
       rho: 0.28
       beta0: 3                # 0.3 .. 3 alike within 1 %
-      beta1: 1.42             # the seed's 50 in SI
+      beta1: 1.42             # 500 in SI (the seed's 50: 0.14); 0.14 .. 14 within 5 % MPA
     # Boxes, [lower, upper] x the prior (docs/control.md "Adaptation as built"): rho = M/A within the
     # seed's +-20 % model error of M* and A* (the true nominal rho is 1.22 x the prior; M x2
     # and x4 sit on the upper face: stable, slower); theta and beta over the stiffness,
