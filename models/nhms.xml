@@ -5,8 +5,8 @@
   MuJoCo steps the load (body "load" on slide joint "piston"). MuJoCo 2.2.2 has no plugin API, so
   the valve, chambers and friction live in nhms's C++ plugins (src/plant/): their five states are
   the activations of dyntype="user" actuators, so RK4 integrates all seven states together, and
-  their forces come from two biastype="user" actuators. Without those callbacks installed (e.g. in
-  mujoco-simulate) the model still loads and steps, as a bare spring-damper load.
+  their forces on the load are passive forces (mjcb_passive). Without those callbacks installed
+  (e.g. in mujoco-simulate) the model still loads and steps, as a bare spring-damper load.
 
   Every value below is a default, not a constant: change it here, no recompiling.
 -->
@@ -77,16 +77,11 @@
     </body>
   </worldbody>
 
-  <!-- Each plugin's force has its own stateless actuator (gain 0, bias from mjcb_act_bias): so
-       d->actuator_force shows friction and hydraulic force by name, and the state actuators stay
-       pure states. MuJoCo 2.2.2 requires stateless actuators first. ctrllimited is false
-       everywhere: the valve saturates at u_max inside the plugin, one source of truth. -->
+  <!-- The plugin states. The forces, -F_f (LuGreFriction) and A p_L (HydraulicActuator), need
+       no actuator: they are added to the joint's passive force, and nhms reports them itself
+       (PlantState). ctrllimited is false everywhere: the valve saturates at u_max inside the
+       plugin, one source of truth. -->
   <actuator>
-    <!-- -F_f, N (LuGreFriction) -->
-    <general name="friction_force" joint="piston" gainprm="0" biastype="user" ctrllimited="false"/>
-    <!-- A p_L, N (HydraulicActuator) -->
-    <general name="hydraulic_force" joint="piston" gainprm="0" biastype="user" ctrllimited="false"/>
-
     <!-- z, m: LuGre bristle deflection -->
     <general name="lugre_bristle" joint="piston" dyntype="user" gainprm="0" ctrllimited="false"/>
     <!-- x_v, normalised spool position; its ctrl is the valve voltage u, V -->

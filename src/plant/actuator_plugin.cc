@@ -1,7 +1,6 @@
 #include "plant/actuator_plugin.h"
 
 #include "core/errors.h"
-#include "plant/model_names.h"
 
 namespace nhms {
 namespace {
@@ -21,19 +20,6 @@ bool HasZeroGain(const mjModel* m, int id) {
 }
 
 }  // namespace
-
-int RequireForceActuator(const mjModel* m, const char* name, const std::string& source) {
-  const int id = FindActuator(m, name, source);
-  const int joint = mj_name2id(m, mjOBJ_JOINT, kLoadJoint);
-  Require(m->actuator_dyntype[id] == mjDYN_NONE, name, source, "no dyntype (stateless)");
-  Require(HasZeroGain(m, id), name, source, "gaintype=\"fixed\" gainprm=\"0\"");
-  Require(m->actuator_biastype[id] == mjBIAS_USER, name, source, "biastype=\"user\"");
-  Require(m->actuator_trntype[id] == mjTRN_JOINT && m->actuator_trnid[2 * id] == joint, name,
-          source, "joint=\"piston\"");
-  Require(m->actuator_gear[6 * id] == 1, name, source, "gear=\"1\"");
-  Require(!m->actuator_forcelimited[id], name, source, "forcelimited=\"false\"");
-  return id;
-}
 
 int RequireStateActuator(const mjModel* m, const char* name, const std::string& source) {
   const int id = FindActuator(m, name, source);

@@ -1,6 +1,7 @@
 #pragma once
-// What MuJoCo 2.2.2 lacks: a plugin that answers the user callbacks for its own actuators.
-// CallbackRegistry routes mjcb_act_dyn / mjcb_act_bias to the plugin that owns the actuator id.
+// What MuJoCo 2.2.2 lacks: a plugin with states and a force on the load. Its states are the
+// activations of its own dyntype="user" actuators; CallbackRegistry routes mjcb_act_dyn to the
+// plugin that owns the actuator id, and adds every plugin's force on the load in mjcb_passive.
 
 #include <mujoco/mujoco.h>
 
@@ -20,18 +21,14 @@ class ActuatorPlugin {
   // RK4 evaluates it at four stages per step.
   virtual mjtNum ActivationRate(const mjModel* m, const mjData* d, int actuator) const = 0;
 
-  // Force of a biastype="user" actuator (mjcb_act_bias), same purity rule.
-  virtual mjtNum Bias(const mjModel* m, const mjData* d, int actuator) const = 0;
+  // The plugin's force on the load, N, along the load joint (added to its passive force in
+  // mjcb_passive), same purity rule.
+  virtual mjtNum LoadForce(const mjData* d) const = 0;
 };
 
-// Finds the actuators a plugin relies on and refuses ones configured otherwise; each throws
-// InputError naming `source` and the actuator.
-
-// A stateless actuator on the load joint whose force is the plugin's bias: gain 0, bias user.
-int RequireForceActuator(const mjModel* m, const char* name, const std::string& source);
-
-// A plugin state: dyntype user, gain 0, no bias, activation not clamped by MuJoCo.
-// Returns the actuator id; its activation is d->act[id - (m->nu - m->na)].
+// A plugin state: dyntype user, gain 0, no bias, activation not clamped by MuJoCo. Throws
+// InputError naming `source` and the actuator if it is missing or configured otherwise.
+// Returns the actuator id; its activation is d->act[ActivationIndex(m, id)].
 int RequireStateActuator(const mjModel* m, const char* name, const std::string& source);
 
 // Index of an actuator's activation in d->act.

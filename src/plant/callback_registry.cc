@@ -11,9 +11,12 @@
 namespace nhms {
 namespace {
 
-// One model's routing table: the owning plugin of each actuator id, or null.
+// One model's routing table: the owning plugin of each actuator id (or null), and the plugins
+// whose forces act on dof load_dof.
 struct Routes {
   std::vector<const ActuatorPlugin*> by_actuator;
+  std::vector<const ActuatorPlugin*> forces;
+  int load_dof = 0;
 };
 
 struct RegistryState {
@@ -30,10 +33,12 @@ RegistryState& State() {
 // constant-initialised, so reading it needs no static-initialisation guard.
 std::atomic<std::uint64_t> routing_generation{1};
 
-// The thread's last lookup: one model's routing table as a plain array (m->nu entries; null when
-// nobody registered the model), valid while routing_generation has not changed.
+// The thread's last lookup: one model's routing table (null when nobody registered the model),
+// its actuator routes as a plain array (m->nu entries), valid while routing_generation has not
+// changed.
 struct LookupCache {
   const mjModel* model = nullptr;
+  const Routes* routes = nullptr;
   const ActuatorPlugin* const* by_actuator = nullptr;
   int size = 0;
   std::uint64_t generation = 0;  // 0: never valid
@@ -47,18 +52,24 @@ thread_local LookupCache last_lookup;
   const auto found = state.routes.find(m);
   const Routes* routes = found == state.routes.end() ? nullptr : found->second.get();
   last_lookup.model = m;
+  last_lookup.routes = routes;
   last_lookup.by_actuator = routes == nullptr ? nullptr : routes->by_actuator.data();
   last_lookup.size = routes == nullptr ? 0 : static_cast<int>(routes->by_actuator.size());
   last_lookup.generation = routing_generation.load(std::memory_order_relaxed);
 }
 
-// On the hot path (RK4 asks at four stages of every step): a hit is two compares, one atomic
-// load and an array read.
-inline const ActuatorPlugin* Owner(const mjModel* m, int actuator) {
+// On the hot path (RK4 asks at four stages of every step): a hit is two compares and one atomic
+// load.
+inline const LookupCache& Lookup(const mjModel* m) {
   if (last_lookup.model != m ||
       last_lookup.generation != routing_generation.load(std::memory_order_acquire)) {
     Refresh(m);
   }
+  return last_lookup;
+}
+
+inline const ActuatorPlugin* Owner(const mjModel* m, int actuator) {
+  Lookup(m);
   if (static_cast<unsigned>(actuator) >= static_cast<unsigned>(last_lookup.size)) return nullptr;
   return last_lookup.by_actuator[actuator];
 }
@@ -68,15 +79,15 @@ inline const ActuatorPlugin* Owner(const mjModel* m, int actuator) {
 // A function someone else installed first is left alone; Register then refuses to run.
 const bool kCallbacksInstalled = [] {
   if (mjcb_act_dyn == nullptr) mjcb_act_dyn = &CallbackRegistry::ActivationRate;
-  if (mjcb_act_bias == nullptr) mjcb_act_bias = &CallbackRegistry::Bias;
+  if (mjcb_passive == nullptr) mjcb_passive = &CallbackRegistry::PassiveForce;
   return true;
 }();
 
 void RequireOurCallbacks() {
   if (mjcb_act_dyn != &CallbackRegistry::ActivationRate ||
-      mjcb_act_bias != &CallbackRegistry::Bias) {
+      mjcb_passive != &CallbackRegistry::PassiveForce) {
     throw std::logic_error(
-        "CallbackRegistry: mjcb_act_dyn / mjcb_act_bias were set by someone else");
+        "CallbackRegistry: mjcb_act_dyn / mjcb_passive were set by someone else");
   }
 }
 
@@ -91,9 +102,12 @@ void Unregister(const mjModel* m) {
 }  // namespace
 
 CallbackRegistry::Registration CallbackRegistry::Register(
-    const mjModel* m, const std::vector<const ActuatorPlugin*>& plugins) {
+    const mjModel* m, int load_dof, const std::vector<const ActuatorPlugin*>& plugins) {
+  if (load_dof < 0 || load_dof >= m->nv) throw std::logic_error("CallbackRegistry: dof out of range");
   auto routes = std::make_unique<Routes>();
   routes->by_actuator.assign(m->nu, nullptr);
+  routes->forces = plugins;
+  routes->load_dof = load_dof;
   for (const ActuatorPlugin* plugin : plugins) {
     for (int id : plugin->actuators()) {
       if (id < 0 || id >= m->nu) throw std::logic_error("CallbackRegistry: actuator id out of range");
@@ -118,9 +132,14 @@ mjtNum CallbackRegistry::ActivationRate(const mjModel* m, const mjData* d, int a
   return owner == nullptr ? 0 : owner->ActivationRate(m, d, actuator);
 }
 
-mjtNum CallbackRegistry::Bias(const mjModel* m, const mjData* d, int actuator) {
-  const ActuatorPlugin* owner = Owner(m, actuator);
-  return owner == nullptr ? 0 : owner->Bias(m, d, actuator);
+void CallbackRegistry::PassiveForce(const mjModel* m, mjData* d) {
+  const Routes* routes = Lookup(m).routes;
+  if (routes == nullptr) return;
+  // Summed first, then added once: spring-damper + (sum of the plugins' forces), the grouping
+  // every recorded trace was computed with.
+  mjtNum force = 0;
+  for (const ActuatorPlugin* plugin : routes->forces) force += plugin->LoadForce(d);
+  d->qfrc_passive[routes->load_dof] += force;
 }
 
 CallbackRegistry::Registration::~Registration() { Unregister(model_); }

@@ -70,7 +70,6 @@ std::unique_ptr<HydraulicActuator> HydraulicActuator::Create(const mjModel* m,
                                                              const PlantParameters& p,
                                                              const std::string& source) {
   const int joint = mj_name2id(m, mjOBJ_JOINT, kLoadJoint);  // checked by PlantParameters
-  const int force = RequireForceActuator(m, kHydraulicForceActuator, source);
   const int spool_position = RequireStateActuator(m, kSpoolPositionActuator, source);
   const int spool_rate = RequireStateActuator(m, kSpoolRateActuator, source);
   const int pressure_a = RequireStateActuator(m, kPressureAActuator, source);
@@ -80,16 +79,15 @@ std::unique_ptr<HydraulicActuator> HydraulicActuator::Create(const mjModel* m,
                      "' must have ctrllimited=\"false\" (the valve saturates at u_max)");
   }
   return std::unique_ptr<HydraulicActuator>(new HydraulicActuator(
-      m, p, joint, force, spool_position, spool_rate, pressure_a, pressure_b));
+      m, p, joint, spool_position, spool_rate, pressure_a, pressure_b));
 }
 
 HydraulicActuator::HydraulicActuator(const mjModel* m, const PlantParameters& p, int joint,
-                                     int force, int spool_position, int spool_rate,
-                                     int pressure_a, int pressure_b)
+                                     int spool_position, int spool_rate, int pressure_a,
+                                     int pressure_b)
     : equations_(p),
       position_adr_(m->jnt_qposadr[joint]),
       velocity_adr_(m->jnt_dofadr[joint]),
-      force_(force),
       spool_position_(spool_position),
       spool_rate_(spool_rate),
       pressure_a_(pressure_a),
@@ -116,7 +114,7 @@ double HydraulicActuator::Force(const mjData* d) const {
 }
 
 std::vector<int> HydraulicActuator::actuators() const {
-  return {force_, spool_position_, spool_rate_, pressure_a_, pressure_b_};
+  return {spool_position_, spool_rate_, pressure_a_, pressure_b_};
 }
 
 mjtNum HydraulicActuator::ActivationRate(const mjModel*, const mjData* d, int actuator) const {
@@ -135,10 +133,6 @@ mjtNum HydraulicActuator::ActivationRate(const mjModel*, const mjData* d, int ac
     return equations_.PressureRateB(y, v, act[x_v_act_], act[p_a_act_], act[p_b_act_]);
   }
   return 0;
-}
-
-mjtNum HydraulicActuator::Bias(const mjModel*, const mjData* d, int actuator) const {
-  return actuator == force_ ? Force(d) : 0;
 }
 
 }  // namespace nhms

@@ -1,8 +1,7 @@
 #pragma once
 // Servo valve and double-rod cylinder (MODEL.md), as an ActuatorPlugin. States x_v, w_v, p_A, p_B
 // are the activations of actuators "spool_position", "spool_rate", "pressure_a", "pressure_b";
-// the valve voltage is the ctrl of "spool_position"; the force A p_L acts through the stateless
-// actuator "hydraulic_force".
+// the valve voltage is the ctrl of "spool_position"; the force A p_L acts on the load joint.
 
 #include <memory>
 #include <string>
@@ -76,14 +75,14 @@ class HydraulicActuator final : public ActuatorPlugin {
 
   std::vector<int> actuators() const override;
   mjtNum ActivationRate(const mjModel* m, const mjData* d, int actuator) const override;
-  mjtNum Bias(const mjModel* m, const mjData* d, int actuator) const override;
+  mjtNum LoadForce(const mjData* d) const override { return Force(d); }
 
  private:
-  HydraulicActuator(const mjModel* m, const PlantParameters& p, int joint, int force,
-                    int spool_position, int spool_rate, int pressure_a, int pressure_b);
+  HydraulicActuator(const mjModel* m, const PlantParameters& p, int joint, int spool_position,
+                    int spool_rate, int pressure_a, int pressure_b);
   HydraulicEquations equations_;
   int position_adr_, velocity_adr_;  // qpos, qvel index of the load joint
-  int force_, spool_position_, spool_rate_, pressure_a_, pressure_b_;  // actuator ids
+  int spool_position_, spool_rate_, pressure_a_, pressure_b_;  // actuator ids
   int x_v_act_, w_v_act_, p_a_act_, p_b_act_;                          // indices in d->act
   bool ideal_inner_loop_ = false;
   double load_pressure_command_ = 0;  // Pa, ideal inner loop only

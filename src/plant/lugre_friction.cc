@@ -29,17 +29,15 @@ double LuGreEquations::Force(double v, double z) const {
 std::unique_ptr<LuGreFriction> LuGreFriction::Create(const mjModel* m, const PlantParameters& p,
                                                      const std::string& source) {
   const int joint = mj_name2id(m, mjOBJ_JOINT, kLoadJoint);  // checked by PlantParameters
-  const int force = RequireForceActuator(m, kFrictionForceActuator, source);
   const int bristle = RequireStateActuator(m, kBristleActuator, source);
-  return std::unique_ptr<LuGreFriction>(new LuGreFriction(p, m->jnt_dofadr[joint], force, bristle,
+  return std::unique_ptr<LuGreFriction>(new LuGreFriction(p, m->jnt_dofadr[joint], bristle,
                                                           ActivationIndex(m, bristle)));
 }
 
-LuGreFriction::LuGreFriction(const PlantParameters& p, int velocity_adr, int force_actuator,
-                             int bristle_actuator, int bristle_act)
+LuGreFriction::LuGreFriction(const PlantParameters& p, int velocity_adr, int bristle_actuator,
+                             int bristle_act)
     : equations_(p),
       velocity_adr_(velocity_adr),
-      force_actuator_(force_actuator),
       bristle_actuator_(bristle_actuator),
       bristle_act_(bristle_act) {}
 
@@ -47,16 +45,11 @@ double LuGreFriction::Force(const mjData* d) const {
   return equations_.Force(d->qvel[velocity_adr_], d->act[bristle_act_]);
 }
 
-std::vector<int> LuGreFriction::actuators() const { return {force_actuator_, bristle_actuator_}; }
+std::vector<int> LuGreFriction::actuators() const { return {bristle_actuator_}; }
 
 mjtNum LuGreFriction::ActivationRate(const mjModel*, const mjData* d, int actuator) const {
   if (actuator != bristle_actuator_) return 0;
   return equations_.BristleRate(d->qvel[velocity_adr_], d->act[bristle_act_]);
-}
-
-mjtNum LuGreFriction::Bias(const mjModel*, const mjData* d, int actuator) const {
-  if (actuator != force_actuator_) return 0;
-  return -Force(d);
 }
 
 }  // namespace nhms

@@ -1,7 +1,7 @@
 #pragma once
 // LuGre friction in the piston (seed eqs. 1-3, MODEL.md), as an ActuatorPlugin: the bristle
-// deflection z is the activation of actuator "lugre_bristle"; the force acts through the
-// stateless actuator "friction_force".
+// deflection z is the activation of actuator "lugre_bristle"; the force -F_f acts on the load
+// joint.
 
 #include <memory>
 #include <string>
@@ -42,14 +42,13 @@ class LuGreFriction final : public ActuatorPlugin {
 
   std::vector<int> actuators() const override;
   mjtNum ActivationRate(const mjModel* m, const mjData* d, int actuator) const override;
-  mjtNum Bias(const mjModel* m, const mjData* d, int actuator) const override;
+  mjtNum LoadForce(const mjData* d) const override { return -Force(d); }
 
  private:
-  LuGreFriction(const PlantParameters& p, int velocity_adr, int force_actuator,
-                int bristle_actuator, int bristle_act);
+  LuGreFriction(const PlantParameters& p, int velocity_adr, int bristle_actuator,
+                int bristle_act);
   LuGreEquations equations_;
   int velocity_adr_;      // qvel index of the load joint
-  int force_actuator_;    // "friction_force"
   int bristle_actuator_;  // "lugre_bristle"
   int bristle_act_;       // its index in d->act
 };

@@ -5,10 +5,6 @@ namespace nhms {
 
 inline constexpr char kLoadJoint[] = "piston";  // slide joint of the load, qpos = y
 
-// Stateless actuators carrying the plugins' forces (biastype="user").
-inline constexpr char kFrictionForceActuator[] = "friction_force";    // -F_f
-inline constexpr char kHydraulicForceActuator[] = "hydraulic_force";  // A p_L
-
 // Stateful actuators (dyntype="user") whose activations are the plugin states.
 inline constexpr char kBristleActuator[] = "lugre_bristle";   // z
 inline constexpr char kSpoolPositionActuator[] = "spool_position";  // x_v; ctrl = valve voltage

@@ -111,6 +111,10 @@ Plant::Plant(mjModel* model, const std::string& source) : model_(model) {
       throw InputError(source + ": option timestep must be a finite number of seconds > 0 (got " +
                        std::to_string(model_->opt.timestep) + ")");
     }
+    // The plugins' forces on the load are passive forces (mjcb_passive).
+    if (model_->opt.disableflags & mjDSBL_PASSIVE) {
+      throw InputError(source + ": option flag passive must stay enabled (the plugins' forces)");
+    }
     params_ = PlantParameters::FromModel(model_, source);
     impl_ = std::make_unique<Impl>();
     impl_->source = source;
@@ -126,7 +130,7 @@ Plant::Plant(mjModel* model, const std::string& source) : model_(model) {
     data_ = mj_makeData(model_);
     if (data_ == nullptr) throw RuntimeFault(source + ": MuJoCo could not allocate mjData");
     impl_->registration = CallbackRegistry::Register(
-        model_, {impl_->friction.get(), impl_->hydraulics.get()});
+        model_, impl_->velocity_adr, {impl_->friction.get(), impl_->hydraulics.get()});
   } catch (...) {
     impl_.reset();
     if (data_ != nullptr) mj_deleteData(data_);

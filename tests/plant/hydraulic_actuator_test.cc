@@ -93,8 +93,8 @@ TEST(HydraulicActuator, BlockedPistonPressureRateFollowsTheOrificeFlow) {
     const double u_s = std::min(x_v, 1.0);
     EXPECT_NEAR(d->act_dot[ActivationOf(m, "spool_rate")],
                 p.spool_omega * p.spool_omega * (u_s - x_v), 1e-9);
-    EXPECT_NEAR(d->actuator_force[mj_name2id(m, mjOBJ_ACTUATOR, "hydraulic_force")],
-                p.area * (p_a - p_b), 1e-9);
+    // At rest with z = 0 the friction is 0: the passive force is the spring's and A p_L.
+    EXPECT_NEAR(d->qfrc_passive[0], -p.stiffness * y + p.area * (p_a - p_b), 1e-9);
   }
   mj_deleteData(d);
 }

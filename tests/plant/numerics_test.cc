@@ -165,21 +165,21 @@ TEST(Numerics, SameRunTwiceIsBitIdentical) {
 }
 
 // Models nobody registered (e.g. one MuJoCo is compiling) and ids outside a plant's actuators get
-// neutral answers, and such a model steps as a bare load.
+// neutral answers (no rate, no force), and such a model steps as a bare load.
 TEST(Numerics, RegistryAnswersUnknownModelsNeutrally) {
   const auto plant = Plant::FromFile(DefaultModelPath());  // installs the callbacks
   ASSERT_EQ(mjcb_act_dyn, &CallbackRegistry::ActivationRate);
-  ASSERT_EQ(mjcb_act_bias, &CallbackRegistry::Bias);
+  ASSERT_EQ(mjcb_passive, &CallbackRegistry::PassiveForce);
   char error[1000];
   mjModel* bare = mj_loadXML(DefaultModelPath().c_str(), nullptr, error, sizeof error);
   ASSERT_NE(bare, nullptr) << error;
   mjData* d = mj_makeData(bare);
   for (int i = 0; i < bare->na; ++i) d->act[i] = 1e6;
   d->qvel[0] = 0.1;
-  for (int id = -1; id <= bare->nu; ++id) {
-    EXPECT_EQ(mjcb_act_dyn(bare, d, id), 0.0);
-    EXPECT_EQ(mjcb_act_bias(bare, d, id), 0.0);
-  }
+  for (int id = -1; id <= bare->nu; ++id) EXPECT_EQ(mjcb_act_dyn(bare, d, id), 0.0);
+  d->qfrc_passive[0] = 1.5;
+  mjcb_passive(bare, d);
+  EXPECT_EQ(d->qfrc_passive[0], 1.5);
   EXPECT_EQ(mjcb_act_dyn(plant->model(), plant->data(), -1), 0.0);
   EXPECT_EQ(mjcb_act_dyn(plant->model(), plant->data(), plant->model()->nu), 0.0);
   for (int k = 0; k < 100; ++k) mj_step(bare, d);

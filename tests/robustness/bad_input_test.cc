@@ -110,7 +110,7 @@ TEST_F(BadInput, ModelWithoutActuators) {
   const std::string bare = std::regex_replace(DefaultModelText(),
                                               std::regex("<actuator>[^]*</actuator>"), "");
   ASSERT_EQ(bare.find("<general"), std::string::npos);
-  ExpectOneLineError(Sim(bare), "nhms-sim", 2, {model_path_, "missing actuator 'friction_force'"});
+  ExpectOneLineError(Sim(bare), "nhms-sim", 2, {model_path_, "missing actuator 'lugre_bristle'"});
 }
 
 // A schedule cut off after any byte either still is a schedule (it runs) or is refused with
