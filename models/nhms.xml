@@ -4,9 +4,11 @@
 
   MuJoCo steps the load (body "load" on slide joint "piston"). MuJoCo 2.2.2 has no plugin API, so
   the valve, chambers and friction live in nhms's C++ plugins (src/plant/): their five states are
-  the activations of dyntype="user" actuators, so RK4 integrates all seven states together, and
-  their forces on the load are passive forces (mjcb_passive). Without those callbacks installed
-  (e.g. in mujoco-simulate) the model still loads and steps, as a bare spring-damper load.
+  the activations of dyntype="user" actuators, so RK4 integrates all seven states together. The
+  actuators only hold those states: MuJoCo's actuator stage is off, and the plugins write the
+  states' rates (act_dot) and add their forces on the load to its passive force, in one
+  mjcb_passive call per evaluation. Without that callback installed (e.g. in mujoco-simulate) the
+  model still loads and steps, as a bare spring-damper load.
 
   Every value below is a default, not a constant: change it here, no recompiling.
 -->
@@ -15,9 +17,11 @@
 
   <!-- The cylinder lies horizontal: gravity (default -z) is normal to the stroke. Nothing can
        touch anything (one geom, contype="0" conaffinity="0"), so collision detection is off:
-       it found no contact ever and cost a sixth of every step (docs/profile.md). -->
+       it found no contact ever and cost a sixth of every step. The actuator stage is off too:
+       it computed nothing but zeros and the plugins' rates, which the plugins now write
+       themselves, a third of the step (docs/profile.md). -->
   <option timestep="1e-4" integrator="RK4">
-    <flag contact="disable"/>
+    <flag contact="disable" actuation="disable"/>
   </option>
 
   <custom>
@@ -77,10 +81,10 @@
     </body>
   </worldbody>
 
-  <!-- The plugin states. The forces, -F_f (LuGreFriction) and A p_L (HydraulicActuator), need
-       no actuator: they are added to the joint's passive force, and nhms reports them itself
-       (PlantState). ctrllimited is false everywhere: the valve saturates at u_max inside the
-       plugin, one source of truth. -->
+  <!-- The plugin states, held in activations. The forces, -F_f (LuGreFriction) and A p_L
+       (HydraulicActuator), need no actuator: they are added to the joint's passive force, and
+       nhms reports them itself (PlantState). ctrllimited is false everywhere: the valve
+       saturates at u_max inside the plugin, one source of truth. -->
   <actuator>
     <!-- z, m: LuGre bristle deflection -->
     <general name="lugre_bristle" joint="piston" dyntype="user" gainprm="0" ctrllimited="false"/>

@@ -1,7 +1,8 @@
 #pragma once
 // What MuJoCo 2.2.2 lacks: a plugin with states and a force on the load. Its states are the
-// activations of its own dyntype="user" actuators; CallbackRegistry routes mjcb_act_dyn to the
-// plugin that owns the actuator id, and adds every plugin's force on the load in mjcb_passive.
+// activations of its own dyntype="user" actuators, which only hold them: MuJoCo's actuator stage
+// is off (flag actuation="disable"), and CallbackRegistry has every plugin write its rates into
+// act_dot and add its force on the load in one mjcb_passive call per evaluation of the model.
 
 #include <mujoco/mujoco.h>
 
@@ -14,16 +15,13 @@ class ActuatorPlugin {
  public:
   virtual ~ActuatorPlugin() = default;
 
-  // The actuator ids this plugin answers for.
+  // The actuator ids whose activations are this plugin's states.
   virtual std::vector<int> actuators() const = 0;
 
-  // d act / dt of a dyntype="user" actuator (mjcb_act_dyn). Must be a pure function of (m, d):
-  // RK4 evaluates it at four stages per step.
-  virtual mjtNum ActivationRate(const mjModel* m, const mjData* d, int actuator) const = 0;
-
-  // The plugin's force on the load, N, along the load joint (added to its passive force in
-  // mjcb_passive), same purity rule.
-  virtual mjtNum LoadForce(const mjData* d) const = 0;
+  // Writes d act / dt of its states into act_dot (indexed as d->act) and returns its force on
+  // the load, N, along the load joint. Must be a pure function of d: RK4 evaluates it at four
+  // stages per step.
+  virtual mjtNum Evaluate(const mjData* d, mjtNum* act_dot) const = 0;
 };
 
 // A plugin state: dyntype user, gain 0, no bias, activation not clamped by MuJoCo. Throws

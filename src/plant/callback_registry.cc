@@ -11,11 +11,9 @@
 namespace nhms {
 namespace {
 
-// One model's routing table: the owning plugin of each actuator id (or null), and the plugins
-// whose forces act on dof load_dof.
+// One model's routing: its plugins, in the order their forces are summed, and the dof they act on.
 struct Routes {
-  std::vector<const ActuatorPlugin*> by_actuator;
-  std::vector<const ActuatorPlugin*> forces;
+  std::vector<const ActuatorPlugin*> plugins;
   int load_dof = 0;
 };
 
@@ -33,14 +31,11 @@ RegistryState& State() {
 // constant-initialised, so reading it needs no static-initialisation guard.
 std::atomic<std::uint64_t> routing_generation{1};
 
-// The thread's last lookup: one model's routing table (null when nobody registered the model),
-// its actuator routes as a plain array (m->nu entries), valid while routing_generation has not
-// changed.
+// The thread's last lookup: one model's routes (null when nobody registered the model), valid
+// while routing_generation has not changed.
 struct LookupCache {
   const mjModel* model = nullptr;
   const Routes* routes = nullptr;
-  const ActuatorPlugin* const* by_actuator = nullptr;
-  int size = 0;
   std::uint64_t generation = 0;  // 0: never valid
 };
 thread_local LookupCache last_lookup;
@@ -50,46 +45,28 @@ thread_local LookupCache last_lookup;
   RegistryState& state = State();
   std::lock_guard<std::mutex> lock(state.mutex);
   const auto found = state.routes.find(m);
-  const Routes* routes = found == state.routes.end() ? nullptr : found->second.get();
   last_lookup.model = m;
-  last_lookup.routes = routes;
-  last_lookup.by_actuator = routes == nullptr ? nullptr : routes->by_actuator.data();
-  last_lookup.size = routes == nullptr ? 0 : static_cast<int>(routes->by_actuator.size());
+  last_lookup.routes = found == state.routes.end() ? nullptr : found->second.get();
   last_lookup.generation = routing_generation.load(std::memory_order_relaxed);
 }
 
 // On the hot path (RK4 asks at four stages of every step): a hit is two compares and one atomic
 // load.
-inline const LookupCache& Lookup(const mjModel* m) {
+inline const Routes* RoutesOf(const mjModel* m) {
   if (last_lookup.model != m ||
       last_lookup.generation != routing_generation.load(std::memory_order_acquire)) {
     Refresh(m);
   }
-  return last_lookup;
+  return last_lookup.routes;
 }
 
-inline const ActuatorPlugin* Owner(const mjModel* m, int actuator) {
-  Lookup(m);
-  if (static_cast<unsigned>(actuator) >= static_cast<unsigned>(last_lookup.size)) return nullptr;
-  return last_lookup.by_actuator[actuator];
-}
-
-// MuJoCo reads the callback pointers without synchronisation, so they are written once, during
+// MuJoCo reads the callback pointer without synchronisation, so it is written once, during
 // static initialisation while the process has one thread, never while a model may be stepping.
 // A function someone else installed first is left alone; Register then refuses to run.
-const bool kCallbacksInstalled = [] {
-  if (mjcb_act_dyn == nullptr) mjcb_act_dyn = &CallbackRegistry::ActivationRate;
+const bool kCallbackInstalled = [] {
   if (mjcb_passive == nullptr) mjcb_passive = &CallbackRegistry::PassiveForce;
   return true;
 }();
-
-void RequireOurCallbacks() {
-  if (mjcb_act_dyn != &CallbackRegistry::ActivationRate ||
-      mjcb_passive != &CallbackRegistry::PassiveForce) {
-    throw std::logic_error(
-        "CallbackRegistry: mjcb_act_dyn / mjcb_passive were set by someone else");
-  }
-}
 
 void Unregister(const mjModel* m) {
   if (m == nullptr) return;
@@ -104,20 +81,23 @@ void Unregister(const mjModel* m) {
 CallbackRegistry::Registration CallbackRegistry::Register(
     const mjModel* m, int load_dof, const std::vector<const ActuatorPlugin*>& plugins) {
   if (load_dof < 0 || load_dof >= m->nv) throw std::logic_error("CallbackRegistry: dof out of range");
-  auto routes = std::make_unique<Routes>();
-  routes->by_actuator.assign(m->nu, nullptr);
-  routes->forces = plugins;
-  routes->load_dof = load_dof;
+  if (!(m->opt.disableflags & mjDSBL_ACTUATION)) {
+    throw std::logic_error("CallbackRegistry: MuJoCo's actuator stage must be disabled");
+  }
+  std::vector<bool> claimed(m->nu, false);
   for (const ActuatorPlugin* plugin : plugins) {
     for (int id : plugin->actuators()) {
       if (id < 0 || id >= m->nu) throw std::logic_error("CallbackRegistry: actuator id out of range");
-      if (routes->by_actuator[id] != nullptr) {
-        throw std::logic_error("CallbackRegistry: actuator claimed by two plugins");
-      }
-      routes->by_actuator[id] = plugin;
+      if (claimed[id]) throw std::logic_error("CallbackRegistry: actuator claimed by two plugins");
+      claimed[id] = true;
     }
   }
-  RequireOurCallbacks();
+  if (mjcb_passive != &CallbackRegistry::PassiveForce) {
+    throw std::logic_error("CallbackRegistry: mjcb_passive was set by someone else");
+  }
+  auto routes = std::make_unique<Routes>();
+  routes->plugins = plugins;
+  routes->load_dof = load_dof;
   RegistryState& state = State();
   std::lock_guard<std::mutex> lock(state.mutex);
   if (!state.routes.emplace(m, std::move(routes)).second) {
@@ -127,18 +107,13 @@ CallbackRegistry::Registration CallbackRegistry::Register(
   return Registration(m);
 }
 
-mjtNum CallbackRegistry::ActivationRate(const mjModel* m, const mjData* d, int actuator) {
-  const ActuatorPlugin* owner = Owner(m, actuator);
-  return owner == nullptr ? 0 : owner->ActivationRate(m, d, actuator);
-}
-
 void CallbackRegistry::PassiveForce(const mjModel* m, mjData* d) {
-  const Routes* routes = Lookup(m).routes;
+  const Routes* routes = RoutesOf(m);
   if (routes == nullptr) return;
   // Summed first, then added once: spring-damper + (sum of the plugins' forces), the grouping
   // every recorded trace was computed with.
   mjtNum force = 0;
-  for (const ActuatorPlugin* plugin : routes->forces) force += plugin->LoadForce(d);
+  for (const ActuatorPlugin* plugin : routes->plugins) force += plugin->Evaluate(d, d->act_dot);
   d->qfrc_passive[routes->load_dof] += force;
 }
 

@@ -42,16 +42,22 @@ HydraulicEquations::Opening HydraulicEquations::OpeningOf(double x_v) const {
   return {std::max(x_e, 0.0), std::max(-x_e, 0.0)};
 }
 
+// At most one land pair is open (x+ x- = 0): the closed one's term is 0 * r, which adds nothing,
+// so its two square roots are skipped.
 double HydraulicEquations::FlowA(double x_v, double p_a) const {
   const Opening x = OpeningOf(x_v);
-  return flow_gain_ * (x.plus * OrificeRoot(supply_pressure_ - p_a, transition_pressure_) -
-                       x.minus * OrificeRoot(p_a - tank_pressure_, transition_pressure_));
+  const double p_tr = transition_pressure_;
+  if (x.plus > 0) return flow_gain_ * (x.plus * OrificeRoot(supply_pressure_ - p_a, p_tr));
+  if (x.minus > 0) return flow_gain_ * -(x.minus * OrificeRoot(p_a - tank_pressure_, p_tr));
+  return 0;
 }
 
 double HydraulicEquations::FlowB(double x_v, double p_b) const {
   const Opening x = OpeningOf(x_v);
-  return flow_gain_ * (x.minus * OrificeRoot(supply_pressure_ - p_b, transition_pressure_) -
-                       x.plus * OrificeRoot(p_b - tank_pressure_, transition_pressure_));
+  const double p_tr = transition_pressure_;
+  if (x.minus > 0) return flow_gain_ * (x.minus * OrificeRoot(supply_pressure_ - p_b, p_tr));
+  if (x.plus > 0) return flow_gain_ * -(x.plus * OrificeRoot(p_b - tank_pressure_, p_tr));
+  return 0;
 }
 
 double HydraulicEquations::PressureRateA(double y, double v, double x_v, double p_a,
@@ -117,22 +123,20 @@ std::vector<int> HydraulicActuator::actuators() const {
   return {spool_position_, spool_rate_, pressure_a_, pressure_b_};
 }
 
-mjtNum HydraulicActuator::ActivationRate(const mjModel*, const mjData* d, int actuator) const {
-  if (ideal_inner_loop_) return 0;
-  const double* act = d->act;
-  if (actuator == spool_position_) return act[w_v_act_];
-  if (actuator == spool_rate_) {
-    return equations_.SpoolAcceleration(d->ctrl[spool_position_], act[x_v_act_], act[w_v_act_]);
+mjtNum HydraulicActuator::Evaluate(const mjData* d, mjtNum* act_dot) const {
+  if (ideal_inner_loop_) {
+    act_dot[x_v_act_] = act_dot[w_v_act_] = act_dot[p_a_act_] = act_dot[p_b_act_] = 0;
+    return Force(d);
   }
+  const double* act = d->act;
   const double y = d->qpos[position_adr_];
   const double v = d->qvel[velocity_adr_];
-  if (actuator == pressure_a_) {
-    return equations_.PressureRateA(y, v, act[x_v_act_], act[p_a_act_], act[p_b_act_]);
-  }
-  if (actuator == pressure_b_) {
-    return equations_.PressureRateB(y, v, act[x_v_act_], act[p_a_act_], act[p_b_act_]);
-  }
-  return 0;
+  act_dot[x_v_act_] = act[w_v_act_];
+  act_dot[w_v_act_] =
+      equations_.SpoolAcceleration(d->ctrl[spool_position_], act[x_v_act_], act[w_v_act_]);
+  act_dot[p_a_act_] = equations_.PressureRateA(y, v, act[x_v_act_], act[p_a_act_], act[p_b_act_]);
+  act_dot[p_b_act_] = equations_.PressureRateB(y, v, act[x_v_act_], act[p_a_act_], act[p_b_act_]);
+  return equations_.Force(act[p_a_act_], act[p_b_act_]);
 }
 
 }  // namespace nhms

@@ -74,8 +74,8 @@ class HydraulicActuator final : public ActuatorPlugin {
   int spool_actuator() const { return spool_position_; }
 
   std::vector<int> actuators() const override;
-  mjtNum ActivationRate(const mjModel* m, const mjData* d, int actuator) const override;
-  mjtNum LoadForce(const mjData* d) const override { return Force(d); }
+  // Rates of x_v, w_v, p_A, p_B (all 0 with the ideal inner loop: the states are frozen); A p_L.
+  mjtNum Evaluate(const mjData* d, mjtNum* act_dot) const override;
 
  private:
   HydraulicActuator(const mjModel* m, const PlantParameters& p, int joint, int spool_position,

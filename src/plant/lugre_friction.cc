@@ -22,10 +22,6 @@ double LuGreEquations::BristleRate(double v, double z) const {
   return v - sigma0_ * std::abs(v) * z / StribeckForce(v);
 }
 
-double LuGreEquations::Force(double v, double z) const {
-  return sigma0_ * z + sigma1_ * BristleRate(v, z) + sigma2_ * v;
-}
-
 std::unique_ptr<LuGreFriction> LuGreFriction::Create(const mjModel* m, const PlantParameters& p,
                                                      const std::string& source) {
   const int joint = mj_name2id(m, mjOBJ_JOINT, kLoadJoint);  // checked by PlantParameters
@@ -47,9 +43,12 @@ double LuGreFriction::Force(const mjData* d) const {
 
 std::vector<int> LuGreFriction::actuators() const { return {bristle_actuator_}; }
 
-mjtNum LuGreFriction::ActivationRate(const mjModel*, const mjData* d, int actuator) const {
-  if (actuator != bristle_actuator_) return 0;
-  return equations_.BristleRate(d->qvel[velocity_adr_], d->act[bristle_act_]);
+mjtNum LuGreFriction::Evaluate(const mjData* d, mjtNum* act_dot) const {
+  const double v = d->qvel[velocity_adr_];
+  const double z = d->act[bristle_act_];
+  const double rate = equations_.BristleRate(v, z);
+  act_dot[bristle_act_] = rate;
+  return -equations_.ForceAt(v, z, rate);
 }
 
 }  // namespace nhms

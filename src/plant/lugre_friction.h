@@ -22,7 +22,11 @@ class LuGreEquations {
   // dz/dt = v - sigma_0 |v| z / G(v), m/s.
   double BristleRate(double v, double z) const;
   // F_f = sigma_0 z + sigma_1 dz/dt + sigma_2 v, N, in the direction of v (acts on the load as -F_f).
-  double Force(double v, double z) const;
+  double Force(double v, double z) const { return ForceAt(v, z, BristleRate(v, z)); }
+  // The same with dz/dt already known.
+  double ForceAt(double v, double z, double bristle_rate) const {
+    return sigma0_ * z + sigma1_ * bristle_rate + sigma2_ * v;
+  }
 
  private:
   double sigma0_, sigma1_, sigma2_, f_coulomb_, f_static_, v_stribeck_;
@@ -41,8 +45,8 @@ class LuGreFriction final : public ActuatorPlugin {
   double BristleDeflection(const mjData* d) const { return d->act[bristle_act_]; }
 
   std::vector<int> actuators() const override;
-  mjtNum ActivationRate(const mjModel* m, const mjData* d, int actuator) const override;
-  mjtNum LoadForce(const mjData* d) const override { return -Force(d); }
+  // Rate of z; -F_f.
+  mjtNum Evaluate(const mjData* d, mjtNum* act_dot) const override;
 
  private:
   LuGreFriction(const PlantParameters& p, int velocity_adr, int bristle_actuator,

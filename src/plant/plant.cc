@@ -111,9 +111,14 @@ Plant::Plant(mjModel* model, const std::string& source) : model_(model) {
       throw InputError(source + ": option timestep must be a finite number of seconds > 0 (got " +
                        std::to_string(model_->opt.timestep) + ")");
     }
-    // The plugins' forces on the load are passive forces (mjcb_passive).
+    // The plugins compute their states' rates and forces in mjcb_passive; MuJoCo's actuator
+    // stage would overwrite those rates.
     if (model_->opt.disableflags & mjDSBL_PASSIVE) {
-      throw InputError(source + ": option flag passive must stay enabled (the plugins' forces)");
+      throw InputError(source + ": option flag passive must stay enabled (the plugins run in it)");
+    }
+    if (!(model_->opt.disableflags & mjDSBL_ACTUATION)) {
+      throw InputError(source + ": option flag actuation must be \"disable\" (the plugins "
+                       "compute their states' rates themselves)");
     }
     params_ = PlantParameters::FromModel(model_, source);
     impl_ = std::make_unique<Impl>();

@@ -164,11 +164,10 @@ TEST(Numerics, SameRunTwiceIsBitIdentical) {
   ExpectIdentical(RunOpenLoop(*plant, kPeriod, 200, PaperLikeVoltage), first);
 }
 
-// Models nobody registered (e.g. one MuJoCo is compiling) and ids outside a plant's actuators get
-// neutral answers (no rate, no force), and such a model steps as a bare load.
+// Models nobody registered (e.g. one MuJoCo is compiling) get no answer (no rate, no force), and
+// such a model steps as a bare load.
 TEST(Numerics, RegistryAnswersUnknownModelsNeutrally) {
-  const auto plant = Plant::FromFile(DefaultModelPath());  // installs the callbacks
-  ASSERT_EQ(mjcb_act_dyn, &CallbackRegistry::ActivationRate);
+  const auto plant = Plant::FromFile(DefaultModelPath());  // installs the callback
   ASSERT_EQ(mjcb_passive, &CallbackRegistry::PassiveForce);
   char error[1000];
   mjModel* bare = mj_loadXML(DefaultModelPath().c_str(), nullptr, error, sizeof error);
@@ -176,12 +175,10 @@ TEST(Numerics, RegistryAnswersUnknownModelsNeutrally) {
   mjData* d = mj_makeData(bare);
   for (int i = 0; i < bare->na; ++i) d->act[i] = 1e6;
   d->qvel[0] = 0.1;
-  for (int id = -1; id <= bare->nu; ++id) EXPECT_EQ(mjcb_act_dyn(bare, d, id), 0.0);
   d->qfrc_passive[0] = 1.5;
   mjcb_passive(bare, d);
   EXPECT_EQ(d->qfrc_passive[0], 1.5);
-  EXPECT_EQ(mjcb_act_dyn(plant->model(), plant->data(), -1), 0.0);
-  EXPECT_EQ(mjcb_act_dyn(plant->model(), plant->data(), plant->model()->nu), 0.0);
+  for (int i = 0; i < bare->na; ++i) EXPECT_EQ(d->act_dot[i], 0.0);
   for (int k = 0; k < 100; ++k) mj_step(bare, d);
   for (int i = 0; i < bare->na; ++i) EXPECT_EQ(d->act[i], 1e6);
   EXPECT_TRUE(std::isfinite(d->qpos[0]));

@@ -111,6 +111,15 @@ TEST_F(SimInput, MisconfiguredActuator) {
   ExpectOneLineError(Sim(text), 2, {model_path_, "actuator 'spool_position' must have gaintype"});
 }
 
+// The plugins run in mjcb_passive and write act_dot themselves: both flags are part of the model.
+TEST_F(SimInput, ActuationAndPassiveFlags) {
+  ExpectOneLineError(Sim(Replace(DefaultModelText(), "actuation=\"disable\"", "")), 2,
+                     {model_path_, "option flag actuation must be \"disable\""});
+  ExpectOneLineError(Sim(Replace(DefaultModelText(), "actuation=\"disable\"",
+                                 "actuation=\"disable\" passive=\"disable\"")),
+                     2, {model_path_, "option flag passive must stay enabled"});
+}
+
 TEST_F(SimInput, MalformedModelFile) {
   ExpectOneLineError(Sim("<mujoco><worldbody><body></mujoco>"), 2, {model_path_});
   ExpectOneLineError(RunSim({"--model", dir_.Path("absent.xml"), "--open-loop",
