@@ -20,7 +20,7 @@
        it found no contact ever and cost a sixth of every step. The actuator stage is off too:
        it computed nothing but zeros and the plugins' rates, which the plugins now write
        themselves, a third of the step (docs/profile.md). -->
-  <option timestep="1e-4" integrator="RK4">
+  <option timestep="2.5e-4" integrator="RK4">
     <flag contact="disable" actuation="disable"/>
   </option>
 

@@ -304,7 +304,7 @@ TEST_F(LoopOverMemq, LockstepStopsCleanlyWhenAsked) {
 
 TEST_F(LoopOverMemq, SimRefusesARateOffTheMujocoGrid) {
   SimOptions options;
-  options.period_s = 1.0 / 300;  // 3.33 ms: not a whole number of 0.1 ms steps
+  options.period_s = 1.0 / 300;  // 3.33 ms: not a whole number of 0.25 ms steps
   EXPECT_THROW(SimNode(*plant_, transport_, channels_, "lockstep", options), InputError);
   options.period_s = 0.005;
   options.duration_s = 0.001;  // less than one period

@@ -118,7 +118,8 @@ TEST(HydraulicActuator, BlockedPistonFillsToSupplySmoothly) {
   const double rate = p.bulk_modulus / p.volume_a0 * p.flow_gain * x_plus *
                       p0 / std::pow(p0 * p0 + p.transition_pressure * p.transition_pressure, 0.25);
   plant->AdvanceVoltage(u, h);
-  EXPECT_NEAR((plant->Truth().p_a - p0) / h, rate, 2e-3 * rate);
+  // The rate falls as chamber A fills: over one 0.25 ms step the mean is 0.3 % below the first.
+  EXPECT_NEAR((plant->Truth().p_a - p0) / h, rate, 5e-3 * rate);
 
   double previous = plant->Truth().p_a;
   for (int k = 0; k < 400; ++k) {

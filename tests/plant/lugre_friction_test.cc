@@ -35,7 +35,7 @@ std::string SlidingModel(double timestep) {
   text = WithNumeric(text, "volume_b0", "1");
   char step[64];
   std::snprintf(step, sizeof step, "timestep=\"%.17g\"", timestep);
-  return Replace(text, "timestep=\"1e-4\"", step);
+  return Replace(text, "timestep=\"2.5e-4\"", step);
 }
 
 class LuGreSteadySliding : public ::testing::TestWithParam<double> {};

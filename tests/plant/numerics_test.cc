@@ -32,7 +32,7 @@ std::string DefaultModelPath() { return std::string(NHMS_SOURCE_DIR) + "/models/
 std::string WithTimestep(const std::string& text, double timestep) {
   char step[64];
   std::snprintf(step, sizeof step, "timestep=\"%.17g\"", timestep);
-  return Replace(text, "timestep=\"1e-4\"", step);
+  return Replace(text, "timestep=\"2.5e-4\"", step);
 }
 
 // The paper-like input of MODEL.md: about 2 V at 5 Hz.
@@ -86,13 +86,15 @@ TEST(Numerics, HalvingTheStepShrinksTheErrorSixteenfold) {
   EXPECT_LT(order23, 4.5);
 }
 
-// The default step (0.1 ms) against 0.01 ms on the paper-like input, through every non-smooth
-// point the model has (overlap, reversals, the Stribeck region): the position agrees to 1e-8 m on
-// a motion of 8 mm, the load pressure to 20 Pa (0.2 mbar) on 5.7 bar (measured: 3.7e-9 m, 2.1 Pa).
+// The default step (0.25 ms, docs/step_size.md) against a tenth of it on the paper-like input,
+// through every non-smooth point the model has (overlap, reversals, the Stribeck region): the
+// position agrees to 1e-8 m on a motion of 8 mm, the load pressure to 20 Pa (0.2 mbar) on 5.7 bar
+// (measured: 5.9e-9 m, 3.3 Pa).
 TEST(Numerics, DefaultStepAgreesWithATenTimesSmallerOne) {
   const TempDir dir;
   const auto coarse_plant = Plant::FromFile(DefaultModelPath());
-  const auto fine_plant = PlantFromText(dir, WithTimestep(DefaultModelText(), 1e-5));
+  const auto fine_plant =
+      PlantFromText(dir, WithTimestep(DefaultModelText(), coarse_plant->timestep() / 10));
   const auto coarse = RunOpenLoop(*coarse_plant, kPeriod, 200, PaperLikeVoltage);
   const auto fine = RunOpenLoop(*fine_plant, kPeriod, 200, PaperLikeVoltage);
   double dy = 0, dp = 0, y_max = 0, p_max = 0;

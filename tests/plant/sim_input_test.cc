@@ -179,7 +179,7 @@ TEST_F(SimInput, BadFlags) {
 }
 
 // A plant made too stiff for its step (bulk modulus 1e6 times larger: the hydraulic mode at
-// ~1.6e5 rad/s, far outside RK4's stability region at 0.1 ms) diverges: exit 3, one line with
+// ~1.6e5 rad/s, far outside RK4's stability region at 0.25 ms) diverges: exit 3, one line with
 // the time and the last finite state.
 TEST_F(SimInput, DivergingStateStopsWithTimeAndState) {
   const ProgramResult run =

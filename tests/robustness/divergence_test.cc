@@ -83,7 +83,7 @@ std::string StiffModel(const TempDir& dir) {
 }
 
 // A bulk modulus 1e6 times too large puts the hydraulic mode far outside RK4's stability
-// region at 0.1 ms: the plant itself diverges under the shipped controller.
+// region at 0.25 ms: the plant itself diverges under the shipped controller.
 TEST(Divergence, StiffPlantStopsTheRunWithExit3) {
   const TempDir dir;
   ExpectFaultWithLastFiniteState(RunToEnd(

@@ -72,7 +72,7 @@ TEST(ExitCodeContract, AControlPeriodOutOfRangeOrOffTheTimestepGridNamesFileAndK
   const std::string tiny = dir.Write("tiny.yaml", Replace(shipped, line, "control_period: 1e-9"));
   ExpectRefused({"nhms-run", {"--config", tiny, "--controller", "pi", "--duration", "1"},
                  {tiny, "control_period", ">= 0.0001 and <= 0.1", "1e-09"}});
-  // 0.15 ms is in range but 1.5 of the model's 0.1 ms timesteps.
+  // 0.15 ms is in range but 0.6 of the model's 0.25 ms timesteps.
   const std::string off = dir.Write("off.yaml", Replace(shipped, line, "control_period: 0.00015"));
   ExpectRefused({"nhms-run", {"--config", off, "--controller", "pi", "--duration", "1"},
                  {off + ": control_period 0.00015 s", "not a whole number", "timesteps"}});
@@ -90,7 +90,7 @@ TEST(ExitCodeContract, APlotPathThatIsAFileIsRefusedBeforeTheRun) {
 TEST(ExitCodeContract, AModelWithTimestepZeroIsRefused) {
   const TempDir dir;
   const std::string model =
-      dir.Write("model.xml", Replace(DefaultModelText(), "timestep=\"1e-4\"", "timestep=\"0\""));
+      dir.Write("model.xml", Replace(DefaultModelText(), "timestep=\"2.5e-4\"", "timestep=\"0\""));
   ExpectRefused({"nhms-run", {"--model", model, "--controller", "pi", "--duration", "0.1"},
                  {model, "timestep", "> 0"}});
   const std::string csv = dir.Write("in.csv", "t,u\n0,1\n");
