@@ -1,11 +1,12 @@
-// Cost of one plant step (one MuJoCo RK4 step of 0.1 ms) with the hydraulic and LuGre plugins,
-// beside bare mj_step on the same MJCF with the plugins removed, in one run:
-//   BareStep          models/nhms.xml without its <actuator> section: the load alone
-//   UnroutedActuators the full model loaded by plain mj_loadXML: MuJoCo's actuator stage runs and
-//                     the registry answers 0 (no plugin registered for that model)
+// Cost of one plant step (one MuJoCo RK4 step of the model's timestep) with the hydraulic and
+// LuGre plugins, beside bare mj_step on the same MJCF with the plugins removed, in one run:
+//   BareStep          models/nhms.xml without its <actuator> section: the load alone, same options
+//   UnroutedActuators the full model loaded by plain mj_loadXML: the state actuators'
+//                     transmission and the larger RK4 state, but no plugin registered for that model
 //   PluginStep        mj_step on a Plant's registered model: the plugins compute every stage
-//   PlantAdvance      Plant::AdvanceVoltage, 50 steps per call, with its finite-state checks
-// All drive the valve with 2 V at 5 Hz, the voltage changed every 50 steps as a 200 Hz controller
+//   PlantAdvance      Plant::AdvanceVoltage, one 5 ms control period per call, with its
+//                     finite-state checks
+// All drive the valve with 2 V at 5 Hz, the voltage changed every 5 ms as a 200 Hz controller
 // would, and restart every simulated second so the load stays inside its stroke.
 
 #include <benchmark/benchmark.h>
@@ -25,13 +26,17 @@
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kStepsPerPeriod = 50;
-constexpr int kStepsPerRun = 10000;
+constexpr double kPeriod = 0.005;  // s, 200 Hz
+constexpr double kRun = 1.0;       // s between restarts
 
 std::string ModelPath() { return std::string(NHMS_SOURCE_DIR) + "/models/nhms.xml"; }
 
-double Voltage(long long step) {
-  const double t = static_cast<double>(step / kStepsPerPeriod * kStepsPerPeriod) * 1e-4;
+long long StepsIn(double duration, double timestep) { return std::llround(duration / timestep); }
+
+// The voltage of the period that step `step` (counted from a restart) lies in.
+double Voltage(long long step, double timestep) {
+  const long long per_period = StepsIn(kPeriod, timestep);
+  const double t = static_cast<double>(step / per_period * per_period) * timestep;
   return 2.0 * std::sin(2 * kPi * 5 * t);
 }
 
@@ -62,10 +67,12 @@ mjModel* LoadBare() {
 // Steps (m, d) with the valve voltage on actuator `valve` (-1: none), per step.
 void RunSteps(benchmark::State& state, const mjModel* m, mjData* d, int valve,
               const mjData* initial) {
+  const double h = m->opt.timestep;
+  const long long per_run = StepsIn(kRun, h);
   long long step = 0;
   for (auto _ : state) {
-    if (step % kStepsPerRun == 0) mj_copyData(d, m, initial);
-    if (valve >= 0) d->ctrl[valve] = Voltage(step % kStepsPerRun);
+    if (step % per_run == 0) mj_copyData(d, m, initial);
+    if (valve >= 0) d->ctrl[valve] = Voltage(step % per_run, h);
     mj_step(m, d);
     ++step;
   }
@@ -105,12 +112,13 @@ void PluginStep(benchmark::State& state) {
 
 void PlantAdvance(benchmark::State& state) {
   const auto plant = nhms::Plant::FromFile(ModelPath());
-  const double period = kStepsPerPeriod * plant->timestep();
+  const double h = plant->timestep();
+  const long long per_period = StepsIn(kPeriod, h), per_run = StepsIn(kRun, h);
   long long step = 0;
   for (auto _ : state) {
-    if (step % kStepsPerRun == 0) plant->Reset();
-    plant->AdvanceVoltage(Voltage(step % kStepsPerRun), period);
-    step += kStepsPerPeriod;
+    if (step % per_run == 0) plant->Reset();
+    plant->AdvanceVoltage(Voltage(step % per_run, h), kPeriod);
+    step += per_period;
   }
   benchmark::DoNotOptimize(plant->Truth().y);
   state.counters["ns_per_step"] =
