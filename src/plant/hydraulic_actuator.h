@@ -83,7 +83,7 @@ class HydraulicActuator final : public ActuatorPlugin {
   HydraulicEquations equations_;
   int position_adr_, velocity_adr_;  // qpos, qvel index of the load joint
   int spool_position_, spool_rate_, pressure_a_, pressure_b_;  // actuator ids
-  int x_v_act_, w_v_act_, p_a_act_, p_b_act_;                          // indices in d->act
+  int x_v_act_, w_v_act_, p_a_act_, p_b_act_;                  // indices in d->act
   bool ideal_inner_loop_ = false;
   double load_pressure_command_ = 0;  // Pa, ideal inner loop only
 };
