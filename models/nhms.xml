@@ -19,7 +19,7 @@
        touch anything (one geom, contype="0" conaffinity="0"), so collision detection is off:
        it found no contact ever and cost a sixth of every step. The actuator stage is off too:
        it computed nothing but zeros and the plugins' rates, which the plugins now write
-       themselves, a third of the step (docs/profile.md). -->
+       themselves, a fifth of the step (docs/profile.md). -->
   <option timestep="2.5e-4" integrator="RK4">
     <flag contact="disable" actuation="disable"/>
   </option>
