@@ -19,7 +19,9 @@
        touch anything (one geom, contype="0" conaffinity="0"), so collision detection is off:
        it found no contact ever and cost a sixth of every step. The actuator stage is off too:
        it computed nothing but zeros and the plugins' rates, which the plugins now write
-       themselves, a fifth of the step (docs/profile.md). -->
+       themselves, a fifth of the step (docs/profile.md). The step, 0.25 ms, is the largest that
+       keeps the paper run and an open-loop run within 1e-7 m and 100 Pa of a 1e-6 s reference
+       (docs/step_size.md). -->
   <option timestep="2.5e-4" integrator="RK4">
     <flag contact="disable" actuation="disable"/>
   </option>
