@@ -4,9 +4,11 @@
 
   MuJoCo steps the load (body "load" on slide joint "piston"). MuJoCo 2.2.2 has no plugin API, so
   the valve, chambers and friction live in nhms's C++ plugins (src/plant/): their five states are
-  the activations of dyntype="user" actuators, so RK4 integrates all seven states together, and
-  their forces come from two biastype="user" actuators. Without those callbacks installed (e.g. in
-  mujoco-simulate) the model still loads and steps, as a bare spring-damper load.
+  the activations of dyntype="user" actuators, so RK4 integrates all seven states together. The
+  actuators only hold those states: MuJoCo's actuator stage is off, and the plugins write the
+  states' rates (act_dot) and add their forces on the load to its passive force, in one
+  mjcb_passive call per evaluation. Without that callback installed (e.g. in mujoco-simulate) the
+  model still loads and steps, as a bare spring-damper load.
 
   Every value below is a default, not a constant: change it here, no recompiling.
 -->
@@ -15,9 +17,13 @@
 
   <!-- The cylinder lies horizontal: gravity (default -z) is normal to the stroke. Nothing can
        touch anything (one geom, contype="0" conaffinity="0"), so collision detection is off:
-       it found no contact ever and cost a sixth of every step (docs/profile.md). -->
-  <option timestep="1e-4" integrator="RK4">
-    <flag contact="disable"/>
+       it found no contact ever and cost a sixth of every step. The actuator stage is off too:
+       it computed nothing but zeros and the plugins' rates, which the plugins now write
+       themselves, a fifth of the step (docs/profile.md). The step, 0.25 ms, is the largest that
+       keeps the paper run and an open-loop run within 1e-7 m and 100 Pa of a 1e-6 s reference
+       (docs/step_size.md). -->
+  <option timestep="2.5e-4" integrator="RK4">
+    <flag contact="disable" actuation="disable"/>
   </option>
 
   <custom>
@@ -77,16 +83,11 @@
     </body>
   </worldbody>
 
-  <!-- Each plugin's force has its own stateless actuator (gain 0, bias from mjcb_act_bias): so
-       d->actuator_force shows friction and hydraulic force by name, and the state actuators stay
-       pure states. MuJoCo 2.2.2 requires stateless actuators first. ctrllimited is false
-       everywhere: the valve saturates at u_max inside the plugin, one source of truth. -->
+  <!-- The plugin states, held in activations. The forces, -F_f (LuGreFriction) and A p_L
+       (HydraulicActuator), need no actuator: they are added to the joint's passive force, and
+       nhms reports them itself (PlantState). ctrllimited is false everywhere: the valve
+       saturates at u_max inside the plugin, one source of truth. -->
   <actuator>
-    <!-- -F_f, N (LuGreFriction) -->
-    <general name="friction_force" joint="piston" gainprm="0" biastype="user" ctrllimited="false"/>
-    <!-- A p_L, N (HydraulicActuator) -->
-    <general name="hydraulic_force" joint="piston" gainprm="0" biastype="user" ctrllimited="false"/>
-
     <!-- z, m: LuGre bristle deflection -->
     <general name="lugre_bristle" joint="piston" dyntype="user" gainprm="0" ctrllimited="false"/>
     <!-- x_v, normalised spool position; its ctrl is the valve voltage u, V -->

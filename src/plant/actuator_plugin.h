@@ -1,6 +1,8 @@
 #pragma once
-// What MuJoCo 2.2.2 lacks: a plugin that answers the user callbacks for its own actuators.
-// CallbackRegistry routes mjcb_act_dyn / mjcb_act_bias to the plugin that owns the actuator id.
+// What MuJoCo 2.2.2 lacks: a plugin with states and a force on the load. Its states are the
+// activations of its own dyntype="user" actuators, which only hold them: MuJoCo's actuator stage
+// is off (flag actuation="disable"), and CallbackRegistry has every plugin write its rates into
+// act_dot and add its force on the load in one mjcb_passive call per evaluation of the model.
 
 #include <mujoco/mujoco.h>
 
@@ -13,25 +15,18 @@ class ActuatorPlugin {
  public:
   virtual ~ActuatorPlugin() = default;
 
-  // The actuator ids this plugin answers for.
+  // The actuator ids whose activations are this plugin's states.
   virtual std::vector<int> actuators() const = 0;
 
-  // d act / dt of a dyntype="user" actuator (mjcb_act_dyn). Must be a pure function of (m, d):
-  // RK4 evaluates it at four stages per step.
-  virtual mjtNum ActivationRate(const mjModel* m, const mjData* d, int actuator) const = 0;
-
-  // Force of a biastype="user" actuator (mjcb_act_bias), same purity rule.
-  virtual mjtNum Bias(const mjModel* m, const mjData* d, int actuator) const = 0;
+  // Writes d act / dt of its states into act_dot (indexed as d->act) and returns its force on
+  // the load, N, along the load joint. Must be a pure function of d: RK4 evaluates it at four
+  // stages per step.
+  virtual mjtNum Evaluate(const mjData* d, mjtNum* act_dot) const = 0;
 };
 
-// Finds the actuators a plugin relies on and refuses ones configured otherwise; each throws
-// InputError naming `source` and the actuator.
-
-// A stateless actuator on the load joint whose force is the plugin's bias: gain 0, bias user.
-int RequireForceActuator(const mjModel* m, const char* name, const std::string& source);
-
-// A plugin state: dyntype user, gain 0, no bias, activation not clamped by MuJoCo.
-// Returns the actuator id; its activation is d->act[id - (m->nu - m->na)].
+// A plugin state: dyntype user, gain 0, no bias, activation not clamped by MuJoCo. Throws
+// InputError naming `source` and the actuator if it is missing or configured otherwise.
+// Returns the actuator id; its activation is d->act[ActivationIndex(m, id)].
 int RequireStateActuator(const mjModel* m, const char* name, const std::string& source);
 
 // Index of an actuator's activation in d->act.

@@ -42,16 +42,22 @@ HydraulicEquations::Opening HydraulicEquations::OpeningOf(double x_v) const {
   return {std::max(x_e, 0.0), std::max(-x_e, 0.0)};
 }
 
+// At most one land pair is open (x+ x- = 0): the closed one's term is 0 * r, which adds nothing,
+// so its two square roots are skipped.
 double HydraulicEquations::FlowA(double x_v, double p_a) const {
   const Opening x = OpeningOf(x_v);
-  return flow_gain_ * (x.plus * OrificeRoot(supply_pressure_ - p_a, transition_pressure_) -
-                       x.minus * OrificeRoot(p_a - tank_pressure_, transition_pressure_));
+  const double p_tr = transition_pressure_;
+  if (x.plus > 0) return flow_gain_ * (x.plus * OrificeRoot(supply_pressure_ - p_a, p_tr));
+  if (x.minus > 0) return flow_gain_ * -(x.minus * OrificeRoot(p_a - tank_pressure_, p_tr));
+  return 0;
 }
 
 double HydraulicEquations::FlowB(double x_v, double p_b) const {
   const Opening x = OpeningOf(x_v);
-  return flow_gain_ * (x.minus * OrificeRoot(supply_pressure_ - p_b, transition_pressure_) -
-                       x.plus * OrificeRoot(p_b - tank_pressure_, transition_pressure_));
+  const double p_tr = transition_pressure_;
+  if (x.minus > 0) return flow_gain_ * (x.minus * OrificeRoot(supply_pressure_ - p_b, p_tr));
+  if (x.plus > 0) return flow_gain_ * -(x.plus * OrificeRoot(p_b - tank_pressure_, p_tr));
+  return 0;
 }
 
 double HydraulicEquations::PressureRateA(double y, double v, double x_v, double p_a,
@@ -70,7 +76,6 @@ std::unique_ptr<HydraulicActuator> HydraulicActuator::Create(const mjModel* m,
                                                              const PlantParameters& p,
                                                              const std::string& source) {
   const int joint = mj_name2id(m, mjOBJ_JOINT, kLoadJoint);  // checked by PlantParameters
-  const int force = RequireForceActuator(m, kHydraulicForceActuator, source);
   const int spool_position = RequireStateActuator(m, kSpoolPositionActuator, source);
   const int spool_rate = RequireStateActuator(m, kSpoolRateActuator, source);
   const int pressure_a = RequireStateActuator(m, kPressureAActuator, source);
@@ -80,16 +85,15 @@ std::unique_ptr<HydraulicActuator> HydraulicActuator::Create(const mjModel* m,
                      "' must have ctrllimited=\"false\" (the valve saturates at u_max)");
   }
   return std::unique_ptr<HydraulicActuator>(new HydraulicActuator(
-      m, p, joint, force, spool_position, spool_rate, pressure_a, pressure_b));
+      m, p, joint, spool_position, spool_rate, pressure_a, pressure_b));
 }
 
 HydraulicActuator::HydraulicActuator(const mjModel* m, const PlantParameters& p, int joint,
-                                     int force, int spool_position, int spool_rate,
-                                     int pressure_a, int pressure_b)
+                                     int spool_position, int spool_rate, int pressure_a,
+                                     int pressure_b)
     : equations_(p),
       position_adr_(m->jnt_qposadr[joint]),
       velocity_adr_(m->jnt_dofadr[joint]),
-      force_(force),
       spool_position_(spool_position),
       spool_rate_(spool_rate),
       pressure_a_(pressure_a),
@@ -116,29 +120,23 @@ double HydraulicActuator::Force(const mjData* d) const {
 }
 
 std::vector<int> HydraulicActuator::actuators() const {
-  return {force_, spool_position_, spool_rate_, pressure_a_, pressure_b_};
+  return {spool_position_, spool_rate_, pressure_a_, pressure_b_};
 }
 
-mjtNum HydraulicActuator::ActivationRate(const mjModel*, const mjData* d, int actuator) const {
-  if (ideal_inner_loop_) return 0;
-  const double* act = d->act;
-  if (actuator == spool_position_) return act[w_v_act_];
-  if (actuator == spool_rate_) {
-    return equations_.SpoolAcceleration(d->ctrl[spool_position_], act[x_v_act_], act[w_v_act_]);
+mjtNum HydraulicActuator::Evaluate(const mjData* d, mjtNum* act_dot) const {
+  if (ideal_inner_loop_) {
+    act_dot[x_v_act_] = act_dot[w_v_act_] = act_dot[p_a_act_] = act_dot[p_b_act_] = 0;
+    return Force(d);
   }
+  const double* act = d->act;
   const double y = d->qpos[position_adr_];
   const double v = d->qvel[velocity_adr_];
-  if (actuator == pressure_a_) {
-    return equations_.PressureRateA(y, v, act[x_v_act_], act[p_a_act_], act[p_b_act_]);
-  }
-  if (actuator == pressure_b_) {
-    return equations_.PressureRateB(y, v, act[x_v_act_], act[p_a_act_], act[p_b_act_]);
-  }
-  return 0;
-}
-
-mjtNum HydraulicActuator::Bias(const mjModel*, const mjData* d, int actuator) const {
-  return actuator == force_ ? Force(d) : 0;
+  act_dot[x_v_act_] = act[w_v_act_];
+  act_dot[w_v_act_] =
+      equations_.SpoolAcceleration(d->ctrl[spool_position_], act[x_v_act_], act[w_v_act_]);
+  act_dot[p_a_act_] = equations_.PressureRateA(y, v, act[x_v_act_], act[p_a_act_], act[p_b_act_]);
+  act_dot[p_b_act_] = equations_.PressureRateB(y, v, act[x_v_act_], act[p_a_act_], act[p_b_act_]);
+  return equations_.Force(act[p_a_act_], act[p_b_act_]);
 }
 
 }  // namespace nhms

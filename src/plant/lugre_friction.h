@@ -1,7 +1,7 @@
 #pragma once
 // LuGre friction in the piston (seed eqs. 1-3, docs/model.md), as an ActuatorPlugin: the bristle
-// deflection z is the activation of actuator "lugre_bristle"; the force acts through the
-// stateless actuator "friction_force".
+// deflection z is the activation of actuator "lugre_bristle"; the force -F_f acts on the load
+// joint.
 
 #include <memory>
 #include <string>
@@ -22,7 +22,11 @@ class LuGreEquations {
   // dz/dt = v - sigma_0 |v| z / G(v), m/s.
   double BristleRate(double v, double z) const;
   // F_f = sigma_0 z + sigma_1 dz/dt + sigma_2 v, N, in the direction of v (acts on the load as -F_f).
-  double Force(double v, double z) const;
+  double Force(double v, double z) const { return ForceAt(v, z, BristleRate(v, z)); }
+  // The same with dz/dt already known.
+  double ForceAt(double v, double z, double bristle_rate) const {
+    return sigma0_ * z + sigma1_ * bristle_rate + sigma2_ * v;
+  }
 
  private:
   double sigma0_, sigma1_, sigma2_, f_coulomb_, f_static_, v_stribeck_;
@@ -41,15 +45,14 @@ class LuGreFriction final : public ActuatorPlugin {
   double BristleDeflection(const mjData* d) const { return d->act[bristle_act_]; }
 
   std::vector<int> actuators() const override;
-  mjtNum ActivationRate(const mjModel* m, const mjData* d, int actuator) const override;
-  mjtNum Bias(const mjModel* m, const mjData* d, int actuator) const override;
+  // Rate of z; -F_f.
+  mjtNum Evaluate(const mjData* d, mjtNum* act_dot) const override;
 
  private:
-  LuGreFriction(const PlantParameters& p, int velocity_adr, int force_actuator,
-                int bristle_actuator, int bristle_act);
+  LuGreFriction(const PlantParameters& p, int velocity_adr, int bristle_actuator,
+                int bristle_act);
   LuGreEquations equations_;
   int velocity_adr_;      // qvel index of the load joint
-  int force_actuator_;    // "friction_force"
   int bristle_actuator_;  // "lugre_bristle"
   int bristle_act_;       // its index in d->act
 };

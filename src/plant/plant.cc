@@ -111,6 +111,15 @@ Plant::Plant(mjModel* model, const std::string& source) : model_(model) {
       throw InputError(source + ": option timestep must be a finite number of seconds > 0 (got " +
                        std::to_string(model_->opt.timestep) + ")");
     }
+    // The plugins compute their states' rates and forces in mjcb_passive; MuJoCo's actuator
+    // stage would overwrite those rates.
+    if (model_->opt.disableflags & mjDSBL_PASSIVE) {
+      throw InputError(source + ": option flag passive must stay enabled (the plugins run in it)");
+    }
+    if (!(model_->opt.disableflags & mjDSBL_ACTUATION)) {
+      throw InputError(source + ": option flag actuation must be \"disable\" (the plugins "
+                       "compute their states' rates themselves)");
+    }
     params_ = PlantParameters::FromModel(model_, source);
     impl_ = std::make_unique<Impl>();
     impl_->source = source;
@@ -126,7 +135,7 @@ Plant::Plant(mjModel* model, const std::string& source) : model_(model) {
     data_ = mj_makeData(model_);
     if (data_ == nullptr) throw RuntimeFault(source + ": MuJoCo could not allocate mjData");
     impl_->registration = CallbackRegistry::Register(
-        model_, {impl_->friction.get(), impl_->hydraulics.get()});
+        model_, impl_->velocity_adr, {impl_->friction.get(), impl_->hydraulics.get()});
   } catch (...) {
     impl_.reset();
     if (data_ != nullptr) mj_deleteData(data_);

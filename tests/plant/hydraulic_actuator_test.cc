@@ -93,8 +93,8 @@ TEST(HydraulicActuator, BlockedPistonPressureRateFollowsTheOrificeFlow) {
     const double u_s = std::min(x_v, 1.0);
     EXPECT_NEAR(d->act_dot[ActivationOf(m, "spool_rate")],
                 p.spool_omega * p.spool_omega * (u_s - x_v), 1e-9);
-    EXPECT_NEAR(d->actuator_force[mj_name2id(m, mjOBJ_ACTUATOR, "hydraulic_force")],
-                p.area * (p_a - p_b), 1e-9);
+    // At rest with z = 0 the friction is 0: the passive force is the spring's and A p_L.
+    EXPECT_NEAR(d->qfrc_passive[0], -p.stiffness * y + p.area * (p_a - p_b), 1e-9);
   }
   mj_deleteData(d);
 }
@@ -118,7 +118,8 @@ TEST(HydraulicActuator, BlockedPistonFillsToSupplySmoothly) {
   const double rate = p.bulk_modulus / p.volume_a0 * p.flow_gain * x_plus *
                       p0 / std::pow(p0 * p0 + p.transition_pressure * p.transition_pressure, 0.25);
   plant->AdvanceVoltage(u, h);
-  EXPECT_NEAR((plant->Truth().p_a - p0) / h, rate, 2e-3 * rate);
+  // The rate falls as chamber A fills: over one 0.25 ms step the mean is 0.3 % below the first.
+  EXPECT_NEAR((plant->Truth().p_a - p0) / h, rate, 5e-3 * rate);
 
   double previous = plant->Truth().p_a;
   for (int k = 0; k < 400; ++k) {

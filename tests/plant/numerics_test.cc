@@ -32,7 +32,7 @@ std::string DefaultModelPath() { return std::string(NHMS_SOURCE_DIR) + "/models/
 std::string WithTimestep(const std::string& text, double timestep) {
   char step[64];
   std::snprintf(step, sizeof step, "timestep=\"%.17g\"", timestep);
-  return Replace(text, "timestep=\"1e-4\"", step);
+  return Replace(text, "timestep=\"2.5e-4\"", step);
 }
 
 // The paper-like input of docs/model.md: about 2 V at 5 Hz.
@@ -86,13 +86,15 @@ TEST(Numerics, HalvingTheStepShrinksTheErrorSixteenfold) {
   EXPECT_LT(order23, 4.5);
 }
 
-// The default step (0.1 ms) against 0.01 ms on the paper-like input, through every non-smooth
-// point the model has (overlap, reversals, the Stribeck region): the position agrees to 1e-8 m on
-// a motion of 8 mm, the load pressure to 20 Pa (0.2 mbar) on 5.7 bar (measured: 3.7e-9 m, 2.1 Pa).
+// The default step (0.25 ms, docs/step_size.md) against a tenth of it on the paper-like input,
+// through every non-smooth point the model has (overlap, reversals, the Stribeck region): the
+// position agrees to 1e-8 m on a motion of 8 mm, the load pressure to 20 Pa (0.2 mbar) on 5.7 bar
+// (measured: 5.9e-9 m, 3.3 Pa).
 TEST(Numerics, DefaultStepAgreesWithATenTimesSmallerOne) {
   const TempDir dir;
   const auto coarse_plant = Plant::FromFile(DefaultModelPath());
-  const auto fine_plant = PlantFromText(dir, WithTimestep(DefaultModelText(), 1e-5));
+  const auto fine_plant =
+      PlantFromText(dir, WithTimestep(DefaultModelText(), coarse_plant->timestep() / 10));
   const auto coarse = RunOpenLoop(*coarse_plant, kPeriod, 200, PaperLikeVoltage);
   const auto fine = RunOpenLoop(*fine_plant, kPeriod, 200, PaperLikeVoltage);
   double dy = 0, dp = 0, y_max = 0, p_max = 0;
@@ -164,24 +166,21 @@ TEST(Numerics, SameRunTwiceIsBitIdentical) {
   ExpectIdentical(RunOpenLoop(*plant, kPeriod, 200, PaperLikeVoltage), first);
 }
 
-// Models nobody registered (e.g. one MuJoCo is compiling) and ids outside a plant's actuators get
-// neutral answers, and such a model steps as a bare load.
+// Models nobody registered (e.g. one MuJoCo is compiling) get no answer (no rate, no force), and
+// such a model steps as a bare load.
 TEST(Numerics, RegistryAnswersUnknownModelsNeutrally) {
-  const auto plant = Plant::FromFile(DefaultModelPath());  // installs the callbacks
-  ASSERT_EQ(mjcb_act_dyn, &CallbackRegistry::ActivationRate);
-  ASSERT_EQ(mjcb_act_bias, &CallbackRegistry::Bias);
+  const auto plant = Plant::FromFile(DefaultModelPath());  // installs the callback
+  ASSERT_EQ(mjcb_passive, &CallbackRegistry::PassiveForce);
   char error[1000];
   mjModel* bare = mj_loadXML(DefaultModelPath().c_str(), nullptr, error, sizeof error);
   ASSERT_NE(bare, nullptr) << error;
   mjData* d = mj_makeData(bare);
   for (int i = 0; i < bare->na; ++i) d->act[i] = 1e6;
   d->qvel[0] = 0.1;
-  for (int id = -1; id <= bare->nu; ++id) {
-    EXPECT_EQ(mjcb_act_dyn(bare, d, id), 0.0);
-    EXPECT_EQ(mjcb_act_bias(bare, d, id), 0.0);
-  }
-  EXPECT_EQ(mjcb_act_dyn(plant->model(), plant->data(), -1), 0.0);
-  EXPECT_EQ(mjcb_act_dyn(plant->model(), plant->data(), plant->model()->nu), 0.0);
+  d->qfrc_passive[0] = 1.5;
+  mjcb_passive(bare, d);
+  EXPECT_EQ(d->qfrc_passive[0], 1.5);
+  for (int i = 0; i < bare->na; ++i) EXPECT_EQ(d->act_dot[i], 0.0);
   for (int k = 0; k < 100; ++k) mj_step(bare, d);
   for (int i = 0; i < bare->na; ++i) EXPECT_EQ(d->act[i], 1e6);
   EXPECT_TRUE(std::isfinite(d->qpos[0]));

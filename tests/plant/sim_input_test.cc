@@ -111,6 +111,15 @@ TEST_F(SimInput, MisconfiguredActuator) {
   ExpectOneLineError(Sim(text), 2, {model_path_, "actuator 'spool_position' must have gaintype"});
 }
 
+// The plugins run in mjcb_passive and write act_dot themselves: both flags are part of the model.
+TEST_F(SimInput, ActuationAndPassiveFlags) {
+  ExpectOneLineError(Sim(Replace(DefaultModelText(), "actuation=\"disable\"", "")), 2,
+                     {model_path_, "option flag actuation must be \"disable\""});
+  ExpectOneLineError(Sim(Replace(DefaultModelText(), "actuation=\"disable\"",
+                                 "actuation=\"disable\" passive=\"disable\"")),
+                     2, {model_path_, "option flag passive must stay enabled"});
+}
+
 TEST_F(SimInput, MalformedModelFile) {
   ExpectOneLineError(Sim("<mujoco><worldbody><body></mujoco>"), 2, {model_path_});
   ExpectOneLineError(RunSim({"--model", dir_.Path("absent.xml"), "--open-loop",
@@ -170,7 +179,7 @@ TEST_F(SimInput, BadFlags) {
 }
 
 // A plant made too stiff for its step (bulk modulus 1e6 times larger: the hydraulic mode at
-// ~1.6e5 rad/s, far outside RK4's stability region at 0.1 ms) diverges: exit 3, one line with
+// ~1.6e5 rad/s, far outside RK4's stability region at 0.25 ms) diverges: exit 3, one line with
 // the time and the last finite state.
 TEST_F(SimInput, DivergingStateStopsWithTimeAndState) {
   const ProgramResult run =
