@@ -30,6 +30,10 @@
 
 namespace {
 
+// Before the first sensor message: the time to hear another sim on these channels (20 of its
+// periods at 200 Hz; a lockstep sim waiting for its controller repeats every 10 ms).
+constexpr auto kListenForAnotherSim = std::chrono::milliseconds(100);
+
 struct SimOptions {
   std::string model;  // empty: models/nhms.xml (ProjectFile)
   std::string lcm_url = nhms::DefaultLcmUrl();
@@ -80,7 +84,9 @@ int RunLcm(const SimOptions& options) {
   sim.duration_s = options.duration_s;
   sim.ideal_inner_loop = options.ideal_inner_loop;
   sim.stop_requested = nhms::StopRequested;
+  sim.takeover_after = std::chrono::milliseconds(options.watchdog_ms);
   nhms::SimNode node(*plant, transport, channels, options.mode, sim);
+  node.RefuseIfAnotherSimIsLive(kListenForAnotherSim);
   if (options.mode == "lockstep") {
     nhms::LockstepOptions lockstep;
     lockstep.timeout = std::chrono::milliseconds(options.lockstep_timeout_ms);
@@ -128,7 +134,8 @@ int main(int argc, char** argv) {
                                    "(exit 3)")
                         ->capture_default_str();
     auto* watchdog = app.add_option("--watchdog-ms", options.watchdog_ms,
-                                    "realtime: no command for this long puts the valve to 0 V, ms")
+                                    "realtime: no command for this long puts the valve to 0 V; "
+                                    "either mode: then another controller may take over, ms")
                          ->capture_default_str();
     auto* priority = app.add_option("--realtime-priority", options.realtime_priority,
                                     "realtime: run under SCHED_FIFO at this priority (1-99), "

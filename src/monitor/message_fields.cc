@@ -40,13 +40,15 @@ std::vector<MessageField> Fields(const sensor_t& m) {
   return FieldList()
       .Add("utime", m.utime).Add("seq", m.seq).Add("t", m.t).Add("y", m.y).Add("v", m.v)
       .Add("p_a", m.p_a).Add("p_b", m.p_b)
+      .Add("sim_session", m.sim_session).Add("controller_session", m.controller_session)
       .Take();
 }
 
 std::vector<MessageField> Fields(const command_t& m) {
   return FieldList()
       .Add("utime", m.utime).Add("seq", m.seq).Add("u", m.u).Add("p_l_desired", m.p_l_desired)
-      .Add("controller", m.controller)
+      .Add("controller", m.controller).Add("controller_session", m.controller_session)
+      .Add("sim_session", m.sim_session)
       .Take();
 }
 
@@ -57,7 +59,8 @@ std::vector<MessageField> Fields(const controller_state_t& m) {
       .Add("theta_hat[0]", m.theta_hat[0]).Add("theta_hat[1]", m.theta_hat[1])
       .Add("rho_hat", m.rho_hat).Add("beta0_hat", m.beta0_hat).Add("beta1_hat", m.beta1_hat)
       .Add("zf0_hat", m.zf0_hat).Add("zf1_hat", m.zf1_hat).Add("p_l_desired", m.p_l_desired)
-      .Add("u", m.u)
+      .Add("u", m.u).Add("controller_session", m.controller_session)
+      .Add("sim_session", m.sim_session).Add("sensors_other_sim", m.sensors_other_sim)
       .Take();
 }
 
@@ -86,6 +89,11 @@ std::vector<MessageField> Fields(const sim_status_t& m) {
       .Add("watchdog_active", static_cast<bool>(m.watchdog_active))
       .Add("watchdog_trips", m.watchdog_trips).Add("u_applied", m.u_applied)
       .Add("p_l_applied", m.p_l_applied).Add("realtime_factor", m.realtime_factor)
+      .Add("sim_session", m.sim_session).Add("controller_session", m.controller_session)
+      .Add("commands_unpaired", m.commands_unpaired)
+      .Add("unpaired_controller", m.unpaired_controller)
+      .Add("commands_for_other_sim", m.commands_for_other_sim)
+      .Add("sensors_other_sim", m.sensors_other_sim)
       .Take();
 }
 

@@ -3,6 +3,7 @@
 # (ControlResponder), plus the pacing clock and the stop request the programs share.
 add_library(nhms_nodes STATIC
   command_gate.cc
+  controller_pairing.cc
   control_responder.cc
   deadline_clock.cc
   lockstep_sim.cc

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "transport/session_id.h"
 
 namespace nhms {
 namespace {
@@ -24,10 +25,11 @@ ControlResponder::ControlResponder(LcmTransport& transport, const ChannelNames& 
       node_(node),
       controller_(std::move(controller)),
       options_(options),
+      session_(NewSessionId()),
       sensors_(transport, channels.sensor, [this](const sensor_t& m) { OnSensor(m); }),
       setpoints_(transport, channels.setpoint, [this](const setpoint_t& m) { OnSetpoint(m); }),
       sim_status_(transport, channels.sim_status, [this](const sim_status_t& m) {
-        if (m.finished && stats_.answered > 0) finished_ = true;
+        if (m.finished && stats_.answered > 0 && m.sim_session == served_sim_) finished_ = true;
       }) {
   if (options_.follow_setpoints) {
     setpoint_scenario_ = dynamic_cast<SetpointScenario*>(&node_.scenario());
@@ -43,12 +45,22 @@ void ControlResponder::OnSensor(const sensor_t& sensor) {
     ++stats_.sensors_refused;
     return;
   }
-  if (answered_seq_ && sensor.seq == *answered_seq_) {
+  const auto now = std::chrono::steady_clock::now();
+  const bool other_sim = answered_seq_ && sensor.sim_session != served_sim_;
+  if (other_sim && now - served_sim_heard_ <= options_.takeover_after) {
+    ++stats_.sensors_other_sim;
+    return;
+  }
+  if (other_sim) paired_ = false;  // the served sim is gone: serve this one
+  CheckPartner(sensor);
+  served_sim_ = sensor.sim_session;
+  served_sim_heard_ = now;
+  if (!other_sim && answered_seq_ && sensor.seq == *answered_seq_) {
     ++stats_.repeats_answered;
     Publish();
     return;
   }
-  const bool new_run = !answered_seq_ || sensor.seq == 0;
+  const bool new_run = !answered_seq_ || sensor.seq == 0 || other_sim;
   if (!new_run && sensor.seq < *answered_seq_) {
     ++stats_.sensors_old;
     return;
@@ -69,8 +81,11 @@ void ControlResponder::OnSensor(const sensor_t& sensor) {
   const ControlOutput output = node_.Step(ToSensorSample(sensor));
   answered_seq_ = sensor.seq;
   answered_t_ = sensor.t;
-  command_ = ToCommandMessage(output, sensor, controller_);
+  command_ = ToCommandMessage(output, sensor, controller_, session_);
   state_ = ToControllerStateMessage(node_.state(), sensor.seq, controller_);
+  state_.controller_session = session_;
+  state_.sim_session = served_sim_;
+  state_.sensors_other_sim = stats_.sensors_other_sim;
   ++stats_.answered;
   Publish();
 }
@@ -85,6 +100,19 @@ void ControlResponder::CheckPeriod(const sensor_t& sensor) const {
                   channels_.sensor.c_str(), spacing, node_.period(), 1 / node_.period());
     throw InputError(text);
   }
+}
+
+void ControlResponder::CheckPartner(const sensor_t& sensor) {
+  if (sensor.controller_session == session_) paired_ = true;
+  if (sensor.controller_session == 0 || sensor.controller_session == session_) return;
+  const std::string who = channels_.sensor + ": the sim there (" +
+                          DescribeSession(sensor.sim_session) + ") obeys another controller (" +
+                          DescribeSession(sensor.controller_session) + ")";
+  if (paired_) {
+    throw RuntimeFault(who + ": it let this one go after a silence past its watchdog");
+  }
+  throw InputError(who + ": refusing to be a second controller on these channels "
+                   "(--channel-prefix)");
 }
 
 void ControlResponder::Publish() {

@@ -2,6 +2,10 @@
 // The plant end of the LCM loop, what the lockstep and realtime protocols share: the plant, the
 // sensor, plant-state and status messages it publishes, and the commands it takes through a
 // CommandGate. The protocols (lockstep_sim.h, realtime_sim.h) decide when to wait, repeat and step.
+//
+// Isolation (INTERFACES.md): the node draws a session id, carries it and the controller it is
+// paired with in every sensor message, obeys only that controller, and counts and names (status,
+// stderr) any other controller or sim it hears on its channels.
 
 #include <chrono>
 #include <cstdint>
@@ -23,6 +27,9 @@ struct SimOptions {
   double duration_s = 0;          // simulated time, s; 0: until stopped
   bool ideal_inner_loop = false;  // the plant takes command.p_l_desired, valve bypassed
   int status_every = 10;          // periods between sim_status messages
+  // The paired controller's silence (wall time) after which another may take over; nhms-sim:
+  // --watchdog-ms, the realtime watchdog's time.
+  std::chrono::milliseconds takeover_after{50};
   std::function<bool()> stop_requested;  // polled between waits; empty: never
 };
 
@@ -37,12 +44,16 @@ class SimNode {
   using CommandHandler = std::function<void(const command_t&, CommandVerdict)>;
   void OnCommand(CommandHandler handler) { on_command_ = std::move(handler); }
 
-  // A new run: plant, gate and counts reset, seq 0. Publishes nothing yet.
+  // Listens on the sensor channel for `listen` of wall time; InputError naming the channel and
+  // the other sim if another sim publishes there (a newcomer is refused, the live pair goes on).
+  void RefuseIfAnotherSimIsLive(std::chrono::milliseconds listen);
+
+  // A new run: plant, gate and counts reset, seq 0, no partner. Publishes nothing yet.
   void Start();
   // Samples the plant as sensor message seq() and publishes it with the plant state, then the
   // status when due (every status_every periods, from seq 0).
   void PublishSensor();
-  // Sensor message seq() again, the same bytes (lockstep recovery).
+  // Sensor message seq() again, the same sample (lockstep recovery); the partner as it is now.
   void RepeatSensor();
   // Advances the plant over period seq() holding `command` (its u; p_l_desired on an ideal inner
   // loop); nullptr holds 0 V (0 Pa). Then seq() is the next period's, not yet published.
@@ -50,6 +61,7 @@ class SimNode {
   void PublishStatus(bool finished = false);
 
   std::int64_t seq() const { return seq_; }       // of the period now running
+  std::int64_t session() const { return session_; }
   double time() const { return plant_.time(); }  // simulated, s
   bool done() const { return last_seq_ >= 0 && seq_ > last_seq_; }  // the duration is simulated
   bool stop_requested() const { return options_.stop_requested && options_.stop_requested(); }
@@ -66,9 +78,20 @@ class SimNode {
   LcmTransport& transport_;
   ChannelNames channels_;
   SimOptions options_;
+  // The sensor message about to go out: the partner released if silent, and named.
+  void StampSessions();
+  void OnOwnChannelSensor(const sensor_t& sensor);  // counts and names another sim's
+  void NameUnpaired(const command_t& command);
+
+  std::int64_t session_;
   std::int64_t last_seq_;  // seq of the last period within the duration, -1: no end
   CommandGate gate_;
   Subscription<command_t> commands_;
+  Subscription<sensor_t> sensor_channel_;  // to hear another sim on it
+  bool started_ = false;                   // after RefuseIfAnotherSimIsLive: name on stderr
+  std::int64_t other_sim_sensors_ = 0;
+  std::int64_t other_sim_named_ = 0;       // the session last named on stderr
+  std::int64_t unpaired_named_ = 0;        // the controller session last named on stderr
   CommandHandler on_command_;
   std::int64_t seq_ = 0;
   sensor_t sensor_{};  // the newest published, for repeats

@@ -9,6 +9,7 @@ add_library(nhms_transport STATIC
   messages.cc
   multicast_route.cc
   raw_subscription.cc
+  session_id.cc
   subscription_base.cc)
 target_link_libraries(nhms_transport
   PUBLIC nhms_core nhms_lcm_types lcm::lcm

@@ -35,10 +35,12 @@ SensorSample ToSensorSample(const sensor_t& message) {
 }
 
 command_t ToCommandMessage(const ControlOutput& output, const sensor_t& answered,
-                           const std::string& controller) {
+                           const std::string& controller, std::int64_t controller_session) {
   command_t message{};
   message.utime = answered.utime;
   message.seq = answered.seq;
+  message.controller_session = controller_session;
+  message.sim_session = answered.sim_session;
   message.u = output.u;
   message.p_l_desired = output.p_l_desired;
   message.controller = controller;

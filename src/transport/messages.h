@@ -26,9 +26,10 @@ std::int64_t ToUtime(double t_s);
 sensor_t ToSensorMessage(const SensorSample& sample, std::int64_t seq);
 SensorSample ToSensorSample(const sensor_t& message);
 
-// The answer to `answered`: echoes its utime and seq.
+// The answer to `answered`: echoes its utime, seq and sim_session. controller_session: the
+// answering controller's (session_id.h); 0 where no process publishes it (in-process logs).
 command_t ToCommandMessage(const ControlOutput& output, const sensor_t& answered,
-                           const std::string& controller);
+                           const std::string& controller, std::int64_t controller_session = 0);
 ControlOutput ToControlOutput(const command_t& message);
 
 // seq: of the sensor message the controller answered with this update.

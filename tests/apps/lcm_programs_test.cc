@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "process_table.h"
+#include "run_figures.h"
 #include "support/background_program.h"
 #include "support/loopback_route.h"
 #include "transport/channel_names.h"
@@ -29,8 +30,12 @@ namespace {
 using test::BackgroundProgram;
 using test::BinPath;
 using test::ChildrenOf;
+using test::CountLines;
+using test::Describe;
+using test::ExpectSameFigures;
 using test::ProcessAlive;
 using test::ProgramResult;
+using test::RunJson;
 using test::RunToEnd;
 using test::UdpmUrl;
 using namespace std::chrono_literals;
@@ -39,54 +44,6 @@ class LcmProgramsTest : public ::testing::Test {
  protected:
   void SetUp() override { ASSERT_TRUE(test::MulticastRoutedThroughLoopback()); }
 };
-
-// The lines of a text, the last one without its newline counted too.
-int CountLines(const std::string& text) {
-  int lines = 0;
-  for (char c : text) lines += c == '\n';
-  return lines + (!text.empty() && text.back() != '\n');
-}
-
-std::string Describe(const ProgramResult& r) {
-  return r.status.Describe() + ", stderr: " + r.err;
-}
-
-nlohmann::json RunJson(const std::vector<std::string>& args,
-                       const std::vector<std::string>& env = {}) {
-  const ProgramResult r = RunToEnd(BinPath("nhms-run"), args, env);
-  EXPECT_TRUE(r.status.ok()) << Describe(r);
-  EXPECT_EQ(CountLines(r.out), 1) << "--json prints the summary, nothing else: " << r.out;
-  return nlohmann::json::parse(r.out, nullptr, /*allow_exceptions=*/false);
-}
-
-// The figures of merit of the two runs, bit for bit: JSON prints doubles round-trip exactly.
-void ExpectSameFigures(const nlohmann::json& lcm, const nlohmann::json& inproc,
-                       std::size_t runs) {
-  ASSERT_TRUE(lcm.contains("runs") && inproc.contains("runs")) << lcm << "\n" << inproc;
-  ASSERT_EQ(lcm["runs"].size(), runs);
-  ASSERT_EQ(inproc["runs"].size(), runs);
-  for (std::size_t i = 0; i < runs; ++i) {
-    const nlohmann::json& a = lcm["runs"][i];
-    const nlohmann::json& b = inproc["runs"][i];
-    const std::string name = a["controller"].get<std::string>();
-    EXPECT_EQ(a["transport"], "lcm");
-    EXPECT_EQ(b["transport"], "inproc");
-    EXPECT_EQ(a["controller"], b["controller"]);
-    EXPECT_EQ(a["ideal_inner_loop"], b["ideal_inner_loop"]) << name;
-    for (const char* window : {"0-9", "9-11"}) {
-      for (const char* figure : {"mpa", "apa", "rms", "max"}) {
-        EXPECT_EQ(a["windows"][window][figure].get<double>(),
-                  b["windows"][window][figure].get<double>())
-            << name << " " << window << " " << figure;
-      }
-    }
-    EXPECT_EQ(a["u_max_abs"].get<double>(), b["u_max_abs"].get<double>()) << name;
-    EXPECT_EQ(a["saturated_share"].get<double>(), b["saturated_share"].get<double>()) << name;
-    EXPECT_EQ(a["stable"], b["stable"]) << name;
-    EXPECT_EQ(a["sim_time_s"].get<double>(), b["sim_time_s"].get<double>()) << name;
-    EXPECT_GT(a["windows"]["0-9"]["mpa"].get<double>(), 0.0) << name << ": a run that tracked";
-  }
-}
 
 TEST_F(LcmProgramsTest, TwoProcessesInLockstepGiveTheInProcessFiguresBitForBit) {
   const std::string url = UdpmUrl(7620);

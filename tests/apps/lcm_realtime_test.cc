@@ -190,13 +190,17 @@ TEST_F(RealtimeLoopTest, HoldsTwoHundredHertzAndTheWatchdogCentresTheValveWhenTh
   EXPECT_TRUE(ctrl->Wait(5s).status.ok());
 }
 
-command_t Command(std::int64_t seq, double u, double p_l, const std::string& from) {
+// A command for `sensor`'s sim from the controller session `from_session`.
+command_t Command(const sensor_t& sensor, std::int64_t seq, double u, double p_l,
+                  const std::string& from, std::int64_t from_session) {
   command_t c{};
   c.seq = seq;
   c.utime = seq * 5000;
   c.u = u;
   c.p_l_desired = p_l;
   c.controller = from;
+  c.controller_session = from_session;
+  c.sim_session = sensor.sim_session;
   return c;
 }
 
@@ -209,12 +213,16 @@ TEST_F(RealtimeLoopTest, BadCommandsAndAFloodNeverReachTheValve) {
   // No controller yet: commands for the newest sensor message, each one unfit for the valve.
   const std::string& channel = loop.channels().command;
   const auto newest = [&] { return loop.sensors().latest().seq; };
+  constexpr std::int64_t kFaulty = 0xfa;  // the test's controller session
+  const auto faulty = [&](double u, double p_l) {
+    return Command(loop.sensors().latest(), newest(), u, p_l, "faulty", kFaulty);
+  };
   for (const auto& [u, p_l] : std::vector<std::pair<double, double>>{
            {kNaN, 0}, {kInf, 0}, {-kInf, 0}, {1.0, kNaN}, {1.0, -kInf}}) {
-    loop.transport().Publish(channel, Command(newest(), u, p_l, "faulty"));
+    loop.transport().Publish(channel, faulty(u, p_l));
   }
-  for (double u : {10.5, -11.0, 1e6}) loop.transport().Publish(channel, Command(newest(), u, 0, "faulty"));
-  const command_t valid = Command(0, 1.0, 0, "faulty");
+  for (double u : {10.5, -11.0, 1e6}) loop.transport().Publish(channel, faulty(u, 0));
+  const command_t valid = Command(loop.sensors().latest(), 0, 1.0, 0, "faulty", kFaulty);
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(valid.getEncodedSize()));
   valid.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
   loop.transport().PublishBytes(channel, bytes.data(), static_cast<int>(bytes.size()) - 3);  // cut
@@ -246,9 +254,12 @@ TEST_F(RealtimeLoopTest, BadCommandsAndAFloodNeverReachTheValve) {
   const auto interval = std::chrono::microseconds(static_cast<int>(1e6 / (20 * kRateHz)));
   const auto flood_end = Clock::now() + 3s;
   for (auto next = Clock::now(); next < flood_end; next += interval) {
-    // Two and three periods old: never valid, whatever the sim has published meanwhile.
+    // Two and three periods old: never valid, whatever the sim has published meanwhile. In the
+    // name of the sim's partner, so that only their age refuses them.
+    const sensor_t& sensor = loop.sensors().latest();
     const std::int64_t seq = newest() - 2 - (flooded % 2);
-    loop.transport().Publish(channel, Command(seq, kFloodU, 0, "flood"));
+    loop.transport().Publish(channel, Command(sensor, seq, kFloodU, 0, "flood",
+                                              sensor.controller_session));
     ++flooded;
     std::this_thread::sleep_until(next + interval);
     loop.transport().Drain();

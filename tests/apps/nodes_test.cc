@@ -3,6 +3,7 @@
 // realtime watchdog and fault counts, and the controller end's cache, reset and setpoints.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -39,42 +40,57 @@ const ControllerConfig& Config() {
   return config;
 }
 
-command_t Command(std::int64_t seq, double u, double p_l = 0) {
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+// Sessions of a sim and two controllers for the gate's tests (any non-zero ids).
+constexpr std::int64_t kGateSim = 0x1111, kCtrlA = 0xaaaa, kCtrlB = 0xbbbb;
+
+command_t Command(std::int64_t seq, double u, double p_l = 0, std::int64_t sim_session = kGateSim,
+                  std::int64_t controller_session = kCtrlA) {
   command_t c{};
   c.seq = seq;
   c.utime = seq * 5000;
   c.u = u;
   c.p_l_desired = p_l;
   c.controller = "test";
+  c.controller_session = controller_session;
+  c.sim_session = sim_session;
   return c;
+}
+
+// A test controller's answer to a sensor message of a SimNode.
+command_t Answer(const sensor_t& sensor, double u) {
+  return Command(sensor.seq, u, 0, sensor.sim_session);
 }
 
 // ---------------------------------------------------------------------------------------------
 // CommandGate
 
 TEST(CommandGateTest, JudgesEachCommandAgainstTheSensorsSentAndTheCommandsTaken) {
-  CommandGate gate(10.0);
-  EXPECT_EQ(gate.Judge(Command(0, 1.0)), CommandVerdict::kForeign);  // nothing published yet
+  CommandGate gate(10.0, kGateSim, 50ms);
+  const Clock::time_point now = Clock::now();
+  EXPECT_EQ(gate.Judge(Command(0, 1.0), now), CommandVerdict::kForeign);  // nothing published yet
   gate.SensorPublished(0);
-  EXPECT_EQ(gate.Judge(Command(0, 1.0)), CommandVerdict::kOnTime);
-  EXPECT_EQ(gate.Judge(Command(0, 1.0)), CommandVerdict::kStale);  // the answer to a repeat
-  EXPECT_EQ(gate.Judge(Command(1, 1.0)), CommandVerdict::kForeign);  // sensor 1 not sent
-  EXPECT_EQ(gate.Judge(Command(-1, 1.0)), CommandVerdict::kForeign);
+  EXPECT_EQ(gate.Judge(Command(0, 1.0), now), CommandVerdict::kOnTime);
+  EXPECT_EQ(gate.Judge(Command(0, 1.0), now), CommandVerdict::kStale);  // the answer to a repeat
+  EXPECT_EQ(gate.Judge(Command(1, 1.0), now), CommandVerdict::kForeign);  // sensor 1 not sent
+  EXPECT_EQ(gate.Judge(Command(-1, 1.0), now), CommandVerdict::kForeign);
   gate.SensorPublished(1);
   gate.SensorPublished(2);
-  EXPECT_EQ(gate.Judge(Command(1, 2.0)), CommandVerdict::kLate);   // one period behind, first
-  EXPECT_EQ(gate.Judge(Command(0, 2.0)), CommandVerdict::kOutOfOrder);
-  EXPECT_EQ(gate.Judge(Command(2, 10.0)), CommandVerdict::kOnTime);  // |u| = u_max is in range
+  EXPECT_EQ(gate.Judge(Command(1, 2.0), now), CommandVerdict::kLate);   // one period behind, first
+  EXPECT_EQ(gate.Judge(Command(0, 2.0), now), CommandVerdict::kOutOfOrder);
+  EXPECT_EQ(gate.Judge(Command(2, 10.0), now), CommandVerdict::kOnTime);  // |u| = u_max is in range
   gate.SensorPublished(3);
   gate.SensorPublished(4);
   gate.SensorPublished(5);
-  EXPECT_EQ(gate.Judge(Command(3, 0.0)), CommandVerdict::kStale);  // two periods behind
-  EXPECT_EQ(gate.Judge(Command(5, kNaN)), CommandVerdict::kNonFinite);
-  EXPECT_EQ(gate.Judge(Command(5, 0.0, kInf)), CommandVerdict::kNonFinite);
-  EXPECT_EQ(gate.Judge(Command(5, -kInf)), CommandVerdict::kNonFinite);
-  EXPECT_EQ(gate.Judge(Command(5, 10.5)), CommandVerdict::kOutOfRange);
-  EXPECT_EQ(gate.Judge(Command(5, -1e9)), CommandVerdict::kOutOfRange);
-  EXPECT_EQ(gate.Judge(Command(5, -9.99)), CommandVerdict::kOnTime);  // refusals took nothing
+  EXPECT_EQ(gate.Judge(Command(3, 0.0), now), CommandVerdict::kStale);  // two periods behind
+  EXPECT_EQ(gate.Judge(Command(5, kNaN), now), CommandVerdict::kNonFinite);
+  EXPECT_EQ(gate.Judge(Command(5, 0.0, kInf), now), CommandVerdict::kNonFinite);
+  EXPECT_EQ(gate.Judge(Command(5, -kInf), now), CommandVerdict::kNonFinite);
+  EXPECT_EQ(gate.Judge(Command(5, 10.5), now), CommandVerdict::kOutOfRange);
+  EXPECT_EQ(gate.Judge(Command(5, -1e9), now), CommandVerdict::kOutOfRange);
+  EXPECT_EQ(gate.Judge(Command(5, -9.99), now), CommandVerdict::kOnTime);  // refusals took nothing
 
   const CommandCounts& c = gate.counts();
   EXPECT_EQ(c.received, 15);
@@ -86,12 +102,41 @@ TEST(CommandGateTest, JudgesEachCommandAgainstTheSensorsSentAndTheCommandsTaken)
   EXPECT_EQ(c.non_finite, 3);
   EXPECT_EQ(c.out_of_range, 2);
   EXPECT_EQ(c.received, c.on_time + c.late + c.stale + c.out_of_order + c.foreign + c.non_finite +
-                            c.out_of_range);
+                            c.out_of_range + c.for_other_sim + c.unpaired);
+}
+
+// Isolation: the first controller taken is the partner; another is refused and counted until
+// the partner has been silent past the takeover time; a command for another sim never counts.
+TEST(CommandGateTest, ObeysOnlyThePairedControllerUntilItFallsSilent) {
+  CommandGate gate(10.0, kGateSim, 50ms);
+  const Clock::time_point t0 = Clock::now();
+  gate.SensorPublished(0);
+  EXPECT_EQ(gate.partner(), 0);
+  EXPECT_EQ(gate.Judge(Command(0, 1.0, 0, kGateSim, kCtrlB), t0), CommandVerdict::kOnTime);
+  EXPECT_EQ(gate.partner(), kCtrlB) << "the first one taken pairs";
+  gate.SensorPublished(1);
+  EXPECT_EQ(gate.Judge(Command(1, 1.0, 0, kGateSim, kCtrlA), t0 + 1ms), CommandVerdict::kUnpaired);
+  EXPECT_EQ(gate.Judge(Command(1, 1.0, 0, 0x2222, kCtrlB), t0 + 1ms), CommandVerdict::kForOtherSim);
+  EXPECT_EQ(gate.Judge(Command(1, 1.0, 0, kGateSim, kCtrlB), t0 + 2ms), CommandVerdict::kOnTime);
+  gate.ReleaseSilentPartner(t0 + 2ms + 50ms);
+  EXPECT_EQ(gate.partner(), kCtrlB) << "silent for the takeover time, not longer";
+  gate.SensorPublished(2);
+  EXPECT_EQ(gate.Judge(Command(2, 1.0, 0, kGateSim, kCtrlA), t0 + 40ms), CommandVerdict::kUnpaired)
+      << "refused commands do not reset the partner's silence";
+  gate.ReleaseSilentPartner(t0 + 2ms + 51ms);
+  EXPECT_EQ(gate.partner(), 0);
+  EXPECT_EQ(gate.Judge(Command(2, 1.0, 0, kGateSim, kCtrlA), t0 + 60ms), CommandVerdict::kOnTime);
+  EXPECT_EQ(gate.partner(), kCtrlA) << "the next one took over";
+  EXPECT_EQ(gate.counts().unpaired, 2);
+  EXPECT_EQ(gate.counts().for_other_sim, 1);
+  gate.Reset();
+  EXPECT_EQ(gate.partner(), 0);
 }
 
 TEST(CommandGateTest, RefusesAMeaninglessRange) {
-  EXPECT_THROW(CommandGate{0.0}, InputError);
-  EXPECT_THROW(CommandGate{kNaN}, InputError);
+  EXPECT_THROW(CommandGate(0.0, kGateSim, 50ms), InputError);
+  EXPECT_THROW(CommandGate(kNaN, kGateSim, 50ms), InputError);
+  EXPECT_THROW(CommandGate(10.0, kGateSim, 0ms), InputError);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -261,7 +306,7 @@ TEST_F(LoopOverMemq, LockstepNeverAppliesARefusedCommand) {
   std::size_t answers = 0;
   Subscription<sensor_t> faulty(transport_, channels_.sensor, [&](const sensor_t& s) {
     const double u = bad[answers++ % bad.size()];
-    transport_.Publish(channels_.command, Command(s.seq, u));
+    transport_.Publish(channels_.command, Answer(s, u));
   });
   SimOptions options;
   options.duration_s = 1;
@@ -285,6 +330,104 @@ TEST_F(LoopOverMemq, LockstepNeverAppliesARefusedCommand) {
   EXPECT_EQ(last.commands_applied, 0);
   EXPECT_EQ(last.steps, 0);
   EXPECT_EQ(last.u_applied, 0.0);
+}
+
+// Isolation in lockstep: once the sim has paired with its controller, a second controller answering
+// every sensor message first, with a voltage the valve could take, is counted, named and never
+// applied; the run is the in-process one bit for bit. Its controller never sees a sensor message
+// naming another partner, and the sim's messages carry both sessions.
+TEST_F(LoopOverMemq, AForeignControllerIsCountedAndNamedAndNeverObeyed) {
+  ListenToStatus();
+  constexpr double kDuration = 0.5;
+  constexpr double kRogueU = 9.5;  // in range; pi on the paper scenario never comes near it
+  constexpr std::int64_t kRogue = 0x7e57;
+  std::int64_t rogue_sent = 0;
+  std::int64_t sensors_naming_the_partner = 0;
+  TraceListener listener(transport_, channels_);
+  const auto node = MakeControlNode("pi", "paper", Config());
+  std::unique_ptr<ControlResponder> responder;
+  // Subscribed before the responder: its answers go out first.
+  Subscription<sensor_t> rogue(transport_, channels_.sensor, [&](const sensor_t& s) {
+    if (responder && s.controller_session == responder->session()) ++sensors_naming_the_partner;
+    if (s.seq < 5) return;  // the pair is made on sensor 0
+    command_t c = Command(s.seq, kRogueU, 0, s.sim_session, kRogue);
+    c.controller = "rogue";
+    transport_.Publish(channels_.command, c);
+    ++rogue_sent;
+  });
+  responder = std::make_unique<ControlResponder>(transport_, channels_, *node, "pi");
+  SimOptions options;
+  options.period_s = Config().period;
+  options.duration_s = kDuration;
+  SimNode sim(*plant_, transport_, channels_, "lockstep", options);
+  LockstepOptions lockstep;
+  lockstep.timeout = std::chrono::milliseconds(5);
+  EXPECT_EQ(RunLockstep(sim, lockstep), 100);
+  transport_.Drain();
+
+  const std::vector<RunTrace> traces = listener.Traces();
+  ASSERT_EQ(traces.size(), 1u);
+  ExpectSameTrace(traces[0], InProcess("pi", kDuration, false));
+  const sim_status_t& last = status_log_.back();
+  EXPECT_EQ(last.sim_session, sim.session());
+  EXPECT_EQ(last.controller_session, responder->session());
+  EXPECT_EQ(last.commands_unpaired, rogue_sent);
+  EXPECT_EQ(last.commands_applied, 100);
+  EXPECT_EQ(last.unpaired_controller.rfind("rogue (pid 0, session 0000000000007e57)", 0), 0u)
+      << last.unpaired_controller;
+  for (const sim_status_t& s : status_log_) EXPECT_NE(s.u_applied, kRogueU);
+  EXPECT_GE(sensors_naming_the_partner, 99) << "every sensor message after the first";
+  EXPECT_EQ(responder->served_sim(), sim.session());
+  EXPECT_EQ(responder->stats().answered, 100);
+}
+
+// The controller end: a sim that obeys another controller is never answered. A newcomer is
+// refused (InputError); a partner the sim let go is told so (RuntimeFault). Another sim's
+// sensor messages are counted, not answered, and its final status does not end the run.
+TEST_F(LoopOverMemq, AControllerNeverAnswersASimPairedWithAnother) {
+  std::int64_t commands = 0;
+  const Subscription<command_t> command_count(transport_, channels_.command,
+                                              [&](const command_t&) { ++commands; });
+  const auto node = MakeControlNode("pi", "paper", Config());
+  ControlResponder responder(transport_, channels_, *node, "pi");
+  const auto send = [&](std::int64_t seq, std::int64_t sim, std::int64_t partner) {
+    SensorSample sample;
+    sample.t = seq * 0.005;
+    sensor_t s = ToSensorMessage(sample, seq);
+    s.sim_session = sim;
+    s.controller_session = partner;
+    transport_.Publish(channels_.sensor, s);
+    transport_.Drain();
+  };
+  try {
+    send(0, kGateSim, kCtrlB);
+    FAIL() << "a sim paired with another controller";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("TEST_SENSOR: the sim there (pid 0, session "
+                                          "0000000000001111) obeys another controller (pid 0, "
+                                          "session 000000000000bbbb): refusing to be a second "
+                                          "controller",
+                                          0),
+              0u)
+        << e.what();
+  }
+  EXPECT_EQ(commands, 0);
+
+  send(0, kGateSim, 0);  // unpaired: answered
+  send(1, kGateSim, responder.session());
+  EXPECT_EQ(commands, 2);
+  EXPECT_EQ(responder.served_sim(), kGateSim);
+  send(2, 0x2222, 0);  // another sim, while the served one is alive
+  EXPECT_EQ(commands, 2);
+  EXPECT_EQ(responder.stats().sensors_other_sim, 1);
+  sim_status_t other_final{};
+  other_final.sim_session = 0x2222;
+  other_final.finished = true;
+  transport_.Publish(channels_.sim_status, other_final);
+  transport_.Drain();
+  EXPECT_FALSE(responder.finished()) << "another sim's final status";
+  EXPECT_THROW(send(2, kGateSim, kCtrlB), RuntimeFault) << "the sim let it go and took another";
+  EXPECT_EQ(commands, 2);
 }
 
 TEST_F(LoopOverMemq, LockstepStopsCleanlyWhenAsked) {
@@ -322,7 +465,6 @@ TEST_F(LoopOverMemq, RealtimeWatchdogCentresTheValveWhileCommandsStopAndLetsGo) 
   constexpr int kSilentFrom = 80, kSilentTo = 160, kPeriods = 240;
   const double u_max = plant_->parameters().u_max;
   std::vector<std::int64_t> answered;
-  using Clock = std::chrono::steady_clock;
   Clock::time_point last_answer_before_silence;
   Clock::time_point trip_seen;
   const Subscription<sim_status_t> trip_watch(transport_, channels_.sim_status,
@@ -330,17 +472,17 @@ TEST_F(LoopOverMemq, RealtimeWatchdogCentresTheValveWhileCommandsStopAndLetsGo) 
     if (s.watchdog_trips == 1 && trip_seen == Clock::time_point()) trip_seen = Clock::now();
   });
   Subscription<sensor_t> controller(transport_, channels_.sensor, [&](const sensor_t& s) {
-    if (s.seq >= 40 && s.seq < 50) transport_.Publish(channels_.command, Command(s.seq, kNaN));
+    if (s.seq >= 40 && s.seq < 50) transport_.Publish(channels_.command, Answer(s, kNaN));
     if (s.seq >= 50 && s.seq < 54) {  // only garbage: these periods go without an answer
-      transport_.Publish(channels_.command, Command(s.seq, 2 * u_max));
+      transport_.Publish(channels_.command, Answer(s, 2 * u_max));
       return;
     }
     if (s.seq >= kSilentFrom && s.seq < kSilentTo) {
       // Silent but for refused commands: they must not keep the watchdog away.
-      if (s.seq % 4 == 0) transport_.Publish(channels_.command, Command(s.seq, kInf));
+      if (s.seq % 4 == 0) transport_.Publish(channels_.command, Answer(s, kInf));
       return;
     }
-    transport_.Publish(channels_.command, Command(s.seq, 0.5 + 1e-3 * s.seq));
+    transport_.Publish(channels_.command, Answer(s, 0.5 + 1e-3 * s.seq));
     answered.push_back(s.seq);
     if (s.seq == kSilentFrom - 1) last_answer_before_silence = Clock::now();
   });

@@ -33,7 +33,8 @@ TEST(MessageFieldsTest, EveryFieldOfASensorMessageInOrder) {
   ASSERT_TRUE(fields);
   std::vector<std::string> names;
   for (const MessageField& f : *fields) names.push_back(f.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"utime", "seq", "t", "y", "v", "p_a", "p_b"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"utime", "seq", "t", "y", "v", "p_a", "p_b",
+                                             "sim_session", "controller_session"}));
   const auto values = AsMap(*fields);
   EXPECT_EQ(values.at("utime"), "1250000");
   EXPECT_EQ(values.at("seq"), "250");
@@ -107,7 +108,7 @@ TEST(SpyTableTest, OneRowPerChannelAndTheFieldsOfTheSelectedOne) {
   EXPECT_NE(table.find("> NHMS_SENSOR    nhms.sensor_t"), std::string::npos) << table;
   EXPECT_NE(table.find("200.0"), std::string::npos) << table;
   EXPECT_NE(table.find("0.123"), std::string::npos) << table;
-  EXPECT_NE(table.find("  seq    399"), std::string::npos) << table;
+  EXPECT_NE(table.find("  seq                 399"), std::string::npos) << table;
   EXPECT_NE(table.find("jitter: standard deviation"), std::string::npos) << table;
 
   view.selected = "SOMETHING_ELSE";

@@ -99,8 +99,8 @@ TEST_F(SpyTest, TheSnapshotListsEveryChannelWithItsRateTypeAndBadMessages) {
   EXPECT_EQ(rows.at("NHMS_SENSOR").undecodable, 0) << out;
   // The fields of the channel asked for, the newest command.
   EXPECT_NE(out.find("NHMS_COMMAND (nhms.command_t), latest message:"), std::string::npos) << out;
-  EXPECT_NE(out.find("  controller   \"casc-lugre\""), std::string::npos) << out;
-  EXPECT_NE(out.find("  u            1.5"), std::string::npos) << out;
+  EXPECT_NE(out.find("  controller          \"casc-lugre\""), std::string::npos) << out;
+  EXPECT_NE(out.find("  u                   1.5"), std::string::npos) << out;
 }
 
 TEST_F(SpyTest, APrefixKeepsToOneExperimentsChannels) {
