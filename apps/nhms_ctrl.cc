@@ -45,8 +45,9 @@ int Run(const CtrlOptions& options) {
   const nhms::ControllerConfig config = nhms::LoadControllerConfig(
       options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
   const auto node = nhms::MakeControlNode(options.controller, options.scenario, config);
-  nhms::LcmTransport transport(options.lcm_url);
+  // Priority before LCM starts: its receive thread inherits it (realtime_priority.h).
   if (options.realtime_priority > 0) nhms::EnterRealtimePriority(options.realtime_priority);
+  nhms::LcmTransport transport(options.lcm_url);
   nhms::ControlResponderOptions responder_options;
   responder_options.duration_s = options.duration_s;
   responder_options.follow_setpoints = options.scenario == "setpoint";

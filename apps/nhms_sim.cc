@@ -76,9 +76,10 @@ int RunLcm(const SimOptions& options) {
   nhms::InstallStopSignals();
   nhms::StopWithParent();
   const auto plant = nhms::Plant::FromFile(options.model);
+  // Priority before LCM starts: its receive thread inherits it (realtime_priority.h).
+  if (options.realtime_priority > 0) nhms::EnterRealtimePriority(options.realtime_priority);
   nhms::LcmTransport transport(options.lcm_url);
   const nhms::ChannelNames channels(options.channel_prefix);
-  if (options.realtime_priority > 0) nhms::EnterRealtimePriority(options.realtime_priority);
   nhms::SimOptions sim;
   sim.period_s = 1 / options.rate_hz;
   sim.duration_s = options.duration_s;

@@ -1,11 +1,14 @@
 #include "nodes/realtime_priority.h"
 
 #include <sched.h>
+#include <sys/types.h>
 #include <sys/mman.h>
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/errors.h"
 
@@ -27,10 +30,17 @@ void EnterRealtimePriority(int priority) {
   }
   sched_param param{};
   param.sched_priority = priority;
-  if (sched_setscheduler(0, SCHED_FIFO, &param) != 0) {
-    throw InputError(flag + ": SCHED_FIFO refused: " + std::strerror(errno) +
-                     " (needs CAP_SYS_NICE or an RLIMIT_RTPRIO of at least " +
-                     std::to_string(priority) + ")");
+  // This thread first (0), so that any thread it creates meanwhile inherits the policy.
+  std::vector<pid_t> threads = {0};
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    threads.push_back(static_cast<pid_t>(std::stol(task.path().filename().string())));
+  }
+  for (const pid_t tid : threads) {
+    if (sched_setscheduler(tid, SCHED_FIFO, &param) != 0) {
+      throw InputError(flag + ": SCHED_FIFO refused: " + std::strerror(errno) +
+                       " (needs CAP_SYS_NICE or an RLIMIT_RTPRIO of at least " +
+                       std::to_string(priority) + ")");
+    }
   }
 }
 
