@@ -8,7 +8,7 @@ target_compile_definitions(nhms-bench-plant PRIVATE NHMS_SOURCE_DIR="${CMAKE_SOU
 # A timing program (not Google Benchmark: it times processes): lockstep over LCM beside the
 # in-process loop, and realtime period jitter and command latency. Runs nhms-sim/nhms-ctrl beside it.
 add_executable(nhms-bench-lcm lcm_bench.cc)
-target_link_libraries(nhms-bench-lcm PRIVATE nhms_experiment CLI11::CLI11)
+target_link_libraries(nhms-bench-lcm PRIVATE nhms_experiment nhms_nodes CLI11::CLI11)
 add_dependencies(nhms-bench-lcm nhms-sim nhms-ctrl)
 
 # One control update of each controller, one Bessel step (inputs recorded from the paper run).

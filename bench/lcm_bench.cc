@@ -7,6 +7,8 @@
 //      process on the same URL receives them (LCM's receive timestamps), and the share of periods
 //      the sim simulated without their command and its watchdog trips (its own status counts).
 //      --realtime-only skips part 1; --realtime-priority N runs both programs under SCHED_FIFO
+//      at N and this monitor at N - 1, below them but above the load, so that under two busy
+//      loops its own receive thread does not fall behind and drop messages from its socket
 //      (scripts/realtime-bench runs it with and without priority and load).
 // Runs nhms-sim and nhms-ctrl from its own directory (build/bin).
 
@@ -29,6 +31,7 @@
 #include "experiment/child_process.h"
 #include "experiment/closed_loop.h"
 #include "experiment/lcm_experiment.h"
+#include "nodes/realtime_priority.h"
 #include "nodes/stop_signal.h"
 #include "plant/plant.h"
 #include "transport/channel_names.h"
@@ -112,6 +115,7 @@ void LockstepBesideInProcess(const Options& options) {
 void RealtimeJitterAndLatency(const Options& options) {
   const std::string sim_program = nhms::ProgramBesideThisOne("nhms-sim");
   const std::string ctrl_program = nhms::ProgramBesideThisOne("nhms-ctrl");
+  if (options.realtime_priority > 1) nhms::EnterRealtimePriority(options.realtime_priority - 1);
   nhms::LcmTransport transport(options.lcm_url);
   const nhms::ChannelNames channels;
   std::map<std::int64_t, std::int64_t> sensor_utime;  // seq -> receive time, us
