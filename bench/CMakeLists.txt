@@ -11,6 +11,11 @@ add_executable(nhms-bench-lcm lcm_bench.cc)
 target_link_libraries(nhms-bench-lcm PRIVATE nhms_experiment nhms_nodes CLI11::CLI11)
 add_dependencies(nhms-bench-lcm nhms-sim nhms-ctrl)
 
+# Wake-up lateness of a bare SCHED_FIFO sleeper and the hypervisor's steal time: what the machine
+# gives the rig (scripts/realtime-bench runs it beside each case).
+add_executable(nhms-bench-wakeup wakeup_bench.cc)
+target_link_libraries(nhms-bench-wakeup PRIVATE nhms_nodes CLI11::CLI11)
+
 # One control update of each controller, one Bessel step (inputs recorded from the paper run).
 add_executable(nhms-bench-control control_bench.cc)
 target_link_libraries(nhms-bench-control PRIVATE nhms_experiment benchmark::benchmark)
