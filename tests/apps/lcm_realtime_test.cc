@@ -3,10 +3,12 @@
 // over, and commands that must never reach the valve (not finite, out of range, undecodable, a
 // flood of stale ones at 20 times the rate) counted while the loop keeps its 200 Hz.
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <signal.h>
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
@@ -191,6 +193,51 @@ TEST_F(RealtimeLoopTest, HoldsTwoHundredHertzAndTheWatchdogCentresTheValveWhenTh
 }
 
 // A command for `sensor`'s sim from the controller session `from_session`.
+// The threads of a process, by /proc.
+std::vector<pid_t> Threads(pid_t pid) {
+  std::vector<pid_t> tids;
+  std::error_code error;
+  for (const auto& task :
+       std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task", error)) {
+    tids.push_back(static_cast<pid_t>(std::stol(task.path().filename().string())));
+  }
+  return tids;
+}
+
+// --realtime-priority reaches every thread, LCM's udpm receive thread too: left at ordinary
+// priority it waits behind ordinary load and the period goes without its command (README, Speed).
+TEST_F(RealtimeLoopTest, RealtimePriorityReachesEveryThreadOfSimAndCtrl) {
+  const std::string url = UdpmUrl(7784);
+  constexpr int kPriority = 10;
+  LoopObserver loop(url);
+  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--lcm-url", url,
+                                              "--realtime-priority", std::to_string(kPriority)});
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--controller", "pi", "--lcm-url", url,
+                                                "--realtime-priority", std::to_string(kPriority)});
+  const bool paired =
+      loop.Until([&] { return sim.Exited() || (loop.has_status() && !loop.status().watchdog_active); },
+                 10s);
+  if (sim.Exited()) {
+    const ProgramResult r = sim.Wait(1s);
+    if (r.err.find("SCHED_FIFO refused") != std::string::npos) GTEST_SKIP() << r.err;
+    FAIL() << r.err;
+  }
+  ASSERT_TRUE(paired) << "the loop never closed";
+  for (BackgroundProgram* program : {&sim, &ctrl}) {
+    const std::vector<pid_t> threads = Threads(program->pid());
+    EXPECT_GE(threads.size(), 2u) << "main and LCM's receive thread at least";
+    for (const pid_t tid : threads) {
+      sched_param param{};
+      EXPECT_EQ(sched_getscheduler(tid), SCHED_FIFO) << "thread " << tid << " of " << program->pid();
+      ASSERT_EQ(sched_getparam(tid, &param), 0);
+      EXPECT_EQ(param.sched_priority, kPriority) << "thread " << tid;
+    }
+  }
+  sim.Signal(SIGTERM);
+  EXPECT_TRUE(sim.Wait(5s).status.ok());
+  EXPECT_TRUE(ctrl.Wait(5s).status.ok());
+}
+
 command_t Command(const sensor_t& sensor, std::int64_t seq, double u, double p_l,
                   const std::string& from, std::int64_t from_session) {
   command_t c{};
