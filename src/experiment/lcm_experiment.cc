@@ -11,6 +11,7 @@
 #include "experiment/child_process.h"
 #include "experiment/trace_assembler.h"
 #include "transport/lcm_transport.h"
+#include "transport/session_id.h"
 #include "transport/subscription.h"
 
 namespace nhms {
@@ -22,6 +23,9 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(20);
 // channel (another experiment on it) is given up on after the longest.
 constexpr auto kQuietAfterEnd = std::chrono::milliseconds(50);
 constexpr auto kLongestDrain = std::chrono::seconds(1);
+// Before the children start: the time to hear a live sim on the run's channels (as nhms-sim
+// listens before its first sensor message).
+constexpr auto kListenForALiveSim = std::chrono::milliseconds(100);
 
 std::string Number(double value) {
   char text[32];
@@ -52,6 +56,21 @@ std::vector<std::string> SimArguments(const LcmExperimentOptions& options) {
   return args;
 }
 
+// InputError naming the channel and the sim if a sim publishes on `channels` already: a run
+// never joins a live pair (INTERFACES.md, Isolation), and starts no child to be refused.
+void RequireChannelsOfItsOwn(LcmTransport& transport, const ChannelNames& channels) {
+  Subscription<sensor_t> live(transport, channels.sensor);
+  transport.HandleUntil([&] { return live.has_message(); }, kListenForALiveSim);
+  if (!live.has_message()) return;
+  const sensor_t& other = live.latest();
+  throw InputError(channels.sensor + ": a sim publishes there already (" +
+                   DescribeSession(other.sim_session) +
+                   (other.controller_session != 0
+                        ? ", paired with the controller " + DescribeSession(other.controller_session)
+                        : std::string()) +
+                   "): give this run channels of its own (--channel-prefix)");
+}
+
 }  // namespace
 
 LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOptions& options) {
@@ -66,6 +85,7 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
   // Listening before either child starts, so no message of the run is missed.
   LcmTransport transport(options.lcm_url);
   const ChannelNames channels(options.channel_prefix);
+  RequireChannelsOfItsOwn(transport, channels);
   TraceAssembler assembler("lcm");
   LcmRun run;
   Subscription<sensor_t> sensors(transport, channels.sensor, [&](const sensor_t& m) {

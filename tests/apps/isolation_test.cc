@@ -1,7 +1,8 @@
 // Isolation (INTERFACES.md) with the real programs over udpm: a rig holding a setpoint on the
 // default channels is left alone by nhms-run beside it, two nhms-run at once on one URL both give
-// the in-process figures, and on a live pair's channels a second controller or sim is refused
-// (exit 2, naming the other party) while foreign commands are counted, named and never applied.
+// the in-process figures, and on a live pair's channels a second controller, sim or nhms-run is
+// refused (exit 2, naming the other party) while foreign commands are counted, named and never
+// applied.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -145,7 +146,7 @@ TEST_F(IsolationTest, TwoRunsAtOnceOnOneUrlBothGiveTheInProcessFigures) {
   test::ExpectSameFigures(nlohmann::json::parse(b.out), inproc, 1);
 }
 
-TEST_F(IsolationTest, ASecondControllerOrSimIsRefusedAndForeignCommandsAreNeverApplied) {
+TEST_F(IsolationTest, ASecondControllerSimOrRunIsRefusedAndForeignCommandsAreNeverApplied) {
   const std::string url = UdpmUrl(7783);
   RigMonitor rig(url);
   // A watchdog far above the default 50 ms: on a busy machine a stall of the controller must not
@@ -174,6 +175,18 @@ TEST_F(IsolationTest, ASecondControllerOrSimIsRefusedAndForeignCommandsAreNeverA
                                      sim_party, 0),
             0u)
       << second_sim.err;
+
+  const ProgramResult run_on_its_channels =
+      RunToEnd(BinPath("nhms-run"), {"--transport", "lcm", "--controller", "pi", "--duration",
+                                     "1", "--json", "--lcm-url", url, "--channel-prefix",
+                                     kDefaultChannelPrefix}, {}, 10s);
+  EXPECT_EQ(run_on_its_channels.exit_code(), 2) << Describe(run_on_its_channels);
+  EXPECT_EQ(CountLines(run_on_its_channels.err), 1) << run_on_its_channels.err;
+  EXPECT_EQ(run_on_its_channels.err.rfind(
+                "nhms-run: NHMS_SENSOR: a sim publishes there already (" + sim_party, 0),
+            0u)
+      << run_on_its_channels.err;
+  EXPECT_TRUE(run_on_its_channels.out.empty()) << run_on_its_channels.out;
 
   // A rogue controller answering every sensor message, on time and in range, for 1 s.
   constexpr double kRogueU = 9.5;  // pi on the paper scenario never comes near it
