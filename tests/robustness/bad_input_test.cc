@@ -37,6 +37,11 @@
 //     length that cannot be one)       live_traffic_test.cc (the real nhms-sim and nhms-ctrl)
 //   commands at 20x the rate           tests/apps/lcm_realtime_test.cc
 //                                        RealtimeLoopTest.BadCommandsAndAFloodNeverReachTheValve
+//   a second controller, sim or        tests/apps/isolation_test.cc
+//     nhms-run on a live pair's          IsolationTest.ASecondControllerSimOrRunIsRefused...
+//     channels; a foreign controller's   (the real programs over udpm); lockstep:
+//     commands                           tests/apps/nodes_test.cc
+//                                        LoopOverMemq.AForeignControllerIsCountedAndNamed...
 
 #include <gtest/gtest.h>
 
