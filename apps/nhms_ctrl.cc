@@ -23,6 +23,7 @@
 #include "transport/channel_names.h"
 #include "transport/lcm_transport.h"
 #include "transport/lcm_url.h"
+#include "transport/session_id.h"
 
 namespace {
 
@@ -51,8 +52,9 @@ int Run(const CtrlOptions& options) {
   nhms::ControlResponderOptions responder_options;
   responder_options.duration_s = options.duration_s;
   responder_options.follow_setpoints = options.scenario == "setpoint";
-  nhms::ControlResponder responder(transport, nhms::ChannelNames(options.channel_prefix), *node,
-                                   options.controller, responder_options);
+  const nhms::ChannelNames channels(options.channel_prefix);
+  nhms::ControlResponder responder(transport, channels, *node, options.controller,
+                                   responder_options);
   while (!nhms::StopRequested() && !responder.finished()) transport.HandleFor(kWait);
 
   const nhms::ControlResponderStats& stats = responder.stats();
@@ -63,6 +65,12 @@ int Run(const CtrlOptions& options) {
                  "nhms-ctrl: refused %lld setpoint(s) and %lld sensor message(s) that were not "
                  "finite or did not decode\n",
                  refused_setpoints, refused_sensors);
+  }
+  if (stats.sensors_other_sim > 0) {
+    std::fprintf(stderr,
+                 "nhms-ctrl: ignored %lld sensor message(s) of another sim on %s (served: %s)\n",
+                 static_cast<long long>(stats.sensors_other_sim), channels.sensor.c_str(),
+                 nhms::DescribeSession(responder.served_sim()).c_str());
   }
   return nhms::kExitOk;
 }
