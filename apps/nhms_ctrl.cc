@@ -25,6 +25,7 @@
 #include "transport/channel_names.h"
 #include "transport/lcm_transport.h"
 #include "transport/lcm_url.h"
+#include "transport/session_id.h"
 
 namespace {
 
@@ -47,13 +48,15 @@ int Run(const CtrlOptions& options) {
   const nhms::ControllerConfig config = nhms::LoadControllerConfig(
       options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
   const auto node = nhms::MakeControlNode(options.controller, options.scenario, config);
-  nhms::LcmTransport transport(options.lcm_url);
+  // Priority before LCM starts: its receive thread inherits it (realtime_priority.h).
   if (options.realtime_priority > 0) nhms::EnterRealtimePriority(options.realtime_priority);
+  nhms::LcmTransport transport(options.lcm_url);
   nhms::ControlResponderOptions responder_options;
   responder_options.duration_s = options.duration_s;
   responder_options.follow_setpoints = options.scenario == "setpoint";
-  nhms::ControlResponder responder(transport, nhms::ChannelNames(options.channel_prefix), *node,
-                                   options.controller, responder_options);
+  const nhms::ChannelNames channels(options.channel_prefix);
+  nhms::ControlResponder responder(transport, channels, *node, options.controller,
+                                   responder_options);
   while (!nhms::StopRequested() && !responder.finished()) transport.HandleFor(kWait);
 
   const nhms::ControlResponderStats& stats = responder.stats();
@@ -64,6 +67,12 @@ int Run(const CtrlOptions& options) {
                  "nhms-ctrl: refused %lld setpoint(s) and %lld sensor message(s) that were not "
                  "finite or did not decode\n",
                  refused_setpoints, refused_sensors);
+  }
+  if (stats.sensors_other_sim > 0) {
+    std::fprintf(stderr,
+                 "nhms-ctrl: ignored %lld sensor message(s) of another sim on %s (served: %s)\n",
+                 static_cast<long long>(stats.sensors_other_sim), channels.sensor.c_str(),
+                 nhms::DescribeSession(responder.served_sim()).c_str());
   }
   return nhms::kExitOk;
 }

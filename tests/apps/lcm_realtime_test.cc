@@ -3,10 +3,12 @@
 // over, and commands that must never reach the valve (not finite, out of range, undecodable, a
 // flood of stale ones at 20 times the rate) counted while the loop keeps its 200 Hz.
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <signal.h>
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
@@ -190,13 +192,62 @@ TEST_F(RealtimeLoopTest, HoldsTwoHundredHertzAndTheWatchdogCentresTheValveWhenTh
   EXPECT_TRUE(ctrl->Wait(5s).status.ok());
 }
 
-command_t Command(std::int64_t seq, double u, double p_l, const std::string& from) {
+// A command for `sensor`'s sim from the controller session `from_session`.
+// The threads of a process, by /proc.
+std::vector<pid_t> Threads(pid_t pid) {
+  std::vector<pid_t> tids;
+  std::error_code error;
+  for (const auto& task :
+       std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task", error)) {
+    tids.push_back(static_cast<pid_t>(std::stol(task.path().filename().string())));
+  }
+  return tids;
+}
+
+// --realtime-priority reaches every thread, LCM's udpm receive thread too: left at ordinary
+// priority it waits behind ordinary load and the period goes without its command (README, Speed).
+TEST_F(RealtimeLoopTest, RealtimePriorityReachesEveryThreadOfSimAndCtrl) {
+  const std::string url = UdpmUrl(7784);
+  constexpr int kPriority = 10;
+  LoopObserver loop(url);
+  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--lcm-url", url,
+                                              "--realtime-priority", std::to_string(kPriority)});
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--controller", "pi", "--lcm-url", url,
+                                                "--realtime-priority", std::to_string(kPriority)});
+  const bool paired =
+      loop.Until([&] { return sim.Exited() || (loop.has_status() && !loop.status().watchdog_active); },
+                 10s);
+  if (sim.Exited()) {
+    const ProgramResult r = sim.Wait(1s);
+    if (r.err.find("SCHED_FIFO refused") != std::string::npos) GTEST_SKIP() << r.err;
+    FAIL() << r.err;
+  }
+  ASSERT_TRUE(paired) << "the loop never closed";
+  for (BackgroundProgram* program : {&sim, &ctrl}) {
+    const std::vector<pid_t> threads = Threads(program->pid());
+    EXPECT_GE(threads.size(), 2u) << "main and LCM's receive thread at least";
+    for (const pid_t tid : threads) {
+      sched_param param{};
+      EXPECT_EQ(sched_getscheduler(tid), SCHED_FIFO) << "thread " << tid << " of " << program->pid();
+      ASSERT_EQ(sched_getparam(tid, &param), 0);
+      EXPECT_EQ(param.sched_priority, kPriority) << "thread " << tid;
+    }
+  }
+  sim.Signal(SIGTERM);
+  EXPECT_TRUE(sim.Wait(5s).status.ok());
+  EXPECT_TRUE(ctrl.Wait(5s).status.ok());
+}
+
+command_t Command(const sensor_t& sensor, std::int64_t seq, double u, double p_l,
+                  const std::string& from, std::int64_t from_session) {
   command_t c{};
   c.seq = seq;
   c.utime = seq * 5000;
   c.u = u;
   c.p_l_desired = p_l;
   c.controller = from;
+  c.controller_session = from_session;
+  c.sim_session = sensor.sim_session;
   return c;
 }
 
@@ -209,12 +260,16 @@ TEST_F(RealtimeLoopTest, BadCommandsAndAFloodNeverReachTheValve) {
   // No controller yet: commands for the newest sensor message, each one unfit for the valve.
   const std::string& channel = loop.channels().command;
   const auto newest = [&] { return loop.sensors().latest().seq; };
+  constexpr std::int64_t kFaulty = 0xfa;  // the test's controller session
+  const auto faulty = [&](double u, double p_l) {
+    return Command(loop.sensors().latest(), newest(), u, p_l, "faulty", kFaulty);
+  };
   for (const auto& [u, p_l] : std::vector<std::pair<double, double>>{
            {kNaN, 0}, {kInf, 0}, {-kInf, 0}, {1.0, kNaN}, {1.0, -kInf}}) {
-    loop.transport().Publish(channel, Command(newest(), u, p_l, "faulty"));
+    loop.transport().Publish(channel, faulty(u, p_l));
   }
-  for (double u : {10.5, -11.0, 1e6}) loop.transport().Publish(channel, Command(newest(), u, 0, "faulty"));
-  const command_t valid = Command(0, 1.0, 0, "faulty");
+  for (double u : {10.5, -11.0, 1e6}) loop.transport().Publish(channel, faulty(u, 0));
+  const command_t valid = Command(loop.sensors().latest(), 0, 1.0, 0, "faulty", kFaulty);
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(valid.getEncodedSize()));
   valid.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
   loop.transport().PublishBytes(channel, bytes.data(), static_cast<int>(bytes.size()) - 3);  // cut
@@ -246,9 +301,12 @@ TEST_F(RealtimeLoopTest, BadCommandsAndAFloodNeverReachTheValve) {
   const auto interval = std::chrono::microseconds(static_cast<int>(1e6 / (20 * kRateHz)));
   const auto flood_end = Clock::now() + 3s;
   for (auto next = Clock::now(); next < flood_end; next += interval) {
-    // Two and three periods old: never valid, whatever the sim has published meanwhile.
+    // Two and three periods old: never valid, whatever the sim has published meanwhile. In the
+    // name of the sim's partner, so that only their age refuses them.
+    const sensor_t& sensor = loop.sensors().latest();
     const std::int64_t seq = newest() - 2 - (flooded % 2);
-    loop.transport().Publish(channel, Command(seq, kFloodU, 0, "flood"));
+    loop.transport().Publish(channel, Command(sensor, seq, kFloodU, 0, "flood",
+                                              sensor.controller_session));
     ++flooded;
     std::this_thread::sleep_until(next + interval);
     loop.transport().Drain();
