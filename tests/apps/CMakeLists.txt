@@ -13,7 +13,7 @@ add_dependencies(lcm_programs_test ${NHMS_PROGRAMS})
 nhms_add_test(lcm_realtime_test SOURCES lcm_realtime_test.cc
   LIBS nhms_experiment nhms_test_support)
 add_dependencies(lcm_realtime_test ${NHMS_PROGRAMS})
-# Isolation of experiments on one URL (INTERFACES.md): ports 7781-7789.
+# Isolation of experiments on one URL (INTERFACES.md): ports 7781-7783 (lcm_realtime_test has 7784).
 nhms_add_test(isolation_test SOURCES isolation_test.cc run_figures.cc
   LIBS nhms_experiment nhms_test_support)
 add_dependencies(isolation_test ${NHMS_PROGRAMS})
