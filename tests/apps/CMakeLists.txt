@@ -15,7 +15,7 @@ nhms_add_test(lcm_realtime_test SOURCES lcm_realtime_test.cc
 add_dependencies(lcm_realtime_test ${NHMS_PROGRAMS})
 nhms_add_test(scenario_file_test SOURCES scenario_file_test.cc LIBS nhms_experiment nhms_test_support)
 add_dependencies(scenario_file_test ${NHMS_PROGRAMS})
-# Isolation of experiments on one URL (docs/interfaces.md): ports 7781-7789.
+# Isolation of experiments on one URL (docs/interfaces.md): ports 7781-7783 (lcm_realtime_test has 7784).
 nhms_add_test(isolation_test SOURCES isolation_test.cc run_figures.cc
   LIBS nhms_experiment nhms_test_support)
 add_dependencies(isolation_test ${NHMS_PROGRAMS})
