@@ -1,5 +1,5 @@
 # The architecture: core (errors, signals) <- plant, control, transport <- experiment <- apps.
-add_library(nhms_core STATIC core/program.cc core/project_files.cc)
+add_library(nhms_core STATIC core/message_text.cc core/program.cc core/project_files.cc)
 target_include_directories(nhms_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nhms_core PRIVATE CLI11::CLI11)
 target_compile_definitions(nhms_core PRIVATE NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

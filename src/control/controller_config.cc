@@ -4,7 +4,6 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -13,29 +12,13 @@
 
 #include "control/controller_factory.h"
 #include "core/errors.h"
+#include "core/message_text.h"
 #include "core/project_files.h"
 
 namespace nhms {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// The text of a message, kept on one line: yaml-cpp's messages and the keys they name quote the
-// file's own characters, control characters (a newline) included; those are written as \xNN.
-std::string Printable(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte >= 0x20 && byte != 0x7f) {
-      out += c;
-    } else {
-      char escaped[5];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
-      out += escaped;
-    }
-  }
-  return out;
-}
 
 std::string LineOf(const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();

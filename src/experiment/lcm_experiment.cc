@@ -1,13 +1,13 @@
 #include "experiment/lcm_experiment.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <vector>
 
 #include "core/errors.h"
+#include "core/message_text.h"
 #include "experiment/child_process.h"
 #include "experiment/trace_assembler.h"
 #include "transport/lcm_transport.h"
@@ -27,12 +27,6 @@ constexpr auto kLongestDrain = std::chrono::seconds(1);
 // listens before its first sensor message).
 constexpr auto kListenForALiveSim = std::chrono::milliseconds(100);
 
-std::string Number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
-
 std::string Program(const LcmExperimentOptions& options, const std::string& name) {
   if (options.program_dir.empty()) return ProgramBesideThisOne(name);
   return (std::filesystem::path(options.program_dir) / name).string();
@@ -48,8 +42,9 @@ std::vector<std::string> CtrlArguments(const std::string& controller,
 }
 
 std::vector<std::string> SimArguments(const LcmExperimentOptions& options) {
-  std::vector<std::string> args{"--mode", "lockstep", "--duration", Number(options.duration_s),
-                                "--rate", Number(1 / options.period_s), "--lcm-url",
+  std::vector<std::string> args{"--mode", "lockstep",
+                                "--duration", FormatNumber(options.duration_s, 17),
+                                "--rate", FormatNumber(1 / options.period_s, 17), "--lcm-url",
                                 options.lcm_url, "--channel-prefix", options.channel_prefix};
   if (!options.model_path.empty()) args.insert(args.end(), {"--model", options.model_path});
   if (options.ideal_inner_loop) args.push_back("--ideal-inner-loop");
@@ -76,7 +71,7 @@ void RequireChannelsOfItsOwn(LcmTransport& transport, const ChannelNames& channe
 LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOptions& options) {
   const std::int64_t periods = std::llround(options.duration_s / options.period_s);
   if (periods < 1) {
-    throw InputError("--duration " + Number(options.duration_s) +
+    throw InputError("--duration " + FormatNumber(options.duration_s, 17) +
                      " s is shorter than one control period");
   }
   const std::string ctrl_program = Program(options, "nhms-ctrl");

@@ -3,19 +3,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
 #include "core/errors.h"
+#include "core/message_text.h"
 
 namespace nhms {
 namespace {
-
-std::string Number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.9g", x);
-  return text;
-}
 
 // Shortest text that reads back to the same double: full precision, no noise digits.
 void WriteRow(std::ostream& out, double t, const PlantState& s) {
@@ -32,13 +26,14 @@ void WriteRow(std::ostream& out, double t, const PlantState& s) {
 // MuJoCo steps per control period; InputError unless whole.
 long long StepsPerPeriod(double rate_hz, double timestep) {
   if (!std::isfinite(rate_hz) || rate_hz <= 0) {
-    throw InputError("control rate must be a positive number of Hz (got " + Number(rate_hz) + ")");
+    throw InputError("control rate must be a positive number of Hz (got " + FormatNumber(rate_hz) +
+                     ")");
   }
   const double steps = std::round(1.0 / (rate_hz * timestep));
   if (steps < 1 || std::abs(steps * timestep * rate_hz - 1) > 1e-9) {
-    throw InputError("control rate " + Number(rate_hz) + " Hz: the period " +
-                     Number(1 / rate_hz) + " s is not a whole number of MuJoCo timesteps (" +
-                     Number(timestep) + " s)");
+    throw InputError("control rate " + FormatNumber(rate_hz) + " Hz: the period " +
+                     FormatNumber(1 / rate_hz) + " s is not a whole number of MuJoCo timesteps (" +
+                     FormatNumber(timestep) + " s)");
   }
   return static_cast<long long>(steps);
 }
@@ -50,12 +45,12 @@ void RunOpenLoopExperiment(Plant& plant, const VoltageSchedule& schedule,
   const double h = plant.timestep();
   const long long n = StepsPerPeriod(options.rate_hz, h);
   if (!std::isfinite(options.duration_s) || options.duration_s < 0) {
-    throw InputError("duration must be >= 0 s (got " + Number(options.duration_s) + ")");
+    throw InputError("duration must be >= 0 s (got " + FormatNumber(options.duration_s) + ")");
   }
   const double end = options.duration_s > 0 ? options.duration_s : schedule.last_time();
   const long long periods = static_cast<long long>(std::floor(end * options.rate_hz + 1e-9));
   if (periods < 1) {
-    throw InputError(schedule.source() + ": the experiment ends at t=" + Number(end) +
+    throw InputError(schedule.source() + ": the experiment ends at t=" + FormatNumber(end) +
                      " s, before one control period; add a later row or give a duration");
   }
 

@@ -1,10 +1,10 @@
 #include "plant/plant_parameters.h"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "core/errors.h"
+#include "core/message_text.h"
 #include "plant/model_names.h"
 
 namespace nhms {
@@ -61,12 +61,6 @@ constexpr SensorNumeric kSensorNumerics[] = {
 constexpr char kSensorSeed[] = "sensor_seed";
 constexpr double kSeedLimit = 4294967296.0;  // 2^32: the seed is an unsigned 32-bit number
 
-std::string Number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", x);
-  return text;
-}
-
 const CustomNumeric* FindKnown(const std::string& name) {
   for (const CustomNumeric& known : kCustomNumerics) {
     if (name == known.name) return &known;
@@ -84,7 +78,7 @@ const SensorNumeric* FindSensor(const std::string& name) {
 // Refuses a value outside its bound; `what` names it, e.g. "custom numeric 'beta'".
 void CheckBound(const std::string& source, const std::string& what, double value, Bound bound) {
   if (!std::isfinite(value)) {
-    throw InputError(source + ": " + what + " must be finite (got " + Number(value) + ")");
+    throw InputError(source + ": " + what + " must be finite (got " + FormatNumber(value, 6) + ")");
   }
   const bool ok = bound == Bound::kPositive      ? value > 0
                   : bound == Bound::kNonNegative ? value >= 0
@@ -93,7 +87,8 @@ void CheckBound(const std::string& source, const std::string& what, double value
     const char* rule = bound == Bound::kPositive      ? "> 0"
                        : bound == Bound::kNonNegative ? ">= 0"
                                                       : "in [0, 1)";
-    throw InputError(source + ": " + what + " must be " + rule + " (got " + Number(value) + ")");
+    throw InputError(source + ": " + what + " must be " + rule + " (got " + FormatNumber(value, 6) +
+                     ")");
   }
 }
 
@@ -122,7 +117,7 @@ void ReadCustomNumerics(const mjModel* m, const std::string& source, PlantParame
       CheckBound(source, what, value, Bound::kNonNegative);
       if (value != std::floor(value) || value >= kSeedLimit) {
         throw InputError(source + ": " + what + " must be a whole number below 2^32 (got " +
-                         Number(value) + ")");
+                         FormatNumber(value, 6) + ")");
       }
       p.sensor_noise.seed = static_cast<unsigned>(value);
       continue;
@@ -154,8 +149,8 @@ void ReadLoad(const mjModel* m, const std::string& source, PlantParameters& p) {
   const double lower = m->jnt_range[2 * joint];
   const double upper = m->jnt_range[2 * joint + 1];
   if (!(lower < 0 && upper > 0)) {
-    throw InputError(source + ": " + what + " range must contain 0 (got " + Number(lower) + " " +
-                     Number(upper) + ")");
+    throw InputError(source + ": " + what + " range must contain 0 (got " +
+                     FormatNumber(lower, 6) + " " + FormatNumber(upper, 6) + ")");
   }
   p.stroke = 0.5 * (upper - lower);
   p.mass = m->body_subtreemass[m->jnt_bodyid[joint]];
@@ -169,11 +164,13 @@ void ReadLoad(const mjModel* m, const std::string& source, PlantParameters& p) {
   // The chambers must keep a positive volume over the whole stroke.
   if (p.volume_a0 + p.area * lower <= 0) {
     throw InputError(source + ": custom numeric 'volume_a0' must exceed area * stroke (" +
-                     Number(-p.area * lower) + " m^3), got " + Number(p.volume_a0));
+                     FormatNumber(-p.area * lower, 6) + " m^3), got " +
+                     FormatNumber(p.volume_a0, 6));
   }
   if (p.volume_b0 - p.area * upper <= 0) {
     throw InputError(source + ": custom numeric 'volume_b0' must exceed area * stroke (" +
-                     Number(p.area * upper) + " m^3), got " + Number(p.volume_b0));
+                     FormatNumber(p.area * upper, 6) + " m^3), got " +
+                     FormatNumber(p.volume_b0, 6));
   }
 }
 
@@ -184,7 +181,8 @@ PlantParameters PlantParameters::FromModel(const mjModel* m, const std::string& 
   ReadCustomNumerics(m, source, p);
   if (p.supply_pressure <= p.tank_pressure) {
     throw InputError(source + ": custom numeric 'supply_pressure' must exceed 'tank_pressure' (got " +
-                     Number(p.supply_pressure) + " <= " + Number(p.tank_pressure) + ")");
+                     FormatNumber(p.supply_pressure, 6) + " <= " +
+                     FormatNumber(p.tank_pressure, 6) + ")");
   }
   ReadLoad(m, source, p);
   return p;

@@ -3,7 +3,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -11,26 +10,11 @@
 
 #include "control/controller_config.h"
 #include "core/errors.h"
+#include "core/message_text.h"
 #include "core/project_files.h"
 
 namespace nhms {
 namespace {
-
-// Keeps a message on one line: control characters from the file (a quoted newline) as \xNN.
-std::string Printable(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte >= 0x20 && byte != 0x7f) {
-      out += c;
-    } else {
-      char escaped[5];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
-      out += escaped;
-    }
-  }
-  return out;
-}
 
 // Reads YAML nodes of one file, every problem one InputError line: "FILE: key 'a.b' PROBLEM
 // (line N)".
