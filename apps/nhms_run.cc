@@ -127,6 +127,7 @@ int Run(const Options& options) {
   const nhms::ControllerConfig config = nhms::LoadControllerConfig(
       options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
   const auto plant = nhms::Plant::FromFile(options.model_path);
+  nhms::CheckValveRange(config, plant->parameters().u_max, options.model_path);
   // Only setpoints use the config's stroke: other scenarios run on any model.
   if (options.scenario == "setpoint") {
     nhms::CheckSetpointStroke(config, plant->parameters().stroke, options.model_path);

@@ -363,6 +363,14 @@ void CheckSetpointStroke(const ControllerConfig& config, double model_stroke_m,
   throw InputError(what.str());
 }
 
+void CheckValveRange(const ControllerConfig& config, double model_u_max_v,
+                     const std::string& model_source) {
+  if (config.u_max == model_u_max_v) return;
+  throw InputError(config.source + ": key 'nominal_plant.u_max' (" + FormatNumber(config.u_max) +
+                   " V) must be the valve's u_max of " + model_source + " (" +
+                   FormatNumber(model_u_max_v) + " V)");
+}
+
 ControllerConfig LoadControllerConfig(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open controller config");

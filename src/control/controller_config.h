@@ -54,6 +54,12 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
 void CheckSetpointStroke(const ControllerConfig& config, double model_stroke_m,
                          const std::string& model_source);
 
+// InputError naming both files unless the config's u_max is the model's: the controllers clamp
+// to the config's, the sim refuses commands beyond the model's, so a mismatch would run in
+// process and fail over LCM.
+void CheckValveRange(const ControllerConfig& config, double model_u_max_v,
+                     const std::string& model_source);
+
 // Reads and parses a file; InputError if it cannot be read.
 ControllerConfig LoadControllerConfig(const std::string& path);
 

@@ -79,6 +79,23 @@ TEST(ExitCodeContract, AControlPeriodOutOfRangeOrOffTheTimestepGridNamesFileAndK
   ExpectRefused({"nhms-ctrl", {"--config", tiny}, {tiny, "control_period"}});
 }
 
+// The controllers clamp to the config's u_max, the sim's command gate to the model's: a mismatch
+// ran in process and failed over LCM after 500 lockstep retries. Now it is refused up front.
+TEST(ExitCodeContract, AConfigUMaxThatIsNotTheModelsNamesBothFiles) {
+  const TempDir dir;
+  const std::string shipped = ReadFile(std::string(NHMS_SOURCE_DIR) + "/config/controllers.yaml");
+  const std::string line = shipped.substr(shipped.find("u_max:"),
+                                          shipped.find('\n', shipped.find("u_max:")) -
+                                              shipped.find("u_max:"));
+  const std::string wide = dir.Write("wide.yaml", Replace(shipped, line, "u_max: 12"));
+  for (const char* transport : {"inproc", "lcm"}) {
+    ExpectRefused({"nhms-run",
+                   {"--config", wide, "--controller", "pi", "--duration", "1", "--transport",
+                    transport, "--lcm-url", "udpm://239.255.76.67:7785?ttl=0"},
+                   {wide + ": key 'nominal_plant.u_max' (12 V)", "models/nhms.xml (10 V)"}});
+  }
+}
+
 TEST(ExitCodeContract, APlotPathThatIsAFileIsRefusedBeforeTheRun) {
   ExpectRefused({"nhms-run", {"--controller", "pi", "--duration", "0.1", "--plot", "/etc/passwd"},
                  {"--plot /etc/passwd", "not a directory"}});
