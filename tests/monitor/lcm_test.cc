@@ -213,7 +213,7 @@ TEST_F(LcmMonitorTest, TheSpyReportsTheRatesARealtimeRunPublishes) {
   EXPECT_NEAR(sim_rates.status_hz, 20, 1);
 
   const std::string& out = spied.out;
-  const auto rows = testing::ParseSpyTable(out);
+  const auto rows = test::ParseSpyTable(out);
   const std::map<std::string, double> expected = {
       {channels.sensor, sim_rates.sensor_hz},       {channels.plant_state, sim_rates.sensor_hz},
       {channels.command, sim_rates.sensor_hz},      {channels.controller_state, sim_rates.sensor_hz},

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-namespace nhms::testing {
+namespace nhms::test {
 
 struct SpyRow {
   std::string type;
@@ -38,4 +38,4 @@ inline std::map<std::string, SpyRow> ParseSpyTable(const std::string& out) {
   return rows;
 }
 
-}  // namespace nhms::testing
+}  // namespace nhms::test

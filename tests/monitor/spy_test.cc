@@ -26,8 +26,8 @@ namespace {
 using test::BackgroundProgram;
 using test::BinPath;
 using test::ProgramResult;
-using testing::ParseSpyTable;
-using testing::SpyRow;
+using test::ParseSpyTable;
+using test::SpyRow;
 
 constexpr char kUrl[] = "udpm://239.255.76.67:7660?ttl=0";  // this test's own port
 

@@ -12,7 +12,7 @@
 #include "support/model_text.h"
 #include "support/temp_dir.h"
 
-namespace nhms::testing {
+namespace nhms::test {
 namespace {
 
 using test::DefaultModelText;
@@ -229,4 +229,4 @@ TEST(HydraulicActuator, IdealInnerLoopHoldsTheLoadPressureExactly) {
 }
 
 }  // namespace
-}  // namespace nhms::testing
+}  // namespace nhms::test

@@ -10,7 +10,7 @@
 #include "support/model_text.h"
 #include "support/temp_dir.h"
 
-namespace nhms::testing {
+namespace nhms::test {
 namespace {
 
 using test::DefaultModelText;
@@ -120,4 +120,4 @@ TEST(LuGreFriction, ASubBreakawayForceIsHeldByTheBristleSpring) {
 }
 
 }  // namespace
-}  // namespace nhms::testing
+}  // namespace nhms::test

@@ -16,7 +16,7 @@
 #include "support/model_text.h"
 #include "support/temp_dir.h"
 
-namespace nhms::testing {
+namespace nhms::test {
 namespace {
 
 using test::DefaultModelText;
@@ -269,4 +269,4 @@ TEST(Numerics, SensorNoiseIsSeededAndQuantised) {
 }
 
 }  // namespace
-}  // namespace nhms::testing
+}  // namespace nhms::test

@@ -13,7 +13,7 @@
 #include "plant/plant.h"
 #include "plant_test_support.h"
 
-namespace nhms::testing {
+namespace nhms::test {
 namespace {
 
 constexpr double kPeriod = 0.005;  // s
@@ -96,4 +96,4 @@ TEST(PlantOverrides, NoneLeavesTheTraceBitIdenticalAndBulkModulusChangesIt) {
 }
 
 }  // namespace
-}  // namespace nhms::testing
+}  // namespace nhms::test

@@ -1,10 +1,10 @@
 #include "plant_test_support.h"
 
-namespace nhms::testing {
+namespace nhms::test {
 
 std::unique_ptr<Plant> PlantFromText(const test::TempDir& dir, const std::string& text,
                                      const std::string& name) {
   return Plant::FromFile(dir.Write(name, text));
 }
 
-}  // namespace nhms::testing
+}  // namespace nhms::test

@@ -8,7 +8,7 @@
 #include "plant/plant.h"
 #include "support/temp_dir.h"
 
-namespace nhms::testing {
+namespace nhms::test {
 
 // A plant from model text (written to `dir`).
 std::unique_ptr<Plant> PlantFromText(const test::TempDir& dir, const std::string& text,
@@ -26,4 +26,4 @@ std::vector<PlantState> RunOpenLoop(Plant& plant, double period, int periods, Vo
   return states;
 }
 
-}  // namespace nhms::testing
+}  // namespace nhms::test

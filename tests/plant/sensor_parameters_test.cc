@@ -13,7 +13,7 @@
 #include "support/model_text.h"
 #include "support/temp_dir.h"
 
-namespace nhms::testing {
+namespace nhms::test {
 namespace {
 
 constexpr double kPeriod = 0.005;  // s
@@ -126,4 +126,4 @@ TEST(SensorParameters, APositionQuantumOf1umPutsPositionsOnThe1umGrid) {
 }
 
 }  // namespace
-}  // namespace nhms::testing
+}  // namespace nhms::test

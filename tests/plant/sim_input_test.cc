@@ -13,7 +13,7 @@
 #include "support/read_file.h"
 #include "support/temp_dir.h"
 
-namespace nhms::testing {
+namespace nhms::test {
 namespace {
 
 using test::DefaultModelText;
@@ -203,4 +203,4 @@ TEST_F(SimInput, OpenLoopOutputIsPerPeriodAndRepeatable) {
 }
 
 }  // namespace
-}  // namespace nhms::testing
+}  // namespace nhms::test

@@ -37,7 +37,7 @@
 //                                        LoopOverMemq.LockstepNeverAppliesARefusedCommand
 //   bytes that do not decode (cut,     tests/apps/lcm_realtime_test.cc
 //     padded, other type, noise)         RealtimeLoopTest.BadCommandsAndAFloodNeverReachTheValve;
-//                                      tests/transport/test_subscription.cc
+//                                      tests/transport/subscription_test.cc
 //                                        MemqTest.CountsBytesThatDoNotDecodeAndKeepsTheLatestGoodMessage
 //   bytes that do not decode (string   undecodable_message_test.cc (every type with a string);
 //     length that cannot be one)       live_traffic_test.cc (the real nhms-sim and nhms-ctrl)

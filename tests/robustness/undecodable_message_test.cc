@@ -6,7 +6,7 @@
 // subscription, no fields for the monitors, and the latest good message kept.
 //
 // Truncated bytes, trailing bytes and another type's fingerprint:
-// tests/transport/test_subscription.cc MemqTest.CountsBytesThatDoNotDecodeAndKeepsTheLatestGoodMessage.
+// tests/transport/subscription_test.cc MemqTest.CountsBytesThatDoNotDecodeAndKeepsTheLatestGoodMessage.
 
 #include <gtest/gtest.h>
 
