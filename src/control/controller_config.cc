@@ -179,7 +179,12 @@ struct AdaptationScales {
 // The adaptation section: gains normalised, boxes as factors of the prior, the end-stop margin.
 // A normalised gain g (1/s) is the relative rate of change of an estimate while its regressor
 // and z2 are at their scales: d(theta / |theta_0|)/dt = g (phi / s_phi) (z2 / s_v), so the SI
-// gain of the update law is g |theta_0| / (s_phi s_v).
+// gain of the update law is g |theta_0| / (s_phi s_v). casc's and bs2's adaptations both.
+double SiAdaptationGain(double normalised, double prior, double regressor_scale,
+                        double velocity_scale) {
+  return normalised * std::fabs(prior) / (regressor_scale * velocity_scale);
+}
+
 void ReadAdaptation(MapReader map, const BacksteppingEstimates& prior, double stroke,
                     BacksteppingGains* g, EstimateBounds* bounds) {
   MapReader scales_map = map.Map("scales");
@@ -193,7 +198,7 @@ void ReadAdaptation(MapReader map, const BacksteppingEstimates& prior, double st
   MapReader gains = map.Map("gains");
   const std::array<double, 2> theta = gains.Pair("theta", 0, kInclusive);
   const auto si = [&](double normalised, double estimate, double regressor_scale) {
-    const double gain = normalised * std::fabs(estimate) / (regressor_scale * s.velocity);
+    const double gain = SiAdaptationGain(normalised, estimate, regressor_scale, s.velocity);
     if (!std::isfinite(gain)) {
       gains.Fail("key 'casc.adaptation.gains'", "with these scales gives an update-law gain "
                  "that is not a finite number", map.Node());
@@ -285,7 +290,8 @@ FullBacksteppingSettings ReadFullBackstepping(MapReader map, const LoadModel& de
   s.theta_prior = design.stiffness / design.mass;
   const double position = adaptation.Number("position_scale", 0, kExclusive);
   const double velocity = adaptation.Number("velocity_scale", 0, kExclusive);
-  p.gamma = adaptation.Number("theta", 0, kInclusive) * s.theta_prior / (position * velocity);
+  p.gamma =
+      SiAdaptationGain(adaptation.Number("theta", 0, kInclusive), s.theta_prior, position, velocity);
   const std::array<double, 2> box = adaptation.FactorBox("theta_bounds");
   s.theta_box = Interval{box[0] * s.theta_prior, box[1] * s.theta_prior};
   s.adaptation_stroke =
