@@ -56,7 +56,6 @@ class BacksteppingController {
   void Reset();
 
   Friction friction() const { return friction_; }
-  const EstimateBounds& bounds() const { return bounds_; }
 
  private:
   LoadModel model_;
