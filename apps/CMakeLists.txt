@@ -5,7 +5,7 @@ function(nhms_add_app name)
 endfunction()
 
 nhms_add_app(nhms-sim nhms_sim.cc)
-target_link_libraries(nhms-sim PRIVATE nhms_experiment nhms_nodes CLI11::CLI11)
+target_link_libraries(nhms-sim PRIVATE nhms_experiment nhms_figures nhms_nodes CLI11::CLI11)
 
 nhms_add_app(nhms-ctrl nhms_ctrl.cc)
 target_link_libraries(nhms-ctrl PRIVATE nhms_nodes CLI11::CLI11)
@@ -14,7 +14,7 @@ nhms_add_app(nhms-setpoint nhms_setpoint.cc)
 target_link_libraries(nhms-setpoint PRIVATE nhms_transport CLI11::CLI11)
 
 nhms_add_app(nhms-run nhms_run.cc)
-target_link_libraries(nhms-run PRIVATE nhms_experiment nhms_monitor CLI11::CLI11)
+target_link_libraries(nhms-run PRIVATE nhms_experiment nhms_figures nhms_monitor CLI11::CLI11)
 
 nhms_add_app(nhms-spy nhms_spy.cc)
 target_link_libraries(nhms-spy PRIVATE nhms_monitor nhms_nodes CLI11::CLI11)

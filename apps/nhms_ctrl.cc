@@ -14,18 +14,18 @@
 #include <cstdio>
 #include <string>
 
-#include "control/control_node.h"
-#include "control/controller_config.h"
-#include "control/controller_factory.h"
-#include "core/errors.h"
-#include "core/program.h"
-#include "nodes/control_responder.h"
-#include "nodes/realtime_priority.h"
-#include "nodes/stop_signal.h"
-#include "transport/channel_names.h"
-#include "transport/lcm_transport.h"
-#include "transport/lcm_url.h"
-#include "transport/session_id.h"
+#include "nhms/nodes/control_node.h"
+#include "nhms/control/controller_config.h"
+#include "nhms/control/controller_factory.h"
+#include "nhms/core/errors.h"
+#include "nhms/core/program.h"
+#include "nhms/nodes/control_responder.h"
+#include "nhms/nodes/realtime_priority.h"
+#include "nhms/core/stop_signal.h"
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/lcm_url.h"
+#include "nhms/transport/session_id.h"
 
 namespace {
 

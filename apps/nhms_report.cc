@@ -9,16 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
-#include "core/program.h"
-#include "core/project_files.h"
-#include "experiment/output_paths.h"
-#include "experiment/run_report.h"
-#include "experiment/run_summary.h"
-#include "monitor/event_log_reader.h"
-#include "monitor/log_traces.h"
-#include "plant/plant.h"
-#include "transport/channel_names.h"
+#include "nhms/core/errors.h"
+#include "nhms/core/program.h"
+#include "nhms/core/project_files.h"
+#include "nhms/figures/output_paths.h"
+#include "nhms/figures/run_report.h"
+#include "nhms/figures/run_summary.h"
+#include "nhms/transport/event_log_reader.h"
+#include "nhms/monitor/log_traces.h"
+#include "nhms/plant/plant.h"
+#include "nhms/transport/channel_names.h"
 
 namespace {
 

@@ -8,12 +8,12 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/errors.h"
-#include "core/program.h"
-#include "transport/channel_names.h"
-#include "transport/lcm_transport.h"
-#include "transport/lcm_url.h"
-#include "transport/messages.h"
+#include "nhms/core/errors.h"
+#include "nhms/core/program.h"
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/lcm_url.h"
+#include "nhms/transport/messages.h"
 
 namespace {
 

@@ -11,22 +11,22 @@
 #include <fstream>
 #include <string>
 
-#include "core/errors.h"
-#include "core/program.h"
-#include "core/project_files.h"
-#include "experiment/open_loop_experiment.h"
-#include "experiment/output_paths.h"
-#include "experiment/run_limits.h"
-#include "experiment/voltage_schedule.h"
-#include "nodes/lockstep_sim.h"
-#include "nodes/realtime_priority.h"
-#include "nodes/realtime_sim.h"
-#include "nodes/sim_node.h"
-#include "nodes/stop_signal.h"
-#include "plant/plant.h"
-#include "transport/channel_names.h"
-#include "transport/lcm_transport.h"
-#include "transport/lcm_url.h"
+#include "nhms/core/errors.h"
+#include "nhms/core/program.h"
+#include "nhms/core/project_files.h"
+#include "nhms/experiment/open_loop_experiment.h"
+#include "nhms/figures/output_paths.h"
+#include "nhms/experiment/run_limits.h"
+#include "nhms/experiment/voltage_schedule.h"
+#include "nhms/nodes/lockstep_sim.h"
+#include "nhms/nodes/realtime_priority.h"
+#include "nhms/nodes/realtime_sim.h"
+#include "nhms/nodes/sim_node.h"
+#include "nhms/core/stop_signal.h"
+#include "nhms/plant/plant.h"
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/lcm_url.h"
 
 namespace {
 

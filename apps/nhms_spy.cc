@@ -13,15 +13,15 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
-#include "core/program.h"
-#include "monitor/channel_statistics.h"
-#include "monitor/spy_table.h"
-#include "nodes/stop_signal.h"
-#include "transport/channel_names.h"
-#include "transport/lcm_transport.h"
-#include "transport/lcm_url.h"
-#include "transport/raw_subscription.h"
+#include "nhms/core/errors.h"
+#include "nhms/core/program.h"
+#include "nhms/monitor/channel_statistics.h"
+#include "nhms/monitor/spy_table.h"
+#include "nhms/core/stop_signal.h"
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/lcm_url.h"
+#include "nhms/transport/raw_subscription.h"
 
 namespace {
 

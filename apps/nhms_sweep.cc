@@ -13,14 +13,14 @@
 #include <thread>
 #include <vector>
 
-#include "control/controller_config.h"
-#include "core/errors.h"
-#include "core/program.h"
-#include "sweep/dask_engine.h"
-#include "sweep/local_engine.h"
-#include "sweep/sweep_outputs.h"
-#include "sweep/sweep_plan.h"
-#include "sweep/sweep_spec.h"
+#include "nhms/control/controller_config.h"
+#include "nhms/core/errors.h"
+#include "nhms/core/program.h"
+#include "nhms/sweep/dask_engine.h"
+#include "nhms/sweep/local_engine.h"
+#include "nhms/sweep/sweep_outputs.h"
+#include "nhms/sweep/sweep_plan.h"
+#include "nhms/sweep/sweep_spec.h"
 
 namespace {
 

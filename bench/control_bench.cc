@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "control/control_node.h"
-#include "control/controller_config.h"
-#include "control/controller_factory.h"
-#include "control/scenario.h"
-#include "control/trajectory.h"
-#include "experiment/closed_loop.h"
-#include "plant/plant.h"
+#include "nhms/nodes/control_node.h"
+#include "nhms/control/controller_config.h"
+#include "nhms/control/controller_factory.h"
+#include "nhms/control/scenario.h"
+#include "nhms/control/trajectory.h"
+#include "nhms/experiment/closed_loop.h"
+#include "nhms/plant/plant.h"
 
 namespace {
 

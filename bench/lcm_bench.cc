@@ -23,20 +23,20 @@
 #include <string>
 #include <vector>
 
-#include "control/controller_config.h"
-#include "control/controller_factory.h"
-#include "core/errors.h"
-#include "core/program.h"
-#include "core/project_files.h"
-#include "experiment/child_process.h"
-#include "experiment/closed_loop.h"
-#include "experiment/lcm_experiment.h"
-#include "nodes/realtime_priority.h"
-#include "nodes/stop_signal.h"
-#include "plant/plant.h"
-#include "transport/channel_names.h"
-#include "transport/lcm_transport.h"
-#include "transport/subscription.h"
+#include "nhms/control/controller_config.h"
+#include "nhms/control/controller_factory.h"
+#include "nhms/core/errors.h"
+#include "nhms/core/program.h"
+#include "nhms/core/project_files.h"
+#include "nhms/process/child_process.h"
+#include "nhms/experiment/closed_loop.h"
+#include "nhms/experiment/lcm_experiment.h"
+#include "nhms/nodes/realtime_priority.h"
+#include "nhms/core/stop_signal.h"
+#include "nhms/plant/plant.h"
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/subscription.h"
 
 namespace {
 

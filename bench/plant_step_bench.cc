@@ -21,7 +21,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "plant/plant.h"
+#include "nhms/plant/plant.h"
 
 namespace {
 

@@ -11,11 +11,11 @@
 #include <memory>
 #include <string>
 
-#include "control/control_node.h"
-#include "control/controller_config.h"
-#include "experiment/closed_loop.h"
-#include "experiment/lcm_experiment.h"
-#include "plant/plant.h"
+#include "nhms/nodes/control_node.h"
+#include "nhms/control/controller_config.h"
+#include "nhms/experiment/closed_loop.h"
+#include "nhms/experiment/lcm_experiment.h"
+#include "nhms/plant/plant.h"
 
 namespace {
 

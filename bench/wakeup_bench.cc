@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
-#include "core/program.h"
-#include "nodes/deadline_clock.h"
-#include "nodes/realtime_priority.h"
+#include "nhms/core/errors.h"
+#include "nhms/core/program.h"
+#include "nhms/nodes/deadline_clock.h"
+#include "nhms/nodes/realtime_priority.h"
 
 namespace {
 

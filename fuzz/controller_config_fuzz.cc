@@ -8,10 +8,10 @@
 #include <cstdint>
 #include <string>
 
-#include "control/controller_config.h"
-#include "control/control_node.h"
-#include "control/controller_factory.h"
-#include "core/errors.h"
+#include "nhms/control/controller_config.h"
+#include "nhms/nodes/control_node.h"
+#include "nhms/control/controller_factory.h"
+#include "nhms/core/errors.h"
 #include "fuzz_check.h"
 
 constexpr double kPi = 3.14159265358979323846;

@@ -10,9 +10,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/errors.h"
+#include "nhms/core/errors.h"
 #include "fuzz_check.h"
-#include "monitor/event_log_reader.h"
+#include "nhms/transport/event_log_reader.h"
 
 namespace {
 

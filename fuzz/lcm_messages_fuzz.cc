@@ -15,10 +15,10 @@
 #include <vector>
 
 #include "fuzz_check.h"
-#include "monitor/message_fields.h"
-#include "transport/lcm_transport.h"
-#include "transport/messages.h"
-#include "transport/subscription.h"
+#include "nhms/monitor/message_fields.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/subscription.h"
 
 namespace {
 

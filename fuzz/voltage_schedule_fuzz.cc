@@ -8,8 +8,8 @@
 #include <sstream>
 #include <string>
 
-#include "core/errors.h"
-#include "experiment/voltage_schedule.h"
+#include "nhms/core/errors.h"
+#include "nhms/experiment/voltage_schedule.h"
 #include "fuzz_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Generates src/control/full_backstepping_law.h, the arithmetic of bs2 (docs/bs2.md).
+"""Generates src/nhms/control/full_backstepping_law.h, the arithmetic of bs2 (docs/bs2.md).
 
 Adaptive backstepping in five steps (position, velocity, load pressure, flow, spool rate) on the
 design model of docs/bs2.md, adaptive to theta = k/M with Krstic's tuning functions. Every
@@ -18,7 +18,7 @@ import sys
 import sympy as sp
 from sympy.printing.cxx import CXX17CodePrinter
 
-OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "src", "control",
+OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "src", "nhms", "control",
                    "full_backstepping_law.h")
 
 # Signals: state (x4, x5 the propagated spool), y_r and its derivatives, the estimate.
@@ -161,7 +161,7 @@ HEADER = """#pragma once
 
 #include <cmath>
 
-#include "control/full_backstepping_parameters.h"
+#include "nhms/control/full_backstepping_parameters.h"
 
 namespace nhms {
 """

@@ -4,7 +4,7 @@
 Usage: sweep_dask.py --binary NHMS_SWEEP --runs RUNS.jsonl --rows ROWS.jsonl
                      [--scheduler ADDR] [--workers N]
 
-nhms-sweep decides the runs and orders the rows; this only farms them out (src/sweep/dask_engine.h
+nhms-sweep decides the runs and orders the rows; this only farms them out (src/nhms/sweep/dask_engine.h
 says why Dask). Each task runs `NHMS_SWEEP --run-case JSON` on a worker and returns the JSON row it
 printed; ROWS.jsonl gets them in the order of RUNS.jsonl. Without --scheduler: a LocalCluster of N
 single-threaded worker processes on loopback. With one, e.g. tcp://host:8786, the cluster's

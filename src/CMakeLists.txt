@@ -1,13 +1,21 @@
-# The architecture: core (errors, signals) <- plant, control, transport <- experiment <- apps.
-add_library(nhms_core STATIC core/message_text.cc core/program.cc core/project_files.cc)
+# The architecture, one room per folder under src/nhms/ (headers included as "nhms/<room>/x.h"):
+#   core (errors, signals, programs) <- plant, control, transport, process
+#   <- nodes (the two ends of the loop) <- experiment (the loops) <- figures, monitor, sweep <- apps.
+add_library(nhms_core STATIC
+  nhms/core/message_text.cc
+  nhms/core/program.cc
+  nhms/core/project_files.cc
+  nhms/core/stop_signal.cc)
 target_include_directories(nhms_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(nhms_core PRIVATE CLI11::CLI11)
+target_link_libraries(nhms_core PRIVATE CLI11::CLI11 Threads::Threads)
 target_compile_definitions(nhms_core PRIVATE NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-add_subdirectory(plant)
-add_subdirectory(control)
-add_subdirectory(transport)
-add_subdirectory(nodes)
-add_subdirectory(experiment)
-add_subdirectory(monitor)
-add_subdirectory(sweep)
+add_subdirectory(nhms/plant)
+add_subdirectory(nhms/control)
+add_subdirectory(nhms/transport)
+add_subdirectory(nhms/process)
+add_subdirectory(nhms/nodes)
+add_subdirectory(nhms/experiment)
+add_subdirectory(nhms/figures)
+add_subdirectory(nhms/monitor)
+add_subdirectory(nhms/sweep)

@@ -16,11 +16,11 @@
 #include "run_figures.h"
 #include "support/background_program.h"
 #include "support/loopback_route.h"
-#include "transport/channel_names.h"
-#include "transport/lcm_transport.h"
-#include "transport/messages.h"
-#include "transport/session_id.h"
-#include "transport/subscription.h"
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/session_id.h"
+#include "nhms/transport/subscription.h"
 
 namespace nhms {
 namespace {

@@ -17,10 +17,10 @@
 
 #include "support/background_program.h"
 #include "support/loopback_route.h"
-#include "transport/channel_names.h"
-#include "transport/lcm_transport.h"
-#include "transport/messages.h"
-#include "transport/subscription.h"
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/subscription.h"
 
 namespace nhms {
 namespace {

@@ -21,10 +21,10 @@
 #include "support/one_line_error.h"
 #include "support/read_file.h"
 #include "support/temp_dir.h"
-#include "transport/channel_names.h"
-#include "transport/lcm_transport.h"
-#include "transport/messages.h"
-#include "transport/subscription.h"
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/subscription.h"
 
 namespace nhms {
 namespace {

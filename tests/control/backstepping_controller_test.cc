@@ -1,11 +1,11 @@
-#include "control/backstepping_controller.h"
+#include "nhms/control/backstepping_controller.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "control/trajectory.h"
+#include "nhms/control/trajectory.h"
 
 namespace nhms {
 namespace {

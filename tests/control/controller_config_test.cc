@@ -1,4 +1,4 @@
-#include "control/controller_config.h"
+#include "nhms/control/controller_config.h"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <regex>
 #include <string>
 
-#include "control/controller_factory.h"
-#include "core/errors.h"
+#include "nhms/control/controller_factory.h"
+#include "nhms/core/errors.h"
 #include "support/read_file.h"
 
 namespace nhms {

@@ -1,4 +1,4 @@
-#include "control/figures_of_merit.h"
+#include "nhms/control/figures_of_merit.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "control/full_backstepping_controller.h"
+#include "nhms/control/full_backstepping_controller.h"
 
 #include <gtest/gtest.h>
 
@@ -6,9 +6,9 @@
 #include <array>
 #include <cmath>
 
-#include "control/controller_config.h"
-#include "control/full_backstepping_law.h"
-#include "control/trajectory.h"
+#include "nhms/control/controller_config.h"
+#include "nhms/control/full_backstepping_law.h"
+#include "nhms/control/trajectory.h"
 
 namespace nhms {
 namespace {

@@ -1,4 +1,4 @@
-#include "control/op_count.h"
+#include "nhms/control/op_count.h"
 
 #include <gtest/gtest.h>
 

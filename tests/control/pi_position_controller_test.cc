@@ -1,4 +1,4 @@
-#include "control/pi_position_controller.h"
+#include "nhms/control/pi_position_controller.h"
 
 #include <gtest/gtest.h>
 

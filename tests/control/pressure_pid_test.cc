@@ -1,4 +1,4 @@
-#include "control/pressure_pid.h"
+#include "nhms/control/pressure_pid.h"
 
 #include <gtest/gtest.h>
 

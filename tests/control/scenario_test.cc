@@ -1,11 +1,11 @@
-#include "control/scenario.h"
+#include "nhms/control/scenario.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include "core/errors.h"
+#include "nhms/core/errors.h"
 
 namespace nhms {
 namespace {

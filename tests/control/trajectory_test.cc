@@ -1,4 +1,4 @@
-#include "control/trajectory.h"
+#include "nhms/control/trajectory.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-# Tests of whole experiments: the run summary on synthetic traces, the in-process closed loop on
-# the paper scenario and on scenario files.
+# Tests of whole experiments: the trace assembler (unit), the in-process closed loop on the paper
+# scenario and on scenario files.
 nhms_add_test(experiment_test
   SOURCES
     closed_loop_test.cc
     csv_scenario_run_test.cc
-    run_summary_test.cc
-  LIBS nhms_experiment nhms_test_support)
+    trace_assembler_test.cc
+  LIBS nhms_experiment nhms_figures nhms_test_support)

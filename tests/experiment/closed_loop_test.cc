@@ -7,11 +7,11 @@
 #include <map>
 #include <string>
 
-#include "control/controller_config.h"
-#include "control/controller_factory.h"
-#include "experiment/closed_loop.h"
-#include "experiment/run_summary.h"
-#include "plant/plant.h"
+#include "nhms/control/controller_config.h"
+#include "nhms/control/controller_factory.h"
+#include "nhms/experiment/closed_loop.h"
+#include "nhms/figures/run_summary.h"
+#include "nhms/plant/plant.h"
 #include "support/model_text.h"
 #include "support/temp_dir.h"
 

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "control/control_node.h"
-#include "control/controller_config.h"
-#include "control/controller_factory.h"
-#include "experiment/closed_loop.h"
-#include "experiment/run_summary.h"
-#include "plant/plant.h"
+#include "nhms/nodes/control_node.h"
+#include "nhms/control/controller_config.h"
+#include "nhms/control/controller_factory.h"
+#include "nhms/experiment/closed_loop.h"
+#include "nhms/figures/run_summary.h"
+#include "nhms/plant/plant.h"
 #include "support/steps_scenario.h"
 
 namespace nhms {

@@ -1,15 +1,15 @@
 // nhms-spy's numbers: rate and jitter of arrivals over the sliding window, types by fingerprint,
 // and every kind of bad message counted, never fatal.
-#include "monitor/channel_statistics.h"
+#include "nhms/monitor/channel_statistics.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "core/errors.h"
+#include "nhms/core/errors.h"
 #include "support/encode.h"
-#include "transport/messages.h"
+#include "nhms/transport/messages.h"
 
 namespace nhms {
 namespace {

@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
-#include "experiment/closed_loop_recorder.h"
-#include "experiment/event_log_writer.h"
-#include "monitor/event_log_reader.h"
-#include "monitor/log_traces.h"
-#include "nodes/sim_node.h"
-#include "plant/plant.h"
-#include "transport/messages.h"
+#include "nhms/core/errors.h"
+#include "nhms/experiment/closed_loop_recorder.h"
+#include "nhms/transport/event_log_writer.h"
+#include "nhms/transport/event_log_reader.h"
+#include "nhms/monitor/log_traces.h"
+#include "nhms/nodes/sim_node.h"
+#include "nhms/plant/plant.h"
+#include "nhms/transport/messages.h"
 
 namespace nhms {
 namespace {

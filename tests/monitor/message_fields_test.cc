@@ -1,14 +1,14 @@
 // The decoded fields nhms-spy shows, and the spy's table around them.
-#include "monitor/message_fields.h"
+#include "nhms/monitor/message_fields.h"
 
 #include <gtest/gtest.h>
 
 #include <map>
 #include <vector>
 
-#include "monitor/spy_table.h"
+#include "nhms/monitor/spy_table.h"
 #include "support/encode.h"
-#include "transport/messages.h"
+#include "nhms/transport/messages.h"
 
 namespace nhms {
 namespace {

@@ -1,6 +1,6 @@
 // The progress line: drawn in place on a terminal (a pseudo-terminal here), never into a pipe or
 // file, and nhms-run shows it for each controller unless --json asks for a clean stdout.
-#include "monitor/progress_line.h"
+#include "nhms/monitor/progress_line.h"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>

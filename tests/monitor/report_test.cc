@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "control/controller.h"
-#include "experiment/event_log_writer.h"
-#include "monitor/event_log_reader.h"
+#include "nhms/control/controller.h"
+#include "nhms/transport/event_log_writer.h"
+#include "nhms/transport/event_log_reader.h"
 #include "support/background_program.h"
 #include "support/read_file.h"
-#include "transport/messages.h"
+#include "nhms/transport/messages.h"
 
 namespace nhms {
 namespace {

@@ -16,9 +16,9 @@
 #include "support/background_program.h"
 #include "support/loopback_route.h"
 #include "support/one_line_error.h"
-#include "transport/channel_names.h"
-#include "transport/lcm_transport.h"
-#include "transport/messages.h"
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
 
 namespace nhms {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
-#include "plant/hydraulic_actuator.h"
-#include "plant/plant.h"
+#include "nhms/plant/hydraulic_actuator.h"
+#include "nhms/plant/plant.h"
 #include "plant_test_support.h"
 #include "support/model_text.h"
 #include "support/temp_dir.h"

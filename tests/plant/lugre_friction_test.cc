@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "plant/plant.h"
+#include "nhms/plant/plant.h"
 #include "plant_test_support.h"
 #include "support/model_text.h"
 #include "support/temp_dir.h"

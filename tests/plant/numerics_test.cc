@@ -9,9 +9,9 @@
 #include <limits>
 #include <thread>
 
-#include "core/errors.h"
-#include "plant/callback_registry.h"
-#include "plant/plant.h"
+#include "nhms/core/errors.h"
+#include "nhms/plant/callback_registry.h"
+#include "nhms/plant/plant.h"
 #include "plant_test_support.h"
 #include "support/model_text.h"
 #include "support/temp_dir.h"

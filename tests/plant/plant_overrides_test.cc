@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
-#include "plant/model_names.h"
-#include "plant/plant.h"
+#include "nhms/core/errors.h"
+#include "nhms/plant/model_names.h"
+#include "nhms/plant/plant.h"
 #include "plant_test_support.h"
 
 namespace nhms::test {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "plant/plant.h"
+#include "nhms/plant/plant.h"
 #include "support/temp_dir.h"
 
 namespace nhms::test {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
-#include "plant/plant.h"
+#include "nhms/core/errors.h"
+#include "nhms/plant/plant.h"
 #include "plant_test_support.h"
 #include "support/model_text.h"
 #include "support/temp_dir.h"

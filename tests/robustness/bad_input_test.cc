@@ -56,8 +56,8 @@
 #include <string>
 #include <vector>
 
-#include "control/controller_config.h"
-#include "core/errors.h"
+#include "nhms/control/controller_config.h"
+#include "nhms/core/errors.h"
 #include "support/background_program.h"
 #include "support/model_text.h"
 #include "support/one_line_error.h"

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
-#include "core/program.h"
+#include "nhms/core/errors.h"
+#include "nhms/core/program.h"
 #include "support/background_program.h"
 #include "support/model_text.h"
 #include "support/one_line_error.h"

@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "monitor/message_fields.h"
+#include "nhms/monitor/message_fields.h"
 #include "support/encode.h"
-#include "transport/lcm_transport.h"
-#include "transport/messages.h"
-#include "transport/subscription.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/subscription.h"
 
 namespace nhms {
 namespace {

@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "nodes/stop_signal.h"
+#include "nhms/core/stop_signal.h"
 #include "support/read_file.h"
 
 extern char** environ;

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment/child_process.h"
+#include "nhms/process/child_process.h"
 
 namespace nhms::test {
 

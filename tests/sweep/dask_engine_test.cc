@@ -8,7 +8,7 @@
 #include "support/background_program.h"
 #include "support/read_file.h"
 #include "support/temp_dir.h"
-#include "sweep/python_program.h"
+#include "nhms/sweep/python_program.h"
 
 namespace nhms::test {
 namespace {

@@ -9,10 +9,10 @@
 #include <string>
 #include <thread>
 
-#include "control/controller_config.h"
-#include "sweep/local_engine.h"
-#include "sweep/sweep_plan.h"
-#include "sweep/sweep_spec.h"
+#include "nhms/control/controller_config.h"
+#include "nhms/sweep/local_engine.h"
+#include "nhms/sweep/sweep_plan.h"
+#include "nhms/sweep/sweep_spec.h"
 
 namespace nhms {
 namespace {

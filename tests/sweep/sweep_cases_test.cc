@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "core/errors.h"
-#include "sweep/sweep_cases.h"
-#include "sweep/sweep_spec.h"
+#include "nhms/core/errors.h"
+#include "nhms/sweep/sweep_cases.h"
+#include "nhms/sweep/sweep_spec.h"
 
 namespace nhms {
 namespace {

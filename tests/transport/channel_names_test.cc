@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
-#include "transport/channel_names.h"
+#include "nhms/core/errors.h"
+#include "nhms/transport/channel_names.h"
 
 namespace nhms {
 namespace {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
-#include "transport/drop_filter.h"
+#include "nhms/core/errors.h"
+#include "nhms/transport/drop_filter.h"
 
 namespace nhms {
 namespace {

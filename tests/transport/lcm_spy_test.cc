@@ -17,9 +17,9 @@
 #include <thread>
 #include <vector>
 
-#include "transport/channel_names.h"
-#include "transport/lcm_transport.h"
-#include "transport/messages.h"
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
 
 namespace nhms {
 namespace {

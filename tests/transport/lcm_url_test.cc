@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/errors.h"
-#include "transport/lcm_url.h"
-#include "transport/multicast_route.h"
+#include "nhms/core/errors.h"
+#include "nhms/transport/lcm_url.h"
+#include "nhms/transport/multicast_route.h"
 
 namespace nhms {
 namespace {

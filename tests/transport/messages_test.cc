@@ -9,10 +9,10 @@
 #include <string_view>
 #include <vector>
 
-#include "control/controller.h"
-#include "plant/plant.h"
+#include "nhms/control/controller.h"
+#include "nhms/plant/plant.h"
 #include "support/encode.h"
-#include "transport/messages.h"
+#include "nhms/transport/messages.h"
 
 namespace nhms {
 namespace {

@@ -8,12 +8,12 @@
 #include <memory>
 #include <vector>
 
-#include "core/errors.h"
+#include "nhms/core/errors.h"
 #include "support/encode.h"
-#include "transport/lcm_transport.h"
-#include "transport/messages.h"
-#include "transport/raw_subscription.h"
-#include "transport/subscription.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/raw_subscription.h"
+#include "nhms/transport/subscription.h"
 
 namespace nhms {
 namespace {

@@ -7,10 +7,10 @@
 #include <thread>
 
 #include "support/loopback_route.h"
-#include "transport/lcm_transport.h"
-#include "transport/messages.h"
-#include "transport/multicast_route.h"
-#include "transport/subscription.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/multicast_route.h"
+#include "nhms/transport/subscription.h"
 
 namespace nhms {
 namespace {

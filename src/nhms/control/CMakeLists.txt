@@ -1,0 +1,15 @@
+# nhms_control: trajectory initialisation, scenarios, the controllers and their configs, the
+# figures of merit. No plant, no transport.
+add_library(nhms_control STATIC
+  backstepping_controller.cc
+  cascade_controller.cc
+  controller_config.cc
+  controller_factory.cc
+  csv_scenario.cc
+  figures_of_merit.cc
+  full_backstepping_controller.cc
+  pi_position_controller.cc
+  pressure_pid.cc
+  scenario.cc
+  trajectory.cc)
+target_link_libraries(nhms_control PUBLIC nhms_core Eigen3::Eigen yaml-cpp)

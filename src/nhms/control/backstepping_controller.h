@@ -1,0 +1,71 @@
+#pragma once
+// The outer loop of CASC (docs/control.md, seed section 3.2): adaptive backstepping on the load,
+// two steps, with the load pressure as its input. Produces the desired load pressure p_Ld.
+
+#include <array>
+
+#include "nhms/control/controller.h"
+#include "nhms/control/estimate_bounds.h"
+#include "nhms/control/load_model.h"
+#include "nhms/control/trajectory.h"
+#include "nhms/core/signals.h"
+
+namespace nhms {
+
+// The gains in the SI form of the update laws. Defaults are the seed's (section 4); it gives no
+// gamma_rho. config/controllers.yaml gives the adaptation gains normalised (per second, on
+// regressors and errors divided by their scales) and says how they were chosen;
+// ReadControllerConfig turns them into these.
+struct BacksteppingGains {
+  double l1 = 70, l2 = 70;                    // error-system gains, 1/s
+  std::array<double, 2> gamma_theta{50, 50};  // Gamma = diag, 1/(m^2 s) and 1/m^2
+  double gamma_rho = 0;                       // gamma, adaptation of rho = M/A, kg s^2/m^4
+  double gamma_beta0 = 50, gamma_beta1 = 50;  // gamma_0 1/(m^2 s), gamma_1 1/m^2
+};
+
+// The initial estimates from the controller's model (docs/control.md): the priors that the
+// adaptation starts from and that the config's boxes and normalised gains are relative to.
+struct BacksteppingEstimates {
+  std::array<double, 2> theta{};  // [-k/M, -(d + sigma_1 + sigma_2)/M], 1/s^2, 1/s
+  double rho = 0;                 // M/A, kg/m^2
+  double beta0 = 0, beta1 = 0;    // sigma_0/M (1/s^2), sigma_1/M (1/s)
+
+  static BacksteppingEstimates Prior(const LoadModel& model);
+};
+
+class BacksteppingController {
+ public:
+  // kLuGre: the full law (casc-lugre); kViscousOnly: the friction terms removed (casc).
+  enum class Friction { kLuGre, kViscousOnly };
+
+  // `model` is the controller's (starred) model; it sets the initial estimates.
+  BacksteppingController(const LoadModel& model, const BacksteppingGains& gains,
+                         const EstimateBounds& bounds, Friction friction, double period_s);
+
+  // The law at t_k from the estimates at t_k, then the update laws advance one period:
+  // theta, rho and beta by explicit Euler, the bristle observers zf0, zf1 by the exact step of
+  // their linear ODE with x2, r_g and z2 held (stable for every |v|, as LuGre solvers do).
+  // Each advanced estimate is projected onto its box. With `adapt` false (the valve saturated,
+  // the load near an end stop) the estimates hold and only the observers advance: what the
+  // error does then says nothing about the parameters. Returns p_Ld, Pa. Fills the
+  // backstepping fields of `state`.
+  // On the scalar S: double, or CountingScalar for the cost count (the same arithmetic).
+  template <typename S = double>
+  S Update(const SensorSample& sensor, const Reference& reference, bool adapt,
+           ControllerState* state);
+  void Reset();
+
+  Friction friction() const { return friction_; }
+
+ private:
+  LoadModel model_;
+  BacksteppingGains gains_;
+  EstimateBounds bounds_;
+  Friction friction_;
+  double period_;
+
+  std::array<double, 2> theta_hat_{};
+  double rho_hat_ = 0, beta0_hat_ = 0, beta1_hat_ = 0, zf0_hat_ = 0, zf1_hat_ = 0;
+};
+
+}  // namespace nhms

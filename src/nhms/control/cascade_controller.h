@@ -1,0 +1,35 @@
+#pragma once
+// CASC (seed Fig. 2): the adaptive backstepping outer loop asks for a load pressure, the PID
+// inner loop turns it into a valve voltage. "casc-lugre" with LuGre friction compensation,
+// "casc" without.
+
+#include <string>
+
+#include "nhms/control/backstepping_controller.h"
+#include "nhms/control/controller.h"
+#include "nhms/control/pressure_pid.h"
+
+namespace nhms {
+
+class CascadeController : public Controller {
+ public:
+  CascadeController(std::string name, const BacksteppingController& outer,
+                    const PressurePid& inner);
+
+  const std::string& name() const override { return name_; }
+  void Reset() override;
+  ControlOutput Update(const SensorSample& sensor, const Reference& reference) override;
+  ControlOutput CountedUpdate(const SensorSample& sensor, const Reference& reference) override;
+  const ControllerState& state() const override { return state_; }
+
+ private:
+  template <typename S>
+  ControlOutput UpdateOn(const SensorSample& sensor, const Reference& reference);
+
+  std::string name_;
+  BacksteppingController outer_;
+  PressurePid inner_;
+  ControllerState state_;
+};
+
+}  // namespace nhms

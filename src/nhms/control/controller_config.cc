@@ -1,0 +1,390 @@
+#include "nhms/control/controller_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "nhms/control/controller_factory.h"
+#include "nhms/core/errors.h"
+#include "nhms/core/message_text.h"
+#include "nhms/core/project_files.h"
+
+namespace nhms {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string LineOf(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? " (line " + std::to_string(mark.line + 1) + ")" : "";
+}
+
+constexpr bool kInclusive = true, kExclusive = false;
+
+// Reads one YAML mapping whose keys must be exactly the ones asked for.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string path, const std::string& source)
+      : node_(node), path_(std::move(path)), source_(source) {
+    if (!node_.IsMap()) {
+      Fail(path_.empty() ? "the top level" : "key '" + path_ + "'", "must be a mapping", node_);
+    }
+    std::set<std::string> keys;
+    for (const auto& item : node_) {
+      if (!item.first.IsScalar()) Fail(Where(""), "has a key that is not a scalar", item.first);
+      const std::string key = item.first.Scalar();
+      if (!keys.insert(key).second) Fail("key '" + Path(key) + "'", "appears twice", item.first);
+    }
+  }
+
+  // Call after the last read: every key present must have been read.
+  void Finish() const {
+    for (const auto& item : node_) {
+      const std::string key = item.first.Scalar();
+      if (!read_.count(key)) {
+        Fail("key '" + Path(key) + "'", "is not a known key" + Expected(), item.first);
+      }
+    }
+  }
+
+  const YAML::Node& Node() const { return node_; }
+
+  MapReader Map(const std::string& key) { return MapReader(Get(key), Path(key), source_); }
+
+  // A finite number with lo < x (or lo <= x with lo_inclusive), and x <= hi.
+  double Number(const std::string& key, double lo, bool lo_inclusive,
+                double hi = std::numeric_limits<double>::infinity()) {
+    return CheckNumber(Get(key), Path(key), lo, lo_inclusive, hi);
+  }
+
+  std::array<double, 2> Pair(const std::string& key, double lo, bool lo_inclusive) {
+    const YAML::Node node = Get(key);
+    if (!node.IsSequence() || node.size() != 2) {
+      Fail("key '" + Path(key) + "'", "must be a list of 2 numbers", node);
+    }
+    return {CheckNumber(node[0], Path(key) + "[0]", lo, lo_inclusive, kInf),
+            CheckNumber(node[1], Path(key) + "[1]", lo, lo_inclusive, kInf)};
+  }
+
+  // [lower, upper] factors of a prior, 0 < lower <= 1 <= upper.
+  std::array<double, 2> FactorBox(const std::string& key) {
+    const std::array<double, 2> f = Pair(key, 0, kExclusive);
+    if (!(f[0] <= 1.0 && 1.0 <= f[1])) {
+      Fail("key '" + Path(key) + "'", "must be [lower, upper] with lower <= 1 <= upper",
+           node_[key]);
+    }
+    return f;
+  }
+
+  [[noreturn]] void Fail(const std::string& what, const std::string& problem,
+                         const YAML::Node& at) const {
+    throw InputError(Printable(source_ + ": " + what + " " + problem + LineOf(at)));
+  }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string Where(const std::string& key) const {
+    return path_.empty() && key.empty() ? "the top level" : "key '" + Path(key) + "'";
+  }
+  std::string Expected() const {
+    std::string list;
+    for (const std::string& k : asked_) list += (list.empty() ? "" : ", ") + k;
+    return " (expected: " + list + ")";
+  }
+
+  YAML::Node Get(const std::string& key) {
+    read_.insert(key);
+    asked_.push_back(key);
+    const YAML::Node child = node_[key];
+    if (!child.IsDefined()) Fail("key '" + Path(key) + "'", "is missing", node_);
+    return child;
+  }
+
+  double CheckNumber(const YAML::Node& node, const std::string& path, double lo,
+                     bool lo_inclusive, double hi) const {
+    double x = 0;
+    if (!node.IsScalar() || !YAML::convert<double>::decode(node, x)) {
+      const std::string got = node.IsScalar() ? " (got '" + node.Scalar() + "')" : "";
+      Fail("key '" + path + "'", "must be a number" + got, node);
+    }
+    std::ostringstream got;
+    got << " (got " << x << ")";
+    if (!std::isfinite(x)) Fail("key '" + path + "'", "must be finite" + got.str(), node);
+    const bool above = lo_inclusive ? x >= lo : x > lo;
+    if (!above || x > hi) {
+      std::ostringstream range;
+      range << "must be " << (lo_inclusive ? ">= " : "> ") << lo;
+      if (std::isfinite(hi)) range << " and <= " << hi;
+      Fail("key '" + path + "'", range.str() + got.str(), node);
+    }
+    return x;
+  }
+
+  YAML::Node node_;
+  std::string path_;
+  const std::string& source_;
+  std::set<std::string> read_;
+  std::vector<std::string> asked_;
+};
+
+LoadModel ReadNominal(MapReader map, double* u_max) {
+  LoadModel m;
+  m.mass = map.Number("mass", 0, kExclusive);
+  m.area = map.Number("area", 0, kExclusive);
+  m.stiffness = map.Number("stiffness", 0, kInclusive);
+  m.damping = map.Number("damping", 0, kInclusive);
+  m.sigma0 = map.Number("sigma0", 0, kExclusive);
+  m.sigma1 = map.Number("sigma1", 0, kInclusive);
+  m.sigma2 = map.Number("sigma2", 0, kInclusive);
+  m.f_coulomb = map.Number("f_coulomb", 0, kExclusive);
+  m.f_static = map.Number("f_static", 0, kExclusive);
+  m.v_stribeck = map.Number("v_stribeck", 0, kExclusive);
+  *u_max = map.Number("u_max", 0, kExclusive);
+  map.Finish();
+  return m;
+}
+
+ModelErrorFactors ReadFactors(MapReader map) {
+  ModelErrorFactors f;
+  f.mass = map.Number("mass", 0, kExclusive);
+  f.area = map.Number("area", 0, kExclusive);
+  f.stiffness = map.Number("stiffness", 0, kExclusive);
+  f.damping = map.Number("damping", 0, kExclusive);
+  f.sigma0 = map.Number("sigma0", 0, kExclusive);
+  f.sigma1 = map.Number("sigma1", 0, kExclusive);
+  f.sigma2 = map.Number("sigma2", 0, kExclusive);
+  map.Finish();
+  return f;
+}
+
+void ReadErrorGains(MapReader map, BacksteppingGains* g) {
+  g->l1 = map.Number("l1", 0, kExclusive);
+  g->l2 = map.Number("l2", 0, kExclusive);
+  map.Finish();
+}
+
+// The scales that make the update laws' regressors and the error z2 dimensionless.
+struct AdaptationScales {
+  double position = 0, velocity = 0, acceleration = 0, bristle = 0;  // m, m/s, m/s^2, m
+};
+
+// The adaptation section: gains normalised, boxes as factors of the prior, the end-stop margin.
+// A normalised gain g (1/s) is the relative rate of change of an estimate while its regressor
+// and z2 are at their scales: d(theta / |theta_0|)/dt = g (phi / s_phi) (z2 / s_v), so the SI
+// gain of the update law is g |theta_0| / (s_phi s_v). casc's and bs2's adaptations both.
+double SiAdaptationGain(double normalised, double prior, double regressor_scale,
+                        double velocity_scale) {
+  return normalised * std::fabs(prior) / (regressor_scale * velocity_scale);
+}
+
+void ReadAdaptation(MapReader map, const BacksteppingEstimates& prior, double stroke,
+                    BacksteppingGains* g, EstimateBounds* bounds) {
+  MapReader scales_map = map.Map("scales");
+  AdaptationScales s;
+  s.position = scales_map.Number("position", 0, kExclusive);
+  s.velocity = scales_map.Number("velocity", 0, kExclusive);
+  s.acceleration = scales_map.Number("acceleration", 0, kExclusive);
+  s.bristle = scales_map.Number("bristle", 0, kExclusive);
+  scales_map.Finish();
+
+  MapReader gains = map.Map("gains");
+  const std::array<double, 2> theta = gains.Pair("theta", 0, kInclusive);
+  const auto si = [&](double normalised, double estimate, double regressor_scale) {
+    const double gain = SiAdaptationGain(normalised, estimate, regressor_scale, s.velocity);
+    if (!std::isfinite(gain)) {
+      gains.Fail("key 'casc.adaptation.gains'", "with these scales gives an update-law gain "
+                 "that is not a finite number", map.Node());
+    }
+    return gain;
+  };
+  g->gamma_theta = {si(theta[0], prior.theta[0], s.position),
+                    si(theta[1], prior.theta[1], s.velocity)};
+  g->gamma_rho = si(gains.Number("rho", 0, kInclusive), prior.rho, s.acceleration);
+  g->gamma_beta0 = si(gains.Number("beta0", 0, kInclusive), prior.beta0, s.bristle);
+  g->gamma_beta1 = si(gains.Number("beta1", 0, kInclusive), prior.beta1, s.velocity);
+  gains.Finish();
+
+  MapReader box = map.Map("bounds");
+  const auto interval = [&](const std::string& key, double estimate) {
+    const std::array<double, 2> f = box.FactorBox(key);
+    const double a = f[0] * estimate, b = f[1] * estimate;
+    return Interval{std::fmin(a, b), std::fmax(a, b)};
+  };
+  bounds->theta[0] = interval("theta_stiffness", prior.theta[0]);
+  bounds->theta[1] = interval("theta_damping", prior.theta[1]);
+  bounds->rho = interval("rho", prior.rho);
+  bounds->beta0 = interval("beta0", prior.beta0);
+  bounds->beta1 = interval("beta1", prior.beta1);
+  box.Finish();
+
+  bounds->adaptation_stroke = stroke - map.Number("end_stop_margin", 0, kInclusive, stroke);
+  map.Finish();
+}
+
+PressurePidGains ReadPressurePid(MapReader map) {
+  PressurePidGains g;
+  g.kp = map.Number("kp", 0, kInclusive);
+  g.ki = map.Number("ki", 0, kInclusive);
+  g.kd = map.Number("kd", 0, kInclusive);
+  g.derivative_filter = map.Number("derivative_filter", 0, kInclusive);
+  g.velocity_feedforward = map.Number("velocity_feedforward", 0, kInclusive);
+  map.Finish();
+  return g;
+}
+
+PiGains ReadPi(MapReader map) {
+  PiGains g;
+  g.kp = map.Number("kp", 0, kInclusive);
+  g.ki = map.Number("ki", 0, kInclusive);
+  map.Finish();
+  return g;
+}
+
+SetpointRange ReadSetpoint(MapReader map) {
+  SetpointRange r;
+  r.stroke = map.Number("stroke", 0, kExclusive);
+  r.margin = map.Number("margin", 0, kInclusive);
+  if (r.margin >= r.stroke) {
+    std::ostringstream got;
+    got << " (got " << r.margin << " against stroke " << r.stroke << ")";
+    map.Fail("key 'setpoint.margin'", "must be less than setpoint.stroke" + got.str(), {});
+  }
+  map.Finish();
+  return r;
+}
+
+// bs2: its period, the hydraulic design values (nominal, of models/nhms.xml), gains and the
+// adaptation of theta = k/M (normalised gain as CASC's, box as factors of k*/M*).
+FullBacksteppingSettings ReadFullBackstepping(MapReader map, const LoadModel& design,
+                                              double u_max, double stroke) {
+  FullBacksteppingSettings s;
+  s.period = map.Number("control_period", kMinControlPeriodS, kInclusive, kMaxControlPeriodS);
+  FullBacksteppingParameters& p = s.law;
+  MapReader hydraulics = map.Map("hydraulics");
+  const double volume = hydraulics.Number("volume", 0, kExclusive);
+  const double bulk_modulus = hydraulics.Number("bulk_modulus", 0, kExclusive);
+  p.c_l = hydraulics.Number("leakage", 0, kInclusive);
+  p.k_v = hydraulics.Number("flow_gain", 0, kExclusive);
+  p.p_s = hydraulics.Number("supply_pressure", 0, kExclusive);
+  p.omega = hydraulics.Number("spool_omega", 0, kExclusive);
+  p.zeta = hydraulics.Number("spool_zeta", 0, kExclusive);
+  p.eps = hydraulics.Number("sign_width", 0, kExclusive);
+  hydraulics.Finish();
+  MapReader gains = map.Map("gains");
+  p.l1 = gains.Number("l1", 0, kExclusive);
+  p.l2 = gains.Number("l2", 0, kExclusive);
+  p.l3 = gains.Number("l3", 0, kExclusive);
+  p.l4 = gains.Number("l4", 0, kExclusive);
+  p.l5 = gains.Number("l5", 0, kExclusive);
+  const double weight_rate = gains.Number("lyapunov_rate", 0, kExclusive);
+  gains.Finish();
+  MapReader adaptation = map.Map("adaptation");
+  s.theta_prior = design.stiffness / design.mass;
+  const double position = adaptation.Number("position_scale", 0, kExclusive);
+  const double velocity = adaptation.Number("velocity_scale", 0, kExclusive);
+  p.gamma =
+      SiAdaptationGain(adaptation.Number("theta", 0, kInclusive), s.theta_prior, position, velocity);
+  const std::array<double, 2> box = adaptation.FactorBox("theta_bounds");
+  s.theta_box = Interval{box[0] * s.theta_prior, box[1] * s.theta_prior};
+  s.adaptation_stroke =
+      stroke - adaptation.Number("end_stop_margin", 0, kInclusive, stroke);
+  adaptation.Finish();
+  map.Finish();
+
+  p.a = (design.damping + design.sigma2) / design.mass;
+  p.b = design.area / design.mass;
+  p.area = design.area;
+  p.h = 2 * bulk_modulus / volume;
+  p.u_max = u_max;
+  // Each weight takes the next error to the units of the one before, over weight_rate (1/s):
+  // b z3 is an acceleration, b z3 / weight_rate a velocity like z2 (docs/bs2.md).
+  const double flow_scale = p.k_v * std::sqrt(p.p_s / 2);  // dQ/dx_v at p_L = 0, m^3/s
+  const double per_rate = 1 / (weight_rate * weight_rate);
+  p.c3 = p.b * p.b * per_rate;
+  p.c4 = p.c3 * p.h * p.h * per_rate;
+  p.c5 = p.c4 * flow_scale * flow_scale * per_rate;
+  return s;
+}
+
+}  // namespace
+
+double ControllerConfig::PeriodOf(const std::string& controller) const {
+  RequireControllerName(controller);
+  return controller == "bs2" ? bs2.period : period;
+}
+
+ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream what;
+    what << source << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
+         << ": malformed YAML: " << e.msg;
+    throw InputError(Printable(what.str()));
+  }
+  if (root.IsNull()) throw InputError(source + ": empty controller config");
+
+  ControllerConfig c;
+  c.source = source;
+  MapReader top(root, "", source);
+  // 0.1 ms to 100 ms: beyond either end the period is a unit slip (1e-9 would be 10^9 periods a
+  // simulated second), not a controller's rate. Whether it is a whole number of the model's
+  // timesteps is checked where the model is known (nhms-run).
+  c.period = top.Number("control_period", kMinControlPeriodS, kInclusive, kMaxControlPeriodS);
+  const double nyquist = kPi / c.period;
+  c.bessel_cutoff = top.Number("bessel_cutoff", 0, kExclusive, nyquist);
+  c.setpoint = ReadSetpoint(top.Map("setpoint"));
+  c.nominal = ReadNominal(top.Map("nominal_plant"), &c.u_max);
+  c.model_error = ReadFactors(top.Map("model_error"));
+  MapReader casc = top.Map("casc");
+  ReadErrorGains(casc.Map("backstepping"), &c.backstepping);
+  ReadAdaptation(casc.Map("adaptation"), BacksteppingEstimates::Prior(c.DesignModel()),
+                 c.setpoint.stroke,
+                 &c.backstepping, &c.estimate_bounds);
+  c.pressure_pid = ReadPressurePid(casc.Map("pid"));
+  casc.Finish();
+  c.pi = ReadPi(top.Map("pi"));
+  c.bs2 = ReadFullBackstepping(top.Map("bs2"), c.DesignModel(), c.u_max, c.setpoint.stroke);
+  top.Finish();
+  c.pressure_pid.u_max = c.u_max;
+  c.pi.u_max = c.u_max;
+  return c;
+}
+
+void CheckSetpointStroke(const ControllerConfig& config, double model_stroke_m,
+                         const std::string& model_source) {
+  if (config.setpoint.stroke <= model_stroke_m) return;
+  std::ostringstream what;
+  what << config.source << ": key 'setpoint.stroke' (" << config.setpoint.stroke
+       << " m) must not exceed the stroke of " << model_source << " (" << model_stroke_m << " m)";
+  throw InputError(what.str());
+}
+
+void CheckValveRange(const ControllerConfig& config, double model_u_max_v,
+                     const std::string& model_source) {
+  if (config.u_max == model_u_max_v) return;
+  throw InputError(config.source + ": key 'nominal_plant.u_max' (" + FormatNumber(config.u_max) +
+                   " V) must be the valve's u_max of " + model_source + " (" +
+                   FormatNumber(model_u_max_v) + " V)");
+}
+
+ControllerConfig LoadControllerConfig(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open controller config");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseControllerConfig(text.str(), path);
+}
+
+std::string DefaultControllerConfigPath() { return ProjectFile("config/controllers.yaml"); }
+
+}  // namespace nhms

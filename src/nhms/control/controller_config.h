@@ -1,0 +1,70 @@
+#pragma once
+// Everything a controller is built from, read from YAML (config/controllers.yaml). Strict:
+// every key is required, unknown keys are refused, values are checked for type, finiteness
+// and range; any problem is one InputError line naming the file and the key.
+
+#include <string>
+
+#include "nhms/control/backstepping_controller.h"
+#include "nhms/control/full_backstepping_controller.h"
+#include "nhms/control/load_model.h"
+#include "nhms/control/pi_position_controller.h"
+#include "nhms/control/pressure_pid.h"
+
+namespace nhms {
+
+// The range control_period must lie in, s.
+inline constexpr double kMinControlPeriodS = 1e-4;
+inline constexpr double kMaxControlPeriodS = 0.1;
+// Where the setpoint scenario accepts targets: |target| <= stroke - margin (docs/control.md
+// "Setpoints"). nhms-ctrl does not load the model, so the stroke is the config's; where the model
+// is loaded too (nhms-run --scenario setpoint) the stroke must lie within the model's
+// (CheckSetpointStroke).
+struct SetpointRange {
+  double stroke = 0;  // m, half-width of the joint range
+  double margin = 0;  // m, kept clear of each end stop
+  double limit() const { return stroke - margin; }  // m, largest |target| accepted
+};
+
+struct ControllerConfig {
+  std::string source;              // where it was read from, for messages
+  double period = 0;               // control period T, s
+  double bessel_cutoff = 0;        // trajectory initialisation, rad/s
+  LoadModel nominal;               // what the designer knows of the plant (docs/model.md defaults)
+  double u_max = 0;                // valve input limit, V
+  ModelErrorFactors model_error;   // the controller's model = model_error.Apply(nominal)
+  BacksteppingGains backstepping;  // adaptation gains in SI, from the normalised ones read
+  EstimateBounds estimate_bounds;  // SI, from the factors of the prior read
+  PressurePidGains pressure_pid;   // u_max is copied from u_max above
+  PiGains pi;                      // u_max is copied from u_max above
+  SetpointRange setpoint;
+  FullBacksteppingSettings bs2;    // its own period; u_max copied from u_max above
+
+  LoadModel DesignModel() const { return model_error.Apply(nominal); }
+  // The control period a controller runs at: bs2's own, the loop's (control_period) for the
+  // others. Throws InputError for an unknown name.
+  double PeriodOf(const std::string& controller) const;
+};
+
+// Parses YAML text; `source` names it in messages (a file path, or "<test>").
+ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::string& source);
+
+// InputError unless the config's setpoint stroke lies within the model's joint range
+// (model_stroke_m: its half-width; model_source names the model in the message).
+void CheckSetpointStroke(const ControllerConfig& config, double model_stroke_m,
+                         const std::string& model_source);
+
+// InputError naming both files unless the config's u_max is the model's: the controllers clamp
+// to the config's, the sim refuses commands beyond the model's, so a mismatch would run in
+// process and fail over LCM.
+void CheckValveRange(const ControllerConfig& config, double model_u_max_v,
+                     const std::string& model_source);
+
+// Reads and parses a file; InputError if it cannot be read.
+ControllerConfig LoadControllerConfig(const std::string& path);
+
+// config/controllers.yaml relative to the working directory if it exists there, else under the
+// source tree this library was built from.
+std::string DefaultControllerConfigPath();
+
+}  // namespace nhms

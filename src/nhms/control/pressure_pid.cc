@@ -1,0 +1,51 @@
+#include "nhms/control/pressure_pid.h"
+
+#include <algorithm>
+
+#include "nhms/control/anti_windup.h"
+#include "nhms/control/op_count.h"
+
+namespace nhms {
+
+PressurePid::PressurePid(const PressurePidGains& gains, double period_s)
+    : gains_(gains), period_(period_s) {}
+
+void PressurePid::Reset() {
+  integral_ = derivative_ = last_error_ = 0.0;
+  first_ = true;
+  saturated_ = false;
+}
+
+double PressurePid::Update(double p_l_desired, double p_l, double velocity) {
+  return UpdateOn<double>(p_l_desired, p_l, velocity);
+}
+
+CountingScalar PressurePid::Update(const CountingScalar& p_l_desired, const CountingScalar& p_l,
+                                   const CountingScalar& velocity) {
+  return UpdateOn<CountingScalar>(p_l_desired, p_l, velocity);
+}
+
+template <typename S>
+S PressurePid::UpdateOn(const S& p_l_desired, const S& p_l, const S& velocity) {
+  const S e = p_l_desired - p_l;
+  const double T = period_;
+  // No derivative kick on the first sample: the error has no history yet.
+  if (first_) last_error_ = ValueOf(e);
+  first_ = false;
+  // K_D s / (tau s + 1), backward Euler: stable for every tau >= 0.
+  const double tau = gains_.derivative_filter;
+  const S derivative = (tau * S(derivative_) + gains_.kd * (e - last_error_)) / (tau + T);
+  derivative_ = ValueOf(derivative);
+  last_error_ = ValueOf(e);
+
+  const S fixed = gains_.velocity_feedforward * velocity + gains_.kp * e + derivative;
+  const double u_max = gains_.u_max;
+  const S integral = IntegrateWithinLimit<S>(integral_, gains_.ki * T * e, fixed, u_max);
+  integral_ = ValueOf(integral);
+  const S u = fixed + integral;
+  saturated_ = u > u_max || u < -u_max;
+  return std::clamp<S>(u, -u_max, u_max);
+}
+
+
+}  // namespace nhms

@@ -1,0 +1,48 @@
+#pragma once
+// The inner loop of CASC (seed Fig. 2): a PID on the load pressure, e = p_Ld - p_L, with a
+// filtered derivative, conditional integration against windup and the output clamped to
+// +-u_max. Deviation from the seed, measured in config/controllers.yaml: a velocity feedforward
+// u_ff = k_v v, the valve voltage whose flow matches the load flow A v, because a PID sampled
+// at 200 Hz cannot be fast against that flow on its own.
+
+#include "nhms/control/op_count.h"
+
+namespace nhms {
+
+struct PressurePidGains {
+  double kp = 0;                 // V/Pa
+  double ki = 0;                 // V/(Pa s)
+  double kd = 0;                 // V s/Pa
+  double derivative_filter = 0;  // s, time constant of the derivative's first-order low-pass
+  double velocity_feedforward = 0;  // k_v, V s/m
+  double u_max = 0;              // V
+};
+
+class PressurePid {
+ public:
+  PressurePid(const PressurePidGains& gains, double period_s);
+
+  // One period: the voltage held over [t_k, t_k+1), within +-u_max. On double, or on
+  // CountingScalar for the cost count (the same arithmetic, counted).
+  double Update(double p_l_desired, double p_l, double velocity);
+  CountingScalar Update(const CountingScalar& p_l_desired, const CountingScalar& p_l,
+                        const CountingScalar& velocity);
+  void Reset();
+
+  double integral() const { return integral_; }  // V
+  bool saturated() const { return saturated_; }
+
+ private:
+  template <typename S>
+  S UpdateOn(const S& p_l_desired, const S& p_l, const S& velocity);
+
+  PressurePidGains gains_;
+  double period_;
+  double integral_ = 0;    // V
+  double derivative_ = 0;  // V, filtered K_D de/dt
+  double last_error_ = 0;  // Pa
+  bool first_ = true;
+  bool saturated_ = false;
+};
+
+}  // namespace nhms

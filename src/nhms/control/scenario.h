@@ -1,0 +1,57 @@
+#pragma once
+// Raw reference r(t) before trajectory initialisation.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "nhms/control/figures_of_merit.h"
+
+namespace nhms {
+
+class Scenario {
+ public:
+  virtual ~Scenario() = default;
+  virtual const std::string& name() const = 0;
+  virtual double RawReference(double t) const = 0;  // m
+  virtual double duration() const = 0;              // s; 0 = open-ended
+  // Where its figures of merit are taken by default, for a run of duration_s: one window over
+  // the whole run unless the scenario has its own (paper: the seed's Table 2).
+  virtual std::vector<TimeWindow> windows(double duration_s) const {
+    return WholeRunWindow(duration_s);
+  }
+};
+
+// What scenarios are built with: the control period (a CSV scenario's last row must come at
+// least one period after the one before) and the largest |target| a setpoint may have.
+// The config's, as ScenarioLimitsOf (control/control_node.h) reads them.
+struct ScenarioLimits {
+  double period_s = 0;          // s
+  double setpoint_limit_m = 0;  // m
+};
+
+// "paper" (docs/control.md table, 12 s), "setpoint" (a SetpointScenario starting at 0 m), or a file
+// whose name ends in ".csv" (CsvScenario). Throws InputError naming the scenario otherwise.
+std::unique_ptr<Scenario> MakeScenario(const std::string& name, const ScenarioLimits& limits);
+
+// Whether `name` names a scenario file rather than a built-in scenario.
+bool IsScenarioFile(const std::string& name);
+
+// Holds a target position that can be changed while running (NHMS_SETPOINT). Targets beyond
+// +-limit and non-finite ones are refused and counted; the last accepted one holds.
+class SetpointScenario : public Scenario {
+ public:
+  explicit SetpointScenario(double limit_m);
+  const std::string& name() const override;
+  double RawReference(double t) const override;
+  double duration() const override { return 0.0; }
+  bool Offer(double target_m);  // false: refused (and counted)
+  long refused() const { return refused_; }
+
+ private:
+  double limit_;   // m
+  double target_ = 0.0;
+  long refused_ = 0;
+};
+
+}  // namespace nhms

@@ -1,0 +1,46 @@
+#pragma once
+// One closed-loop run as two processes over LCM (nhms-run --transport lcm): nhms-ctrl and
+// nhms-sim --mode lockstep started as children on the experiment's URL and channels, the run's
+// trace assembled from their sensor and controller-state messages (TraceAssembler), both children
+// stopped when it is over. Lockstep makes the trace the in-process run's, bit for bit.
+
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "nhms/experiment/trace.h"
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_url.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/raw_subscription.h"
+
+namespace nhms {
+
+struct LcmExperimentOptions {
+  std::string lcm_url = DefaultLcmUrl();
+  std::string channel_prefix = kDefaultChannelPrefix;
+  std::string scenario = "paper";
+  double duration_s = 0;          // simulated, s; > 0
+  double period_s = 0.005;        // control period (the controller config's): the sim's --rate
+  bool ideal_inner_loop = false;  // passed to nhms-sim
+  std::string model_path;         // nhms-sim --model; empty: its default
+  std::string config_path;        // nhms-ctrl --config; empty: its default
+  std::string program_dir;        // where nhms-sim and nhms-ctrl are; empty: beside this program
+  std::chrono::milliseconds stop_grace{2000};  // SIGTERM to SIGKILL
+  std::function<bool()> stop_requested;        // polled; true stops both children
+  std::function<void(double fraction)> on_progress;   // of the run's periods
+  std::function<void(const RawMessage&)> on_message;  // every message on the channels (a log)
+};
+
+struct LcmRun {
+  RunTrace trace;                           // transport "lcm"
+  std::optional<sim_status_t> final_status; // the sim's last (finished) status, if it came
+};
+
+// RuntimeFault when a child dies ("nhms-ctrl (casc-lugre) died: signal 9"), on a stop request,
+// or when the trace lacks periods; InputError when a program is missing, the URL is refused, or a
+// sim already publishes on the run's channels (heard within 100 ms, before any child starts).
+LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOptions& options);
+
+}  // namespace nhms

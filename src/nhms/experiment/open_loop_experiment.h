@@ -1,0 +1,28 @@
+#pragma once
+// An open-loop experiment for system identification (docs/interfaces.md, nhms-sim --open-loop): the
+// plant driven by a voltage schedule, sampled once per control period.
+
+#include <ostream>
+
+#include "nhms/experiment/voltage_schedule.h"
+#include "nhms/plant/plant.h"
+
+namespace nhms {
+
+struct OpenLoopOptions {
+  double rate_hz = 200;   // output rows per second of simulated time
+  double duration_s = 0;  // s; 0: until the schedule's last t (whose u then holds for nothing)
+};
+
+// The CSV header of the output, SI: s, m, m/s, m, 1, 1/s, Pa, Pa, N, N.
+inline constexpr char kOpenLoopHeader[] = "t,y,v,z,x_v,w_v,p_a,p_b,f_friction,f_hydraulic";
+
+// Runs the plant from its present state; t = 0 is now. Writes the header and one row per control
+// period, the first at t = 0, the last at the last whole period within the duration. A row of
+// the schedule takes effect at the first MuJoCo step at or after its t (exactly at t when t lies
+// on the step grid). InputError if the rate's period is not a whole number of MuJoCo timesteps or
+// nothing would run; RuntimeFault from the plant, with the rows before it already written.
+void RunOpenLoopExperiment(Plant& plant, const VoltageSchedule& schedule,
+                           const OpenLoopOptions& options, std::ostream& out);
+
+}  // namespace nhms

@@ -1,0 +1,97 @@
+#pragma once
+// The controller end of the LCM loop (nhms-ctrl): each new sensor message gets one
+// ControlNode::Step, answered with the command (echoing its seq and utime) and the controller
+// state. A repeated seq (the sim's lockstep recovery) gets the same answer again from a cache, no
+// second Step, so a lost packet leaves no trace in the numbers. All the work happens in the
+// subscriptions' handlers: whoever handles the transport drives the responder.
+//
+// Isolation (docs/interfaces.md): the responder draws a session id and serves one sim session. A sensor
+// message that names another controller as the sim's partner is never answered: a newcomer is
+// refused (InputError), a partner the sim has let go after a silence is told so (RuntimeFault).
+// Sensor messages of another sim are counted, not answered, while the served one is alive.
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "nhms/nodes/control_node.h"
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/subscription.h"
+
+namespace nhms {
+
+struct ControlResponderOptions {
+  double duration_s = 0;           // answer sensor messages with t < duration only; 0: all
+  bool follow_setpoints = false;   // the node's scenario is a SetpointScenario: follow NHMS_SETPOINT
+  // The served sim's silence (wall time) after which another sim's sensor messages are answered,
+  // as a new run.
+  std::chrono::milliseconds takeover_after{500};
+};
+
+struct ControlResponderStats {
+  std::int64_t answered = 0;         // sensor messages stepped and answered
+  std::int64_t repeats_answered = 0; // repeated seqs answered from the cache
+  std::int64_t sensors_old = 0;      // seq below the one answered last (not 0): ignored
+  std::int64_t sensors_refused = 0;  // not finite: ignored
+  std::int64_t runs = 0;             // sim runs served (seq back to 0 starts one)
+  std::int64_t setpoints_taken = 0;
+  std::int64_t setpoints_refused = 0;  // beyond the stroke less its margin, or not finite
+  std::int64_t sensors_other_sim = 0;  // of a sim other than the one served: not answered
+};
+
+class ControlResponder {
+ public:
+  // controller: the name the messages carry. InputError if follow_setpoints is asked of a node
+  // whose scenario is not a SetpointScenario. Handling the transport throws InputError when the
+  // sim's sensor messages are not one controller period apart (nhms-sim --rate against the
+  // config's control_period) or the sim there obeys another controller; RuntimeFault when the
+  // sim it served has taken another controller after this one fell silent, and, with nothing
+  // published for that message, when the controller's command or state goes non-finite
+  // (ControlNode::Step).
+  ControlResponder(LcmTransport& transport, const ChannelNames& channels, ControlNode& node,
+                   std::string controller, const ControlResponderOptions& options = {});
+
+  // The sim this responder serves has said it is done (its final status), or it has gone past
+  // the duration: nhms-ctrl may leave. Only after at least one answer.
+  bool finished() const { return finished_; }
+
+  const ControlResponderStats& stats() const { return stats_; }
+  std::int64_t session() const { return session_; }
+  std::int64_t served_sim() const { return served_sim_; }  // 0: none yet
+  std::int64_t setpoints_undecodable() const { return setpoints_.undecodable_count(); }
+  std::int64_t sensors_undecodable() const { return sensors_.undecodable_count(); }
+
+ private:
+  void OnSensor(const sensor_t& sensor);
+  // InputError unless the sim's sensor messages are one controller period apart.
+  void CheckPeriod(const sensor_t& sensor) const;
+  // Throws unless the sensor's sim obeys no controller or this one.
+  void CheckPartner(const sensor_t& sensor);
+  void OnSetpoint(const setpoint_t& setpoint);
+  void Publish();  // the cached answer
+
+  LcmTransport& transport_;
+  ChannelNames channels_;
+  ControlNode& node_;
+  std::string controller_;
+  ControlResponderOptions options_;
+  ControlResponderStats stats_;
+  std::int64_t session_;
+  std::int64_t served_sim_ = 0;
+  std::chrono::steady_clock::time_point served_sim_heard_;  // its newest sensor message
+  bool paired_ = false;  // the served sim has named this controller as its partner
+  bool finished_ = false;
+  std::optional<std::int64_t> answered_seq_;
+  double answered_t_ = 0;            // s, of the sensor message answered last
+  bool period_checked_ = false;      // in this run
+  command_t command_{};              // the cached answer to answered_seq_
+  controller_state_t state_{};
+  Subscription<sensor_t> sensors_;
+  Subscription<setpoint_t> setpoints_;
+  Subscription<sim_status_t> sim_status_;
+};
+
+}  // namespace nhms

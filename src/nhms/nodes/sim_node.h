@@ -1,0 +1,118 @@
+#pragma once
+// The plant end of the LCM loop, what the lockstep and realtime protocols share: the plant, the
+// sensor, plant-state and status messages it publishes, and the commands it takes through a
+// CommandGate. The protocols (lockstep_sim.h, realtime_sim.h) decide when to wait, repeat and step.
+//
+// Isolation (docs/interfaces.md): the node draws a session id, carries it and the controller it is
+// paired with in every sensor message, obeys only that controller, and counts and names (status,
+// stderr) any other controller or sim it hears on its channels.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+
+#include "nhms/nodes/command_gate.h"
+#include "nhms/plant/plant.h"
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/subscription.h"
+
+namespace nhms {
+
+struct SimOptions {
+  double period_s = 0.005;        // control period T, s (1 / --rate): sensor to sensor
+  double duration_s = 0;          // simulated time, s; 0: until stopped
+  bool ideal_inner_loop = false;  // the plant takes command.p_l_desired, valve bypassed
+  int status_every = 10;          // periods between sim_status messages
+  // The paired controller's silence (wall time) after which another may take over; nhms-sim:
+  // --watchdog-ms, the realtime watchdog's time.
+  std::chrono::milliseconds takeover_after{50};
+  std::function<bool()> stop_requested;  // polled between waits; empty: never
+};
+
+class SimNode {
+ public:
+  // mode: "lockstep" or "realtime", for the status. InputError if the period is not a whole
+  // number of the plant's MuJoCo timesteps or the status interval is not positive.
+  SimNode(Plant& plant, LcmTransport& transport, const ChannelNames& channels, std::string mode,
+          const SimOptions& options);
+
+  // What the protocol does with each decoded command, after the gate has judged and counted it.
+  using CommandHandler = std::function<void(const command_t&, CommandVerdict)>;
+  void OnCommand(CommandHandler handler) { on_command_ = std::move(handler); }
+
+  // Listens on the sensor channel for `listen` of wall time; InputError naming the channel and
+  // the other sim if another sim publishes there (a newcomer is refused, the live pair goes on).
+  void RefuseIfAnotherSimIsLive(std::chrono::milliseconds listen);
+
+  // A new run: plant, gate and counts reset, seq 0, no partner. Publishes nothing yet.
+  void Start();
+  // Samples the plant as sensor message seq() and publishes it with the plant state, then the
+  // status when due (every status_every periods, from seq 0).
+  void PublishSensor();
+  // Sensor message seq() again, the same sample (lockstep recovery); the partner as it is now.
+  void RepeatSensor();
+  // Advances the plant over period seq() holding `command` (its u; p_l_desired on an ideal inner
+  // loop); nullptr holds 0 V (0 Pa). Then seq() is the next period's, not yet published.
+  void Advance(const command_t* command);
+  void PublishStatus(bool finished = false);
+
+  std::int64_t seq() const { return seq_; }       // of the period now running
+  std::int64_t session() const { return session_; }
+  double time() const { return plant_.time(); }  // simulated, s
+  bool done() const { return last_seq_ >= 0 && seq_ > last_seq_; }  // the duration is simulated
+  bool stop_requested() const { return options_.stop_requested && options_.stop_requested(); }
+
+  const SimOptions& options() const { return options_; }
+  const CommandGate& gate() const { return gate_; }
+  LcmTransport& transport() { return transport_; }
+  // The status as it will be published; the protocols keep their counts in it (missing,
+  // watchdog), the node the rest.
+  sim_status_t& status() { return status_; }
+
+ private:
+  Plant& plant_;
+  LcmTransport& transport_;
+  ChannelNames channels_;
+  SimOptions options_;
+  // The sensor message about to go out: the partner released if silent, and named.
+  void StampSessions();
+  void OnOwnChannelSensor(const sensor_t& sensor);  // counts and names another sim's
+  void NameUnpaired(const command_t& command);
+
+  std::int64_t session_;
+  std::int64_t last_seq_;  // seq of the last period within the duration, -1: no end
+  CommandGate gate_;
+  Subscription<command_t> commands_;
+  Subscription<sensor_t> sensor_channel_;  // to hear another sim on it
+  bool started_ = false;                   // after RefuseIfAnotherSimIsLive: name on stderr
+  std::int64_t other_sim_sensors_ = 0;
+  std::int64_t other_sim_named_ = 0;       // the session last named on stderr
+  std::int64_t unpaired_named_ = 0;        // the controller session last named on stderr
+  CommandHandler on_command_;
+  std::int64_t seq_ = 0;
+  sensor_t sensor_{};  // the newest published, for repeats
+  sim_status_t status_{};
+  std::int64_t last_applied_seq_ = -1;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Installs a protocol's command handler for the length of a scope, so that none outlives the
+// protocol's locals it refers to.
+class CommandHandlerScope {
+ public:
+  CommandHandlerScope(SimNode& node, SimNode::CommandHandler handler) : node_(node) {
+    node_.OnCommand(std::move(handler));
+  }
+  ~CommandHandlerScope() { node_.OnCommand({}); }
+  CommandHandlerScope(const CommandHandlerScope&) = delete;
+  CommandHandlerScope& operator=(const CommandHandlerScope&) = delete;
+
+ private:
+  SimNode& node_;
+};
+
+}  // namespace nhms

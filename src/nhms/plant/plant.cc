@@ -1,0 +1,298 @@
+#include "nhms/plant/plant.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <random>
+#include <vector>
+
+#include "nhms/core/errors.h"
+#include "nhms/plant/callback_registry.h"
+#include "nhms/plant/hydraulic_actuator.h"
+#include "nhms/plant/lugre_friction.h"
+#include "nhms/plant/model_names.h"
+#include "nhms/plant/mujoco_warnings.h"
+
+namespace nhms {
+namespace {
+
+// MuJoCo's error text, e.g. "Error: ...\nElement 'joint', line 5", as one line.
+std::string OneLine(std::string text) {
+  if (text.rfind("Error: ", 0) == 0) text.erase(0, 7);
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+std::string Describe(const PlantState& s) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "y=%.9g m v=%.9g m/s z=%.9g m x_v=%.9g w_v=%.9g 1/s p_a=%.9g Pa p_b=%.9g Pa", s.y,
+                s.v, s.z, s.x_v, s.w_v, s.p_a, s.p_b);
+  return text;
+}
+
+bool AllFinite(const mjtNum* x, int n) {
+  for (int i = 0; i < n; ++i) {
+    if (!std::isfinite(x[i])) return false;
+  }
+  return true;
+}
+
+// MuJoCo 2.2.2 answers a bad qpos/qvel/qacc/ctrl by resetting mjData and counting a warning.
+bool MujocoFoundBadState(const mjData* d) {
+  for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_BADCTRL}) {
+    if (d->warning[w].number > 0) return true;
+  }
+  return false;
+}
+
+double Perturb(double x, double stddev, double quantum, std::mt19937_64& rng,
+               std::normal_distribution<double>& normal) {
+  if (stddev > 0) x += stddev * normal(rng);
+  if (quantum > 0) x = quantum * std::round(x / quantum);
+  return x;
+}
+
+void CheckNoise(double value, const char* name) {
+  if (!std::isfinite(value) || value < 0) {
+    throw InputError(std::string("sensor noise: ") + name + " must be finite and >= 0");
+  }
+}
+
+}  // namespace
+
+struct Plant::Impl {
+  std::string source;
+  std::unique_ptr<LuGreFriction> friction;
+  std::unique_ptr<HydraulicActuator> hydraulics;
+  CallbackRegistry::Registration registration;
+  int position_adr = 0, velocity_adr = 0;
+  long long steps = 0;  // since Reset
+
+  // The state before the step in progress: what a fault reports and restores.
+  std::vector<mjtNum> last_qpos, last_qvel, last_act;
+
+  SensorNoise noise;
+  std::mt19937_64 rng;
+  std::normal_distribution<double> normal;
+};
+
+std::unique_ptr<Plant> Plant::FromFile(const std::string& path, const PlantOverrides& overrides) {
+  CaptureMujocoWarnings();
+  if (!std::ifstream(path)) throw InputError(path + ": cannot read the model file");
+  char error[1024] = "";
+  mjModel* m = nullptr;
+  {
+    static std::mutex parser_mutex;  // MuJoCo 2.2.2's XML parser keeps global state
+    std::lock_guard<std::mutex> lock(parser_mutex);
+    m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  }
+  TakeMujocoWarning();  // load-time warnings; the checks below judge the values themselves
+  if (m == nullptr) throw InputError(path + ": " + OneLine(error));
+  try {
+    ApplyOverrides(m, overrides, path);
+  } catch (...) {
+    mj_deleteModel(m);
+    throw;
+  }
+  return std::unique_ptr<Plant>(new Plant(m, path));
+}
+
+Plant::Plant(mjModel* model, const std::string& source) : model_(model) {
+  try {
+    if (model_->opt.integrator != mjINT_RK4) {
+      throw InputError(source + ": option integrator must be \"RK4\" (docs/model.md, Numerics)");
+    }
+    // MuJoCo accepts timestep="0" and then steps a frozen plant forever.
+    if (!(model_->opt.timestep > 0) || !std::isfinite(model_->opt.timestep)) {
+      throw InputError(source + ": option timestep must be a finite number of seconds > 0 (got " +
+                       std::to_string(model_->opt.timestep) + ")");
+    }
+    // The plugins compute their states' rates and forces in mjcb_passive; MuJoCo's actuator
+    // stage would overwrite those rates.
+    if (model_->opt.disableflags & mjDSBL_PASSIVE) {
+      throw InputError(source + ": option flag passive must stay enabled (the plugins run in it)");
+    }
+    if (!(model_->opt.disableflags & mjDSBL_ACTUATION)) {
+      throw InputError(source + ": option flag actuation must be \"disable\" (the plugins "
+                       "compute their states' rates themselves)");
+    }
+    params_ = PlantParameters::FromModel(model_, source);
+    impl_ = std::make_unique<Impl>();
+    impl_->source = source;
+    impl_->noise = params_.sensor_noise;
+    impl_->friction = LuGreFriction::Create(model_, params_, source);
+    impl_->hydraulics = HydraulicActuator::Create(model_, params_, source);
+    const int joint = mj_name2id(model_, mjOBJ_JOINT, kLoadJoint);
+    impl_->position_adr = model_->jnt_qposadr[joint];
+    impl_->velocity_adr = model_->jnt_dofadr[joint];
+    impl_->last_qpos.resize(model_->nq);
+    impl_->last_qvel.resize(model_->nv);
+    impl_->last_act.resize(model_->na);
+    data_ = mj_makeData(model_);
+    if (data_ == nullptr) throw RuntimeFault(source + ": MuJoCo could not allocate mjData");
+    impl_->registration = CallbackRegistry::Register(
+        model_, impl_->velocity_adr, {impl_->friction.get(), impl_->hydraulics.get()});
+  } catch (...) {
+    impl_.reset();
+    if (data_ != nullptr) mj_deleteData(data_);
+    mj_deleteModel(model_);
+    throw;
+  }
+  Reset();
+}
+
+Plant::~Plant() {
+  impl_.reset();  // unregisters the callbacks before the model goes
+  mj_deleteData(data_);
+  mj_deleteModel(model_);
+}
+
+void Plant::Reset() {
+  mj_resetData(model_, data_);
+  impl_->hydraulics->UseValve();
+  HydraulicActuator::State chambers;
+  chambers.p_a = chambers.p_b = 0.5 * params_.supply_pressure;
+  impl_->hydraulics->SetState(data_, chambers);
+  impl_->steps = 0;
+  impl_->rng.seed(impl_->noise.seed);
+  impl_->normal.reset();
+}
+
+void Plant::SetState(const PlantState& s) {
+  for (double x : {s.y, s.v, s.z, s.x_v, s.w_v, s.p_a, s.p_b}) {
+    if (!std::isfinite(x)) throw InputError("plant state must be finite: " + Describe(s));
+  }
+  data_->qpos[impl_->position_adr] = s.y;
+  data_->qvel[impl_->velocity_adr] = s.v;
+  data_->act[ActivationIndex(model_, mj_name2id(model_, mjOBJ_ACTUATOR, kBristleActuator))] = s.z;
+  impl_->hydraulics->SetState(data_, {s.x_v, s.w_v, s.p_a, s.p_b});
+}
+
+long long Plant::StepsIn(double duration) const {
+  const double h = timestep();
+  const double n = std::round(duration / h);
+  if (!std::isfinite(duration) || duration < 0 || std::abs(n * h - duration) > 1e-6 * h) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "plant: duration %.9g s is not a whole number of MuJoCo timesteps (%.9g s)",
+                  duration, h);
+    throw InputError(text);
+  }
+  return static_cast<long long>(n);
+}
+
+void Plant::AdvanceVoltage(double u_volts, double duration) {
+  if (!std::isfinite(u_volts)) {
+    throw InputError("plant: valve voltage u must be finite (got " + std::to_string(u_volts) + ")");
+  }
+  const long long n = StepsIn(duration);
+  impl_->hydraulics->UseValve();
+  data_->ctrl[impl_->hydraulics->spool_actuator()] = u_volts;
+  Step(n);
+}
+
+void Plant::AdvanceLoadPressure(double p_l, double duration) {
+  if (!std::isfinite(p_l)) {
+    throw InputError("plant: load pressure p_L must be finite (got " + std::to_string(p_l) + ")");
+  }
+  const long long n = StepsIn(duration);
+  // The chambers show the held load pressure about their mean, so the pressure sensors read
+  // p_L = p_l as a perfect inner loop would deliver it; then they stay frozen.
+  HydraulicActuator& hydraulics = *impl_->hydraulics;
+  HydraulicActuator::State chambers = hydraulics.StateOf(data_);
+  const double mean = 0.5 * (chambers.p_a + chambers.p_b);
+  chambers.p_a = mean + 0.5 * p_l;
+  chambers.p_b = mean - 0.5 * p_l;
+  hydraulics.SetState(data_, chambers);
+  hydraulics.HoldLoadPressure(p_l);
+  Step(n);
+}
+
+void Plant::Step(long long n) {
+  Impl& s = *impl_;
+  for (long long i = 0; i < n; ++i) {
+    std::copy_n(data_->qpos, model_->nq, s.last_qpos.begin());
+    std::copy_n(data_->qvel, model_->nv, s.last_qvel.begin());
+    std::copy_n(data_->act, model_->na, s.last_act.begin());
+    mj_step(model_, data_);
+    ++s.steps;
+    const bool mujoco_reset = MujocoFoundBadState(data_);
+    if (mujoco_reset || !AllFinite(data_->qpos, model_->nq) ||
+        !AllFinite(data_->qvel, model_->nv) || !AllFinite(data_->act, model_->na)) {
+      Fault(mujoco_reset);
+    }
+  }
+}
+
+void Plant::Fault(bool mujoco_reset) {
+  Impl& s = *impl_;
+  char when[64];
+  std::snprintf(when, sizeof when, "t=%.9g s: ", time());
+  std::string what = when;
+  what += mujoco_reset ? "MuJoCo found a bad state (" + OneLine(TakeMujocoWarning()) + ")"
+                       : "plant state not finite (" + Describe(Truth()) + ")";
+  // Back to the last finite state, so that Truth() reports it and the plant stays usable.
+  std::copy(s.last_qpos.begin(), s.last_qpos.end(), data_->qpos);
+  std::copy(s.last_qvel.begin(), s.last_qvel.end(), data_->qvel);
+  std::copy(s.last_act.begin(), s.last_act.end(), data_->act);
+  for (mjWarningStat& warning : data_->warning) warning = mjWarningStat{};
+  --s.steps;
+  std::snprintf(when, sizeof when, "t=%.9g s: ", time());
+  throw RuntimeFault(what + "; last finite state at " + when + Describe(Truth()));
+}
+
+SensorSample Plant::Sense() {
+  Impl& s = *impl_;
+  const SensorNoise& n = s.noise;
+  SensorSample sample;
+  sample.t = time();
+  sample.y = Perturb(data_->qpos[s.position_adr], n.position_std, n.position_quantum, s.rng,
+                     s.normal);
+  sample.v = Perturb(data_->qvel[s.velocity_adr], n.velocity_std, n.velocity_quantum, s.rng,
+                     s.normal);
+  const HydraulicActuator::State h = s.hydraulics->StateOf(data_);
+  sample.p_a = Perturb(h.p_a, n.pressure_std, n.pressure_quantum, s.rng, s.normal);
+  sample.p_b = Perturb(h.p_b, n.pressure_std, n.pressure_quantum, s.rng, s.normal);
+  return sample;
+}
+
+PlantState Plant::Truth() const {
+  const Impl& s = *impl_;
+  PlantState state;
+  state.t = time();
+  state.y = data_->qpos[s.position_adr];
+  state.v = data_->qvel[s.velocity_adr];
+  state.z = s.friction->BristleDeflection(data_);
+  const HydraulicActuator::State h = s.hydraulics->StateOf(data_);
+  state.x_v = h.x_v;
+  state.w_v = h.w_v;
+  state.p_a = h.p_a;
+  state.p_b = h.p_b;
+  state.f_friction = s.friction->Force(data_);
+  state.f_hydraulic = s.hydraulics->Force(data_);
+  return state;
+}
+
+void Plant::SetSensorNoise(const SensorNoise& noise) {
+  CheckNoise(noise.position_std, "position_std");
+  CheckNoise(noise.velocity_std, "velocity_std");
+  CheckNoise(noise.pressure_std, "pressure_std");
+  CheckNoise(noise.position_quantum, "position_quantum");
+  CheckNoise(noise.velocity_quantum, "velocity_quantum");
+  CheckNoise(noise.pressure_quantum, "pressure_quantum");
+  impl_->noise = noise;
+  impl_->rng.seed(noise.seed);
+  impl_->normal.reset();
+}
+
+double Plant::timestep() const { return model_->opt.timestep; }
+
+double Plant::time() const { return static_cast<double>(impl_->steps) * timestep(); }
+
+const std::string& Plant::source() const { return impl_->source; }
+
+}  // namespace nhms

@@ -1,0 +1,152 @@
+#include "nhms/transport/messages.h"
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <utility>
+
+#include "nhms/control/controller.h"
+#include "nhms/plant/plant.h"
+
+namespace nhms {
+
+std::int64_t ToUtime(double t_s) { return std::llround(t_s * 1e6); }
+
+sensor_t ToSensorMessage(const SensorSample& sample, std::int64_t seq) {
+  sensor_t message{};
+  message.utime = ToUtime(sample.t);
+  message.seq = seq;
+  message.t = sample.t;
+  message.y = sample.y;
+  message.v = sample.v;
+  message.p_a = sample.p_a;
+  message.p_b = sample.p_b;
+  return message;
+}
+
+SensorSample ToSensorSample(const sensor_t& message) {
+  SensorSample sample;
+  sample.t = message.t;
+  sample.y = message.y;
+  sample.v = message.v;
+  sample.p_a = message.p_a;
+  sample.p_b = message.p_b;
+  return sample;
+}
+
+command_t ToCommandMessage(const ControlOutput& output, const sensor_t& answered,
+                           const std::string& controller, std::int64_t controller_session) {
+  command_t message{};
+  message.utime = answered.utime;
+  message.seq = answered.seq;
+  message.controller_session = controller_session;
+  message.sim_session = answered.sim_session;
+  message.u = output.u;
+  message.p_l_desired = output.p_l_desired;
+  message.controller = controller;
+  return message;
+}
+
+ControlOutput ToControlOutput(const command_t& message) {
+  ControlOutput output;
+  output.u = message.u;
+  output.p_l_desired = message.p_l_desired;
+  return output;
+}
+
+controller_state_t ToControllerStateMessage(const ControllerState& state, std::int64_t seq,
+                                            const std::string& controller) {
+  controller_state_t message{};
+  message.utime = ToUtime(state.t);
+  message.seq = seq;
+  message.t = state.t;
+  message.controller = controller;
+  message.y_r = state.reference.y;
+  message.dy_r = state.reference.dy;
+  message.ddy_r = state.reference.ddy;
+  message.z1 = state.z1;
+  message.z2 = state.z2;
+  message.theta_hat[0] = state.theta_hat[0];
+  message.theta_hat[1] = state.theta_hat[1];
+  message.rho_hat = state.rho_hat;
+  message.beta0_hat = state.beta0_hat;
+  message.beta1_hat = state.beta1_hat;
+  message.zf0_hat = state.zf0_hat;
+  message.zf1_hat = state.zf1_hat;
+  message.p_l_desired = state.p_l_desired;
+  message.u = state.u;
+  message.setpoints_refused = state.setpoints_refused;
+  return message;
+}
+
+ControllerState ToControllerState(const controller_state_t& message) {
+  ControllerState state;
+  state.t = message.t;
+  state.reference.y = message.y_r;
+  state.reference.dy = message.dy_r;
+  state.reference.ddy = message.ddy_r;
+  state.z1 = message.z1;
+  state.z2 = message.z2;
+  state.theta_hat = {message.theta_hat[0], message.theta_hat[1]};
+  state.rho_hat = message.rho_hat;
+  state.beta0_hat = message.beta0_hat;
+  state.beta1_hat = message.beta1_hat;
+  state.zf0_hat = message.zf0_hat;
+  state.zf1_hat = message.zf1_hat;
+  state.p_l_desired = message.p_l_desired;
+  state.u = message.u;
+  state.setpoints_refused = static_cast<long>(message.setpoints_refused);
+  return state;
+}
+
+plant_state_t ToPlantStateMessage(const PlantState& state, std::int64_t seq) {
+  plant_state_t message{};
+  message.utime = ToUtime(state.t);
+  message.seq = seq;
+  message.t = state.t;
+  message.y = state.y;
+  message.v = state.v;
+  message.z = state.z;
+  message.x_v = state.x_v;
+  message.w_v = state.w_v;
+  message.p_a = state.p_a;
+  message.p_b = state.p_b;
+  message.f_friction = state.f_friction;
+  message.f_hydraulic = state.f_hydraulic;
+  return message;
+}
+
+PlantState ToPlantState(const plant_state_t& message) {
+  PlantState state;
+  state.t = message.t;
+  state.y = message.y;
+  state.v = message.v;
+  state.z = message.z;
+  state.x_v = message.x_v;
+  state.w_v = message.w_v;
+  state.p_a = message.p_a;
+  state.p_b = message.p_b;
+  state.f_friction = message.f_friction;
+  state.f_hydraulic = message.f_hydraulic;
+  return state;
+}
+
+std::string_view IdentifyMessageType(const void* data, int size) {
+  if (size < 8) return {};
+  std::int64_t fingerprint = 0;
+  if (__int64_t_decode_array(data, 0, size, &fingerprint, 1) != 8) return {};
+  static const std::array<std::pair<std::int64_t, std::string_view>, 6> kTypes = {{
+      {sensor_t::getHash(), "nhms.sensor_t"},
+      {command_t::getHash(), "nhms.command_t"},
+      {controller_state_t::getHash(), "nhms.controller_state_t"},
+      {plant_state_t::getHash(), "nhms.plant_state_t"},
+      {sim_status_t::getHash(), "nhms.sim_status_t"},
+      {setpoint_t::getHash(), "nhms.setpoint_t"},
+  }};
+  for (const auto& [hash, name] : kTypes) {
+    if (hash == fingerprint) return name;
+  }
+  return {};
+}
+
+}  // namespace nhms
