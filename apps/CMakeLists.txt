@@ -24,3 +24,6 @@ target_link_libraries(nhms-report PRIVATE nhms_monitor CLI11::CLI11)
 
 nhms_add_app(nhms-sweep nhms_sweep.cc)
 target_link_libraries(nhms-sweep PRIVATE nhms_sweep CLI11::CLI11)
+
+nhms_add_app(nhms-inner-loop nhms_inner_loop.cc)
+target_link_libraries(nhms-inner-loop PRIVATE nhms_analysis CLI11::CLI11)

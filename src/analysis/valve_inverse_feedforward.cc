@@ -1,0 +1,35 @@
+#include "analysis/valve_inverse_feedforward.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace nhms {
+
+ValveInverseFeedforward::ValveInverseFeedforward(const ControllerConfig& config)
+    : area_(config.nominal.area),
+      compliance_(1 / config.bs2.law.h),
+      leakage_(config.bs2.law.c_l),
+      flow_gain_(config.bs2.law.k_v),
+      supply_pressure_(config.bs2.law.p_s),
+      u_max_(config.u_max) {}
+
+double ValveInverseFeedforward::FlowPerVolt(double flow, double p_l) const {
+  const double drop = std::max(supply_pressure_ - std::copysign(1.0, flow) * p_l, 0.0) / 2;
+  return flow_gain_ * std::sqrt(drop) / u_max_;
+}
+
+double ValveInverseFeedforward::Voltage(double v, double p_l_desired_rate, double p_l) const {
+  const double flow = area_ * v + compliance_ * p_l_desired_rate + leakage_ * p_l;
+  return flow / FlowPerVolt(flow, p_l);
+}
+
+ValveInverseFeedforward::Linear ValveInverseFeedforward::LinearAbout(double v,
+                                                                     double p_l) const {
+  const double flow_per_volt = FlowPerVolt(area_ * v + leakage_ * p_l, p_l);
+  constexpr double kPressureStep = 1e3;  // Pa, the law is smooth in p_L away from p_S
+  return {compliance_ / flow_per_volt,
+          (Voltage(v, 0, p_l + kPressureStep) - Voltage(v, 0, p_l - kPressureStep)) /
+              (2 * kPressureStep)};
+}
+
+}  // namespace nhms
