@@ -32,6 +32,7 @@ add_subdirectory(apps)
 add_subdirectory(monitor)
 add_subdirectory(robustness)
 add_subdirectory(sweep)
+add_subdirectory(analysis)
 
 # A fresh configure with the foreign tools first on PATH still finds LCM's own (cmake/LCM.cmake).
 add_test(NAME build_ignores_foreign_lcm_tools
