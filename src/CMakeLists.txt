@@ -1,6 +1,7 @@
 # The architecture, one room per folder under src/nhms/ (headers included as "nhms/<room>/x.h"):
 #   core (errors, signals, programs) <- plant, control, transport, process
-#   <- nodes (the two ends of the loop) <- experiment (the loops) <- figures, monitor, sweep <- apps.
+#   <- nodes (the two ends of the loop) <- experiment (the loops) <- figures, monitor, sweep,
+#   analysis (the inner loop linearised) <- apps.
 add_library(nhms_core STATIC
   nhms/core/message_text.cc
   nhms/core/program.cc
@@ -19,3 +20,4 @@ add_subdirectory(nhms/experiment)
 add_subdirectory(nhms/figures)
 add_subdirectory(nhms/monitor)
 add_subdirectory(nhms/sweep)
+add_subdirectory(nhms/analysis)
