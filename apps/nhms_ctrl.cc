@@ -16,7 +16,7 @@
 
 #include "nhms/nodes/control_node.h"
 #include "nhms/control/controller_config.h"
-#include "nhms/control/controller_factory.h"
+#include "nhms/control/controller_registry.h"
 #include "nhms/core/errors.h"
 #include "nhms/core/program.h"
 #include "nhms/nodes/control_responder.h"

@@ -15,7 +15,7 @@
 
 #include "nhms/nodes/control_node.h"
 #include "nhms/control/controller_config.h"
-#include "nhms/control/controller_factory.h"
+#include "nhms/control/controller_registry.h"
 #include "nhms/control/scenario.h"
 #include "nhms/control/op_count.h"
 #include "nhms/core/errors.h"
@@ -56,10 +56,10 @@ struct Options {
   std::string channel_prefix = nhms::kDefaultChannelPrefix;
 };
 
-// pi and bs2 drive the valve directly: they have no pressure loop to make ideal, so "all"
-// means the cascades there and naming either is refused.
+// A controller that drives the valve directly (pi, bs2) has no pressure loop to make ideal:
+// with --ideal-inner-loop "all" leaves it out and naming it is refused.
 bool HasPressureLoop(const std::string& controller) {
-  return controller != "pi" && controller != "bs2";
+  return nhms::FindController(controller).sends_desired_pressure;
 }
 
 std::vector<std::string> ExpandControllers(const std::vector<std::string>& requested,
@@ -67,11 +67,11 @@ std::vector<std::string> ExpandControllers(const std::vector<std::string>& reque
   std::vector<std::string> names;
   for (const std::string& name : requested.empty() ? std::vector<std::string>{"all"} : requested) {
     if (name != "all") {
+      // Known before any child process starts.
       if (ideal_inner_loop && !HasPressureLoop(name)) {
-        throw nhms::InputError("--controller " + name + ": has no pressure loop to make ideal "
-                               "(--ideal-inner-loop runs casc-lugre and casc)");
+        throw nhms::InputError("--controller " + name + ": sends no desired pressure, so it has "
+                               "no pressure loop to make ideal (--ideal-inner-loop)");
       }
-      nhms::RequireControllerName(name);  // before any child process starts
       names.push_back(name);
       continue;
     }

@@ -13,7 +13,7 @@
 
 #include "nhms/nodes/control_node.h"
 #include "nhms/control/controller_config.h"
-#include "nhms/control/controller_factory.h"
+#include "nhms/control/controller_registry.h"
 #include "nhms/control/scenario.h"
 #include "nhms/control/trajectory.h"
 #include "nhms/experiment/closed_loop.h"

@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "nhms/control/controller_config.h"
-#include "nhms/control/controller_factory.h"
+#include "nhms/control/controller_registry.h"
 #include "nhms/core/errors.h"
 #include "nhms/core/program.h"
 #include "nhms/core/project_files.h"

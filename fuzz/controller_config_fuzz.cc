@@ -10,7 +10,7 @@
 
 #include "nhms/control/controller_config.h"
 #include "nhms/nodes/control_node.h"
-#include "nhms/control/controller_factory.h"
+#include "nhms/control/controller_registry.h"
 #include "nhms/core/errors.h"
 #include "fuzz_check.h"
 

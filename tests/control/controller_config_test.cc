@@ -8,7 +8,7 @@
 #include <regex>
 #include <string>
 
-#include "nhms/control/controller_factory.h"
+#include "nhms/control/controller_registry.h"
 #include "nhms/core/errors.h"
 #include "support/read_file.h"
 
@@ -98,8 +98,25 @@ TEST(ControllerConfig, MissingKeyIsNamedWithItsPath) {
   EXPECT_CONTAINS(e, "key 'casc.pid.kp' is missing");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\ncontrol_period: [^\n]*)", "")),
                   "key 'control_period' is missing");
-  EXPECT_CONTAINS(ErrorOf(Edited(R"(\npi:\n  kp: [^\n]*\n  ki: [^\n]*)", "")),
-                  "key 'pi' is missing");
+}
+
+// A controller's section may be left out of a file that is not used to build it: the file
+// loads, the other controllers build, and building that one names the key and the controller.
+TEST(ControllerConfig, AControllersSectionIsNeededOnlyToBuildIt) {
+  const std::string text = Edited(R"(\npi:\n  kp: [^\n]*\n  ki: [^\n]*)", "");
+  ASSERT_EQ(ErrorOf(text), "");
+  const ControllerConfig c = ParseControllerConfig(text, "cfg.yaml");
+  EXPECT_EQ(MakeController("casc-lugre", c)->name(), "casc-lugre");
+  EXPECT_EQ(MakeController("bs2", c)->name(), "bs2");
+  try {
+    MakeController("pi", c);
+    ADD_FAILURE() << "pi built without its section";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "cfg.yaml: key 'pi' is missing (controller pi is built from it)");
+  }
+  // A section that is there is read strictly, used or not.
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n  ki: 3000[^\n]*)", "\n  ki: 3000\n  kd: 1")),
+                  "key 'pi.kd' is not a known key");
 }
 
 TEST(ControllerConfig, UnknownKeyIsNamedWithItsLine) {

@@ -10,7 +10,7 @@
 
 #include "nhms/nodes/control_node.h"
 #include "nhms/control/controller_config.h"
-#include "nhms/control/controller_factory.h"
+#include "nhms/control/controller_registry.h"
 #include "nhms/experiment/closed_loop.h"
 #include "nhms/figures/run_summary.h"
 #include "nhms/plant/plant.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "nhms/control/controller_factory.h"
+#include "nhms/control/controller_registry.h"
 #include "nhms/core/errors.h"
 
 namespace nhms {

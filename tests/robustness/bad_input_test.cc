@@ -90,7 +90,7 @@ class BadInput : public ::testing::Test {
   // nhms-run of the pi controller for one period on controller config text `yaml`.
   ProgramResult Run(const std::string& yaml) {
     config_path_ = dir_.Write("controllers.yaml", yaml);
-    return RunToEnd(BinPath("nhms-run"), {"--config", config_path_, "--controller", "pi",
+    return RunToEnd(BinPath("nhms-run"), {"--config", config_path_, "--controller", "all",
                                           "--duration", "0.005", "--json"});
   }
 
@@ -182,7 +182,7 @@ TEST_F(BadInput, YamlCutAnywhere) {
     ExpectOneLineError(run, "nhms-run", 2, {config_path_});
     EXPECT_EQ(run.out, "");
   }
-  EXPECT_LE(ran, 1);  // at most the cut in the last line, "  ki: 3000   # V/(m s)"
+  EXPECT_LE(ran, 1);  // at most a cut in the last line that leaves a valid number
 }
 
 }  // namespace

@@ -3,8 +3,9 @@
 add_library(nhms_control STATIC
   backstepping_controller.cc
   cascade_controller.cc
+  config_section.cc
   controller_config.cc
-  controller_factory.cc
+  controller_registry.cc
   csv_scenario.cc
   figures_of_merit.cc
   full_backstepping_controller.cc

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <vector>
 
-#include "nhms/control/controller_factory.h"
+#include "nhms/control/controller_registry.h"
 #include "nhms/core/errors.h"
 #include "nhms/core/message_text.h"
 #include "nhms/core/project_files.h"
@@ -19,121 +19,9 @@ namespace nhms {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::string LineOf(const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  return mark.line >= 0 ? " (line " + std::to_string(mark.line + 1) + ")" : "";
-}
-
-constexpr bool kInclusive = true, kExclusive = false;
-
-// Reads one YAML mapping whose keys must be exactly the ones asked for.
-class MapReader {
- public:
-  MapReader(const YAML::Node& node, std::string path, const std::string& source)
-      : node_(node), path_(std::move(path)), source_(source) {
-    if (!node_.IsMap()) {
-      Fail(path_.empty() ? "the top level" : "key '" + path_ + "'", "must be a mapping", node_);
-    }
-    std::set<std::string> keys;
-    for (const auto& item : node_) {
-      if (!item.first.IsScalar()) Fail(Where(""), "has a key that is not a scalar", item.first);
-      const std::string key = item.first.Scalar();
-      if (!keys.insert(key).second) Fail("key '" + Path(key) + "'", "appears twice", item.first);
-    }
-  }
-
-  // Call after the last read: every key present must have been read.
-  void Finish() const {
-    for (const auto& item : node_) {
-      const std::string key = item.first.Scalar();
-      if (!read_.count(key)) {
-        Fail("key '" + Path(key) + "'", "is not a known key" + Expected(), item.first);
-      }
-    }
-  }
-
-  const YAML::Node& Node() const { return node_; }
-
-  MapReader Map(const std::string& key) { return MapReader(Get(key), Path(key), source_); }
-
-  // A finite number with lo < x (or lo <= x with lo_inclusive), and x <= hi.
-  double Number(const std::string& key, double lo, bool lo_inclusive,
-                double hi = std::numeric_limits<double>::infinity()) {
-    return CheckNumber(Get(key), Path(key), lo, lo_inclusive, hi);
-  }
-
-  std::array<double, 2> Pair(const std::string& key, double lo, bool lo_inclusive) {
-    const YAML::Node node = Get(key);
-    if (!node.IsSequence() || node.size() != 2) {
-      Fail("key '" + Path(key) + "'", "must be a list of 2 numbers", node);
-    }
-    return {CheckNumber(node[0], Path(key) + "[0]", lo, lo_inclusive, kInf),
-            CheckNumber(node[1], Path(key) + "[1]", lo, lo_inclusive, kInf)};
-  }
-
-  // [lower, upper] factors of a prior, 0 < lower <= 1 <= upper.
-  std::array<double, 2> FactorBox(const std::string& key) {
-    const std::array<double, 2> f = Pair(key, 0, kExclusive);
-    if (!(f[0] <= 1.0 && 1.0 <= f[1])) {
-      Fail("key '" + Path(key) + "'", "must be [lower, upper] with lower <= 1 <= upper",
-           node_[key]);
-    }
-    return f;
-  }
-
-  [[noreturn]] void Fail(const std::string& what, const std::string& problem,
-                         const YAML::Node& at) const {
-    throw InputError(Printable(source_ + ": " + what + " " + problem + LineOf(at)));
-  }
-
- private:
-  static constexpr double kInf = std::numeric_limits<double>::infinity();
-
-  std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  std::string Where(const std::string& key) const {
-    return path_.empty() && key.empty() ? "the top level" : "key '" + Path(key) + "'";
-  }
-  std::string Expected() const {
-    std::string list;
-    for (const std::string& k : asked_) list += (list.empty() ? "" : ", ") + k;
-    return " (expected: " + list + ")";
-  }
-
-  YAML::Node Get(const std::string& key) {
-    read_.insert(key);
-    asked_.push_back(key);
-    const YAML::Node child = node_[key];
-    if (!child.IsDefined()) Fail("key '" + Path(key) + "'", "is missing", node_);
-    return child;
-  }
-
-  double CheckNumber(const YAML::Node& node, const std::string& path, double lo,
-                     bool lo_inclusive, double hi) const {
-    double x = 0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, x)) {
-      const std::string got = node.IsScalar() ? " (got '" + node.Scalar() + "')" : "";
-      Fail("key '" + path + "'", "must be a number" + got, node);
-    }
-    std::ostringstream got;
-    got << " (got " << x << ")";
-    if (!std::isfinite(x)) Fail("key '" + path + "'", "must be finite" + got.str(), node);
-    const bool above = lo_inclusive ? x >= lo : x > lo;
-    if (!above || x > hi) {
-      std::ostringstream range;
-      range << "must be " << (lo_inclusive ? ">= " : "> ") << lo;
-      if (std::isfinite(hi)) range << " and <= " << hi;
-      Fail("key '" + path + "'", range.str() + got.str(), node);
-    }
-    return x;
-  }
-
-  YAML::Node node_;
-  std::string path_;
-  const std::string& source_;
-  std::set<std::string> read_;
-  std::vector<std::string> asked_;
-};
+constexpr bool kInclusive = ConfigSection::kInclusive;
+constexpr bool kExclusive = ConfigSection::kExclusive;
+using MapReader = ConfigSection;
 
 LoadModel ReadNominal(MapReader map, double* u_max) {
   LoadModel m;
@@ -317,8 +205,21 @@ FullBacksteppingSettings ReadFullBackstepping(MapReader map, const LoadModel& de
 }  // namespace
 
 double ControllerConfig::PeriodOf(const std::string& controller) const {
-  RequireControllerName(controller);
-  return controller == "bs2" ? bs2.period : period;
+  const ControllerSpec& spec = FindController(controller);
+  return spec.period ? spec.period(*this) : period;
+}
+
+void ControllerConfig::RequireSection(const std::string& key,
+                                      const std::string& controller) const {
+  if (sections.count(key)) return;
+  throw InputError(source + ": key '" + key + "' is missing (controller " + controller +
+                   " is built from it)");
+}
+
+ConfigSection ControllerConfig::Section(const std::string& key) const {
+  const auto it = sections.find(key);
+  if (it == sections.end()) throw InputError(source + ": key '" + key + "' is missing");
+  return ConfigSection(it->second, key, source);
 }
 
 ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::string& source) {
@@ -345,15 +246,22 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
   c.setpoint = ReadSetpoint(top.Map("setpoint"));
   c.nominal = ReadNominal(top.Map("nominal_plant"), &c.u_max);
   c.model_error = ReadFactors(top.Map("model_error"));
-  MapReader casc = top.Map("casc");
-  ReadErrorGains(casc.Map("backstepping"), &c.backstepping);
-  ReadAdaptation(casc.Map("adaptation"), BacksteppingEstimates::Prior(c.DesignModel()),
-                 c.setpoint.stroke,
-                 &c.backstepping, &c.estimate_bounds);
-  c.pressure_pid = ReadPressurePid(casc.Map("pid"));
-  casc.Finish();
-  c.pi = ReadPi(top.Map("pi"));
-  c.bs2 = ReadFullBackstepping(top.Map("bs2"), c.DesignModel(), c.u_max, c.setpoint.stroke);
+  for (const std::string& key : ControllerConfigSections()) {
+    if (!top.Has(key)) continue;
+    c.sections[key] = root[key];
+    if (key == "casc") {
+      MapReader casc = top.Map("casc");
+      ReadErrorGains(casc.Map("backstepping"), &c.backstepping);
+      ReadAdaptation(casc.Map("adaptation"), BacksteppingEstimates::Prior(c.DesignModel()),
+                     c.setpoint.stroke, &c.backstepping, &c.estimate_bounds);
+      c.pressure_pid = ReadPressurePid(casc.Map("pid"));
+      casc.Finish();
+    } else if (key == "pi") {
+      c.pi = ReadPi(top.Map("pi"));
+    } else if (key == "bs2") {
+      c.bs2 = ReadFullBackstepping(top.Map("bs2"), c.DesignModel(), c.u_max, c.setpoint.stroke);
+    }
+  }
   top.Finish();
   c.pressure_pid.u_max = c.u_max;
   c.pi.u_max = c.u_max;

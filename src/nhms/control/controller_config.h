@@ -1,11 +1,17 @@
 #pragma once
 // Everything a controller is built from, read from YAML (config/controllers.yaml). Strict:
 // every key is required, unknown keys are refused, values are checked for type, finiteness
-// and range; any problem is one InputError line naming the file and the key.
+// and range; any problem is one InputError line naming the file and the key. The exception: a
+// controller's own section (casc, pi, bs2, or one of a controller added from outside,
+// controller_registry.h) may be left out of a file that is not used to build that controller.
 
+#include <yaml-cpp/yaml.h>
+
+#include <map>
 #include <string>
 
 #include "nhms/control/backstepping_controller.h"
+#include "nhms/control/config_section.h"
 #include "nhms/control/full_backstepping_controller.h"
 #include "nhms/control/load_model.h"
 #include "nhms/control/pi_position_controller.h"
@@ -39,11 +45,18 @@ struct ControllerConfig {
   PiGains pi;                      // u_max is copied from u_max above
   SetpointRange setpoint;
   FullBacksteppingSettings bs2;    // its own period; u_max copied from u_max above
+  // Every controller section the file has, by its key; the built-in ones are also read into
+  // the fields above.
+  std::map<std::string, YAML::Node> sections;
 
   LoadModel DesignModel() const { return model_error.Apply(nominal); }
-  // The control period a controller runs at: bs2's own, the loop's (control_period) for the
-  // others. Throws InputError for an unknown name.
+  // The control period a controller runs at: its spec's (bs2's own), else control_period.
+  // Throws InputError for an unknown name.
   double PeriodOf(const std::string& controller) const;
+  // InputError naming the file, the key and `controller` if the file has no section `key`.
+  void RequireSection(const std::string& key, const std::string& controller) const;
+  // A strict reader of section `key` (RequireSection first), for a controller added from outside.
+  ConfigSection Section(const std::string& key) const;
 };
 
 // Parses YAML text; `source` names it in messages (a file path, or "<test>").

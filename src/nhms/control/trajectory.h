@@ -8,15 +8,9 @@
 
 #include <array>
 
-namespace nhms {
+#include "nhms/core/signals.h"
 
-struct Reference {
-  double y = 0;    // y_r, m
-  double dy = 0;   // dy_r/dt, m/s
-  double ddy = 0;  // d2y_r/dt2, m/s^2
-  // d^3 .. d^5 y_r / dt^3 .. dt^5 (m/s^3, m/s^4, m/s^5), for bs2's derivative terms.
-  std::array<double, 3> higher{};
-};
+namespace nhms {
 
 class BesselTrajectory {
  public:

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "nhms/control/controller_factory.h"
+#include "nhms/control/controller_registry.h"
 #include "nhms/core/errors.h"
 
 namespace nhms {

@@ -15,17 +15,6 @@
 
 namespace nhms {
 
-// The whole 7-state truth (docs/model.md "States") plus the two forces on the load.
-struct PlantState {
-  double t = 0;
-  double y = 0, v = 0;      // m, m/s
-  double z = 0;             // bristle deflection, m
-  double x_v = 0, w_v = 0;  // spool position (normalised), rate (1/s)
-  double p_a = 0, p_b = 0;  // Pa
-  double f_friction = 0;    // N, LuGre F_f (in the direction of v; acts on the load as -F_f)
-  double f_hydraulic = 0;   // N, A p_L (the held A p_L while the inner loop is ideal)
-};
-
 class Plant {
  public:
   // Loads the model, applies the overrides (none: the file exactly as written) and validates

@@ -4,7 +4,7 @@
 
 #include "nhms/nodes/control_node.h"
 #include "nhms/control/controller_config.h"
-#include "nhms/control/controller_factory.h"
+#include "nhms/control/controller_registry.h"
 #include "nhms/control/scenario.h"
 #include "nhms/core/errors.h"
 #include "nhms/plant/plant.h"

@@ -5,8 +5,6 @@
 #include <cstring>
 #include <utility>
 
-#include "nhms/control/controller.h"
-#include "nhms/plant/plant.h"
 
 namespace nhms {
 

@@ -1,0 +1,123 @@
+#include "nhms/control/controller_registry.h"
+
+#include <algorithm>
+#include <deque>
+#include <mutex>
+
+#include "nhms/control/cascade_controller.h"
+#include "nhms/control/full_backstepping_controller.h"
+#include "nhms/control/pi_position_controller.h"
+#include "nhms/core/errors.h"
+
+namespace nhms {
+namespace {
+
+std::unique_ptr<Controller> MakeCascade(const std::string& name,
+                                        BacksteppingController::Friction friction,
+                                        const ControllerConfig& config) {
+  return std::make_unique<CascadeController>(
+      name,
+      BacksteppingController(config.DesignModel(), config.backstepping, config.estimate_bounds,
+                             friction, config.period),
+      PressurePid(config.pressure_pid, config.period));
+}
+
+std::vector<ControllerSpec> BuiltIn() {
+  std::vector<ControllerSpec> specs;
+  specs.push_back({"casc-lugre", "casc", true,
+                   [](const ControllerConfig& c) {
+                     return MakeCascade("casc-lugre", BacksteppingController::Friction::kLuGre, c);
+                   },
+                   {}});
+  specs.push_back({"casc", "casc", true,
+                   [](const ControllerConfig& c) {
+                     return MakeCascade("casc", BacksteppingController::Friction::kViscousOnly, c);
+                   },
+                   {}});
+  specs.push_back({"pi", "pi", false,
+                   [](const ControllerConfig& c) {
+                     return std::make_unique<PiPositionController>(c.pi, c.period);
+                   },
+                   {}});
+  specs.push_back({"bs2", "bs2", false,
+                   [](const ControllerConfig& c) {
+                     return std::make_unique<FullBacksteppingController>(c.bs2);
+                   },
+                   [](const ControllerConfig& c) { return c.bs2.period; }});
+  return specs;
+}
+
+// Registration happens at start-up, lookups from every thread of a sweep: one lock for both. A
+// deque, so that the references FindController hands out stay valid as controllers are added.
+struct Registry {
+  std::mutex mutex;
+  std::deque<ControllerSpec> specs;
+  Registry() {
+    for (ControllerSpec& spec : BuiltIn()) specs.push_back(std::move(spec));
+  }
+};
+
+Registry& TheRegistry() {
+  static Registry registry;
+  return registry;
+}
+
+}  // namespace
+
+void RegisterController(ControllerSpec spec) {
+  if (spec.name.empty() || spec.config_section.empty() || !spec.make) {
+    throw InputError("RegisterController: a controller needs a name, a config section and a "
+                     "make function ('" + spec.name + "')");
+  }
+  Registry& registry = TheRegistry();
+  const std::lock_guard<std::mutex> lock(registry.mutex);
+  for (const ControllerSpec& s : registry.specs) {
+    if (s.name == spec.name) {
+      throw InputError("RegisterController: controller '" + spec.name + "' exists already");
+    }
+  }
+  registry.specs.push_back(std::move(spec));
+}
+
+std::vector<std::string> ControllerNames() {
+  Registry& registry = TheRegistry();
+  const std::lock_guard<std::mutex> lock(registry.mutex);
+  std::vector<std::string> names;
+  for (const ControllerSpec& s : registry.specs) names.push_back(s.name);
+  return names;
+}
+
+const ControllerSpec& FindController(const std::string& name) {
+  Registry& registry = TheRegistry();
+  {
+    const std::lock_guard<std::mutex> lock(registry.mutex);
+    for (const ControllerSpec& s : registry.specs) {
+      if (s.name == name) return s;
+    }
+  }
+  std::string valid;
+  for (const std::string& n : ControllerNames()) valid += (valid.empty() ? "" : ", ") + n;
+  throw InputError("unknown controller '" + name + "' (valid: " + valid + ")");
+}
+
+void RequireControllerName(const std::string& name) { FindController(name); }
+
+std::unique_ptr<Controller> MakeController(const std::string& name,
+                                           const ControllerConfig& config) {
+  const ControllerSpec& spec = FindController(name);
+  config.RequireSection(spec.config_section, name);
+  return spec.make(config);
+}
+
+std::vector<std::string> ControllerConfigSections() {
+  std::vector<std::string> sections;
+  for (const std::string& name : ControllerNames()) {
+    const std::string& section = FindController(name).config_section;
+    if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
+      sections.push_back(section);
+    }
+  }
+  return sections;
+}
+
+}  // namespace nhms
