@@ -30,6 +30,7 @@ if(NHMS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 include(cmake/LCM.cmake)
+include(cmake/PythonLcm.cmake)
 
 # Paths the programs fall back to when run from the build tree.
 set(NHMS_SOURCE_DIR ${CMAKE_SOURCE_DIR})

@@ -23,6 +23,7 @@
 #include "core/project_files.h"
 #include "experiment/closed_loop.h"
 #include "experiment/closed_loop_recorder.h"
+#include "experiment/command_line.h"
 #include "experiment/event_log_writer.h"
 #include "experiment/lcm_experiment.h"
 #include "experiment/output_paths.h"
@@ -54,7 +55,16 @@ struct Options {
   std::string log_path;
   std::string lcm_url = nhms::DefaultLcmUrl();
   std::string channel_prefix = nhms::kDefaultChannelPrefix;
+  std::string controller_command;  // an outside controller's command line; empty: nhms-ctrl
+  std::string controller_name;     // its name in the summary; empty: the name its commands carry
 };
+
+// The config's period for a controller of the project, or for an outside one (controller_command
+// given): control_period.
+double PeriodOf(const nhms::ControllerConfig& config, const Options& options,
+                const std::string& controller) {
+  return options.controller_command.empty() ? config.PeriodOf(controller) : config.period;
+}
 
 // pi and bs2 drive the valve directly: they have no pressure loop to make ideal, so "all"
 // means the cascades there and naming either is refused.
@@ -95,7 +105,11 @@ nhms::RunTrace RunOverLcm(const std::string& controller, const Options& options,
                      ? std::filesystem::absolute(options.scenario).string()
                      : options.scenario;
   lcm.duration_s = duration;
-  lcm.period_s = config.PeriodOf(controller);
+  lcm.period_s = PeriodOf(config, options, controller);
+  if (!options.controller_command.empty()) {
+    lcm.controller_command =
+        nhms::SplitCommandLine(options.controller_command, "--controller-command");
+  }
   lcm.ideal_inner_loop = options.ideal_inner_loop;
   lcm.model_path = options.model_path;
   lcm.config_path = options.config_path;
@@ -121,6 +135,20 @@ void RequireSharedUrl(const std::string& url) {
 
 int Run(const Options& options) {
   const bool over_lcm = options.transport == "lcm";
+  const bool outside = !options.controller_command.empty();
+  if (outside) {
+    if (!over_lcm) {
+      throw nhms::InputError("--controller-command: runs the controller as a process of its own; "
+                             "needs --transport lcm");
+    }
+    if (!options.controllers.empty()) {
+      throw nhms::InputError("--controller-command: runs that program as the controller; give "
+                             "no --controller with it");
+    }
+    nhms::SplitCommandLine(options.controller_command, "--controller-command");  // before any run
+  } else if (!options.controller_name.empty()) {
+    throw nhms::InputError("--controller-name: names the program of --controller-command");
+  }
   if (over_lcm) RequireSharedUrl(options.lcm_url);
   if (!options.plot_dir.empty()) nhms::PrepareOutputDirectory("--plot", options.plot_dir);
   if (over_lcm) nhms::InstallStopSignals();  // Ctrl-C stops the children, then nhms-run
@@ -142,11 +170,12 @@ int Run(const Options& options) {
       options.windows ? nhms::ParseTimeWindows(*options.windows, "--windows")
                       : scenario->windows(duration);
   const std::vector<std::string> names =
-      ExpandControllers(options.controllers, options.ideal_inner_loop);
+      outside ? std::vector<std::string>{options.controller_name}
+              : ExpandControllers(options.controllers, options.ideal_inner_loop);
   // Each controller at its own period (bs2's is its own), all checked before any run.
   for (const std::string& name : names) {
-    const double period = config.PeriodOf(name);
-    const std::string key = name == "bs2" ? "bs2.control_period" : "control_period";
+    const double period = PeriodOf(config, options, name);
+    const std::string key = name == "bs2" && !outside ? "bs2.control_period" : "control_period";
     nhms::RequireWholeTimesteps(config.source + ": " + key, period, plant->timestep(),
                                 options.model_path);
     nhms::RequireRunDuration("--duration", duration, period, config.source);
@@ -169,7 +198,8 @@ int Run(const Options& options) {
   std::vector<nhms::OpsPerUpdate> ops;  // --count-ops: one per run
   for (std::size_t i = 0; i < names.size(); ++i) {
     const auto on_progress = [&](double fraction) {
-      progress.Update(names[i], static_cast<int>(i + 1), static_cast<int>(names.size()), fraction);
+      progress.Update(names[i].empty() ? "controller command" : names[i],
+                      static_cast<int>(i + 1), static_cast<int>(names.size()), fraction);
     };
     if (over_lcm) {
       traces.push_back(RunOverLcm(names[i], options, config, duration, log.get(), on_progress));
@@ -218,6 +248,14 @@ int main(int argc, char** argv) {
                    "scenario's: paper 0-9,9-11, others the whole run)");
     app.add_option("--controller", options.controllers,
                    "casc-lugre | casc | pi | bs2 | all (repeatable; default all)");
+    app.add_option("--controller-command", options.controller_command,
+                   "with --transport lcm: run this program (and its arguments, split as a shell "
+                   "would, no shell) as the controller instead of nhms-ctrl, in any language; it "
+                   "finds the URL in $LCM_DEFAULT_URL and the prefix in $NHMS_CHANNEL_PREFIX, the "
+                   "reference on NHMS_REFERENCE (nhms-sim owns the scenario)");
+    app.add_option("--controller-name", options.controller_name,
+                   "--controller-command: the controller's name in the summary (default: the name "
+                   "its commands carry, else the program's file name)");
     app.add_option("--transport", options.transport, "inproc | lcm")
         ->check(CLI::IsMember({"inproc", "lcm"}))
         ->capture_default_str();

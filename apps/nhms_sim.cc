@@ -1,6 +1,8 @@
 // nhms-sim: the plant process (docs/interfaces.md). Loads the MJCF and steps MuJoCo with the plugins;
 // either open loop from a voltage schedule (--open-loop, no LCM), or as the plant end of the LCM
-// loop (--mode lockstep|realtime; src/nodes/lockstep_sim.h and realtime_sim.h say how).
+// loop (--mode lockstep|realtime; src/nodes/lockstep_sim.h and realtime_sim.h say how). With
+// --scenario it owns the scenario and publishes the reference with each sensor message
+// (NHMS_REFERENCE), for a controller that has no trajectory filter of its own.
 // SIGINT/SIGTERM end an LCM run cleanly: the final sim status, then exit 0.
 
 #include <CLI/CLI.hpp>
@@ -9,8 +11,12 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <string>
 
+#include "control/controller_config.h"
+#include "control/control_node.h"
+#include "control/scenario.h"
 #include "core/errors.h"
 #include "core/program.h"
 #include "core/project_files.h"
@@ -21,6 +27,7 @@
 #include "nodes/lockstep_sim.h"
 #include "nodes/realtime_priority.h"
 #include "nodes/realtime_sim.h"
+#include "nodes/reference_publisher.h"
 #include "nodes/sim_node.h"
 #include "nodes/stop_signal.h"
 #include "plant/plant.h"
@@ -47,9 +54,29 @@ struct SimOptions {
   int lockstep_retries = 500;
   int watchdog_ms = 50;
   int realtime_priority = 0;  // SCHED_FIFO priority; 0: an ordinary process
+  std::string scenario;     // empty: the controller owns the scenario
+  std::string config_path;  // --scenario: Bessel cutoff and setpoint range; empty: the default
   std::string open_loop_csv;
   std::string output_csv;
 };
+
+// --scenario: the reference publisher of the scenario, its filter at the sim's period and the
+// config's cutoff. A setpoint scenario takes the config's range, which the model's stroke bounds.
+std::unique_ptr<nhms::ReferencePublisher> MakeReferencePublisher(
+    const SimOptions& options, const nhms::Plant& plant, nhms::LcmTransport& transport,
+    const nhms::ChannelNames& channels) {
+  if (options.scenario.empty()) return nullptr;
+  const nhms::ControllerConfig config = nhms::LoadControllerConfig(
+      options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
+  if (options.scenario == "setpoint") {
+    nhms::CheckSetpointStroke(config, plant.parameters().stroke, options.model);
+  }
+  nhms::ScenarioLimits limits = nhms::ScenarioLimitsOf(config);
+  limits.period_s = 1 / options.rate_hz;
+  return std::make_unique<nhms::ReferencePublisher>(
+      transport, channels, nhms::MakeScenario(options.scenario, limits), limits.period_s,
+      config.bessel_cutoff);
+}
 
 int RunOpenLoop(const SimOptions& options) {
   nhms::RequireDistinctFiles("--open-loop", options.open_loop_csv, "--output", options.output_csv);
@@ -87,6 +114,8 @@ int RunLcm(const SimOptions& options) {
   sim.stop_requested = nhms::StopRequested;
   sim.takeover_after = std::chrono::milliseconds(options.watchdog_ms);
   nhms::SimNode node(*plant, transport, channels, options.mode, sim);
+  const auto references = MakeReferencePublisher(options, *plant, transport, channels);
+  node.PublishReferences(references.get());
   node.RefuseIfAnotherSimIsLive(kListenForAnotherSim);
   if (options.mode == "lockstep") {
     nhms::LockstepOptions lockstep;
@@ -98,6 +127,10 @@ int RunLcm(const SimOptions& options) {
     realtime.realtime_factor = options.realtime_factor;
     realtime.watchdog = std::chrono::milliseconds(options.watchdog_ms);
     nhms::RunRealtime(node, realtime);
+  }
+  if (references && references->setpoints_refused() > 0) {
+    std::fprintf(stderr, "nhms-sim: refused %lld setpoint(s) beyond the stroke less its margin\n",
+                 static_cast<long long>(references->setpoints_refused()));
   }
   return nhms::kExitOk;
 }
@@ -142,6 +175,14 @@ int main(int argc, char** argv) {
                                     "realtime: run under SCHED_FIFO at this priority (1-99), "
                                     "memory locked; 0: an ordinary process")
                          ->capture_default_str();
+    auto* scenario = app.add_option("--scenario", options.scenario,
+                                     "paper | setpoint | FILE.csv: own the scenario and publish "
+                                     "its reference with each sensor message (NHMS_REFERENCE), "
+                                     "for a controller that has none (default: none)");
+    auto* config = app.add_option("--config", options.config_path,
+                                  "--scenario: controller YAML for the Bessel cutoff and the "
+                                  "setpoint range (default config/controllers.yaml)");
+    config->needs(scenario);
     auto* open_loop = app.add_option("--open-loop", options.open_loop_csv,
                                      "open-loop experiment, no LCM: voltage schedule CSV 't,u'");
     auto* output = app.add_option("--output", options.output_csv,
@@ -149,7 +190,7 @@ int main(int argc, char** argv) {
     open_loop->needs(output);
     output->needs(open_loop);
     for (CLI::Option* lcm_only : {lcm_url, prefix, mode, factor, ideal, timeout, retries, watchdog,
-                                   priority}) {
+                                   priority, scenario, config}) {
       open_loop->excludes(lcm_only);
     }
     nhms::ParseCommandLine(app, argc, argv);

@@ -97,3 +97,28 @@ function(nhms_lcm_gen_java)
     VERBATIM)
   add_custom_target(${ARG_TARGET} ALL DEPENDS ${ARG_JAR})
 endfunction()
+
+# nhms_lcm_gen_python(TARGET <name> PACKAGE <pkg> DIR <dir> TYPES <file.lcm>...): a target in ALL
+# that writes the lcm-gen Python classes into DIR/<pkg>/ (with its __init__.py), for controllers in
+# Python: PYTHONPATH=DIR, then `from <pkg> import sensor_t`.
+function(nhms_lcm_gen_python)
+  cmake_parse_arguments(ARG "" "TARGET;PACKAGE;DIR" "TYPES" ${ARGN})
+  set(types "")
+  set(sources ${ARG_DIR}/${ARG_PACKAGE}/__init__.py)
+  foreach(type_file IN LISTS ARG_TYPES)
+    get_filename_component(type_file ${type_file} ABSOLUTE)
+    get_filename_component(type_name ${type_file} NAME_WE)
+    list(APPEND types ${type_file})
+    list(APPEND sources ${ARG_DIR}/${ARG_PACKAGE}/${type_name}.py)
+  endforeach()
+  # A fresh package each time: lcm-gen adds to an existing __init__.py, never removes from it.
+  add_custom_command(
+    OUTPUT ${sources}
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${ARG_DIR}/${ARG_PACKAGE}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${ARG_DIR}
+    COMMAND ${LCM_GEN} --python --ppath ${ARG_DIR} ${types}
+    DEPENDS ${types}
+    COMMENT "lcm-gen --python: ${ARG_TARGET}"
+    VERBATIM)
+  add_custom_target(${ARG_TARGET} ALL DEPENDS ${sources})
+endfunction()

@@ -1,11 +1,13 @@
-# LCM message types of package nhms: C++ headers for the programs, a Java jar for lcm-spy.
+# LCM message types of package nhms: C++ headers for the programs, a Java jar for lcm-spy, a Python
+# package for controllers in Python (examples/python/).
 set(NHMS_LCM_TYPE_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/sensor_t.lcm
   ${CMAKE_CURRENT_SOURCE_DIR}/command_t.lcm
   ${CMAKE_CURRENT_SOURCE_DIR}/controller_state_t.lcm
   ${CMAKE_CURRENT_SOURCE_DIR}/plant_state_t.lcm
   ${CMAKE_CURRENT_SOURCE_DIR}/sim_status_t.lcm
-  ${CMAKE_CURRENT_SOURCE_DIR}/setpoint_t.lcm)
+  ${CMAKE_CURRENT_SOURCE_DIR}/setpoint_t.lcm
+  ${CMAKE_CURRENT_SOURCE_DIR}/reference_t.lcm)
 
 # lcm-gen 1.5 copies each comment into a /** ... */ doc comment of the generated code: a "*/" or
 # "/*" in a .lcm comment (e.g. "M*/A*") would end or nest it and break the build with that version.
@@ -28,3 +30,8 @@ else()
   message(WARNING "Java or /usr/share/java/lcm.jar not found: no nhms_lcm_types.jar, lcm-spy will "
                   "not decode the nhms types (install default-jdk-headless and liblcm-java)")
 endif()
+
+# The Python package lands in <build>/python/nhms/: PYTHONPATH=<build>/python makes `import nhms`.
+set(NHMS_LCM_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "")
+nhms_lcm_gen_python(TARGET nhms_lcm_types_python PACKAGE nhms DIR ${NHMS_LCM_PYTHON_DIR}
+                    TYPES ${NHMS_LCM_TYPE_FILES})

@@ -11,6 +11,7 @@ add_library(nhms_control STATIC
   full_backstepping_controller.cc
   pi_position_controller.cc
   pressure_pid.cc
+  reference_source.cc
   scenario.cc
   trajectory.cc)
 target_link_libraries(nhms_control PUBLIC nhms_core Eigen3::Eigen yaml-cpp)

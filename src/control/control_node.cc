@@ -36,19 +36,18 @@ std::string Describe(const ControllerState& s) {
 
 ControlNode::ControlNode(std::unique_ptr<Scenario> scenario, std::unique_ptr<Controller> controller,
                          double period_s, double bessel_cutoff_rad_s)
-    : scenario_(std::move(scenario)),
-      setpoints_(dynamic_cast<SetpointScenario*>(scenario_.get())),
+    : reference_(std::move(scenario), period_s, bessel_cutoff_rad_s),
       controller_(std::move(controller)),
-      trajectory_(bessel_cutoff_rad_s, period_s),
       period_(period_s) {
   Reset();
 }
 
 void ControlNode::Reset() {
-  trajectory_.Reset();
+  reference_.Reset();
+  tracked_ = Reference{};
   controller_->Reset();
   state_ = controller_->state();
-  state_.setpoints_refused = setpoints_ != nullptr ? setpoints_->refused() : 0;
+  state_.setpoints_refused = setpoint_scenario() != nullptr ? setpoint_scenario()->refused() : 0;
   ops_ = OpCount{};
   counted_ = 0;
 }
@@ -67,15 +66,16 @@ ControlOutput ControlNode::Step(const SensorSample& sensor) {
          << ", v = " << sensor.v << ", p_a = " << sensor.p_a << ", p_b = " << sensor.p_b << ")";
     throw InputError(what.str());
   }
+  const Reference reference = reference_.current();
   ControlOutput out;
   if (count_ops_) {
     const OpCount before = op_count_tally;
-    out = controller_->CountedUpdate(sensor, trajectory_.output());
+    out = controller_->CountedUpdate(sensor, reference);
     ops_ += OpCount{op_count_tally.mul_div - before.mul_div, op_count_tally.add_sub - before.add_sub,
                     op_count_tally.functions - before.functions};
     ++counted_;
   } else {
-    out = controller_->Update(sensor, trajectory_.output());
+    out = controller_->Update(sensor, reference);
   }
   if (!(std::isfinite(out.u) && std::isfinite(out.p_l_desired) && IsFinite(controller_->state()))) {
     std::ostringstream what;
@@ -85,10 +85,9 @@ ControlOutput ControlNode::Step(const SensorSample& sensor) {
     throw RuntimeFault(what.str());
   }
   state_ = controller_->state();
-  state_.setpoints_refused = setpoints_ != nullptr ? setpoints_->refused() : 0;
-  // The scenario is read at t_k to the microsecond, the resolution of LCM's utime, so a
-  // step at t = 4 s falls on the same sample whether t came from the plant or a message.
-  trajectory_.Step(scenario_->RawReference(std::round(sensor.t * 1e6) * 1e-6));
+  state_.setpoints_refused = setpoint_scenario() != nullptr ? setpoint_scenario()->refused() : 0;
+  tracked_ = reference;
+  reference_.Advance(sensor.t);
   return out;
 }
 

@@ -8,8 +8,8 @@
 #include "control/controller.h"
 #include "control/controller_config.h"
 #include "control/op_count.h"
+#include "control/reference_source.h"
 #include "control/scenario.h"
-#include "control/trajectory.h"
 
 namespace nhms {
 
@@ -33,19 +33,20 @@ class ControlNode {
 
   // After the last update, with the setpoints the scenario has refused so far.
   const ControllerState& state() const { return state_; }
-  Scenario& scenario() { return *scenario_; }
+  // The reference the last update tracked, every derivative the trajectory gives.
+  const Reference& reference() const { return tracked_; }
+  Scenario& scenario() { return reference_.scenario(); }
   // The scenario when it is the setpoint one, else nullptr.
-  SetpointScenario* setpoint_scenario() { return setpoints_; }
+  SetpointScenario* setpoint_scenario() { return reference_.setpoint_scenario(); }
   const Controller& controller() const { return *controller_; }
   double period() const { return period_; }
 
  private:
-  std::unique_ptr<Scenario> scenario_;
-  SetpointScenario* setpoints_;
+  ReferenceSource reference_;
   std::unique_ptr<Controller> controller_;
-  BesselTrajectory trajectory_;
   double period_;
   ControllerState state_;
+  Reference tracked_;
   bool count_ops_ = false;
   OpCount ops_;          // summed over the counted updates since Reset
   long counted_ = 0;     // updates counted

@@ -3,6 +3,7 @@ add_library(nhms_experiment STATIC
   child_process.cc
   closed_loop.cc
   closed_loop_recorder.cc
+  command_line.cc
   event_log_writer.cc
   figures.cc
   lcm_experiment.cc

@@ -1,11 +1,14 @@
 #include "experiment/child_process.h"
 
 #include <signal.h>
-#include <spawn.h>
+#include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <thread>
@@ -32,14 +35,21 @@ ExitStatus FromWaitStatus(int status) {
   return result;
 }
 
-// Our environment, with the child told to stop when this process dies.
-std::vector<std::string> ChildEnvironment() {
-  const std::string key = std::string(kExitWithParentVariable) + "=";
-  std::vector<std::string> environment;
+// Our environment with `extra` (NAME=VALUE, replacing ours of the same name), and the child told to
+// stop when this process dies.
+std::vector<std::string> ChildEnvironment(const std::vector<std::string>& extra) {
+  std::vector<std::string> environment = extra;
+  environment.push_back(std::string(kExitWithParentVariable) + "=" + std::to_string(getpid()));
+  const auto overridden = [&](const char* entry) {
+    for (const std::string& e : environment) {
+      const std::size_t name = e.find('=') + 1;
+      if (std::strncmp(entry, e.c_str(), name) == 0) return true;
+    }
+    return false;
+  };
   for (char** entry = environ; *entry != nullptr; ++entry) {
-    if (std::strncmp(*entry, key.c_str(), key.size()) != 0) environment.emplace_back(*entry);
+    if (!overridden(*entry)) environment.emplace_back(*entry);
   }
-  environment.push_back(key + std::to_string(getpid()));
   return environment;
 }
 
@@ -50,23 +60,40 @@ std::vector<char*> Pointers(std::vector<std::string>& strings) {
   return pointers;
 }
 
-// posix_spawn's attributes and file actions, released on every path.
-class SpawnSetup {
- public:
-  SpawnSetup() {
-    posix_spawnattr_init(&attributes);
-    posix_spawn_file_actions_init(&actions);
+// A program named without a '/' is looked up on PATH, as a shell would; "" if it is not there.
+std::string Resolve(const std::string& program) {
+  if (program.find('/') != std::string::npos) return program;
+  const char* path = std::getenv("PATH");
+  std::string dirs = path != nullptr ? path : "/usr/bin:/bin";
+  std::size_t begin = 0;
+  while (begin <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', begin), dirs.size());
+    const std::string dir = dirs.substr(begin, end - begin);
+    const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + program;
+    if (access(candidate.c_str(), X_OK) == 0) return candidate;
+    begin = end + 1;
   }
-  ~SpawnSetup() {
-    posix_spawnattr_destroy(&attributes);
-    posix_spawn_file_actions_destroy(&actions);
-  }
-  SpawnSetup(const SpawnSetup&) = delete;
-  SpawnSetup& operator=(const SpawnSetup&) = delete;
+  return "";
+}
 
-  posix_spawnattr_t attributes;
-  posix_spawn_file_actions_t actions;
-};
+// In the child between fork and exec (async-signal-safe calls only): its own process group,
+// SIGINT/SIGTERM/SIGPIPE at their defaults and unblocked, stdout to our stderr, SIGTERM when the
+// parent dies (even by SIGKILL); exec's errno, if it fails, down `report` and exit 127.
+[[noreturn]] void ExecChild(const char* program, char* const* argv, char* const* envp,
+                            pid_t parent, int report) {
+  setpgid(0, 0);
+  for (const int signal_number : {SIGINT, SIGTERM, SIGPIPE}) signal(signal_number, SIG_DFL);
+  sigset_t none;
+  sigemptyset(&none);
+  sigprocmask(SIG_SETMASK, &none, nullptr);
+  dup2(STDERR_FILENO, STDOUT_FILENO);
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) _exit(127);  // it died before the request took effect
+  execve(program, argv, envp);
+  const int error = errno;
+  [[maybe_unused]] const ssize_t written = write(report, &error, sizeof error);
+  _exit(127);
+}
 
 }  // namespace
 
@@ -75,34 +102,43 @@ std::string ExitStatus::Describe() const {
 }
 
 ChildProcess::ChildProcess(std::string name, const std::string& program,
-                           const std::vector<std::string>& args)
+                           const std::vector<std::string>& args,
+                           const std::vector<std::string>& environment)
     : name_(std::move(name)) {
+  const std::string path = Resolve(program);
+  if (path.empty()) throw RuntimeFault("cannot start " + name_ + ": " + program + " is not on PATH");
   std::vector<std::string> argv_strings{program};
   argv_strings.insert(argv_strings.end(), args.begin(), args.end());
-  std::vector<std::string> env_strings = ChildEnvironment();
+  std::vector<std::string> env_strings = ChildEnvironment(environment);
   std::vector<char*> argv = Pointers(argv_strings);
   std::vector<char*> envp = Pointers(env_strings);
 
-  SpawnSetup setup;
-  sigset_t none;
-  sigemptyset(&none);
-  sigset_t defaults;
-  sigemptyset(&defaults);
-  sigaddset(&defaults, SIGINT);
-  sigaddset(&defaults, SIGTERM);
-  sigaddset(&defaults, SIGPIPE);
-  posix_spawnattr_setflags(&setup.attributes,
-                           POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-  posix_spawnattr_setpgroup(&setup.attributes, 0);
-  posix_spawnattr_setsigmask(&setup.attributes, &none);
-  posix_spawnattr_setsigdefault(&setup.attributes, &defaults);
-  posix_spawn_file_actions_adddup2(&setup.actions, STDERR_FILENO, STDOUT_FILENO);
-
-  const int error =
-      posix_spawn(&pid_, program.c_str(), &setup.actions, &setup.attributes, argv.data(), envp.data());
-  if (error != 0) {
+  int report[2];
+  if (pipe2(report, O_CLOEXEC) != 0) {
+    throw RuntimeFault("cannot start " + name_ + ": pipe: " + std::strerror(errno));
+  }
+  const pid_t parent = getpid();
+  pid_ = fork();
+  if (pid_ == 0) ExecChild(path.c_str(), argv.data(), envp.data(), parent, report[1]);
+  const int fork_error = errno;
+  close(report[1]);
+  int exec_error = 0;
+  ssize_t got = 0;
+  if (pid_ > 0) {
+    while ((got = read(report[0], &exec_error, sizeof exec_error)) < 0 && errno == EINTR) {
+    }
+  }
+  close(report[0]);
+  if (pid_ < 0) {
+    throw RuntimeFault("cannot start " + name_ + " (" + program + "): fork: " +
+                       std::strerror(fork_error));
+  }
+  if (got == sizeof exec_error) {  // exec failed: the child has exited 127
+    int status = 0;
+    while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
     pid_ = -1;
-    throw RuntimeFault("cannot start " + name_ + " (" + program + "): " + std::strerror(error));
+    throw RuntimeFault("cannot start " + name_ + " (" + path + "): " + std::strerror(exec_error));
   }
 }
 

@@ -1,9 +1,10 @@
 #pragma once
-// A program that nhms-run starts and owns (nhms-sim, nhms-ctrl). Started with posix_spawn in its
-// own process group (a Ctrl-C at the terminal reaches nhms-run only, which stops its children in
-// order), with SIGINT/SIGTERM unblocked and at their defaults, its stdout sent to our stderr (so
-// `nhms-run --json` keeps stdout to itself), and $NHMS_EXIT_WITH_PARENT set so it stops when we die
-// even by SIGKILL (nodes/stop_signal.h). The destructor stops it: no child outlives its owner.
+// A program that nhms-run starts and owns (nhms-sim, nhms-ctrl, an outside controller). Started in
+// its own process group (a Ctrl-C at the terminal reaches nhms-run only, which stops its children
+// in order), with SIGINT/SIGTERM unblocked and at their defaults, its stdout sent to our stderr (so
+// `nhms-run --json` keeps stdout to itself), and sent SIGTERM when we die, even by SIGKILL
+// (PR_SET_PDEATHSIG, set before its exec; $NHMS_EXIT_WITH_PARENT tells the nhms programs the same,
+// nodes/stop_signal.h). The destructor stops it: no child outlives its owner.
 
 #include <sys/types.h>
 
@@ -23,8 +24,11 @@ struct ExitStatus {
 
 class ChildProcess {
  public:
-  // name: how messages call it, e.g. "nhms-ctrl (casc-lugre)". RuntimeFault if it cannot start.
-  ChildProcess(std::string name, const std::string& program, const std::vector<std::string>& args);
+  // name: how messages call it, e.g. "nhms-ctrl (casc-lugre)". program: a path, or a name looked up
+  // on PATH. environment: NAME=VALUE entries added to ours (replacing ours of the same name).
+  // RuntimeFault naming it and why if it cannot start (not found, not executable, exec failed).
+  ChildProcess(std::string name, const std::string& program, const std::vector<std::string>& args,
+               const std::vector<std::string>& environment = {});
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

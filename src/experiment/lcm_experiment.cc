@@ -48,7 +48,29 @@ std::vector<std::string> SimArguments(const LcmExperimentOptions& options) {
                                 options.lcm_url, "--channel-prefix", options.channel_prefix};
   if (!options.model_path.empty()) args.insert(args.end(), {"--model", options.model_path});
   if (options.ideal_inner_loop) args.push_back("--ideal-inner-loop");
+  // An outside controller has no scenario of its own: the sim owns it (one owner per run).
+  if (!options.controller_command.empty()) {
+    args.insert(args.end(), {"--scenario", options.scenario});
+    if (!options.config_path.empty()) args.insert(args.end(), {"--config", options.config_path});
+  }
   return args;
+}
+
+// The controller process: nhms-ctrl, or the outside program told where to meet the sim.
+std::unique_ptr<ChildProcess> StartController(const std::string& controller,
+                                              const LcmExperimentOptions& options) {
+  if (options.controller_command.empty()) {
+    return std::make_unique<ChildProcess>("nhms-ctrl (" + controller + ")",
+                                          Program(options, "nhms-ctrl"),
+                                          CtrlArguments(controller, options));
+  }
+  const std::string& program = options.controller_command.front();
+  return std::make_unique<ChildProcess>(
+      "the controller command (" + program + ")", program,
+      std::vector<std::string>(options.controller_command.begin() + 1,
+                               options.controller_command.end()),
+      std::vector<std::string>{"LCM_DEFAULT_URL=" + options.lcm_url,
+                               "NHMS_CHANNEL_PREFIX=" + options.channel_prefix});
 }
 
 // InputError naming the channel and the sim if a sim publishes on `channels` already: a run
@@ -74,7 +96,8 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
     throw InputError("--duration " + FormatNumber(options.duration_s, 17) +
                      " s is shorter than one control period");
   }
-  const std::string ctrl_program = Program(options, "nhms-ctrl");
+  const bool outside = !options.controller_command.empty();
+  if (!outside) Program(options, "nhms-ctrl");  // InputError before anything starts
   const std::string sim_program = Program(options, "nhms-sim");
 
   // Listening before either child starts, so no message of the run is missed.
@@ -90,6 +113,11 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
   Subscription<controller_state_t> states(
       transport, channels.controller_state,
       [&](const controller_state_t& m) { assembler.AddControllerState(m, states.latest_receive_utime()); });
+  Subscription<command_t> commands(transport, channels.command, [&](const command_t& m) {
+    assembler.AddCommand(m, commands.latest_receive_utime());
+  });
+  Subscription<reference_t> references(transport, channels.reference,
+                                       [&](const reference_t& m) { assembler.AddReference(m); });
   Subscription<sim_status_t> status(transport, channels.sim_status, [&](const sim_status_t& m) {
     assembler.AddSimStatus(m);
     if (m.finished) run.final_status = m;
@@ -101,15 +129,18 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
   }
 
   const auto interrupted = [&] { return options.stop_requested && options.stop_requested(); };
-  // The controller first: it is listening when the sim's first sensor message goes out.
-  ChildProcess ctrl("nhms-ctrl (" + controller + ")", ctrl_program, CtrlArguments(controller, options));
-  ChildProcess sim("nhms-sim (" + controller + ")", sim_program, SimArguments(options));
+  // The controller first: it is listening when the sim's first sensor message goes out (an
+  // outside one may take longer to start: the lockstep sim repeats its first message meanwhile).
+  const std::unique_ptr<ChildProcess> ctrl_process = StartController(controller, options);
+  ChildProcess& ctrl = *ctrl_process;
+  const std::string run_name = outside ? ctrl.name() : controller;
+  ChildProcess sim("nhms-sim (" + run_name + ")", sim_program, SimArguments(options));
   while (!sim.Exited()) {
     transport.HandleFor(kPollPeriod);
     if (interrupted()) {
       sim.Stop(options.stop_grace);
       ctrl.Stop(options.stop_grace);
-      throw RuntimeFault("interrupted during the run of " + controller + " over LCM; stopped " +
+      throw RuntimeFault("interrupted during the run of " + run_name + " over LCM; stopped " +
                          sim.name() + " and " + ctrl.name());
     }
     if (ctrl.Exited() && !ctrl.status()->ok()) {
@@ -126,22 +157,28 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
   const auto drain_end = std::chrono::steady_clock::now() + kLongestDrain;
   while (std::chrono::steady_clock::now() < drain_end && transport.HandleFor(kQuietAfterEnd) > 0) {
   }
+  // nhms-ctrl leaves by itself on the sim's final status; an outside program may wait for SIGTERM.
+  const bool exited_by_itself = ctrl.Exited();
   const ExitStatus ctrl_end = ctrl.Stop(options.stop_grace);
-  if (!ctrl_end.ok()) {
+  if (!ctrl_end.ok() && (exited_by_itself || !outside)) {
     throw RuntimeFault(ctrl.name() + " did not stop cleanly: " + ctrl_end.Describe());
   }
 
   std::vector<RunTrace> traces = assembler.Traces();
   const std::size_t recorded = traces.size() == 1 ? traces.front().samples.size() : 0;
-  if (traces.size() != 1 || traces.front().controller != controller ||
+  if (traces.size() != 1 || (!outside && traces.front().controller != controller) ||
       recorded != static_cast<std::size_t>(periods)) {
-    throw RuntimeFault("the run of " + controller + " over LCM (" + options.lcm_url + ", " +
+    throw RuntimeFault("the run of " + run_name + " over LCM (" + options.lcm_url + ", " +
                        channels.prefix + "*) came back incomplete: " + std::to_string(traces.size()) +
                        " run(s), " + std::to_string(recorded) + " of " + std::to_string(periods) +
                        " periods with both sensor and controller state (another experiment on "
                        "these channels, or messages lost?)");
   }
   run.trace = std::move(traces.front());
+  if (outside && !controller.empty()) run.trace.controller = controller;
+  if (run.trace.controller.empty()) {
+    run.trace.controller = std::filesystem::path(options.controller_command.front()).filename();
+  }
   return run;
 }
 

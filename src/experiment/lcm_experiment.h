@@ -3,11 +3,17 @@
 // nhms-sim --mode lockstep started as children on the experiment's URL and channels, the run's
 // trace assembled from their sensor and controller-state messages (TraceAssembler), both children
 // stopped when it is over. Lockstep makes the trace the in-process run's, bit for bit.
+//
+// An outside controller (nhms-run --controller-command) takes nhms-ctrl's place: any program, told
+// the URL and prefix in $LCM_DEFAULT_URL and $NHMS_CHANNEL_PREFIX; the sim then owns the scenario
+// (nhms-sim --scenario, NHMS_REFERENCE), and the trace comes from the sensors, the references and
+// the controller's commands (TraceAssembler).
 
 #include <chrono>
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "experiment/trace.h"
 #include "transport/channel_names.h"
@@ -27,6 +33,9 @@ struct LcmExperimentOptions {
   std::string model_path;         // nhms-sim --model; empty: its default
   std::string config_path;        // nhms-ctrl --config; empty: its default
   std::string program_dir;        // where nhms-sim and nhms-ctrl are; empty: beside this program
+  // The outside controller's program and arguments (a name without '/' is looked up on PATH);
+  // empty: nhms-ctrl --controller CONTROLLER.
+  std::vector<std::string> controller_command;
   std::chrono::milliseconds stop_grace{2000};  // SIGTERM to SIGKILL
   std::function<bool()> stop_requested;        // polled; true stops both children
   std::function<void(double fraction)> on_progress;   // of the run's periods
@@ -38,9 +47,12 @@ struct LcmRun {
   std::optional<sim_status_t> final_status; // the sim's last (finished) status, if it came
 };
 
-// RuntimeFault when a child dies ("nhms-ctrl (casc-lugre) died: signal 9"), on a stop request,
-// or when the trace lacks periods; InputError when a program is missing, the URL is refused, or a
-// sim already publishes on the run's channels (heard within 100 ms, before any child starts).
+// controller: nhms-ctrl's --controller; with a controller_command, the name the trace gets ("": the
+// name its commands carry, else the program's file name). RuntimeFault when a child cannot start
+// or dies ("nhms-ctrl (casc-lugre) died: signal 9"), on a stop request, or when the trace lacks
+// periods; InputError when an nhms program is missing, the URL is refused, or a sim already
+// publishes on the run's channels (heard within 100 ms, before any child starts). An outside
+// controller still running when the sim has finished is sent SIGTERM, and may end by it.
 LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOptions& options);
 
 }  // namespace nhms

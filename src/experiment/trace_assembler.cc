@@ -57,6 +57,44 @@ void TraceAssembler::AddControllerState(const controller_state_t& message,
   if (!inserted) ++stats_.duplicates;
 }
 
+void TraceAssembler::AddCommand(const command_t& message, std::int64_t receive_utime) {
+  ++stats_.commands;
+  Epoch& epoch = EpochFor(command_stream_, message.seq);
+  const bool inserted =
+      epoch.commands
+          .try_emplace(message.seq,
+                       StampedCommand{ToControlOutput(message), message.controller, receive_utime})
+          .second;
+  if (!inserted) ++stats_.duplicates;
+}
+
+void TraceAssembler::AddReference(const reference_t& message) {
+  ++stats_.references;
+  Epoch& epoch = EpochFor(reference_stream_, message.seq);
+  if (!epoch.references.try_emplace(message.seq, ToReference(message)).second) ++stats_.duplicates;
+}
+
+bool TraceAssembler::StateOf(const Epoch& epoch, std::int64_t seq, const SensorSample& sensor,
+                             StampedState& state) {
+  const auto published = epoch.states.find(seq);
+  if (published != epoch.states.end()) {
+    state = published->second;
+    return true;
+  }
+  const auto command = epoch.commands.find(seq);
+  const auto reference = epoch.references.find(seq);
+  if (command == epoch.commands.end() || reference == epoch.references.end()) return false;
+  state = StampedState{};
+  state.state.t = sensor.t;
+  state.state.reference = reference->second;
+  state.state.z1 = sensor.y - reference->second.y;
+  state.state.u = command->second.output.u;
+  state.state.p_l_desired = command->second.output.p_l_desired;
+  state.controller = command->second.controller;
+  state.receive_utime = command->second.receive_utime;
+  return true;
+}
+
 void TraceAssembler::AddSimStatus(const sim_status_t& message) {
   if (epochs_.size() <= sensor_stream_.epoch) epochs_.resize(sensor_stream_.epoch + 1);
   epochs_[sensor_stream_.epoch].ideal_inner_loop = message.ideal_inner_loop;
@@ -75,20 +113,20 @@ std::vector<RunTrace> TraceAssembler::Traces(std::vector<bool>* complete) const 
       if (open) runs.back().wall_time_s = span.seconds();
       span = WallSpan();
     };
+    StampedState state;
     for (const auto& [seq, sensor] : epoch.sensors) {
-      const auto state = epoch.states.find(seq);
-      if (state == epoch.states.end()) continue;
-      if (!open || runs.back().controller != state->second.controller) {
+      if (!StateOf(epoch, seq, sensor.sample, state)) continue;
+      if (!open || runs.back().controller != state.controller) {
         close_run();
         RunTrace& run = runs.emplace_back();
-        run.controller = state->second.controller;
+        run.controller = state.controller;
         run.transport = transport_;
         run.ideal_inner_loop = epoch.ideal_inner_loop;
         open = true;
       }
-      runs.back().samples.push_back({sensor.sample, state->second.state});
+      runs.back().samples.push_back({sensor.sample, state.state});
       span.Add(sensor.receive_utime);
-      span.Add(state->second.receive_utime);
+      span.Add(state.receive_utime);
     }
     close_run();
     if (complete != nullptr) {
@@ -102,7 +140,10 @@ std::vector<RunTrace> TraceAssembler::Traces(std::vector<bool>* complete) const 
 std::int64_t TraceAssembler::CountUnpaired() const {
   std::int64_t unpaired = 0;
   for (const Epoch& epoch : epochs_) {
-    for (const auto& [seq, sensor] : epoch.sensors) unpaired += epoch.states.count(seq) == 0;
+    StampedState state;
+    for (const auto& [seq, sensor] : epoch.sensors) {
+      unpaired += !StateOf(epoch, seq, sensor.sample, state);
+    }
     for (const auto& [seq, state] : epoch.states) unpaired += epoch.sensors.count(seq) == 0;
   }
   return unpaired;

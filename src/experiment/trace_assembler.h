@@ -8,7 +8,11 @@
 //     controller states of run 1;
 //   - within an epoch, the run splits where the controller name changes (a controller taking
 //     over a realtime sim).
-// Only seqs with both messages become samples; the others are counted.
+// Only seqs with both messages become samples; the others are counted. A controller that publishes
+// no controller state (one in another language, docs/interfaces.md) is traced from its commands and
+// the references of the scenario's owner instead: for a seq without a controller state, the command
+// and the reference of that seq give the sample (reference, u, p_l_desired, z1 = y - y_r; the
+// estimates 0).
 
 #include <cstdint>
 #include <map>
@@ -16,6 +20,7 @@
 #include <vector>
 
 #include "control/controller.h"
+#include "control/trajectory.h"
 #include "core/signals.h"
 #include "experiment/trace.h"
 #include "transport/messages.h"
@@ -25,6 +30,8 @@ namespace nhms {
 struct TraceAssemblerStats {
   std::int64_t sensors = 0;            // sensor messages taken, repeats included
   std::int64_t controller_states = 0;  // controller state messages taken, repeats included
+  std::int64_t commands = 0;           // command messages taken, repeats included
+  std::int64_t references = 0;         // reference messages taken, repeats included
   std::int64_t duplicates = 0;         // messages whose seq the epoch already had
 };
 
@@ -37,6 +44,8 @@ class TraceAssembler {
   // span of a run's receive times is its wall_time_s. 0 when unknown.
   void AddSensor(const sensor_t& message, std::int64_t receive_utime = 0);
   void AddControllerState(const controller_state_t& message, std::int64_t receive_utime = 0);
+  void AddCommand(const command_t& message, std::int64_t receive_utime = 0);
+  void AddReference(const reference_t& message);
   // The sim's status tells whether its run has an ideal inner loop; it applies to the sim's
   // current epoch (the sim publishes it after the sensor message of the same period).
   void AddSimStatus(const sim_status_t& message);
@@ -63,9 +72,16 @@ class TraceAssembler {
     std::string controller;
     std::int64_t receive_utime = 0;
   };
+  struct StampedCommand {
+    ControlOutput output;
+    std::string controller;
+    std::int64_t receive_utime = 0;
+  };
   struct Epoch {
     std::map<std::int64_t, StampedSensor> sensors;  // by seq
     std::map<std::int64_t, StampedState> states;    // by seq
+    std::map<std::int64_t, StampedCommand> commands;  // by seq
+    std::map<std::int64_t, Reference> references;     // by seq
     bool ideal_inner_loop = false;
     bool status_seen = false;  // a status of this epoch's sim came
     bool finished = false;     // its final one came
@@ -78,11 +94,17 @@ class TraceAssembler {
 
   // The epoch of a message with `seq` on `stream`, advancing it when seq goes back to 0.
   Epoch& EpochFor(StreamPosition& stream, std::int64_t seq);
+  // The controller state of `seq` in `epoch`: the one published, else one from the command and
+  // the reference; false when there is neither.
+  static bool StateOf(const Epoch& epoch, std::int64_t seq, const SensorSample& sensor,
+                      StampedState& state);
 
   std::string transport_;
   std::vector<Epoch> epochs_;
   StreamPosition sensor_stream_;
   StreamPosition state_stream_;
+  StreamPosition command_stream_;
+  StreamPosition reference_stream_;
   TraceAssemblerStats stats_;
 };
 

@@ -19,7 +19,8 @@ ChannelStatistics::ChannelStatistics(double window_s, const ChannelNames& projec
                      {project.controller_state, "nhms.controller_state_t"},
                      {project.plant_state, "nhms.plant_state_t"},
                      {project.sim_status, "nhms.sim_status_t"},
-                     {project.setpoint, "nhms.setpoint_t"}};
+                     {project.setpoint, "nhms.setpoint_t"},
+                     {project.reference, "nhms.reference_t"}};
 }
 
 void ChannelStatistics::Add(const std::string& channel, const std::uint8_t* data, int size,

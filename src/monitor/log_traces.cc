@@ -49,6 +49,14 @@ LogTraces ReadLogTraces(const std::string& path, const ChannelNames& channels) {
       assembler.AddControllerState(
           DecodeLogged<controller_state_t>(path, event, "nhms.controller_state_t"),
           event.timestamp);
+    } else if (event.channel == channels.command) {
+      // Bytes there that are no command were refused by the sim too (counted in its status).
+      command_t command{};
+      if (DecodeExactly(command, event.data, event.size)) {
+        assembler.AddCommand(command, event.timestamp);
+      }
+    } else if (event.channel == channels.reference) {
+      assembler.AddReference(DecodeLogged<reference_t>(path, event, "nhms.reference_t"));
     } else if (event.channel == channels.sim_status) {
       assembler.AddSimStatus(DecodeLogged<sim_status_t>(path, event, "nhms.sim_status_t"));
     }

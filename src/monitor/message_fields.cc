@@ -94,7 +94,16 @@ std::vector<MessageField> Fields(const sim_status_t& m) {
       .Add("commands_unpaired", m.commands_unpaired)
       .Add("unpaired_controller", m.unpaired_controller)
       .Add("commands_for_other_sim", m.commands_for_other_sim)
-      .Add("sensors_other_sim", m.sensors_other_sim)
+      .Add("sensors_other_sim", m.sensors_other_sim).Add("u_max", m.u_max)
+      .Add("stroke", m.stroke).Add("control_period", m.control_period)
+      .Take();
+}
+
+std::vector<MessageField> Fields(const reference_t& m) {
+  return FieldList()
+      .Add("utime", m.utime).Add("seq", m.seq).Add("t", m.t).Add("scenario", m.scenario)
+      .Add("y_r", m.y_r).Add("dy_r", m.dy_r).Add("ddy_r", m.ddy_r).Add("d3y_r", m.d3y_r)
+      .Add("d4y_r", m.d4y_r).Add("d5y_r", m.d5y_r).Add("sim_session", m.sim_session)
       .Take();
 }
 
@@ -119,6 +128,7 @@ std::optional<std::vector<MessageField>> DecodeMessageFields(const std::uint8_t*
   if (type == "nhms.plant_state_t") return DecodeAs<plant_state_t>(data, size);
   if (type == "nhms.sim_status_t") return DecodeAs<sim_status_t>(data, size);
   if (type == "nhms.setpoint_t") return DecodeAs<setpoint_t>(data, size);
+  if (type == "nhms.reference_t") return DecodeAs<reference_t>(data, size);
   return std::nullopt;
 }
 

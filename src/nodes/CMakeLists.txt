@@ -9,6 +9,7 @@ add_library(nhms_nodes STATIC
   lockstep_sim.cc
   realtime_priority.cc
   realtime_sim.cc
+  reference_publisher.cc
   sim_node.cc
   stop_signal.cc)
 target_link_libraries(nhms_nodes PUBLIC nhms_core nhms_plant nhms_control nhms_transport

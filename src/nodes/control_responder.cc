@@ -85,6 +85,8 @@ void ControlResponder::OnSensor(const sensor_t& sensor) {
   state_.controller_session = session_;
   state_.sim_session = served_sim_;
   state_.sensors_other_sim = stats_.sensors_other_sim;
+  reference_ = ToReferenceMessage(node_.reference(), sensor.t, sensor.seq, served_sim_,
+                                  node_.scenario().name());
   ++stats_.answered;
   Publish();
 }
@@ -117,6 +119,7 @@ void ControlResponder::CheckPartner(const sensor_t& sensor) {
 void ControlResponder::Publish() {
   transport_.Publish(channels_.command, command_);  // first: the sim waits for it
   transport_.Publish(channels_.controller_state, state_);
+  transport_.Publish(channels_.reference, reference_);
 }
 
 void ControlResponder::OnSetpoint(const setpoint_t& setpoint) {

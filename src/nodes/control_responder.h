@@ -1,7 +1,7 @@
 #pragma once
 // The controller end of the LCM loop (nhms-ctrl): each new sensor message gets one
-// ControlNode::Step, answered with the command (echoing its seq and utime) and the controller
-// state. A repeated seq (the sim's lockstep recovery) gets the same answer again from a cache, no
+// ControlNode::Step, answered with the command (echoing its seq and utime), the controller
+// state and the reference it tracked (NHMS_REFERENCE: nhms-ctrl owns its scenario). A repeated seq (the sim's lockstep recovery) gets the same answer again from a cache, no
 // second Step, so a lost packet leaves no trace in the numbers. All the work happens in the
 // subscriptions' handlers: whoever handles the transport drives the responder.
 //
@@ -89,6 +89,7 @@ class ControlResponder {
   bool period_checked_ = false;      // in this run
   command_t command_{};              // the cached answer to answered_seq_
   controller_state_t state_{};
+  reference_t reference_{};          // what the update tracked: nhms-ctrl owns the scenario
   Subscription<sensor_t> sensors_;
   Subscription<setpoint_t> setpoints_;
   Subscription<sim_status_t> sim_status_;

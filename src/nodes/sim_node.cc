@@ -112,6 +112,10 @@ void SimNode::Start() {
   status_.mode = mode;
   status_.ideal_inner_loop = options_.ideal_inner_loop;
   status_.sim_session = session_;
+  status_.u_max = plant_.parameters().u_max;
+  status_.stroke = plant_.parameters().stroke;
+  status_.control_period = options_.period_s;
+  if (references_ != nullptr) references_->Reset();
   other_sim_sensors_ = 0;
   started_ = true;
   seq_ = 0;
@@ -123,6 +127,7 @@ void SimNode::PublishSensor() {
   sensor_ = ToSensorMessage(plant_.Sense(), seq_);
   StampSessions();
   gate_.SensorPublished(seq_);
+  if (references_ != nullptr) references_->Publish(seq_, sensor_.t, session_);
   transport_.Publish(channels_.sensor, sensor_);
   transport_.Publish(channels_.plant_state, ToPlantStateMessage(plant_.Truth(), seq_));
   ++status_.sensors_sent;
@@ -131,6 +136,7 @@ void SimNode::PublishSensor() {
 
 void SimNode::RepeatSensor() {
   StampSessions();
+  if (references_ != nullptr) references_->Repeat();
   transport_.Publish(channels_.sensor, sensor_);
   ++status_.sensors_sent;
   ++status_.sensor_repeats;

@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "nodes/command_gate.h"
+#include "nodes/reference_publisher.h"
 #include "plant/plant.h"
 #include "transport/channel_names.h"
 #include "transport/lcm_transport.h"
@@ -48,7 +49,11 @@ class SimNode {
   // the other sim if another sim publishes there (a newcomer is refused, the live pair goes on).
   void RefuseIfAnotherSimIsLive(std::chrono::milliseconds listen);
 
-  // A new run: plant, gate and counts reset, seq 0, no partner. Publishes nothing yet.
+  // The sim owns the scenario: each sensor message goes out after its reference (nullptr: none,
+  // the controller owns it). The publisher must outlive the runs.
+  void PublishReferences(ReferencePublisher* publisher) { references_ = publisher; }
+
+  // A new run: plant, gate, counts and reference reset, seq 0, no partner. Publishes nothing yet.
   void Start();
   // Samples the plant as sensor message seq() and publishes it with the plant state, then the
   // status when due (every status_every periods, from seq 0).
@@ -93,6 +98,7 @@ class SimNode {
   std::int64_t other_sim_named_ = 0;       // the session last named on stderr
   std::int64_t unpaired_named_ = 0;        // the controller session last named on stderr
   CommandHandler on_command_;
+  ReferencePublisher* references_ = nullptr;
   std::int64_t seq_ = 0;
   sensor_t sensor_{};  // the newest published, for repeats
   sim_status_t status_{};

@@ -20,7 +20,8 @@ ChannelNames::ChannelNames(const std::string& channel_prefix)
       controller_state(channel_prefix + "CONTROLLER_STATE"),
       plant_state(channel_prefix + "PLANT_STATE"),
       sim_status(channel_prefix + "SIM_STATUS"),
-      setpoint(channel_prefix + "SETPOINT") {
+      setpoint(channel_prefix + "SETPOINT"),
+      reference(channel_prefix + "REFERENCE") {
   const bool valid_chars = std::all_of(prefix.begin(), prefix.end(), [](unsigned char c) {
     return std::isalnum(c) || c == '_';
   });
@@ -35,7 +36,7 @@ ChannelNames::ChannelNames(const std::string& channel_prefix)
 }
 
 std::vector<std::string> ChannelNames::all() const {
-  return {sensor, command, controller_state, plant_state, sim_status, setpoint};
+  return {sensor, command, controller_state, plant_state, sim_status, setpoint, reference};
 }
 
 }  // namespace nhms

@@ -14,7 +14,7 @@ struct ChannelNames {
   // makes a channel name longer than LCM allows.
   explicit ChannelNames(const std::string& prefix = kDefaultChannelPrefix);
 
-  std::vector<std::string> all() const;  // the six channels, in the order declared below
+  std::vector<std::string> all() const;  // the seven channels, in the order declared below
 
   std::string prefix;
   std::string sensor;            // sensor_t, sim -> ctrl
@@ -23,6 +23,7 @@ struct ChannelNames {
   std::string plant_state;       // plant_state_t, sim -> monitors
   std::string sim_status;        // sim_status_t, sim -> monitors
   std::string setpoint;          // setpoint_t, user -> ctrl
+  std::string reference;         // reference_t, the scenario's owner (sim or ctrl) -> ctrl, monitors
 };
 
 }  // namespace nhms

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "control/controller.h"
+#include "control/trajectory.h"
 #include "plant/plant.h"
 
 namespace nhms {
@@ -131,17 +132,40 @@ PlantState ToPlantState(const plant_state_t& message) {
   return state;
 }
 
+reference_t ToReferenceMessage(const Reference& reference, double t, std::int64_t seq,
+                               std::int64_t sim_session, const std::string& scenario) {
+  reference_t message{};
+  message.utime = ToUtime(t);
+  message.seq = seq;
+  message.t = t;
+  message.scenario = scenario;
+  message.y_r = reference.y;
+  message.dy_r = reference.dy;
+  message.ddy_r = reference.ddy;
+  message.d3y_r = reference.higher[0];
+  message.d4y_r = reference.higher[1];
+  message.d5y_r = reference.higher[2];
+  message.sim_session = sim_session;
+  return message;
+}
+
+Reference ToReference(const reference_t& message) {
+  return {message.y_r, message.dy_r, message.ddy_r,
+          {message.d3y_r, message.d4y_r, message.d5y_r}};
+}
+
 std::string_view IdentifyMessageType(const void* data, int size) {
   if (size < 8) return {};
   std::int64_t fingerprint = 0;
   if (__int64_t_decode_array(data, 0, size, &fingerprint, 1) != 8) return {};
-  static const std::array<std::pair<std::int64_t, std::string_view>, 6> kTypes = {{
+  static const std::array<std::pair<std::int64_t, std::string_view>, 7> kTypes = {{
       {sensor_t::getHash(), "nhms.sensor_t"},
       {command_t::getHash(), "nhms.command_t"},
       {controller_state_t::getHash(), "nhms.controller_state_t"},
       {plant_state_t::getHash(), "nhms.plant_state_t"},
       {sim_status_t::getHash(), "nhms.sim_status_t"},
       {setpoint_t::getHash(), "nhms.setpoint_t"},
+      {reference_t::getHash(), "nhms.reference_t"},
   }};
   for (const auto& [hash, name] : kTypes) {
     if (hash == fingerprint) return name;

@@ -11,6 +11,7 @@
 #include "nhms/command_t.hpp"
 #include "nhms/controller_state_t.hpp"
 #include "nhms/plant_state_t.hpp"
+#include "nhms/reference_t.hpp"
 #include "nhms/sensor_t.hpp"
 #include "nhms/setpoint_t.hpp"
 #include "nhms/sim_status_t.hpp"
@@ -19,6 +20,7 @@ namespace nhms {
 
 struct PlantState;       // plant/plant.h
 struct ControllerState;  // control/controller.h
+struct Reference;        // control/trajectory.h
 
 // Simulation time in s to LCM's utime in us, rounded to nearest.
 std::int64_t ToUtime(double t_s);
@@ -40,6 +42,11 @@ ControllerState ToControllerState(const controller_state_t& message);
 // seq: of the sensor message sampled at the same time.
 plant_state_t ToPlantStateMessage(const PlantState& state, std::int64_t seq);
 PlantState ToPlantState(const plant_state_t& message);
+
+// The reference a controller tracks at t (s) for sensor message `seq` of the sim `sim_session`.
+reference_t ToReferenceMessage(const Reference& reference, double t, std::int64_t seq,
+                               std::int64_t sim_session, const std::string& scenario);
+Reference ToReference(const reference_t& message);
 
 // The nhms type an encoded LCM message carries, told by its fingerprint (the first 8 bytes), as
 // lcm-spy tells it: "nhms.sensor_t", ..., or "" when it is none of them.

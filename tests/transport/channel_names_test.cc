@@ -13,7 +13,8 @@ TEST(ChannelNamesTest, DefaultPrefixGivesTheChannelsOfInterfacesMd) {
   const ChannelNames channels;
   EXPECT_EQ(channels.all(),
             (std::vector<std::string>{"NHMS_SENSOR", "NHMS_COMMAND", "NHMS_CONTROLLER_STATE",
-                                      "NHMS_PLANT_STATE", "NHMS_SIM_STATUS", "NHMS_SETPOINT"}));
+                                      "NHMS_PLANT_STATE", "NHMS_SIM_STATUS", "NHMS_SETPOINT",
+                                      "NHMS_REFERENCE"}));
 }
 
 TEST(ChannelNamesTest, PrefixIsConfigurable) {

@@ -51,7 +51,7 @@ std::vector<std::string> LcmTypeNames() {
 
 TEST(LcmTypesJarTest, LcmSpyTypeDiscoveryFindsEveryTypeWithTheCppFingerprint) {
   const std::vector<std::string> types = LcmTypeNames();
-  ASSERT_GE(types.size(), 6u);
+  ASSERT_GE(types.size(), 7u);
   std::string command = std::string(JAVA_EXECUTABLE) + " -cp " + kClassPath + " " + kSource +
                         "/tests/transport/LcmTypeDiscovery.java";
   for (const std::string& type : types) command += " nhms." + type;
@@ -77,7 +77,8 @@ TEST(LcmTypesJarTest, LcmSpyTypeDiscoveryFindsEveryTypeWithTheCppFingerprint) {
       {"nhms.controller_state_t", controller_state_t::getHash()},
       {"nhms.plant_state_t", plant_state_t::getHash()},
       {"nhms.sim_status_t", sim_status_t::getHash()},
-      {"nhms.setpoint_t", setpoint_t::getHash()}};
+      {"nhms.setpoint_t", setpoint_t::getHash()},
+      {"nhms.reference_t", reference_t::getHash()}};
   for (const auto& [type, hash] : cpp) {
     EXPECT_EQ(found[type], hash) << type << ": the jar is not built from the same .lcm as C++";
   }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "control/controller.h"
+#include "control/trajectory.h"
 #include "plant/plant.h"
 #include "support/encode.h"
 #include "transport/messages.h"
@@ -152,6 +153,25 @@ TEST(MessagesTest, SetpointRoundTripIsExact) {
   EXPECT_SAME_DOUBLE(d.position, m.position);
 }
 
+TEST(MessagesTest, ReferenceCarriesEveryDerivativeTheTrajectoryGivesBitForBit) {
+  Reference reference;
+  reference.y = 0.01 * kThird;
+  reference.dy = -0.2 * kThird;
+  reference.ddy = 3 * kThird;
+  reference.higher = {40 * kThird, -500 * kThird, 6000 * kThird};
+  const reference_t d = RoundTrip(ToReferenceMessage(reference, 0.1 + 0.2, 60, 77, "paper"));
+  EXPECT_EQ(d.utime, 300000);
+  EXPECT_EQ(d.seq, 60);
+  EXPECT_SAME_DOUBLE(d.t, 0.1 + 0.2);
+  EXPECT_EQ(d.scenario, "paper");
+  EXPECT_EQ(d.sim_session, 77);
+  const Reference back = ToReference(d);
+  EXPECT_SAME_DOUBLE(back.y, reference.y);
+  EXPECT_SAME_DOUBLE(back.dy, reference.dy);
+  EXPECT_SAME_DOUBLE(back.ddy, reference.ddy);
+  for (int i = 0; i < 3; ++i) EXPECT_SAME_DOUBLE(back.higher[i], reference.higher[i]);
+}
+
 TEST(MessagesTest, UtimeIsSimulationTimeRoundedToTheMicrosecond) {
   EXPECT_EQ(ToUtime(0.0), 0);
   EXPECT_EQ(ToUtime(0.005), 5000);
@@ -274,6 +294,7 @@ TEST(MessagesTest, IdentifiesEachTypeByItsFingerprint) {
   EXPECT_EQ(Identify(plant_state_t{}), "nhms.plant_state_t");
   EXPECT_EQ(Identify(sim_status_t{}), "nhms.sim_status_t");
   EXPECT_EQ(Identify(setpoint_t{}), "nhms.setpoint_t");
+  EXPECT_EQ(Identify(reference_t{}), "nhms.reference_t");
 
   const std::uint8_t garbage[8] = {1, 2, 3, 4, 5, 6, 7, 8};
   EXPECT_EQ(IdentifyMessageType(garbage, 8), "");
@@ -284,7 +305,8 @@ TEST(MessagesTest, IdentifiesEachTypeByItsFingerprint) {
 TEST(MessagesTest, TypesHaveDistinctFingerprints) {
   const std::int64_t hashes[] = {sensor_t::getHash(), command_t::getHash(),
                                  controller_state_t::getHash(), plant_state_t::getHash(),
-                                 sim_status_t::getHash(), setpoint_t::getHash()};
+                                 sim_status_t::getHash(), setpoint_t::getHash(),
+                                 reference_t::getHash()};
   for (std::size_t i = 0; i < std::size(hashes); ++i) {
     for (std::size_t j = i + 1; j < std::size(hashes); ++j) EXPECT_NE(hashes[i], hashes[j]);
   }

@@ -1,0 +1,26 @@
+#include "nodes/reference_publisher.h"
+
+#include <utility>
+
+namespace nhms {
+
+ReferencePublisher::ReferencePublisher(LcmTransport& transport, const ChannelNames& channels,
+                                       std::unique_ptr<Scenario> scenario, double period_s,
+                                       double bessel_cutoff_rad_s)
+    : transport_(transport),
+      channel_(channels.reference),
+      source_(std::move(scenario), period_s, bessel_cutoff_rad_s),
+      setpoints_(transport, channels.setpoint, [this](const setpoint_t& setpoint) {
+        SetpointScenario* setpoints = source_.setpoint_scenario();
+        if (setpoints != nullptr && !setpoints->Offer(setpoint.position)) ++refused_;
+      }) {}
+
+void ReferencePublisher::Publish(std::int64_t seq, double t_k, std::int64_t sim_session) {
+  last_ = ToReferenceMessage(source_.current(), t_k, seq, sim_session, source_.scenario().name());
+  source_.Advance(t_k);
+  transport_.Publish(channel_, last_);
+}
+
+void ReferencePublisher::Repeat() { transport_.Publish(channel_, last_); }
+
+}  // namespace nhms
