@@ -140,6 +140,8 @@ void SimNode::RepeatSensor() {
   transport_.Publish(channels_.sensor, sensor_);
   ++status_.sensors_sent;
   ++status_.sensor_repeats;
+  // A controller that started late or lost it learns u_max and the period before it answers.
+  PublishStatus();
 }
 
 void SimNode::Advance(const command_t* command) {

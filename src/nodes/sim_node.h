@@ -58,7 +58,8 @@ class SimNode {
   // Samples the plant as sensor message seq() and publishes it with the plant state, then the
   // status when due (every status_every periods, from seq 0).
   void PublishSensor();
-  // Sensor message seq() again, the same sample (lockstep recovery); the partner as it is now.
+  // Sensor message seq() again, the same sample (lockstep recovery); the partner as it is now;
+  // then the status, which an outside controller needs before its first answer (u_max, period).
   void RepeatSensor();
   // Advances the plant over period seq() holding `command` (its u; p_l_desired on an ideal inner
   // loop); nullptr holds 0 V (0 Pa). Then seq() is the next period's, not yet published.

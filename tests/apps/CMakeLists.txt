@@ -3,7 +3,7 @@
 nhms_add_test(trace_assembler_test SOURCES trace_assembler_test.cc LIBS nhms_experiment)
 nhms_add_test(nodes_test SOURCES nodes_test.cc LIBS nhms_nodes nhms_experiment)
 
-# The real programs over udpm (ports 7620-7659, 7691-7693 and 7781-7789, one per test), run from
+# The real programs over udpm (ports 7620-7659, 7691-7693, 7781-7789 and 7801-7806, one per test), run from
 # NHMS_BIN_DIR.
 set(NHMS_PROGRAMS nhms-sim nhms-ctrl nhms-setpoint nhms-run)
 
@@ -19,3 +19,10 @@ add_dependencies(scenario_file_test ${NHMS_PROGRAMS})
 nhms_add_test(isolation_test SOURCES isolation_test.cc run_figures.cc
   LIBS nhms_experiment nhms_test_support)
 add_dependencies(isolation_test ${NHMS_PROGRAMS})
+
+# nhms-run --controller-command: an outside controller, the Python PI among them (ports 7801-7806).
+nhms_add_test(outside_controller_test SOURCES outside_controller_test.cc run_figures.cc
+  LIBS nhms_experiment nhms_test_support)
+add_dependencies(outside_controller_test ${NHMS_PROGRAMS} nhms_lcm_types_python)
+target_compile_definitions(outside_controller_test PRIVATE
+  NHMS_PYTHON_WITH_LCM="${NHMS_PYTHON_WITH_LCM}" NHMS_LCM_PYTHON_DIR="${NHMS_LCM_PYTHON_DIR}")

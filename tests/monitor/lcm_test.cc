@@ -217,7 +217,8 @@ TEST_F(LcmMonitorTest, TheSpyReportsTheRatesARealtimeRunPublishes) {
   const std::map<std::string, double> expected = {
       {channels.sensor, sim_rates.sensor_hz},       {channels.plant_state, sim_rates.sensor_hz},
       {channels.command, sim_rates.sensor_hz},      {channels.controller_state, sim_rates.sensor_hz},
-      {channels.sim_status, sim_rates.status_hz},   {channels.setpoint, kSetpointHz}};
+      {channels.sim_status, sim_rates.status_hz},   {channels.setpoint, kSetpointHz},
+      {channels.reference, sim_rates.sensor_hz}};  // nhms-ctrl owns the scenario, one per answer
   EXPECT_EQ(rows.size(), expected.size()) << out;
   for (const auto& [channel, hz] : expected) {
     ASSERT_EQ(rows.count(channel), 1u) << channel << " missing:\n" << out;
