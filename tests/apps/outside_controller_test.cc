@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "support/background_program.h"
 #include "support/loopback_route.h"
 #include "support/one_line_error.h"
+#include "support/read_file.h"
 
 namespace nhms::test {
 namespace {
@@ -37,6 +39,10 @@ double Figure(const nlohmann::json& json, const std::string& window, const std::
 // gains of the C++ pi, against the C++ pi in process.
 TEST_F(OutsideControllerTest, PythonPiRunsThePaperScenarioWithinOnePercentOfTheCppPi) {
   const std::string python = NHMS_PYTHON_WITH_LCM;
+  const char* ci = std::getenv("CI");
+  if (python.empty() && ci != nullptr && std::string(ci) == "true") {
+    FAIL() << "CI must have " << kSource << "/.venv with lcm (scripts/setup makes it)";
+  }
   if (python.empty()) {
     GTEST_SKIP() << kSource << "/.venv has no python3 that imports lcm: run scripts/setup "
                  << "(CI does) and configure again";
@@ -108,6 +114,15 @@ TEST_F(OutsideControllerTest, ACommandThatCannotStartOrDiesIsARunTimeFault) {
   EXPECT_NE(died.err.find("the controller command (/bin/sh) died: exit code 4"), std::string::npos)
       << died.err;
   EXPECT_LT(died.wall_s, 5.0) << "noticed at once, not after the sim's lockstep timeout";
+}
+
+// The README's snippet is the file the test above runs.
+TEST(OutsideControllerDocsTest, TheReadmeShowsThePythonControllerAsItIs) {
+  const std::string example = ReadFile(kSource + "/examples/python/pi_controller.py");
+  ASSERT_FALSE(example.empty());
+  EXPECT_NE(ReadFile(kSource + "/README.md").find("```python\n" + example + "```"),
+            std::string::npos)
+      << "README.md: copy examples/python/pi_controller.py into its Python snippet";
 }
 
 }  // namespace
