@@ -27,11 +27,14 @@ add_subdirectory(support)
 add_subdirectory(plant)
 add_subdirectory(control)
 add_subdirectory(transport)
+add_subdirectory(nodes)
 add_subdirectory(experiment)
+add_subdirectory(figures)
 add_subdirectory(apps)
 add_subdirectory(monitor)
 add_subdirectory(robustness)
 add_subdirectory(sweep)
+add_subdirectory(analysis)
 
 # A fresh configure with the foreign tools first on PATH still finds LCM's own (cmake/LCM.cmake).
 add_test(NAME build_ignores_foreign_lcm_tools

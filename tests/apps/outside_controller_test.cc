@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "control/controller_config.h"
+#include "nhms/control/controller_config.h"
 #include "run_figures.h"
 #include "support/background_program.h"
 #include "support/loopback_route.h"

@@ -9,11 +9,11 @@
 #include <string_view>
 #include <vector>
 
-#include "control/controller.h"
-#include "control/trajectory.h"
-#include "plant/plant.h"
+#include "nhms/control/controller.h"
+#include "nhms/control/trajectory.h"
+#include "nhms/plant/plant.h"
 #include "support/encode.h"
-#include "transport/messages.h"
+#include "nhms/transport/messages.h"
 
 namespace nhms {
 namespace {
