@@ -3,6 +3,7 @@
 add_library(nhms_experiment STATIC
   closed_loop.cc
   closed_loop_recorder.cc
+  command_line.cc
   lcm_experiment.cc
   open_loop_experiment.cc
   run_limits.cc
