@@ -1,14 +1,16 @@
 #include "experiment/child_process.h"
 
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <thread>
 #include <utility>
 
 #include "core/errors.h"
@@ -18,8 +20,6 @@ extern char** environ;
 
 namespace nhms {
 namespace {
-
-constexpr auto kPollInterval = std::chrono::milliseconds(5);
 
 ExitStatus FromWaitStatus(int status) {
   ExitStatus result;
@@ -104,10 +104,17 @@ ChildProcess::ChildProcess(std::string name, const std::string& program,
     pid_ = -1;
     throw RuntimeFault("cannot start " + name_ + " (" + program + "): " + std::strerror(error));
   }
+  exit_fd_ = static_cast<int>(syscall(SYS_pidfd_open, pid_, 0));
+  if (exit_fd_ < 0) {
+    const int open_error = errno;
+    Stop(std::chrono::milliseconds(0));
+    throw RuntimeFault("cannot watch " + name_ + " (pidfd_open): " + std::strerror(open_error));
+  }
 }
 
 ChildProcess::~ChildProcess() {
   if (pid_ > 0 && !status_) Stop(std::chrono::milliseconds(1000));
+  if (exit_fd_ >= 0) close(exit_fd_);
 }
 
 bool ChildProcess::Exited() {
@@ -119,12 +126,31 @@ bool ChildProcess::Exited() {
 }
 
 bool ChildProcess::WaitFor(std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!Exited()) {
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(kPollInterval);
+  return WaitForAny({this}, timeout) && Exited();
+}
+
+bool ChildProcess::WaitForAny(const std::vector<ChildProcess*>& children,
+                              std::chrono::milliseconds timeout) {
+  std::vector<pollfd> fds;
+  for (ChildProcess* child : children) {
+    if (child->Exited()) return true;
+    fds.push_back({child->exit_fd_, POLLIN, 0});
   }
-  return true;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    const auto left = std::chrono::ceil<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    const int wait_ms = static_cast<int>(std::max<std::chrono::milliseconds::rep>(left.count(), 0));
+    const int ready = poll(fds.data(), fds.size(), wait_ms);
+    if (ready > 0) break;
+    if (ready == 0) return false;
+    if (errno != EINTR) {
+      throw RuntimeFault(std::string("waiting for a child process failed: ") + std::strerror(errno));
+    }
+  }
+  bool any = false;
+  for (ChildProcess* child : children) any = child->Exited() || any;
+  return any;
 }
 
 ExitStatus ChildProcess::Stop(std::chrono::milliseconds grace) {

@@ -31,8 +31,11 @@ class ChildProcess {
 
   // Without waiting: has it exited? Once it has, status() tells how.
   bool Exited();
-  // Waits up to `timeout` for it to exit; returns Exited().
+  // Waits up to `timeout` for it to exit, asleep until it does (no polling); returns Exited().
   bool WaitFor(std::chrono::milliseconds timeout);
+  // Sleeps until one of `children` has exited or `timeout` has passed; true if one has.
+  static bool WaitForAny(const std::vector<ChildProcess*>& children,
+                         std::chrono::milliseconds timeout);
   // SIGTERM, up to `grace` to exit, then SIGKILL. Returns how it ended (at once if it had).
   ExitStatus Stop(std::chrono::milliseconds grace);
 
@@ -43,6 +46,7 @@ class ChildProcess {
  private:
   std::string name_;
   pid_t pid_ = -1;
+  int exit_fd_ = -1;  // pidfd: readable once the child has exited
   std::optional<ExitStatus> status_;
 };
 

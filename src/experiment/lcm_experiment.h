@@ -40,7 +40,8 @@ struct LcmRun {
 
 // RuntimeFault when a child dies ("nhms-ctrl (casc-lugre) died: signal 9"), on a stop request,
 // or when the trace lacks periods; InputError when a program is missing, the URL is refused, or a
-// sim already publishes on the run's channels (heard within 100 ms, before any child starts).
+// sim already publishes on the run's channels (heard within 100 ms, while the sim
+// starts and listens itself, before the controller starts).
 LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOptions& options);
 
 }  // namespace nhms
