@@ -2,6 +2,7 @@
 # conversions from the plant's and controller's structs. Includes plant/plant.h and
 # control/controller.h for their structs only; links neither nhms_plant nor nhms_control.
 add_library(nhms_transport STATIC
+  channel_filter.cc
   channel_names.cc
   drop_filter.cc
   lcm_transport.cc
@@ -10,7 +11,8 @@ add_library(nhms_transport STATIC
   multicast_route.cc
   raw_subscription.cc
   session_id.cc
-  subscription_base.cc)
+  subscription_base.cc
+  udp_sockets.cc)
 target_link_libraries(nhms_transport
   PUBLIC nhms_core nhms_lcm_types lcm::lcm
   PRIVATE Eigen3::Eigen)

@@ -1,17 +1,23 @@
 #include "transport/lcm_transport.h"
 
 #include <lcm/lcm-cpp.hpp>
+#include <sys/socket.h>
 
 #include <algorithm>
+#include <iterator>
 #include <iostream>
 #include <utility>
 
 #include "core/errors.h"
+#include "transport/channel_filter.h"
 #include "transport/multicast_route.h"
 #include "transport/subscription_base.h"
+#include "transport/udp_sockets.h"
 
 namespace nhms {
 namespace {
+
+constexpr int kReceiveBufferBytes = 4 << 20;
 
 LcmUrl CheckedUrl(const std::string& url) {
   LcmUrl parsed = ParseLcmUrl(url);
@@ -39,12 +45,42 @@ LcmTransport::LcmTransport(const std::string& url)
   if (!lcm_->good()) {
     throw InputError("LCM url '" + url_.text + "': LCM could not start on it (lcm_create failed)");
   }
+  if (url_.provider != "udpm") return;
   // udpm runs its self-test (a message to itself) when first asked for its socket: do it now, so a
-  // broken setup fails at start-up with a message rather than in the first handle.
-  if (url_.provider == "udpm" && lcm_->getFileno() < 0) {
+  // broken setup fails at start-up with a message rather than in the first handle. That also
+  // opens its receive socket: the one on the port that was not there before.
+  const std::vector<int> before = UdpSocketsBoundTo(url_.port);
+  if (lcm_->getFileno() < 0) {
     throw InputError("LCM url '" + url_.text +
                      "': LCM's udpm self-test failed (multicast does not loop back); fix: sudo ip "
                      "link set lo multicast on && sudo ip route replace 224.0.0.0/4 dev lo");
+  }
+  std::vector<int> opened;
+  const std::vector<int> after = UdpSocketsBoundTo(url_.port);
+  std::set_difference(after.begin(), after.end(), before.begin(), before.end(),
+                      std::back_inserter(opened));
+  // Not found for certain (another thread opening one meanwhile): no filter, as LCM alone.
+  if (opened.size() == 1) receive_socket_ = opened.front();
+  // A lockstep run sends ~40 000 messages a second; the kernel's default buffer (~270 of them)
+  // overflows when a busy machine keeps a listener's receive thread off the CPU for a few ms.
+  // Capped by net.core.rmem_max; a URL's own recv_buf_size is LCM's and wins.
+  if (receive_socket_ >= 0 && url_.text.find("recv_buf_size") == std::string::npos) {
+    const int bytes = kReceiveBufferBytes;
+    setsockopt(receive_socket_, SOL_SOCKET, SO_RCVBUF, &bytes, sizeof bytes);
+  }
+  RefreshChannelFilter();
+}
+
+void LcmTransport::RefreshChannelFilter() {
+  if (receive_socket_ < 0) return;
+  std::vector<std::string> channels;
+  bool pass_all = false;
+  for (const internal::SubscriptionBase* subscription : subscriptions_) {
+    if (subscription->exact_channel().empty()) pass_all = true;  // a regex: every channel
+    channels.push_back(subscription->exact_channel());
+  }
+  if (!SetChannelFilter(receive_socket_, channels, pass_all)) {
+    SetChannelFilter(receive_socket_, {}, /*pass_all=*/true);
   }
 }
 

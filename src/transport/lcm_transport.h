@@ -3,6 +3,9 @@
 // machine, publishes typed messages, and pumps received messages into subscriptions that keep the
 // latest value (subscription.h) or see every raw message (raw_subscription.h).
 //
+// On udpm the kernel drops, before they wake LCM's receive thread, the packets of channels no
+// subscription here takes (channel_filter.h); a regex subscription takes every channel.
+//
 // Single-threaded: publish, handle and read subscriptions from one thread. Subscriptions hold a
 // reference to their transport; one that outlives it goes quiet instead of dangling.
 
@@ -77,6 +80,10 @@ class LcmTransport {
  private:
   friend class internal::SubscriptionBase;
 
+  // The receive socket's channel filter to the subscriptions' channels (channel_filter.h): called
+  // with every subscription added (before LCM subscribes) and removed.
+  void RefreshChannelFilter();
+
   LcmUrl url_;
   std::unique_ptr<lcm::LCM> lcm_;
   DropFilter drop_filter_;
@@ -84,6 +91,7 @@ class LcmTransport {
   std::vector<std::uint8_t> buffer_;                      // reused encode buffer
   std::vector<internal::SubscriptionBase*> subscriptions_;  // to detach on destruction
   std::exception_ptr handler_error_;                      // first error of a handler, to rethrow
+  int receive_socket_ = -1;  // LCM's udpm receive socket, for the channel filter; -1: none
 };
 
 }  // namespace nhms

@@ -23,7 +23,7 @@ class Subscription final : public internal::SubscriptionBase {
   using Handler = std::function<void(const Msg&)>;
 
   Subscription(LcmTransport& transport, const std::string& channel, Handler on_message = {})
-      : SubscriptionBase(transport, internal::ExactChannelRegex(channel)),
+      : SubscriptionBase(transport, internal::ExactChannelRegex(channel), channel),
         channel_(channel),
         on_message_(std::move(on_message)) {}
 

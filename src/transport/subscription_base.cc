@@ -5,29 +5,39 @@
 
 #include <algorithm>
 #include <memory>
+#include <utility>
 
 #include "core/errors.h"
 
 namespace nhms::internal {
 
-SubscriptionBase::SubscriptionBase(LcmTransport& transport, const std::string& channel_regex)
-    : transport_(&transport) {
+SubscriptionBase::SubscriptionBase(LcmTransport& transport, const std::string& channel_regex,
+                                   std::string exact_channel)
+    : transport_(&transport), exact_channel_(std::move(exact_channel)) {
+  // The kernel's filter lets the channel through before LCM is asked for it.
+  transport.subscriptions_.push_back(this);
+  transport.RefreshChannelFilter();
   native_ = transport.lcm_->subscribeFunction(channel_regex, &SubscriptionBase::Dispatch, this);
   if (native_ == nullptr) {
+    Unregister();
     throw InputError("LCM url '" + transport.url().text + "': cannot subscribe to channel regex '" +
                      channel_regex + "'");
   }
   // LCM drops the newest message of a subscription whose queue is full (default 30), which
   // would make a drain end on a stale message; 0 = unbounded, so a drain ends on the newest.
   native_->setQueueCapacity(0);
-  transport.subscriptions_.push_back(this);
 }
 
 SubscriptionBase::~SubscriptionBase() {
   if (transport_ == nullptr) return;
   transport_->lcm_->unsubscribe(native_);
+  Unregister();
+}
+
+void SubscriptionBase::Unregister() {
   auto& registered = transport_->subscriptions_;
   registered.erase(std::remove(registered.begin(), registered.end(), this), registered.end());
+  transport_->RefreshChannelFilter();
 }
 
 void SubscriptionBase::Detach() {

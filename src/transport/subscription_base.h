@@ -21,7 +21,9 @@ class SubscriptionBase {
 
  protected:
   // `channel_regex` as LCM takes it (anchored); see ExactChannelRegex for one channel.
-  SubscriptionBase(LcmTransport& transport, const std::string& channel_regex);
+  // exact_channel: the one channel the regex matches, "" when it may match several.
+  SubscriptionBase(LcmTransport& transport, const std::string& channel_regex,
+                   std::string exact_channel = "");
   virtual ~SubscriptionBase();
 
   // One received message. receive_utime: LCM's wall-clock timestamp at receipt, us.
@@ -30,11 +32,14 @@ class SubscriptionBase {
 
  private:
   friend class nhms::LcmTransport;
+  const std::string& exact_channel() const { return exact_channel_; }
   static void Dispatch(const lcm::ReceiveBuffer* buffer, const std::string& channel,
                        SubscriptionBase* self);
-  void Detach();  // the transport is going away
+  void Detach();      // the transport is going away
+  void Unregister();  // from the transport's list and its channel filter
 
   LcmTransport* transport_;
+  std::string exact_channel_;
   lcm::Subscription* native_ = nullptr;
 };
 

@@ -9,7 +9,8 @@ nhms_add_test(transport_test
   SOURCES channel_names_test.cc drop_filter_test.cc lcm_url_test.cc subscription_test.cc
   LIBS nhms_transport nhms_test_support)
 
-nhms_add_test(transport_udpm_test SOURCES udpm_test.cc LIBS nhms_transport nhms_test_support)
+nhms_add_test(transport_udpm_test SOURCES udpm_test.cc channel_filter_test.cc
+  LIBS nhms_transport nhms_test_support)
 
 if(TARGET nhms_lcm_types_java)
   nhms_add_test(transport_lcm_spy_test SOURCES lcm_spy_test.cc LIBS nhms_transport)
