@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "support/loopback_route.h"
-#include "transport/lcm_transport.h"
-#include "transport/messages.h"
-#include "transport/raw_subscription.h"
-#include "transport/subscription.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/raw_subscription.h"
+#include "nhms/transport/subscription.h"
 
 namespace nhms {
 namespace {
