@@ -1,9 +1,11 @@
 #include "nhms/experiment/lcm_experiment.h"
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "nhms/core/errors.h"
@@ -17,14 +19,14 @@
 namespace nhms {
 namespace {
 
-// Between checks on the children while the run goes.
+// Between checks on the children while the run goes, and between handlings of the messages.
 constexpr auto kPollPeriod = std::chrono::milliseconds(20);
 // After the sim has exited: messages still on their way arrive within this quiet time; a busier
 // channel (another experiment on it) is given up on after the longest.
 constexpr auto kQuietAfterEnd = std::chrono::milliseconds(50);
 constexpr auto kLongestDrain = std::chrono::seconds(1);
-// Before the children start: the time to hear a live sim on the run's channels (as nhms-sim
-// listens before its first sensor message).
+// Before the controller starts: the time to hear a live sim on the run's channels (as nhms-sim
+// listens before its first sensor message, meanwhile).
 constexpr auto kListenForALiveSim = std::chrono::milliseconds(100);
 
 std::string Program(const LcmExperimentOptions& options, const std::string& name) {
@@ -73,17 +75,38 @@ std::unique_ptr<ChildProcess> StartController(const std::string& controller,
                                "NHMS_CHANNEL_PREFIX=" + options.channel_prefix});
 }
 
+// Counts the distinct seqs 0 .. periods-1 of one stream: the run's trace is whole when both
+// streams have them all.
+class SeqTally {
+ public:
+  explicit SeqTally(std::int64_t periods) : seen_(static_cast<std::size_t>(periods), false) {}
+  void Add(std::int64_t seq) {
+    const auto at = static_cast<std::size_t>(seq);
+    if (seq < 0 || at >= seen_.size() || seen_[at]) return;
+    seen_[at] = true;
+    ++count_;
+  }
+  bool whole() const { return count_ == static_cast<std::int64_t>(seen_.size()); }
+
+ private:
+  std::vector<bool> seen_;
+  std::int64_t count_ = 0;
+};
+
 // InputError naming the channel and the sim if a sim publishes on `channels` already: a run
-// never joins a live pair (docs/interfaces.md, isolation), and starts no child to be refused.
+// never joins a live pair (docs/interfaces.md, isolation), and starts no child to be refused (a
+// child would report the refusal too: one line, this process's, says it).
 void RequireChannelsOfItsOwn(LcmTransport& transport, const ChannelNames& channels) {
-  Subscription<sensor_t> live(transport, channels.sensor);
-  transport.HandleUntil([&] { return live.has_message(); }, kListenForALiveSim);
-  if (!live.has_message()) return;
-  const sensor_t& other = live.latest();
+  std::optional<sensor_t> other;
+  Subscription<sensor_t> live(transport, channels.sensor, [&](const sensor_t& m) {
+    if (!other) other = m;
+  });
+  transport.HandleUntil([&] { return other.has_value(); }, kListenForALiveSim);
+  if (!other) return;
   throw InputError(channels.sensor + ": a sim publishes there already (" +
-                   DescribeSession(other.sim_session) +
-                   (other.controller_session != 0
-                        ? ", paired with the controller " + DescribeSession(other.controller_session)
+                   DescribeSession(other->sim_session) +
+                   (other->controller_session != 0
+                        ? ", paired with the controller " + DescribeSession(other->controller_session)
                         : std::string()) +
                    "): give this run channels of its own (--channel-prefix)");
 }
@@ -103,18 +126,24 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
   // Listening before either child starts, so no message of the run is missed.
   LcmTransport transport(options.lcm_url);
   const ChannelNames channels(options.channel_prefix);
-  RequireChannelsOfItsOwn(transport, channels);
   TraceAssembler assembler("lcm");
   LcmRun run;
+  SeqTally sensor_seqs(periods);
+  SeqTally state_seqs(periods);
+  SeqTally command_seqs(periods);  // an outside controller may publish no state
   Subscription<sensor_t> sensors(transport, channels.sensor, [&](const sensor_t& m) {
     assembler.AddSensor(m, sensors.latest_receive_utime());
+    sensor_seqs.Add(m.seq);
     if (options.on_progress) options.on_progress(static_cast<double>(m.seq + 1) / periods);
   });
   Subscription<controller_state_t> states(
-      transport, channels.controller_state,
-      [&](const controller_state_t& m) { assembler.AddControllerState(m, states.latest_receive_utime()); });
+      transport, channels.controller_state, [&](const controller_state_t& m) {
+        assembler.AddControllerState(m, states.latest_receive_utime());
+        state_seqs.Add(m.seq);
+      });
   Subscription<command_t> commands(transport, channels.command, [&](const command_t& m) {
     assembler.AddCommand(m, commands.latest_receive_utime());
+    command_seqs.Add(m.seq);
   });
   Subscription<reference_t> references(transport, channels.reference,
                                        [&](const reference_t& m) { assembler.AddReference(m); });
@@ -127,16 +156,29 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
     everything = std::make_unique<RawSubscription>(transport, channels.prefix + ".*",
                                                    options.on_message);
   }
+  const auto whole = [&] {
+    return run.final_status && sensor_seqs.whole() &&
+           (outside ? command_seqs.whole() : state_seqs.whole());
+  };
 
   const auto interrupted = [&] { return options.stop_requested && options.stop_requested(); };
-  // The controller first: it is listening when the sim's first sensor message goes out (an
-  // outside one may take longer to start: the lockstep sim repeats its first message meanwhile).
+  RequireChannelsOfItsOwn(transport, channels);
+  // The sim first: it loads its model and listens for another sim (publishing nothing) while
+  // the controller starts, so the controller is there for its first sensor message (else
+  // lockstep repeats it; an outside controller may take longer to start).
+  const std::string sim_name = "nhms-sim (" + (outside ? options.controller_command.front()
+                                                        : controller) + ")";
+  ChildProcess sim(sim_name, sim_program, SimArguments(options));
   const std::unique_ptr<ChildProcess> ctrl_process = StartController(controller, options);
   ChildProcess& ctrl = *ctrl_process;
   const std::string run_name = outside ? ctrl.name() : controller;
-  ChildProcess sim("nhms-sim (" + run_name + ")", sim_program, SimArguments(options));
+  // Asleep between the children's exits and kPollPeriod; the messages queued meanwhile are
+  // handled in one go, so this process wakes ~50 times a second, not at every message.
   while (!sim.Exited()) {
-    transport.HandleFor(kPollPeriod);
+    ChildProcess::WaitForAny(ctrl.Exited() ? std::vector<ChildProcess*>{&sim}
+                                           : std::vector<ChildProcess*>{&sim, &ctrl},
+                             kPollPeriod);
+    transport.Drain();
     if (interrupted()) {
       sim.Stop(options.stop_grace);
       ctrl.Stop(options.stop_grace);
@@ -154,8 +196,13 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
     ctrl.Stop(options.stop_grace);
     throw RuntimeFault(sim.name() + " died: " + sim.status()->Describe() + ctrl_note);
   }
+  // The controller leaves on the sim's final status, having published all it will.
+  ctrl.WaitFor(kQuietAfterEnd);
+  transport.Drain();
+  // Without a log, a whole trace needs nothing more; a log takes every message still on its way.
   const auto drain_end = std::chrono::steady_clock::now() + kLongestDrain;
-  while (std::chrono::steady_clock::now() < drain_end && transport.HandleFor(kQuietAfterEnd) > 0) {
+  while ((options.on_message || !whole()) && std::chrono::steady_clock::now() < drain_end &&
+         transport.HandleFor(kQuietAfterEnd) > 0) {
   }
   // nhms-ctrl leaves by itself on the sim's final status; an outside program may wait for SIGTERM.
   const bool exited_by_itself = ctrl.Exited();

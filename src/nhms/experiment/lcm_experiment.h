@@ -51,8 +51,9 @@ struct LcmRun {
 // name its commands carry, else the program's file name). RuntimeFault when a child cannot start
 // or dies ("nhms-ctrl (casc-lugre) died: signal 9"), on a stop request, or when the trace lacks
 // periods; InputError when an nhms program is missing, the URL is refused, or a sim already
-// publishes on the run's channels (heard within 100 ms, before any child starts). An outside
-// controller still running when the sim has finished is sent SIGTERM, and may end by it.
+// publishes on the run's channels (heard within 100 ms, while the sim starts and listens itself,
+// before the controller starts). An outside controller still running when the sim has finished
+// is sent SIGTERM, and may end by it.
 LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOptions& options);
 
 }  // namespace nhms
