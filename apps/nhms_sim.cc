@@ -63,7 +63,8 @@ int RunOpenLoop(const SimOptions& options) {
                            std::to_string(nhms::kMaxScheduleTimeS) + " s");
   }
   // The whole input is checked before the output exists: a refused schedule leaves no file.
-  const auto schedule = nhms::VoltageSchedule::FromFile(options.open_loop_csv);
+  const auto schedule =
+      nhms::VoltageSchedule::FromFile(options.open_loop_csv, nhms::VoltageColumns(*plant));
   std::ofstream out(options.output_csv);
   if (!out) throw nhms::InputError(options.output_csv + ": cannot write the output");
   nhms::RunOpenLoopExperiment(*plant, schedule, {options.rate_hz, options.duration_s}, out);
@@ -143,7 +144,8 @@ int main(int argc, char** argv) {
                                     "memory locked; 0: an ordinary process")
                          ->capture_default_str();
     auto* open_loop = app.add_option("--open-loop", options.open_loop_csv,
-                                     "open-loop experiment, no LCM: voltage schedule CSV 't,u'");
+                                     "open-loop experiment, no LCM: voltage schedule CSV 't,u' "
+                                     "('t,N1,N2,...' for a model of several cylinders)");
     auto* output = app.add_option("--output", options.output_csv,
                                   "open-loop experiment: output CSV, one row per control period");
     open_loop->needs(output);

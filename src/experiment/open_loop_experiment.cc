@@ -5,22 +5,33 @@
 #include <cmath>
 #include <vector>
 
+#include "plant/model_names.h"
+
 #include "core/errors.h"
 #include "core/message_text.h"
 
 namespace nhms {
 namespace {
 
-// Shortest text that reads back to the same double: full precision, no noise digits.
-void WriteRow(std::ostream& out, double t, const PlantState& s) {
+// The state columns of a cylinder, in kOpenLoopHeader's order.
+constexpr const char* kStateColumns[] = {"y",   "v",   "z",          "x_v",        "w_v",
+                                         "p_a", "p_b", "f_friction", "f_hydraulic"};
+
+// Shortest text that reads back to the same double: full precision, no noise digits. Every
+// cylinder's states after t.
+void WriteRow(std::ostream& out, double t, const Plant& plant) {
   char line[512];
-  char* end = line;
-  for (double x : {t, s.y, s.v, s.z, s.x_v, s.w_v, s.p_a, s.p_b, s.f_friction, s.f_hydraulic}) {
-    if (end != line) *end++ = ',';
-    end = std::to_chars(end, line + sizeof line, x).ptr;
+  char* end = std::to_chars(line, line + sizeof line, t).ptr;
+  for (int c = 0; c < plant.cylinders(); ++c) {
+    const PlantState s = plant.Truth(c);
+    for (double x : {s.y, s.v, s.z, s.x_v, s.w_v, s.p_a, s.p_b, s.f_friction, s.f_hydraulic}) {
+      *end++ = ',';
+      end = std::to_chars(end, line + sizeof line, x).ptr;
+    }
+    out.write(line, end - line);
+    end = line;
   }
-  *end++ = '\n';
-  out.write(line, end - line);
+  out.put('\n');
 }
 
 // MuJoCo steps per control period; InputError unless whole.
@@ -39,6 +50,22 @@ long long StepsPerPeriod(double rate_hz, double timestep) {
 }
 
 }  // namespace
+
+std::vector<std::string> VoltageColumns(const Plant& plant) {
+  if (plant.cylinders() == 1) return {kSingleVoltageColumn};
+  std::vector<std::string> columns;
+  for (int c = 0; c < plant.cylinders(); ++c) columns.push_back(plant.cylinder_name(c));
+  return columns;
+}
+
+std::string OpenLoopHeader(const Plant& plant) {
+  if (plant.cylinders() == 1) return kOpenLoopHeader;
+  std::string header = "t";
+  for (int c = 0; c < plant.cylinders(); ++c) {
+    for (const char* column : kStateColumns) header += "," + PartName(plant.cylinder_name(c), column);
+  }
+  return header;
+}
 
 void RunOpenLoopExperiment(Plant& plant, const VoltageSchedule& schedule,
                            const OpenLoopOptions& options, std::ostream& out) {
@@ -61,21 +88,25 @@ void RunOpenLoopExperiment(Plant& plant, const VoltageSchedule& schedule,
     return static_cast<long long>(std::ceil(row.t / h - 1e-6));
   });
 
-  out << kOpenLoopHeader << '\n';
-  WriteRow(out, 0.0, plant.Truth());
-  std::size_t next = 0;  // first row not yet in force
-  double u = 0;          // V, before the first row
+  if (schedule.VoltageAt(0).size() != static_cast<std::size_t>(plant.cylinders())) {
+    throw InputError(schedule.source() + ": " + std::to_string(schedule.VoltageAt(0).size()) +
+                     " voltage columns for " + std::to_string(plant.cylinders()) + " cylinders");
+  }
+  out << OpenLoopHeader(plant) << '\n';
+  WriteRow(out, 0.0, plant);
+  std::size_t next = 0;                                        // first row not yet in force
+  const std::vector<double>* u = &schedule.VoltageAt(-1);  // V, 0 before the first row
   for (long long k = 0; k < periods; ++k) {
     long long step = k * n;
     const long long period_end = step + n;
     while (step < period_end) {
-      while (next < rows.size() && first_step[next] <= step) u = rows[next++].u;
+      while (next < rows.size() && first_step[next] <= step) u = &rows[next++].u;
       const long long chunk_end =
           next < rows.size() ? std::min(period_end, first_step[next]) : period_end;
-      plant.AdvanceVoltage(u, static_cast<double>(chunk_end - step) * h);
+      plant.AdvanceVoltages(*u, static_cast<double>(chunk_end - step) * h);
       step = chunk_end;
     }
-    WriteRow(out, static_cast<double>(k + 1) / options.rate_hz, plant.Truth());
+    WriteRow(out, static_cast<double>(k + 1) / options.rate_hz, plant);
   }
   out.flush();
 }

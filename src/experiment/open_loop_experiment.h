@@ -3,6 +3,8 @@
 // plant driven by a voltage schedule, sampled once per control period.
 
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include "experiment/voltage_schedule.h"
 #include "plant/plant.h"
@@ -14,14 +16,22 @@ struct OpenLoopOptions {
   double duration_s = 0;  // s; 0: until the schedule's last t (whose u then holds for nothing)
 };
 
-// The CSV header of the output, SI: s, m, m/s, m, 1, 1/s, Pa, Pa, N, N.
+// The CSV header of the output of a single-cylinder plant, SI: s, m, m/s, m, 1, 1/s, Pa, Pa, N, N.
+// With several cylinders each state column is there once per cylinder N, as "N/y", ...
 inline constexpr char kOpenLoopHeader[] = "t,y,v,z,x_v,w_v,p_a,p_b,f_friction,f_hydraulic";
+
+// The voltage columns the plant's schedule must have (VoltageSchedule): "u" for one cylinder, the
+// cylinders' names for several.
+std::vector<std::string> VoltageColumns(const Plant& plant);
+// The output header for the plant: kOpenLoopHeader for one cylinder, "t,N1/y,...,N2/y,..." else.
+std::string OpenLoopHeader(const Plant& plant);
 
 // Runs the plant from its present state; t = 0 is now. Writes the header and one row per control
 // period, the first at t = 0, the last at the last whole period within the duration. A row of
 // the schedule takes effect at the first MuJoCo step at or after its t (exactly at t when t lies
-// on the step grid). InputError if the rate's period is not a whole number of MuJoCo timesteps or
-// nothing would run; RuntimeFault from the plant, with the rows before it already written.
+// on the step grid). InputError if the schedule has not one voltage column per cylinder, the
+// rate's period is not a whole number of MuJoCo timesteps or nothing would run; RuntimeFault from
+// the plant, with the rows before it already written.
 void RunOpenLoopExperiment(Plant& plant, const VoltageSchedule& schedule,
                            const OpenLoopOptions& options, std::ostream& out);
 

@@ -3,6 +3,7 @@
 add_library(nhms_plant STATIC
   actuator_plugin.cc
   callback_registry.cc
+  cylinder_parts.cc
   hydraulic_actuator.cc
   lugre_friction.cc
   mujoco_warnings.cc

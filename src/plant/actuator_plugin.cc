@@ -5,13 +5,7 @@
 namespace nhms {
 namespace {
 
-int FindActuator(const mjModel* m, const char* name, const std::string& source) {
-  const int id = mj_name2id(m, mjOBJ_ACTUATOR, name);
-  if (id < 0) throw InputError(source + ": missing actuator '" + name + "'");
-  return id;
-}
-
-void Require(bool ok, const char* name, const std::string& source, const char* rule) {
+void Require(bool ok, const std::string& name, const std::string& source, const char* rule) {
   if (!ok) throw InputError(source + ": actuator '" + name + "' must have " + rule);
 }
 
@@ -21,13 +15,12 @@ bool HasZeroGain(const mjModel* m, int id) {
 
 }  // namespace
 
-int RequireStateActuator(const mjModel* m, const char* name, const std::string& source) {
-  const int id = FindActuator(m, name, source);
+void RequireStateActuator(const mjModel* m, int id, const std::string& source) {
+  const std::string name = m->names + m->name_actuatoradr[id];
   Require(m->actuator_dyntype[id] == mjDYN_USER, name, source, "dyntype=\"user\"");
   Require(HasZeroGain(m, id), name, source, "gaintype=\"fixed\" gainprm=\"0\"");
   Require(m->actuator_biastype[id] == mjBIAS_NONE, name, source, "biastype=\"none\"");
   Require(!m->actuator_actlimited[id], name, source, "actlimited=\"false\"");
-  return id;
 }
 
 }  // namespace nhms

@@ -25,9 +25,9 @@ class ActuatorPlugin {
 };
 
 // A plugin state: dyntype user, gain 0, no bias, activation not clamped by MuJoCo. Throws
-// InputError naming `source` and the actuator if it is missing or configured otherwise.
-// Returns the actuator id; its activation is d->act[ActivationIndex(m, id)].
-int RequireStateActuator(const mjModel* m, const char* name, const std::string& source);
+// InputError naming `source` and actuator `id` if it is configured otherwise. Its activation is
+// d->act[ActivationIndex(m, id)].
+void RequireStateActuator(const mjModel* m, int id, const std::string& source);
 
 // Index of an actuator's activation in d->act.
 inline int ActivationIndex(const mjModel* m, int actuator) { return actuator - (m->nu - m->na); }

@@ -11,10 +11,9 @@
 namespace nhms {
 namespace {
 
-// One model's routing: its plugins, in the order their forces are summed, and the dof they act on.
+// One model's routing: per load, its plugins in the order their forces are summed and its dof.
 struct Routes {
-  std::vector<const ActuatorPlugin*> plugins;
-  int load_dof = 0;
+  std::vector<CallbackRegistry::Load> loads;
 };
 
 struct RegistryState {
@@ -78,26 +77,31 @@ void Unregister(const mjModel* m) {
 
 }  // namespace
 
-CallbackRegistry::Registration CallbackRegistry::Register(
-    const mjModel* m, int load_dof, const std::vector<const ActuatorPlugin*>& plugins) {
-  if (load_dof < 0 || load_dof >= m->nv) throw std::logic_error("CallbackRegistry: dof out of range");
+CallbackRegistry::Registration CallbackRegistry::Register(const mjModel* m,
+                                                          const std::vector<Load>& loads) {
   if (!(m->opt.disableflags & mjDSBL_ACTUATION)) {
     throw std::logic_error("CallbackRegistry: MuJoCo's actuator stage must be disabled");
   }
   std::vector<bool> claimed(m->nu, false);
-  for (const ActuatorPlugin* plugin : plugins) {
-    for (int id : plugin->actuators()) {
-      if (id < 0 || id >= m->nu) throw std::logic_error("CallbackRegistry: actuator id out of range");
-      if (claimed[id]) throw std::logic_error("CallbackRegistry: actuator claimed by two plugins");
-      claimed[id] = true;
+  for (const Load& load : loads) {
+    if (load.dof < 0 || load.dof >= m->nv) {
+      throw std::logic_error("CallbackRegistry: dof out of range");
+    }
+    for (const ActuatorPlugin* plugin : load.plugins) {
+      for (int id : plugin->actuators()) {
+        if (id < 0 || id >= m->nu) {
+          throw std::logic_error("CallbackRegistry: actuator id out of range");
+        }
+        if (claimed[id]) throw std::logic_error("CallbackRegistry: actuator claimed by two plugins");
+        claimed[id] = true;
+      }
     }
   }
   if (mjcb_passive != &CallbackRegistry::PassiveForce) {
     throw std::logic_error("CallbackRegistry: mjcb_passive was set by someone else");
   }
   auto routes = std::make_unique<Routes>();
-  routes->plugins = plugins;
-  routes->load_dof = load_dof;
+  routes->loads = loads;
   RegistryState& state = State();
   std::lock_guard<std::mutex> lock(state.mutex);
   if (!state.routes.emplace(m, std::move(routes)).second) {
@@ -110,11 +114,13 @@ CallbackRegistry::Registration CallbackRegistry::Register(
 void CallbackRegistry::PassiveForce(const mjModel* m, mjData* d) {
   const Routes* routes = RoutesOf(m);
   if (routes == nullptr) return;
-  // Summed first, then added once: spring-damper + (sum of the plugins' forces), the grouping
-  // every recorded trace was computed with.
-  mjtNum force = 0;
-  for (const ActuatorPlugin* plugin : routes->plugins) force += plugin->Evaluate(d, d->act_dot);
-  d->qfrc_passive[routes->load_dof] += force;
+  // Per load, summed first, then added once: spring-damper + (sum of the plugins' forces), the
+  // grouping every recorded trace was computed with.
+  for (const Load& load : routes->loads) {
+    mjtNum force = 0;
+    for (const ActuatorPlugin* plugin : load.plugins) force += plugin->Evaluate(d, d->act_dot);
+    d->qfrc_passive[load.dof] += force;
+  }
 }
 
 CallbackRegistry::Registration::~Registration() { Unregister(model_); }

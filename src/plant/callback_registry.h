@@ -1,8 +1,8 @@
 #pragma once
 // MuJoCo 2.2.2's user callbacks are process-global function pointers. CallbackRegistry owns
 // mjcb_passive and routes each call to the ActuatorPlugins registered for that model: they write
-// their states' rates into d->act_dot and their forces are added to the passive force of the
-// model's load joint. Several plants can live in one process. Models nobody registered get no
+// their states' rates into d->act_dot and their forces are added to the passive force of their
+// load's joint (one load per cylinder). Several plants can live in one process. Models nobody registered get no
 // answer (no rate written, no force): MuJoCo's own compiler steps a temporary mjData of every
 // model it builds, before any plugin is registered for it.
 //
@@ -41,14 +41,19 @@ class CallbackRegistry {
     const mjModel* model_ = nullptr;
   };
 
-  // Routes the model's passive callback to the plugins, in the order given (their forces are
-  // summed in it) and their forces to dof `load_dof`. Throws std::logic_error if the model is
-  // registered already, two plugins claim one actuator, an actuator id or the dof is out of
-  // range, MuJoCo's actuator stage is on (it would overwrite act_dot), or someone else's function
-  // sits in mjcb_passive.
+  // The plugins acting on one dof, in the order their forces are summed.
+  struct Load {
+    int dof = 0;
+    std::vector<const ActuatorPlugin*> plugins;
+  };
+
+  // Routes the model's passive callback to the plugins of every load, in the order given, and
+  // each load's summed force to its dof. Throws std::logic_error if the model is registered
+  // already, two plugins claim one actuator, an actuator id or a dof is out of range, MuJoCo's
+  // actuator stage is on (it would overwrite act_dot), or someone else's function sits in
+  // mjcb_passive.
   // The plugins must outlive the Registration.
-  [[nodiscard]] static Registration Register(const mjModel* m, int load_dof,
-                                             const std::vector<const ActuatorPlugin*>& plugins);
+  [[nodiscard]] static Registration Register(const mjModel* m, const std::vector<Load>& loads);
 
   // The function installed as mjcb_passive.
   static void PassiveForce(const mjModel* m, mjData* d);

@@ -74,18 +74,18 @@ double HydraulicEquations::PressureRateB(double y, double v, double x_v, double 
 
 std::unique_ptr<HydraulicActuator> HydraulicActuator::Create(const mjModel* m,
                                                              const PlantParameters& p,
+                                                             const CylinderParts& parts,
                                                              const std::string& source) {
-  const int joint = mj_name2id(m, mjOBJ_JOINT, kLoadJoint);  // checked by PlantParameters
-  const int spool_position = RequireStateActuator(m, kSpoolPositionActuator, source);
-  const int spool_rate = RequireStateActuator(m, kSpoolRateActuator, source);
-  const int pressure_a = RequireStateActuator(m, kPressureAActuator, source);
-  const int pressure_b = RequireStateActuator(m, kPressureBActuator, source);
-  if (m->actuator_ctrllimited[spool_position]) {
-    throw InputError(source + ": actuator '" + kSpoolPositionActuator +
+  for (int id : {parts.spool_position, parts.spool_rate, parts.pressure_a, parts.pressure_b}) {
+    RequireStateActuator(m, id, source);
+  }
+  if (m->actuator_ctrllimited[parts.spool_position]) {
+    throw InputError(source + ": actuator '" + parts.Part(kSpoolPositionActuator) +
                      "' must have ctrllimited=\"false\" (the valve saturates at u_max)");
   }
   return std::unique_ptr<HydraulicActuator>(new HydraulicActuator(
-      m, p, joint, spool_position, spool_rate, pressure_a, pressure_b));
+      m, p, parts.joint, parts.spool_position, parts.spool_rate, parts.pressure_a,
+      parts.pressure_b));
 }
 
 HydraulicActuator::HydraulicActuator(const mjModel* m, const PlantParameters& p, int joint,

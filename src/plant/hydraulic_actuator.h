@@ -1,13 +1,15 @@
 #pragma once
-// Servo valve and double-rod cylinder (docs/model.md), as an ActuatorPlugin. States x_v, w_v, p_A, p_B
-// are the activations of actuators "spool_position", "spool_rate", "pressure_a", "pressure_b";
-// the valve voltage is the ctrl of "spool_position"; the force A p_L acts on the load joint.
+// Servo valve and double-rod cylinder (docs/model.md), as an ActuatorPlugin: one per cylinder.
+// States x_v, w_v, p_A, p_B are the activations of its actuators "[N/]spool_position",
+// "spool_rate", "pressure_a", "pressure_b"; the valve voltage is the ctrl of "spool_position"; the
+// force A p_L acts on the cylinder's joint.
 
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "plant/actuator_plugin.h"
+#include "plant/cylinder_parts.h"
 #include "plant/plant_parameters.h"
 
 namespace nhms {
@@ -47,9 +49,10 @@ class HydraulicEquations {
 
 class HydraulicActuator final : public ActuatorPlugin {
  public:
-  // Finds the plugin's joint and actuators; InputError naming `source` if one is missing or
-  // configured otherwise.
+  // The plugin of the cylinder `parts`, whose parameters are `p`; InputError naming `source` if
+  // an actuator is configured otherwise.
   static std::unique_ptr<HydraulicActuator> Create(const mjModel* m, const PlantParameters& p,
+                                                   const CylinderParts& parts,
                                                    const std::string& source);
 
   struct State {
@@ -81,7 +84,7 @@ class HydraulicActuator final : public ActuatorPlugin {
   HydraulicActuator(const mjModel* m, const PlantParameters& p, int joint, int spool_position,
                     int spool_rate, int pressure_a, int pressure_b);
   HydraulicEquations equations_;
-  int position_adr_, velocity_adr_;  // qpos, qvel index of the load joint
+  int position_adr_, velocity_adr_;  // qpos, qvel index of the cylinder's joint
   int spool_position_, spool_rate_, pressure_a_, pressure_b_;  // actuator ids
   int x_v_act_, w_v_act_, p_a_act_, p_b_act_;                  // indices in d->act
   bool ideal_inner_loop_ = false;

@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "plant/model_names.h"
-
 namespace nhms {
 
 LuGreEquations::LuGreEquations(const PlantParameters& p)
@@ -23,11 +21,11 @@ double LuGreEquations::BristleRate(double v, double z) const {
 }
 
 std::unique_ptr<LuGreFriction> LuGreFriction::Create(const mjModel* m, const PlantParameters& p,
+                                                     const CylinderParts& parts,
                                                      const std::string& source) {
-  const int joint = mj_name2id(m, mjOBJ_JOINT, kLoadJoint);  // checked by PlantParameters
-  const int bristle = RequireStateActuator(m, kBristleActuator, source);
-  return std::unique_ptr<LuGreFriction>(new LuGreFriction(p, m->jnt_dofadr[joint], bristle,
-                                                          ActivationIndex(m, bristle)));
+  RequireStateActuator(m, parts.bristle, source);
+  return std::unique_ptr<LuGreFriction>(new LuGreFriction(
+      p, m->jnt_dofadr[parts.joint], parts.bristle, ActivationIndex(m, parts.bristle)));
 }
 
 LuGreFriction::LuGreFriction(const PlantParameters& p, int velocity_adr, int bristle_actuator,

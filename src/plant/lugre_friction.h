@@ -1,13 +1,14 @@
 #pragma once
-// LuGre friction in the piston (seed eqs. 1-3, docs/model.md), as an ActuatorPlugin: the bristle
-// deflection z is the activation of actuator "lugre_bristle"; the force -F_f acts on the load
-// joint.
+// LuGre friction in the piston (seed eqs. 1-3, docs/model.md), as an ActuatorPlugin: one per
+// cylinder. The bristle deflection z is the activation of its actuator "[N/]lugre_bristle"; the
+// force -F_f acts on the cylinder's joint.
 
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "plant/actuator_plugin.h"
+#include "plant/cylinder_parts.h"
 #include "plant/plant_parameters.h"
 
 namespace nhms {
@@ -34,15 +35,17 @@ class LuGreEquations {
 
 class LuGreFriction final : public ActuatorPlugin {
  public:
-  // Finds the plugin's joint and actuators; InputError naming `source` if one is missing or
-  // configured otherwise.
+  // The plugin of the cylinder `parts`, whose parameters are `p`; InputError naming `source` if
+  // its actuator is configured otherwise.
   static std::unique_ptr<LuGreFriction> Create(const mjModel* m, const PlantParameters& p,
+                                               const CylinderParts& parts,
                                                const std::string& source);
 
   const LuGreEquations& equations() const { return equations_; }
   // F_f at the state in d, N.
   double Force(const mjData* d) const;
   double BristleDeflection(const mjData* d) const { return d->act[bristle_act_]; }
+  void SetBristleDeflection(mjData* d, double z) const { d->act[bristle_act_] = z; }
 
   std::vector<int> actuators() const override;
   // Rate of z; -F_f.
@@ -52,8 +55,8 @@ class LuGreFriction final : public ActuatorPlugin {
   LuGreFriction(const PlantParameters& p, int velocity_adr, int bristle_actuator,
                 int bristle_act);
   LuGreEquations equations_;
-  int velocity_adr_;      // qvel index of the load joint
-  int bristle_actuator_;  // "lugre_bristle"
+  int velocity_adr_;      // qvel index of the cylinder's joint
+  int bristle_actuator_;  // "[N/]lugre_bristle"
   int bristle_act_;       // its index in d->act
 };
 

@@ -10,9 +10,9 @@
 
 #include "core/errors.h"
 #include "plant/callback_registry.h"
+#include "plant/cylinder_parts.h"
 #include "plant/hydraulic_actuator.h"
 #include "plant/lugre_friction.h"
-#include "plant/model_names.h"
 #include "plant/mujoco_warnings.h"
 
 namespace nhms {
@@ -64,12 +64,19 @@ void CheckNoise(double value, const char* name) {
 
 }  // namespace
 
-struct Plant::Impl {
-  std::string source;
+// One cylinder and its load: its own parameters, plugins and joint.
+struct Plant::Cylinder {
+  std::string name;
+  PlantParameters params;
   std::unique_ptr<LuGreFriction> friction;
   std::unique_ptr<HydraulicActuator> hydraulics;
+  int position_adr = 0, velocity_adr = 0;  // qpos, qvel index of its joint
+};
+
+struct Plant::Impl {
+  std::string source;
+  std::vector<Cylinder> cylinders;  // in the model's order, at least one
   CallbackRegistry::Registration registration;
-  int position_adr = 0, velocity_adr = 0;
   long long steps = 0;  // since Reset
 
   // The state before the step in progress: what a fault reports and restores.
@@ -120,22 +127,27 @@ Plant::Plant(mjModel* model, const std::string& source) : model_(model) {
       throw InputError(source + ": option flag actuation must be \"disable\" (the plugins "
                        "compute their states' rates themselves)");
     }
-    params_ = PlantParameters::FromModel(model_, source);
     impl_ = std::make_unique<Impl>();
     impl_->source = source;
-    impl_->noise = params_.sensor_noise;
-    impl_->friction = LuGreFriction::Create(model_, params_, source);
-    impl_->hydraulics = HydraulicActuator::Create(model_, params_, source);
-    const int joint = mj_name2id(model_, mjOBJ_JOINT, kLoadJoint);
-    impl_->position_adr = model_->jnt_qposadr[joint];
-    impl_->velocity_adr = model_->jnt_dofadr[joint];
+    std::vector<CallbackRegistry::Load> loads;
+    for (const CylinderParts& parts : FindCylinders(model_, source)) {
+      Cylinder c;
+      c.name = parts.name;
+      c.params = PlantParameters::FromModel(model_, parts, source);
+      c.friction = LuGreFriction::Create(model_, c.params, parts, source);
+      c.hydraulics = HydraulicActuator::Create(model_, c.params, parts, source);
+      c.position_adr = model_->jnt_qposadr[parts.joint];
+      c.velocity_adr = model_->jnt_dofadr[parts.joint];
+      loads.push_back({c.velocity_adr, {c.friction.get(), c.hydraulics.get()}});
+      impl_->cylinders.push_back(std::move(c));
+    }
+    impl_->noise = impl_->cylinders.front().params.sensor_noise;
     impl_->last_qpos.resize(model_->nq);
     impl_->last_qvel.resize(model_->nv);
     impl_->last_act.resize(model_->na);
     data_ = mj_makeData(model_);
     if (data_ == nullptr) throw RuntimeFault(source + ": MuJoCo could not allocate mjData");
-    impl_->registration = CallbackRegistry::Register(
-        model_, impl_->velocity_adr, {impl_->friction.get(), impl_->hydraulics.get()});
+    impl_->registration = CallbackRegistry::Register(model_, loads);
   } catch (...) {
     impl_.reset();
     if (data_ != nullptr) mj_deleteData(data_);
@@ -153,23 +165,37 @@ Plant::~Plant() {
 
 void Plant::Reset() {
   mj_resetData(model_, data_);
-  impl_->hydraulics->UseValve();
-  HydraulicActuator::State chambers;
-  chambers.p_a = chambers.p_b = 0.5 * params_.supply_pressure;
-  impl_->hydraulics->SetState(data_, chambers);
+  for (const Cylinder& c : impl_->cylinders) {
+    c.hydraulics->UseValve();
+    HydraulicActuator::State chambers;
+    chambers.p_a = chambers.p_b = 0.5 * c.params.supply_pressure;
+    c.hydraulics->SetState(data_, chambers);
+  }
   impl_->steps = 0;
   impl_->rng.seed(impl_->noise.seed);
   impl_->normal.reset();
 }
 
 void Plant::SetState(const PlantState& s) {
+  const Cylinder& c = Single();
   for (double x : {s.y, s.v, s.z, s.x_v, s.w_v, s.p_a, s.p_b}) {
     if (!std::isfinite(x)) throw InputError("plant state must be finite: " + Describe(s));
   }
-  data_->qpos[impl_->position_adr] = s.y;
-  data_->qvel[impl_->velocity_adr] = s.v;
-  data_->act[ActivationIndex(model_, mj_name2id(model_, mjOBJ_ACTUATOR, kBristleActuator))] = s.z;
-  impl_->hydraulics->SetState(data_, {s.x_v, s.w_v, s.p_a, s.p_b});
+  data_->qpos[c.position_adr] = s.y;
+  data_->qvel[c.velocity_adr] = s.v;
+  c.friction->SetBristleDeflection(data_, s.z);
+  c.hydraulics->SetState(data_, {s.x_v, s.w_v, s.p_a, s.p_b});
+}
+
+const Plant::Cylinder& Plant::Single() const {
+  const std::vector<Cylinder>& cylinders = impl_->cylinders;
+  if (cylinders.size() == 1) return cylinders.front();
+  std::string names;
+  for (const Cylinder& c : cylinders) names += (names.empty() ? "'" : ", '") + c.name + "'";
+  throw InputError(impl_->source + ": the model has " + std::to_string(cylinders.size()) +
+                   " cylinders (" + names +
+                   "); the closed loop (controllers, nhms-sim over LCM, nhms-run, nhms-sweep) "
+                   "drives one, several run open loop only (nhms-sim --open-loop)");
 }
 
 long long Plant::StepsIn(double duration) const {
@@ -186,13 +212,36 @@ long long Plant::StepsIn(double duration) const {
 }
 
 void Plant::AdvanceVoltage(double u_volts, double duration) {
+  const Cylinder& c = Single();
   if (!std::isfinite(u_volts)) {
     throw InputError("plant: valve voltage u must be finite (got " + std::to_string(u_volts) + ")");
   }
   const long long n = StepsIn(duration);
-  impl_->hydraulics->UseValve();
-  data_->ctrl[impl_->hydraulics->spool_actuator()] = u_volts;
+  UseVoltage(c, u_volts);
   Step(n);
+}
+
+void Plant::AdvanceVoltages(const std::vector<double>& u_volts, double duration) {
+  const std::vector<Cylinder>& cylinders = impl_->cylinders;
+  if (u_volts.size() != cylinders.size()) {
+    throw InputError("plant: " + std::to_string(u_volts.size()) + " valve voltages for " +
+                     std::to_string(cylinders.size()) + " cylinders");
+  }
+  for (std::size_t i = 0; i < cylinders.size(); ++i) {
+    if (!std::isfinite(u_volts[i])) {
+      throw InputError("plant: valve voltage u" +
+                       (cylinders[i].name.empty() ? "" : " of cylinder '" + cylinders[i].name + "'") +
+                       " must be finite (got " + std::to_string(u_volts[i]) + ")");
+    }
+  }
+  const long long n = StepsIn(duration);
+  for (std::size_t i = 0; i < cylinders.size(); ++i) UseVoltage(cylinders[i], u_volts[i]);
+  Step(n);
+}
+
+void Plant::UseVoltage(const Cylinder& c, double u_volts) {
+  c.hydraulics->UseValve();
+  data_->ctrl[c.hydraulics->spool_actuator()] = u_volts;
 }
 
 void Plant::AdvanceLoadPressure(double p_l, double duration) {
@@ -202,7 +251,7 @@ void Plant::AdvanceLoadPressure(double p_l, double duration) {
   const long long n = StepsIn(duration);
   // The chambers show the held load pressure about their mean, so the pressure sensors read
   // p_L = p_l as a perfect inner loop would deliver it; then they stay frozen.
-  HydraulicActuator& hydraulics = *impl_->hydraulics;
+  HydraulicActuator& hydraulics = *Single().hydraulics;
   HydraulicActuator::State chambers = hydraulics.StateOf(data_);
   const double mean = 0.5 * (chambers.p_a + chambers.p_b);
   chambers.p_a = mean + 0.5 * p_l;
@@ -234,7 +283,7 @@ void Plant::Fault(bool mujoco_reset) {
   std::snprintf(when, sizeof when, "t=%.9g s: ", time());
   std::string what = when;
   what += mujoco_reset ? "MuJoCo found a bad state (" + OneLine(TakeMujocoWarning()) + ")"
-                       : "plant state not finite (" + Describe(Truth()) + ")";
+                       : "plant state not finite (" + DescribeTruth() + ")";
   // Back to the last finite state, so that Truth() reports it and the plant stays usable.
   std::copy(s.last_qpos.begin(), s.last_qpos.end(), data_->qpos);
   std::copy(s.last_qvel.begin(), s.last_qvel.end(), data_->qvel);
@@ -242,38 +291,53 @@ void Plant::Fault(bool mujoco_reset) {
   for (mjWarningStat& warning : data_->warning) warning = mjWarningStat{};
   --s.steps;
   std::snprintf(when, sizeof when, "t=%.9g s: ", time());
-  throw RuntimeFault(what + "; last finite state at " + when + Describe(Truth()));
+  throw RuntimeFault(what + "; last finite state at " + when + DescribeTruth());
+}
+
+std::string Plant::DescribeTruth() const {
+  if (cylinders() == 1) return Describe(Truth(0));
+  std::string text;
+  for (int i = 0; i < cylinders(); ++i) {
+    text += (i == 0 ? "" : "; ") + cylinder_name(i) + ": " + Describe(Truth(i));
+  }
+  return text;
 }
 
 SensorSample Plant::Sense() {
   Impl& s = *impl_;
+  const Cylinder& c = Single();
   const SensorNoise& n = s.noise;
   SensorSample sample;
   sample.t = time();
-  sample.y = Perturb(data_->qpos[s.position_adr], n.position_std, n.position_quantum, s.rng,
+  sample.y = Perturb(data_->qpos[c.position_adr], n.position_std, n.position_quantum, s.rng,
                      s.normal);
-  sample.v = Perturb(data_->qvel[s.velocity_adr], n.velocity_std, n.velocity_quantum, s.rng,
+  sample.v = Perturb(data_->qvel[c.velocity_adr], n.velocity_std, n.velocity_quantum, s.rng,
                      s.normal);
-  const HydraulicActuator::State h = s.hydraulics->StateOf(data_);
+  const HydraulicActuator::State h = c.hydraulics->StateOf(data_);
   sample.p_a = Perturb(h.p_a, n.pressure_std, n.pressure_quantum, s.rng, s.normal);
   sample.p_b = Perturb(h.p_b, n.pressure_std, n.pressure_quantum, s.rng, s.normal);
   return sample;
 }
 
 PlantState Plant::Truth() const {
-  const Impl& s = *impl_;
+  Single();  // refuses a model with several cylinders
+  return Truth(0);
+}
+
+PlantState Plant::Truth(int cylinder) const {
+  const Cylinder& c = impl_->cylinders.at(cylinder);
   PlantState state;
   state.t = time();
-  state.y = data_->qpos[s.position_adr];
-  state.v = data_->qvel[s.velocity_adr];
-  state.z = s.friction->BristleDeflection(data_);
-  const HydraulicActuator::State h = s.hydraulics->StateOf(data_);
+  state.y = data_->qpos[c.position_adr];
+  state.v = data_->qvel[c.velocity_adr];
+  state.z = c.friction->BristleDeflection(data_);
+  const HydraulicActuator::State h = c.hydraulics->StateOf(data_);
   state.x_v = h.x_v;
   state.w_v = h.w_v;
   state.p_a = h.p_a;
   state.p_b = h.p_b;
-  state.f_friction = s.friction->Force(data_);
-  state.f_hydraulic = s.hydraulics->Force(data_);
+  state.f_friction = c.friction->Force(data_);
+  state.f_hydraulic = c.hydraulics->Force(data_);
   return state;
 }
 
@@ -287,6 +351,18 @@ void Plant::SetSensorNoise(const SensorNoise& noise) {
   impl_->noise = noise;
   impl_->rng.seed(noise.seed);
   impl_->normal.reset();
+}
+
+const PlantParameters& Plant::parameters() const { return Single().params; }
+
+const PlantParameters& Plant::parameters(int cylinder) const {
+  return impl_->cylinders.at(cylinder).params;
+}
+
+int Plant::cylinders() const { return static_cast<int>(impl_->cylinders.size()); }
+
+const std::string& Plant::cylinder_name(int cylinder) const {
+  return impl_->cylinders.at(cylinder).name;
 }
 
 double Plant::timestep() const { return model_->opt.timestep; }

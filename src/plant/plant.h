@@ -1,12 +1,17 @@
 #pragma once
-// The plant: an MJCF load stepped by MuJoCo's RK4 with the HydraulicActuator and LuGreFriction
-// plugins applying their forces inside the step. One Plant owns one mjModel and one mjData;
-// several may live in one process.
+// The plant: an MJCF model stepped by MuJoCo's RK4 with the HydraulicActuator and LuGreFriction
+// plugins of each of its cylinders applying their forces inside the step. One Plant owns one
+// mjModel and one mjData; several may live in one process.
+//
+// A model holds one cylinder or several (docs/model.md, "Cylinders"). The closed-loop paths drive
+// one: Sense, Truth(), parameters(), AdvanceVoltage, AdvanceLoadPressure and SetState refuse a
+// model with several (InputError) rather than pick one. The per-cylinder calls take its index.
 
 #include <mujoco/mujoco.h>
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/signals.h"
 #include "plant/plant_parameters.h"
@@ -15,7 +20,8 @@
 
 namespace nhms {
 
-// The whole 7-state truth (docs/model.md "States") plus the two forces on the load.
+// The whole 7-state truth of one cylinder and its load (docs/model.md "States") plus the two
+// forces on the load.
 struct PlantState {
   double t = 0;
   double y = 0, v = 0;      // m, m/s
@@ -36,8 +42,8 @@ class Plant {
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;
 
-  // Back to the initial state of docs/model.md: everything at rest, p_A = p_B = p_S / 2; time 0,
-  // valve mode, sensor noise generator reseeded.
+  // Back to the initial state of docs/model.md: everything at rest, in every cylinder
+  // p_A = p_B = p_S / 2; time 0, valve mode, sensor noise generator reseeded.
   void Reset();
 
   // Puts the plant in state s (t and the forces are ignored), e.g. an operating point to
@@ -48,6 +54,8 @@ class Plant {
   // Non-finite u is refused with InputError; a state that stops being finite raises
   // RuntimeFault with the time and the last finite state.
   void AdvanceVoltage(double u_volts, double duration);
+  // The same for every cylinder at once: u_volts[i] to cylinder i (one voltage per cylinder).
+  void AdvanceVoltages(const std::vector<double>& u_volts, double duration);
 
   // Ideal inner loop: the load pressure is held at p_l (Pa) over `duration`, valve and
   // chambers bypassed, to measure an outer loop alone. The chamber pressures are set to
@@ -56,11 +64,15 @@ class Plant {
 
   SensorSample Sense();  // at the current time, with SensorNoise applied
   PlantState Truth() const;
+  PlantState Truth(int cylinder) const;
 
   // Replaces the model's sensor noise. InputError if a deviation or quantum is negative or not
   // finite.
   void SetSensorNoise(const SensorNoise& noise);
-  const PlantParameters& parameters() const { return params_; }
+  const PlantParameters& parameters() const;
+  const PlantParameters& parameters(int cylinder) const;
+  int cylinders() const;
+  const std::string& cylinder_name(int cylinder) const;  // N; empty: the unnamed one
   double timestep() const;                // MuJoCo's, s
   double time() const;                    // since Reset, s (steps taken times timestep)
   const std::string& source() const;      // the model file
@@ -69,13 +81,16 @@ class Plant {
 
  private:
   Plant(mjModel* model, const std::string& source);
+  struct Cylinder;
+  const Cylinder& Single() const;  // the only cylinder; InputError if there are several
+  void UseVoltage(const Cylinder& cylinder, double u_volts);
+  std::string DescribeTruth() const;
   long long StepsIn(double duration) const;
   void Step(long long n);
   [[noreturn]] void Fault(bool mujoco_reset);
   struct Impl;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
-  PlantParameters params_;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -4,24 +4,30 @@
 #include <cstdio>
 
 #include "core/errors.h"
-#include "plant/model_names.h"
+#include "plant/cylinder_parts.h"
 
 namespace nhms {
 namespace {
 
-int LoadJoint(const mjModel* m, const std::string& source) {
-  const int joint = mj_name2id(m, mjOBJ_JOINT, kLoadJoint);
-  if (joint < 0) {
-    throw InputError(source + ": missing joint '" + kLoadJoint + "' (the load's slide joint)");
+// The joint of the cylinder that `[N/]parameter` names; -1 if the model has no such cylinder.
+int JointOf(const std::string& cylinder, const std::vector<CylinderParts>& cylinders) {
+  for (const CylinderParts& c : cylinders) {
+    if (c.name == cylinder) return c.joint;
   }
-  return joint;
+  return -1;
 }
 
 // Where `name` lives in m's arrays (plain pointers: for reading and editing); null if nowhere.
 mjtNum* Slot(const mjModel* m, const std::string& name, const std::string& source) {
-  if (name == kMassParameter) return &m->body_mass[m->jnt_bodyid[LoadJoint(m, source)]];
-  if (name == kStiffnessParameter) return &m->jnt_stiffness[LoadJoint(m, source)];
-  if (name == kDampingParameter) return &m->dof_damping[m->jnt_dofadr[LoadJoint(m, source)]];
+  const auto [cylinder, parameter] = SplitPartName(name);
+  if (parameter == kMassParameter || parameter == kStiffnessParameter ||
+      parameter == kDampingParameter) {
+    const int joint = JointOf(cylinder, FindCylinders(m, source));
+    if (joint < 0) return nullptr;
+    if (parameter == kMassParameter) return &m->body_mass[m->jnt_bodyid[joint]];
+    if (parameter == kStiffnessParameter) return &m->jnt_stiffness[joint];
+    return &m->dof_damping[m->jnt_dofadr[joint]];
+  }
   const int numeric = mj_name2id(m, mjOBJ_NUMERIC, name.c_str());
   if (numeric < 0 || m->numeric_size[numeric] != 1) return nullptr;
   return &m->numeric_data[m->numeric_adr[numeric]];
@@ -31,7 +37,7 @@ mjtNum* RequireSlot(const mjModel* m, const std::string& name, const std::string
   mjtNum* slot = Slot(m, name, source);
   if (slot == nullptr) {
     throw InputError(source + ": override '" + name +
-                     "' is not a parameter of the model (a custom numeric, mass, stiffness or "
+                     "' is not a parameter of the model (a custom numeric, [N/]mass, stiffness or "
                      "damping)");
   }
   return slot;
@@ -52,9 +58,10 @@ void ApplyOverrides(mjModel* m, const PlantOverrides& overrides, const std::stri
     }
     const double before = *slot;
     *slot = o.kind == ParameterOverride::Kind::kFactor ? before * o.amount : o.amount;
-    if (o.name == kMassParameter && before > 0) {
+    if (SplitPartName(o.name).second == kMassParameter && before > 0) {
       // A uniformly denser load: the inertia keeps its ratio to the mass.
-      mjtNum* inertia = &m->body_inertia[3 * m->jnt_bodyid[LoadJoint(m, source)]];
+      const auto body = slot - m->body_mass;  // the slot is the body's mass
+      mjtNum* inertia = &m->body_inertia[3 * body];
       for (int i = 0; i < 3; ++i) inertia[i] *= *slot / before;
     }
   }

@@ -1,7 +1,7 @@
 #pragma once
 // Plant parameters changed from what the model file says, e.g. for the robustness cases of
 // docs/control.md: any custom numeric by its name, the load's "mass", the joint's "stiffness" and
-// "damping", each as a factor (x the file's value) or as a value. They edit the loaded mjModel
+// "damping" (cylinder N's: "N/mass", ...), each as a factor (x the file's value) or as a value. They edit the loaded mjModel
 // before the parameters are read and validated, so an override is checked like the file is.
 
 #include <mujoco/mujoco.h>
@@ -20,7 +20,8 @@ struct ParameterOverride {
 
 using PlantOverrides = std::vector<ParameterOverride>;
 
-// The load's body and joint parameters an override may name besides the custom numerics.
+// The load's body and joint parameters an override may name besides the custom numerics, as
+// themselves for the unnamed cylinder, "N/mass" etc. for cylinder N.
 inline constexpr char kMassParameter[] = "mass";            // body_mass of the load, kg
 inline constexpr char kStiffnessParameter[] = "stiffness";  // jnt_stiffness, N/m
 inline constexpr char kDampingParameter[] = "damping";      // dof_damping, N s/m

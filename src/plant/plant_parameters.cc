@@ -5,7 +5,6 @@
 
 #include "core/errors.h"
 #include "core/message_text.h"
-#include "plant/model_names.h"
 
 namespace nhms {
 namespace {
@@ -92,13 +91,16 @@ void CheckBound(const std::string& source, const std::string& what, double value
   }
 }
 
-void ReadCustomNumerics(const mjModel* m, const std::string& source, PlantParameters& p) {
+void ReadCustomNumerics(const mjModel* m, const CylinderParts& cylinder, const std::string& source,
+                        PlantParameters& p) {
   bool seen[std::size(kCustomNumerics)] = {};
   for (int i = 0; i < m->nnumeric; ++i) {
     const std::string name = m->names + m->name_numericadr[i];
-    const CustomNumeric* known = FindKnown(name);
-    const SensorNumeric* sensor = FindSensor(name);
-    if (known == nullptr && sensor == nullptr && name != kSensorSeed) {
+    const auto [owner, parameter] = SplitPartName(name);
+    if (owner != cylinder.name) continue;  // another cylinder's (FindCylinders checked its owner)
+    const CustomNumeric* known = FindKnown(parameter);
+    const SensorNumeric* sensor = FindSensor(parameter);
+    if (known == nullptr && sensor == nullptr && parameter != kSensorSeed) {
       throw InputError(source + ": unknown custom numeric '" + name +
                        "' (not a plant parameter of docs/model.md)");
     }
@@ -128,18 +130,17 @@ void ReadCustomNumerics(const mjModel* m, const std::string& source, PlantParame
   }
   for (const CustomNumeric& known : kCustomNumerics) {
     if (!seen[&known - kCustomNumerics]) {
-      throw InputError(source + ": missing custom numeric '" + known.name + "' (" + known.meaning +
-                       ")");
+      throw InputError(source + ": " + cylinder.Prefix() + "missing custom numeric '" +
+                       cylinder.Part(known.name) + "' (" + known.meaning + ")");
     }
   }
 }
 
-void ReadLoad(const mjModel* m, const std::string& source, PlantParameters& p) {
-  const int joint = mj_name2id(m, mjOBJ_JOINT, kLoadJoint);
-  if (joint < 0) {
-    throw InputError(source + ": missing joint '" + kLoadJoint + "' (the load's slide joint)");
-  }
-  const std::string what = std::string("joint '") + kLoadJoint + "'";
+void ReadLoad(const mjModel* m, const CylinderParts& cylinder, const std::string& source,
+              PlantParameters& p) {
+  const int joint = cylinder.joint;
+  const std::string what =
+      cylinder.Prefix() + "joint '" + std::string(m->names + m->name_jntadr[joint]) + "'";
   if (m->jnt_type[joint] != mjJNT_SLIDE) {
     throw InputError(source + ": " + what + " must be a slide joint");
   }
@@ -156,35 +157,39 @@ void ReadLoad(const mjModel* m, const std::string& source, PlantParameters& p) {
   p.mass = m->body_subtreemass[m->jnt_bodyid[joint]];
   p.stiffness = m->jnt_stiffness[joint];
   p.damping = m->dof_damping[m->jnt_dofadr[joint]];
-  CheckBound(source, "mass of body '" + std::string(m->names + m->name_bodyadr[m->jnt_bodyid[joint]]) +
-                         "'", p.mass, Bound::kPositive);
+  CheckBound(source,
+             cylinder.Prefix() + "mass of body '" +
+                 std::string(m->names + m->name_bodyadr[m->jnt_bodyid[joint]]) + "'",
+             p.mass, Bound::kPositive);
   CheckBound(source, what + " stiffness", p.stiffness, Bound::kNonNegative);
   CheckBound(source, what + " damping", p.damping, Bound::kNonNegative);
 
   // The chambers must keep a positive volume over the whole stroke.
   if (p.volume_a0 + p.area * lower <= 0) {
-    throw InputError(source + ": custom numeric 'volume_a0' must exceed area * stroke (" +
-                     FormatNumber(-p.area * lower, 6) + " m^3), got " +
-                     FormatNumber(p.volume_a0, 6));
+    throw InputError(source + ": custom numeric '" + cylinder.Part("volume_a0") +
+                     "' must exceed area * stroke (" + FormatNumber(-p.area * lower, 6) +
+                     " m^3), got " + FormatNumber(p.volume_a0, 6));
   }
   if (p.volume_b0 - p.area * upper <= 0) {
-    throw InputError(source + ": custom numeric 'volume_b0' must exceed area * stroke (" +
-                     FormatNumber(p.area * upper, 6) + " m^3), got " +
-                     FormatNumber(p.volume_b0, 6));
+    throw InputError(source + ": custom numeric '" + cylinder.Part("volume_b0") +
+                     "' must exceed area * stroke (" + FormatNumber(p.area * upper, 6) +
+                     " m^3), got " + FormatNumber(p.volume_b0, 6));
   }
 }
 
 }  // namespace
 
-PlantParameters PlantParameters::FromModel(const mjModel* m, const std::string& source) {
+PlantParameters PlantParameters::FromModel(const mjModel* m, const CylinderParts& cylinder,
+                                           const std::string& source) {
   PlantParameters p;
-  ReadCustomNumerics(m, source, p);
+  ReadCustomNumerics(m, cylinder, source, p);
   if (p.supply_pressure <= p.tank_pressure) {
-    throw InputError(source + ": custom numeric 'supply_pressure' must exceed 'tank_pressure' (got " +
+    throw InputError(source + ": custom numeric '" + cylinder.Part("supply_pressure") +
+                     "' must exceed '" + cylinder.Part("tank_pressure") + "' (got " +
                      FormatNumber(p.supply_pressure, 6) + " <= " +
                      FormatNumber(p.tank_pressure, 6) + ")");
   }
-  ReadLoad(m, source, p);
+  ReadLoad(m, cylinder, source, p);
   return p;
 }
 

@@ -1,18 +1,20 @@
 #pragma once
-// Every parameter of the plant (docs/model.md), read from the MJCF model so that one file describes
-// the whole plant. Mass, stiffness and damping come from the body and joint; the rest from
-// <custom><numeric name="..."/></custom>, all required but the sensor imperfections.
+// Every parameter of one cylinder of the plant and its load (docs/model.md), read from the MJCF
+// model so that one file describes the whole plant. Mass, stiffness and damping come from the
+// cylinder's joint and its body; the rest from <custom><numeric name="[N/]..."/></custom>, all
+// required but the sensor imperfections.
 
 #include <mujoco/mujoco.h>
 
 #include <string>
 
+#include "plant/cylinder_parts.h"
 #include "plant/sensor_noise.h"
 
 namespace nhms {
 
 struct PlantParameters {
-  // Load (MuJoCo body and slide joint).
+  // Load (the cylinder's slide joint and the bodies it carries).
   double mass = 0;       // M, kg
   double stiffness = 0;  // k, N/m
   double damping = 0;    // d, N s/m
@@ -46,8 +48,10 @@ struct PlantParameters {
   // Sensors: the optional custom numerics sensor_*; absent means off (seed 1).
   SensorNoise sensor_noise;
 
-  // Reads and validates all of the above; throws InputError naming the parameter and the file.
-  static PlantParameters FromModel(const mjModel* m, const std::string& source);
+  // Reads and validates all of the above for `cylinder`; throws InputError naming the parameter
+  // and the file.
+  static PlantParameters FromModel(const mjModel* m, const CylinderParts& cylinder,
+                                   const std::string& source);
 };
 
 }  // namespace nhms

@@ -44,7 +44,9 @@ std::vector<SweepRun> PlanRuns(const SweepSpec& spec, double duration_s) {
   const std::vector<std::string> reported = ReportedParameters(spec);
   std::vector<SweepRun> runs;
   for (const PlantCase& c : ExpandCases(spec)) {
-    Checked(spec, "case '" + c.name + "'", [&] { Plant::FromFile(model, c.overrides); });
+    // parameters(): a sweep's runs are closed loop, which refuses a model of several cylinders.
+    Checked(spec, "case '" + c.name + "'",
+            [&] { Plant::FromFile(model, c.overrides)->parameters(); });
     for (const std::string& controller : spec.controllers) {
       for (const std::string& scenario : spec.scenarios) {
         runs.push_back({c.name, c.overrides, reported, controller, scenario, duration, model, config});

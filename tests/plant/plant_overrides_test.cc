@@ -66,7 +66,7 @@ TEST(PlantOverrides, ValuesAreCheckedLikeTheModelFile) {
 TEST(PlantOverrides, FactorTwoOnMassGivesBodyMass82) {
   const auto plant = Plant::FromFile(ModelPath(), {{"mass", Kind::kFactor, 2}});
   const mjModel* m = plant->model();
-  const int body = m->jnt_bodyid[mj_name2id(m, mjOBJ_JOINT, kLoadJoint)];
+  const int body = m->jnt_bodyid[mj_name2id(m, mjOBJ_JOINT, "piston")];
   EXPECT_EQ(m->body_mass[body], 82.0);
   EXPECT_EQ(plant->parameters().mass, 82.0);  // body_subtreemass, recomputed by mj_setConst
   EXPECT_EQ(ModelParameter(m, "mass", ModelPath()), 82.0);
