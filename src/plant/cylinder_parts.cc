@@ -130,15 +130,17 @@ std::vector<CylinderParts> FindCylinders(const mjModel* m, const std::string& so
     throw InputError(source + ": missing actuator '" + std::string(kBristleActuator) +
                      "' (a model holds at least one cylinder)");
   }
-  for (CylinderParts& cylinder : cylinders) CheckComplete(m, source, cylinder);
   if (cylinders.size() > 1) {
-    for (const CylinderParts& cylinder : cylinders) {
-      if (cylinder.name.empty()) {
-        throw InputError(source + ": actuator '" + ActuatorName(m, cylinder.bristle) +
+    for (int id = 0; id < m->nu; ++id) {
+      if (SplitPartName(ActuatorName(m, id)).first.empty()) {
+        throw InputError(source + ": actuator '" + ActuatorName(m, id) +
                          "' is of no named cylinder, beside cylinders " + Quoted(cylinders) +
                          " (with several cylinders each part is N/part)");
       }
     }
+  }
+  for (CylinderParts& cylinder : cylinders) CheckComplete(m, source, cylinder);
+  if (cylinders.size() > 1) {
     for (auto a = cylinders.begin(); a != cylinders.end(); ++a) {
       for (auto b = std::next(a); b != cylinders.end(); ++b) {
         if (a->joint == b->joint) {

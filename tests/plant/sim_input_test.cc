@@ -91,9 +91,15 @@ TEST_F(SimInput, NonPositiveMass) {
                      {model_path_, "mass"});
 }
 
-TEST_F(SimInput, MissingJoint) {
-  ExpectOneLineError(Sim(ReplaceAll(DefaultModelText(), "\"piston\"", "\"rod\"")), 2,
-                     {model_path_, "missing joint 'piston'"});
+// The cylinder's joint is the one its actuators act on, whatever its name; it must be a slide.
+TEST_F(SimInput, CylinderJoint) {
+  const std::string csv = "t,u\n0,1\n0.05,0\n";
+  ASSERT_EQ(Sim(DefaultModelText(), csv).exit_code(), 0);
+  const std::string piston = ReadFile(dir_.Path("out.csv"));
+  ASSERT_EQ(Sim(ReplaceAll(DefaultModelText(), "\"piston\"", "\"rod\""), csv).exit_code(), 0);
+  EXPECT_EQ(ReadFile(dir_.Path("out.csv")), piston);
+  ExpectOneLineError(Sim(Replace(DefaultModelText(), "type=\"slide\"", "type=\"hinge\"")), 2,
+                     {model_path_, "joint 'piston' must be a slide joint"});
 }
 
 TEST_F(SimInput, MissingActuator) {
