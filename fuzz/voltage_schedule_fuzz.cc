@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
-#include "experiment/voltage_schedule.h"
+#include "nhms/core/errors.h"
+#include "nhms/experiment/voltage_schedule.h"
 #include "fuzz_check.h"
 
 namespace {

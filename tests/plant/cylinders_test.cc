@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
-#include "experiment/open_loop_experiment.h"
-#include "experiment/voltage_schedule.h"
-#include "plant/plant.h"
+#include "nhms/core/errors.h"
+#include "nhms/experiment/open_loop_experiment.h"
+#include "nhms/experiment/voltage_schedule.h"
+#include "nhms/plant/plant.h"
 #include "plant_test_support.h"
 #include "support/background_program.h"
 #include "support/model_text.h"

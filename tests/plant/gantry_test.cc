@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "plant/plant.h"
+#include "nhms/plant/plant.h"
 #include "support/background_program.h"
 #include "support/read_file.h"
 #include "support/temp_dir.h"
