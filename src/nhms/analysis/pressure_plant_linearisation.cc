@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "nhms/plant/hydraulic_actuator.h"
-#include "nhms/plant/model_names.h"
 
 namespace nhms {
 namespace {
@@ -25,10 +24,11 @@ class Rates {
  public:
   Rates(const Plant& plant, const PressureOperatingPoint& op)
       : model_(plant.model()),
-        actuator_(HydraulicActuator::Create(model_, plant.parameters(), plant.source())),
+        actuator_(HydraulicActuator::Create(model_, plant.parameters(), plant.parts(),
+                                            plant.source())),
         data_(mj_makeData(model_)),
         act_dot_(model_->na, 0.0) {
-    const int joint = mj_name2id(model_, mjOBJ_JOINT, kLoadJoint);
+    const int joint = plant.parts().joint;
     data_->qpos[model_->jnt_qposadr[joint]] = op.y;
     data_->qvel[model_->jnt_dofadr[joint]] = op.v;
     for (int id : actuator_->actuators()) index_.push_back(ActivationIndex(model_, id));

@@ -23,7 +23,8 @@ struct ControlOutput {
   double p_l_desired = 0;  // desired load pressure, Pa (applied by an ideal inner loop)
 };
 
-// The whole 7-state truth (docs/model.md "States") plus the two forces on the load.
+// The whole 7-state truth of one cylinder and its load (docs/model.md "States") plus the two
+// forces on the load.
 struct PlantState {
   double t = 0;
   double y = 0, v = 0;      // m, m/s
