@@ -160,3 +160,20 @@ bs2:
     theta: 0.5                # 1/s
     theta_bounds: [0.5, 2]    # x k*/M* (docs/bs2.md)
     end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop
+
+# casc-ff: casc-lugre with the model-based pressure feed-forward (docs/control.md "casc-ff").
+casc_ff:
+  backstepping:
+    l1: 100
+    l2: 70
+  pid:
+    kp: 1.35e-6
+    ki: 1.0e-4
+    kd: 0
+    derivative_filter: 0.0025
+  hydraulics:
+    volume: 1.2e-3            # V0, m^3
+    bulk_modulus: 7.0e8       # beta, Pa
+    leakage: 2e-12            # C_l, m^3/(s Pa)
+    flow_gain: 3.56e-7        # K_v, m^3/(s sqrt(Pa))
+    supply_pressure: 100e5    # p_S, Pa

@@ -7,10 +7,12 @@ add_library(nhms_control STATIC
   controller_config.cc
   controller_factory.cc
   csv_scenario.cc
+  feedforward_cascade_controller.cc
   figures_of_merit.cc
   full_backstepping_controller.cc
   pi_position_controller.cc
   pressure_pid.cc
   scenario.cc
-  trajectory.cc)
+  trajectory.cc
+  valve_flow_inverse.cc)
 target_link_libraries(nhms_control PUBLIC nhms_core Eigen3::Eigen yaml-cpp)

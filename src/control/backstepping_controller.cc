@@ -38,74 +38,104 @@ BacksteppingController::BacksteppingController(const LoadModel& model,
 
 void BacksteppingController::Reset() {
   const BacksteppingEstimates prior = BacksteppingEstimates::Prior(model_);
-  theta_hat_ = prior.theta;
-  rho_hat_ = prior.rho;
-  beta0_hat_ = prior.beta0;
-  beta1_hat_ = prior.beta1;
-  zf0_hat_ = zf1_hat_ = 0.0;
+  estimates_ = OuterLoopEstimates{};
+  estimates_.theta = prior.theta;
+  estimates_.rho = prior.rho;
+  estimates_.beta0 = prior.beta0;
+  estimates_.beta1 = prior.beta1;
 }
 
 template <typename S>
 S BacksteppingController::Update(const SensorSample& sensor, const Reference& ref, bool adapt,
                                  ControllerState* state) {
-  using std::exp;
+  return Advance<S>(sensor, ref, adapt, state, nullptr, nullptr);
+}
+
+template <typename S>
+std::array<S, 2> BacksteppingController::UpdateWithRate(const SensorSample& sensor,
+                                                        const Reference& ref, const S& p_l,
+                                                        bool adapt, ControllerState* state) {
+  S rate = 0.0;
+  const S p_l_desired = Advance<S>(sensor, ref, adapt, state, &p_l, &rate);
+  return {p_l_desired, rate};
+}
+
+template <typename S>
+S BacksteppingController::Advance(const SensorSample& sensor, const Reference& ref, bool adapt,
+                                  ControllerState* state, const S* p_l, S* rate) {
   using std::fabs;
   const S x1 = sensor.y, x2 = sensor.v;
   const bool lugre = friction_ == Friction::kLuGre;
+  OuterLoopEstimates& e = estimates_;
+  const OuterLoopEstimates at_sample = e;
 
-  // g = G(x2) / sigma_0 (m) and r_g = |x2| / g (1/s), the bristle relaxation rate.
-  const S g = (model_.f_coulomb + (model_.f_static - model_.f_coulomb) *
-                                      exp(-fabs(x2) / model_.v_stribeck)) /
-              model_.sigma0;
-  const S r_g = fabs(x2) / g;
-
-  const S z1 = x1 - ref.y;
-  const S alpha1 = -gains_.l1 * z1;
-  const S z2 = x2 - ref.dy - alpha1;
-  const S dalpha1 = -gains_.l1 * (x2 - ref.dy);
-  S alpha2 = -z1 - gains_.l2 * z2 - (x1 * theta_hat_[0] + x2 * theta_hat_[1]) + dalpha1;
-  if (lugre) alpha2 += beta0_hat_ * S(zf0_hat_) - r_g * beta1_hat_ * zf1_hat_;
-  const S demand = alpha2 + ref.ddy;  // desired acceleration, m/s^2
-  const S p_l_desired = rho_hat_ * demand;
+  const OuterLawTerms<S> law =
+      EvaluateOuterLaw<S>(model_, gains_.l1, gains_.l2, lugre, x1, x2, ref, e);
+  const S& r_g = law.r_g;
+  const S& z2 = law.z2;
+  const S& demand = law.demand;
 
   if (state) {
-    state->z1 = ValueOf(z1);
+    state->z1 = ValueOf(law.z1);
     state->z2 = ValueOf(z2);
-    state->theta_hat = theta_hat_;
-    state->rho_hat = rho_hat_;
-    state->beta0_hat = lugre ? beta0_hat_ : 0.0;
-    state->beta1_hat = lugre ? beta1_hat_ : 0.0;
-    state->zf0_hat = lugre ? zf0_hat_ : 0.0;
-    state->zf1_hat = lugre ? zf1_hat_ : 0.0;
-    state->p_l_desired = ValueOf(p_l_desired);
+    state->theta_hat = e.theta;
+    state->rho_hat = e.rho;
+    state->beta0_hat = lugre ? e.beta0 : 0.0;
+    state->beta1_hat = lugre ? e.beta1 : 0.0;
+    state->zf0_hat = lugre ? e.zf0 : 0.0;
+    state->zf1_hat = lugre ? e.zf1 : 0.0;
+    state->p_l_desired = ValueOf(law.p_l_desired);
   }
 
   // Update laws (seed eqs. 15-20), all right-hand sides at t_k, each estimate projected.
   const double T = period_;
   adapt = adapt && fabs(x1) <= bounds_.adaptation_stroke;
   if (adapt) {
-    theta_hat_[0] = bounds_.theta[0].Project(
-        ValueOf(theta_hat_[0] + T * gains_.gamma_theta[0] * x1 * z2));
-    theta_hat_[1] = bounds_.theta[1].Project(
-        ValueOf(theta_hat_[1] + T * gains_.gamma_theta[1] * x2 * z2));
-    rho_hat_ = bounds_.rho.Project(ValueOf(rho_hat_ - T * gains_.gamma_rho * demand * z2));
+    e.theta[0] = bounds_.theta[0].Project(ValueOf(e.theta[0] + T * gains_.gamma_theta[0] * x1 * z2));
+    e.theta[1] = bounds_.theta[1].Project(ValueOf(e.theta[1] + T * gains_.gamma_theta[1] * x2 * z2));
+    e.rho = bounds_.rho.Project(ValueOf(e.rho - T * gains_.gamma_rho * demand * z2));
   }
   if (lugre) {
     if (adapt) {
-      beta0_hat_ = bounds_.beta0.Project(
-          ValueOf(beta0_hat_ - T * gains_.gamma_beta0 * S(zf0_hat_) * z2));
-      beta1_hat_ = bounds_.beta1.Project(
-          ValueOf(beta1_hat_ + T * gains_.gamma_beta1 * S(zf1_hat_) * r_g * z2));
+      e.beta0 = bounds_.beta0.Project(ValueOf(e.beta0 - T * gains_.gamma_beta0 * S(e.zf0) * z2));
+      e.beta1 =
+          bounds_.beta1.Project(ValueOf(e.beta1 + T * gains_.gamma_beta1 * S(e.zf1) * r_g * z2));
     }
-    zf0_hat_ = ValueOf(ExactRelaxationStep<S>(zf0_hat_, r_g, x2 - z2, T));
-    zf1_hat_ = ValueOf(ExactRelaxationStep<S>(zf1_hat_, r_g, x2 + r_g * z2, T));
+    e.zf0 = ValueOf(ExactRelaxationStep<S>(e.zf0, r_g, x2 - z2, T));
+    e.zf1 = ValueOf(ExactRelaxationStep<S>(e.zf1, r_g, x2 + r_g * z2, T));
   }
-  return p_l_desired;
+
+  if (p_l && rate) {
+    // The estimates' rates are their slopes over the coming period: the update law's, or 0
+    // where the adaptation pauses or the projection holds an estimate on its face.
+    EstimateRates rates;
+    if (adapt) {
+      const auto slope = [T](double after, double before) {
+        return ValueOf((S(after) - S(before)) / T);
+      };
+      rates.theta = {slope(e.theta[0], at_sample.theta[0]), slope(e.theta[1], at_sample.theta[1])};
+      rates.rho = slope(e.rho, at_sample.rho);
+      if (lugre) {
+        rates.beta0 = slope(e.beta0, at_sample.beta0);
+        rates.beta1 = slope(e.beta1, at_sample.beta1);
+      }
+    }
+    const S acceleration = ModelAcceleration<S>(lugre, x1, x2, *p_l, r_g, at_sample);
+    *rate = DesiredPressureRate<S>(model_, gains_.l1, gains_.l2, lugre, x1, x2, acceleration, ref,
+                                   at_sample, rates, law);
+  }
+  return law.p_l_desired;
 }
 
 template double BacksteppingController::Update(const SensorSample&, const Reference&, bool,
                                                ControllerState*);
 template CountingScalar BacksteppingController::Update(const SensorSample&, const Reference&,
                                                        bool, ControllerState*);
+template std::array<double, 2> BacksteppingController::UpdateWithRate(const SensorSample&,
+                                                                      const Reference&,
+                                                                      const double&, bool,
+                                                                      ControllerState*);
+template std::array<CountingScalar, 2> BacksteppingController::UpdateWithRate(
+    const SensorSample&, const Reference&, const CountingScalar&, bool, ControllerState*);
 
 }  // namespace nhms

@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "control/backstepping_law.h"
 #include "control/controller.h"
 #include "control/estimate_bounds.h"
 #include "control/load_model.h"
@@ -53,6 +54,13 @@ class BacksteppingController {
   template <typename S = double>
   S Update(const SensorSample& sensor, const Reference& reference, bool adapt,
            ControllerState* state);
+
+  // The same update, and also dp_Ld/dt at t_k (casc-ff, docs/control.md): the derivative of the
+  // law along the design model driven by the measured load pressure p_l (Pa), with the estimates
+  // moving as this update moves them over the coming period. Returns {p_Ld (Pa), dp_Ld/dt (Pa/s)}.
+  template <typename S = double>
+  std::array<S, 2> UpdateWithRate(const SensorSample& sensor, const Reference& reference,
+                                  const S& p_l, bool adapt, ControllerState* state);
   void Reset();
 
   Friction friction() const { return friction_; }
@@ -64,8 +72,12 @@ class BacksteppingController {
   Friction friction_;
   double period_;
 
-  std::array<double, 2> theta_hat_{};
-  double rho_hat_ = 0, beta0_hat_ = 0, beta1_hat_ = 0, zf0_hat_ = 0, zf1_hat_ = 0;
+  // The law at t_k, then the update laws. With p_l given, *rate gets dp_Ld/dt.
+  template <typename S>
+  S Advance(const SensorSample& sensor, const Reference& reference, bool adapt,
+            ControllerState* state, const S* p_l, S* rate);
+
+  OuterLoopEstimates estimates_;
 };
 
 }  // namespace nhms

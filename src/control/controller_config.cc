@@ -229,15 +229,44 @@ void ReadAdaptation(MapReader map, const BacksteppingEstimates& prior, double st
   map.Finish();
 }
 
-PressurePidGains ReadPressurePid(MapReader map) {
+// casc's PID has the velocity feed-forward k_v; casc-ff's has its own feed-forward instead.
+enum class VelocityFeedforward { kRead, kNone };
+
+PressurePidGains ReadPressurePid(MapReader map, VelocityFeedforward velocity_feedforward) {
   PressurePidGains g;
   g.kp = map.Number("kp", 0, kInclusive);
   g.ki = map.Number("ki", 0, kInclusive);
   g.kd = map.Number("kd", 0, kInclusive);
   g.derivative_filter = map.Number("derivative_filter", 0, kInclusive);
-  g.velocity_feedforward = map.Number("velocity_feedforward", 0, kInclusive);
+  if (velocity_feedforward == VelocityFeedforward::kRead) {
+    g.velocity_feedforward = map.Number("velocity_feedforward", 0, kInclusive);
+  }
   map.Finish();
   return g;
+}
+
+// casc-ff: error gains, PID and the hydraulic data of its feed-forward; the adaptation is
+// casc's (`casc_adaptation`), area and u_max are nominal_plant's.
+FeedforwardCascadeSettings ReadFeedforwardCascade(MapReader map,
+                                                  const BacksteppingGains& casc_adaptation,
+                                                  const LoadModel& nominal, double u_max) {
+  FeedforwardCascadeSettings s;
+  s.backstepping = casc_adaptation;
+  ReadErrorGains(map.Map("backstepping"), &s.backstepping);
+  s.pid = ReadPressurePid(map.Map("pid"), VelocityFeedforward::kNone);
+  s.pid.u_max = u_max;
+  MapReader hydraulics = map.Map("hydraulics");
+  HydraulicDesign& h = s.hydraulics;
+  h.area = nominal.area;
+  h.volume = hydraulics.Number("volume", 0, kExclusive);
+  h.bulk_modulus = hydraulics.Number("bulk_modulus", 0, kExclusive);
+  h.leakage = hydraulics.Number("leakage", 0, kInclusive);
+  h.flow_gain = hydraulics.Number("flow_gain", 0, kExclusive);
+  h.supply_pressure = hydraulics.Number("supply_pressure", 0, kExclusive);
+  h.u_max = u_max;
+  hydraulics.Finish();
+  map.Finish();
+  return s;
 }
 
 PiGains ReadPi(MapReader map) {
@@ -350,10 +379,11 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
   ReadAdaptation(casc.Map("adaptation"), BacksteppingEstimates::Prior(c.DesignModel()),
                  c.setpoint.stroke,
                  &c.backstepping, &c.estimate_bounds);
-  c.pressure_pid = ReadPressurePid(casc.Map("pid"));
+  c.pressure_pid = ReadPressurePid(casc.Map("pid"), VelocityFeedforward::kRead);
   casc.Finish();
   c.pi = ReadPi(top.Map("pi"));
   c.bs2 = ReadFullBackstepping(top.Map("bs2"), c.DesignModel(), c.u_max, c.setpoint.stroke);
+  c.casc_ff = ReadFeedforwardCascade(top.Map("casc_ff"), c.backstepping, c.nominal, c.u_max);
   top.Finish();
   c.pressure_pid.u_max = c.u_max;
   c.pi.u_max = c.u_max;

@@ -10,6 +10,7 @@
 #include "control/load_model.h"
 #include "control/pi_position_controller.h"
 #include "control/pressure_pid.h"
+#include "control/valve_flow_inverse.h"
 
 namespace nhms {
 
@@ -26,6 +27,14 @@ struct SetpointRange {
   double limit() const { return stroke - margin; }  // m, largest |target| accepted
 };
 
+// casc-ff: its own error gains and PID (the adaptation is casc's), and the nominal hydraulic
+// data its feed-forward inverts (docs/control.md "casc-ff").
+struct FeedforwardCascadeSettings {
+  BacksteppingGains backstepping;  // l1, l2 its own; adaptation gains copied from casc's
+  PressurePidGains pid;            // no velocity feed-forward; u_max copied from u_max
+  HydraulicDesign hydraulics;      // area and u_max from nominal_plant
+};
+
 struct ControllerConfig {
   std::string source;              // where it was read from, for messages
   double period = 0;               // control period T, s
@@ -39,6 +48,7 @@ struct ControllerConfig {
   PiGains pi;                      // u_max is copied from u_max above
   SetpointRange setpoint;
   FullBacksteppingSettings bs2;    // its own period; u_max copied from u_max above
+  FeedforwardCascadeSettings casc_ff;
 
   LoadModel DesignModel() const { return model_error.Apply(nominal); }
   // The control period a controller runs at: bs2's own, the loop's (control_period) for the

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "control/cascade_controller.h"
+#include "control/feedforward_cascade_controller.h"
 #include "control/full_backstepping_controller.h"
 #include "control/pi_position_controller.h"
 #include "core/errors.h"
@@ -10,7 +11,7 @@
 namespace nhms {
 
 const std::vector<std::string>& ControllerNames() {
-  static const std::vector<std::string> kNames = {"casc-lugre", "casc", "pi", "bs2"};
+  static const std::vector<std::string> kNames = {"casc-lugre", "casc", "pi", "bs2", "casc-ff"};
   return kNames;
 }
 
@@ -33,6 +34,14 @@ std::unique_ptr<Controller> MakeController(const std::string& name,
         BacksteppingController(config.DesignModel(), config.backstepping, config.estimate_bounds,
                                friction, config.period),
         PressurePid(config.pressure_pid, config.period));
+  }
+  if (name == "casc-ff") {
+    const FeedforwardCascadeSettings& ff = config.casc_ff;
+    return std::make_unique<FeedforwardCascadeController>(
+        name,
+        BacksteppingController(config.DesignModel(), ff.backstepping, config.estimate_bounds,
+                               BacksteppingController::Friction::kLuGre, config.period),
+        PressurePid(ff.pid, config.period), ValveFlowInverse(ff.hydraulics));
   }
   if (name == "bs2") return std::make_unique<FullBacksteppingController>(config.bs2);
   return std::make_unique<PiPositionController>(config.pi, config.period);

@@ -1,6 +1,6 @@
 #pragma once
 // Builds a controller by its name on the command line (docs/interfaces.md: casc-lugre, casc, pi,
-// bs2).
+// bs2, casc-ff).
 
 #include <memory>
 #include <string>

@@ -17,16 +17,26 @@ void PressurePid::Reset() {
 }
 
 double PressurePid::Update(double p_l_desired, double p_l, double velocity) {
-  return UpdateOn<double>(p_l_desired, p_l, velocity);
+  return UpdateOn<double>(p_l_desired, p_l, gains_.velocity_feedforward * velocity);
 }
 
 CountingScalar PressurePid::Update(const CountingScalar& p_l_desired, const CountingScalar& p_l,
                                    const CountingScalar& velocity) {
-  return UpdateOn<CountingScalar>(p_l_desired, p_l, velocity);
+  return UpdateOn<CountingScalar>(p_l_desired, p_l, gains_.velocity_feedforward * velocity);
+}
+
+double PressurePid::UpdateWithFeedforward(double p_l_desired, double p_l, double u_ff) {
+  return UpdateOn<double>(p_l_desired, p_l, u_ff);
+}
+
+CountingScalar PressurePid::UpdateWithFeedforward(const CountingScalar& p_l_desired,
+                                                  const CountingScalar& p_l,
+                                                  const CountingScalar& u_ff) {
+  return UpdateOn<CountingScalar>(p_l_desired, p_l, u_ff);
 }
 
 template <typename S>
-S PressurePid::UpdateOn(const S& p_l_desired, const S& p_l, const S& velocity) {
+S PressurePid::UpdateOn(const S& p_l_desired, const S& p_l, const S& u_ff) {
   const S e = p_l_desired - p_l;
   const double T = period_;
   // No derivative kick on the first sample: the error has no history yet.
@@ -38,7 +48,7 @@ S PressurePid::UpdateOn(const S& p_l_desired, const S& p_l, const S& velocity) {
   derivative_ = ValueOf(derivative);
   last_error_ = ValueOf(e);
 
-  const S fixed = gains_.velocity_feedforward * velocity + gains_.kp * e + derivative;
+  const S fixed = u_ff + gains_.kp * e + derivative;
   const double u_max = gains_.u_max;
   const S integral = IntegrateWithinLimit<S>(integral_, gains_.ki * T * e, fixed, u_max);
   integral_ = ValueOf(integral);
@@ -46,6 +56,5 @@ S PressurePid::UpdateOn(const S& p_l_desired, const S& p_l, const S& velocity) {
   saturated_ = u > u_max || u < -u_max;
   return std::clamp<S>(u, -u_max, u_max);
 }
-
 
 }  // namespace nhms

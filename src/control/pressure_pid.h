@@ -27,6 +27,11 @@ class PressurePid {
   double Update(double p_l_desired, double p_l, double velocity);
   CountingScalar Update(const CountingScalar& p_l_desired, const CountingScalar& p_l,
                         const CountingScalar& velocity);
+  // The same PID with the caller's feed-forward voltage u_ff (V) ahead of it in place of k_v v
+  // (casc-ff: the valve's inverse flow characteristic); the PID corrects what u_ff leaves.
+  double UpdateWithFeedforward(double p_l_desired, double p_l, double u_ff);
+  CountingScalar UpdateWithFeedforward(const CountingScalar& p_l_desired,
+                                       const CountingScalar& p_l, const CountingScalar& u_ff);
   void Reset();
 
   double integral() const { return integral_; }  // V
@@ -34,7 +39,7 @@ class PressurePid {
 
  private:
   template <typename S>
-  S UpdateOn(const S& p_l_desired, const S& p_l, const S& velocity);
+  S UpdateOn(const S& p_l_desired, const S& p_l, const S& u_ff);
 
   PressurePidGains gains_;
   double period_;

@@ -1,0 +1,38 @@
+#pragma once
+// casc-ff (docs/control.md "casc-ff: the pressure feed-forward"): CASC with LuGre friction
+// compensation whose inner loop is told, besides p_Ld, the voltage that makes the chambers
+// follow it: dp_Ld/dt from the outer loop's law (one more backstepping derivative) through the
+// valve's inverse flow characteristic, added to the PID, which corrects the rest.
+
+#include <string>
+
+#include "control/backstepping_controller.h"
+#include "control/controller.h"
+#include "control/pressure_pid.h"
+#include "control/valve_flow_inverse.h"
+
+namespace nhms {
+
+class FeedforwardCascadeController : public Controller {
+ public:
+  FeedforwardCascadeController(std::string name, const BacksteppingController& outer,
+                               const PressurePid& inner, const ValveFlowInverse& valve);
+
+  const std::string& name() const override { return name_; }
+  void Reset() override;
+  ControlOutput Update(const SensorSample& sensor, const Reference& reference) override;
+  ControlOutput CountedUpdate(const SensorSample& sensor, const Reference& reference) override;
+  const ControllerState& state() const override { return state_; }
+
+ private:
+  template <typename S>
+  ControlOutput UpdateOn(const SensorSample& sensor, const Reference& reference);
+
+  std::string name_;
+  BacksteppingController outer_;
+  PressurePid inner_;
+  ValveFlowInverse valve_;
+  ControllerState state_;
+};
+
+}  // namespace nhms
