@@ -2,6 +2,7 @@
 nhms_add_test(control_test
   SOURCES
     backstepping_controller_test.cc
+    backstepping_law_test.cc
     control_node_test.cc
     controller_config_test.cc
     figures_of_merit_test.cc
