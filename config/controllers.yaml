@@ -161,19 +161,46 @@ bs2:
     theta_bounds: [0.5, 2]    # x k*/M* (docs/bs2.md)
     end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop
 
-# casc-ff: casc-lugre with the model-based pressure feed-forward (docs/control.md "casc-ff").
+# casc-ff: casc-lugre with the model-based pressure feed-forward (docs/control.md "casc-ff"):
+# u = u_ff + PID(p_Ld - p_L), u_ff = (A v + (V0 / 2 beta) dp_Ld/dt + C_l p_L) / (flow per volt at
+# p_L), dp_Ld/dt the law's analytic derivative along the reference. The adaptation is casc's.
+# Tuned as casc (nhms-run and nhms-sweep, in process, 200 Hz, real inner loop, paper scenario,
+# the 16 cases of config/sweeps/robustness.yaml; a point counts only if all 16 are stable and
+# never saturated), 2026-12-15:
+# - dp_Ld/dt along the measured state (x1 = y, x2 = v, dx2/dt from the design model and the
+#   measured p_L) was built and scanned first: L1 70 .. 200, L2 70 .. 100, K_P 0 .. 1.7e-6,
+#   K_I 5e-5 .. 5e-4 (about 120 points). Its term d p_Ld/d x2 * p_L / rho is a pressure feedback
+#   of ~1.5e-6 V/Pa, more than K_P itself, behind the 5 ms hold and the spool: the nominal plant
+#   reaches MPA(0-9 s) 8.3e-5 (L1 150, K_P 4e-7, K_I 2e-4) but loses 5 of the 16 cases (beta
+#   x0.5 and x1.5, p_S 140 bar, K_v x1.4, spool x0.5); the best point stable on all 16 (L1 100,
+#   L2 70, K_P 4e-7, K_I 1e-4) has nominal 2.0e-4 and M x4 1.7e-3. With dx2/dt from p_Ld
+#   instead every point diverged (u_ff then carries -1.5e-6 V/Pa x p_Ld against the PID).
+# - Along the reference the feed-forward is a function of time and the estimates only, so it
+#   cannot destabilise the pressure loop: the scan L1 100 .. 150, L2 70 .. 100, K_P 1.0e-6 ..
+#   1.7e-6, K_I 8e-5 .. 1.5e-4 (60 points). What binds is beta x0.5 as for casc: every point
+#   with nominal MPA(0-9 s) <= 1.2e-4 loses it (L1 150, K_P 1.35e-6, K_I 1e-4: nominal 9.8e-5,
+#   5 cases lost), and the stable points sit at casc's gains or next to them. The point below:
+#   nominal 1.50e-4 (9-11 s: 2.0e-5), |u| <= 4.6 V; all 16 stable, worst M x4 9.1e-4; K_P 1.2e-6
+#   .. 1.5e-6 and K_I 8e-5 .. 1e-4 stay stable on all 16. (L1 110, L2 80, K_I 8e-5: nominal
+#   1.44e-4 but an isolated point, and it loses beta x0.5 with M x4.)
+# - The flow per volt at p_Ld instead of p_L: within 3 % on every case; at p_L as specified.
+# - Beyond the box (config/sweeps/between_and_beyond.yaml): unstable at beta x0.4 and at the
+#   corners beta x0.5 with M x2 or spool x0.5, beta x1.5 with K_v x1.4 or spool x0.5, as casc;
+#   stable at spool x0.4, where casc is not.
 casc_ff:
   backstepping:
-    l1: 100
-    l2: 70
-  pid:
-    kp: 1.35e-6
-    ki: 1.0e-4
-    kd: 0
-    derivative_filter: 0.0025
+    l1: 100                   # 1/s; 150 reaches nominal 9.8e-5 but loses beta x0.5 and x1.5
+    l2: 70                    # 1/s
+  pid:                        # e = p_Ld - p_L, Pa; no k_v v: u_ff carries the load flow
+    kp: 1.35e-6               # V/Pa
+    ki: 1.0e-4                # V/(Pa s)
+    kd: 0                     # V s/Pa
+    derivative_filter: 0.0025 # s
+  # The controller's nominal hydraulic data (docs/model.md defaults; A and u_max are
+  # nominal_plant's), symmetric chambers at mid stroke.
   hydraulics:
     volume: 1.2e-3            # V0, m^3
     bulk_modulus: 7.0e8       # beta, Pa
     leakage: 2e-12            # C_l, m^3/(s Pa)
-    flow_gain: 3.56e-7        # K_v, m^3/(s sqrt(Pa))
+    flow_gain: 3.56e-7        # K_v, m^3/(s sqrt(Pa)) at full opening
     supply_pressure: 100e5    # p_S, Pa

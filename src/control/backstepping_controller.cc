@@ -48,21 +48,21 @@ void BacksteppingController::Reset() {
 template <typename S>
 S BacksteppingController::Update(const SensorSample& sensor, const Reference& ref, bool adapt,
                                  ControllerState* state) {
-  return Advance<S>(sensor, ref, adapt, state, nullptr, nullptr);
+  return Advance<S>(sensor, ref, adapt, state, nullptr);
 }
 
 template <typename S>
 std::array<S, 2> BacksteppingController::UpdateWithRate(const SensorSample& sensor,
-                                                        const Reference& ref, const S& p_l,
-                                                        bool adapt, ControllerState* state) {
+                                                        const Reference& ref, bool adapt,
+                                                        ControllerState* state) {
   S rate = 0.0;
-  const S p_l_desired = Advance<S>(sensor, ref, adapt, state, &p_l, &rate);
+  const S p_l_desired = Advance<S>(sensor, ref, adapt, state, &rate);
   return {p_l_desired, rate};
 }
 
 template <typename S>
 S BacksteppingController::Advance(const SensorSample& sensor, const Reference& ref, bool adapt,
-                                  ControllerState* state, const S* p_l, S* rate) {
+                                  ControllerState* state, S* rate) {
   using std::fabs;
   const S x1 = sensor.y, x2 = sensor.v;
   const bool lugre = friction_ == Friction::kLuGre;
@@ -105,7 +105,7 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
     e.zf1 = ValueOf(ExactRelaxationStep<S>(e.zf1, r_g, x2 + r_g * z2, T));
   }
 
-  if (p_l && rate) {
+  if (rate) {
     // The estimates' rates are their slopes over the coming period: the update law's, or 0
     // where the adaptation pauses or the projection holds an estimate on its face.
     EstimateRates rates;
@@ -120,9 +120,12 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
         rates.beta1 = slope(e.beta1, at_sample.beta1);
       }
     }
-    const S acceleration = ModelAcceleration<S>(lugre, x1, x2, *p_l, r_g, at_sample);
-    *rate = DesiredPressureRate<S>(model_, gains_.l1, gains_.l2, lugre, x1, x2, acceleration, ref,
-                                   at_sample, rates, law);
+    // Along the reference: x1 = y_r, x2 = dy_r, dx2/dt = ddy_r (docs/control.md "casc-ff").
+    const S y(ref.y), dy(ref.dy), ddy(ref.ddy);
+    const OuterLawTerms<S> on_reference =
+        EvaluateOuterLaw<S>(model_, gains_.l1, gains_.l2, lugre, y, dy, ref, at_sample);
+    *rate = DesiredPressureRate<S>(model_, gains_.l1, gains_.l2, lugre, y, dy, ddy, ref,
+                                   at_sample, rates, on_reference);
   }
   return law.p_l_desired;
 }
@@ -132,10 +135,9 @@ template double BacksteppingController::Update(const SensorSample&, const Refere
 template CountingScalar BacksteppingController::Update(const SensorSample&, const Reference&,
                                                        bool, ControllerState*);
 template std::array<double, 2> BacksteppingController::UpdateWithRate(const SensorSample&,
-                                                                      const Reference&,
-                                                                      const double&, bool,
+                                                                      const Reference&, bool,
                                                                       ControllerState*);
 template std::array<CountingScalar, 2> BacksteppingController::UpdateWithRate(
-    const SensorSample&, const Reference&, const CountingScalar&, bool, ControllerState*);
+    const SensorSample&, const Reference&, bool, ControllerState*);
 
 }  // namespace nhms

@@ -55,12 +55,13 @@ class BacksteppingController {
   S Update(const SensorSample& sensor, const Reference& reference, bool adapt,
            ControllerState* state);
 
-  // The same update, and also dp_Ld/dt at t_k (casc-ff, docs/control.md): the derivative of the
-  // law along the design model driven by the measured load pressure p_l (Pa), with the estimates
-  // moving as this update moves them over the coming period. Returns {p_Ld (Pa), dp_Ld/dt (Pa/s)}.
+  // The same update, and also dp_Ld/dt at t_k for casc-ff (docs/control.md "casc-ff"): the
+  // law's derivative along the reference (x1 = y_r, x2 = dy_r, dx2/dt = ddy_r, d3y_r/dt3 from the
+  // filter), with the estimates moving as this update moves them over the coming period.
+  // Returns {p_Ld (Pa), dp_Ld/dt (Pa/s)}.
   template <typename S = double>
   std::array<S, 2> UpdateWithRate(const SensorSample& sensor, const Reference& reference,
-                                  const S& p_l, bool adapt, ControllerState* state);
+                                  bool adapt, ControllerState* state);
   void Reset();
 
   Friction friction() const { return friction_; }
@@ -72,10 +73,10 @@ class BacksteppingController {
   Friction friction_;
   double period_;
 
-  // The law at t_k, then the update laws. With p_l given, *rate gets dp_Ld/dt.
+  // The law at t_k, then the update laws. With rate given, *rate gets dp_Ld/dt.
   template <typename S>
   S Advance(const SensorSample& sensor, const Reference& reference, bool adapt,
-            ControllerState* state, const S* p_l, S* rate);
+            ControllerState* state, S* rate);
 
   OuterLoopEstimates estimates_;
 };

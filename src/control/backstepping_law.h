@@ -1,7 +1,7 @@
 #pragma once
 // The outer loop's control law as pure functions of the state (docs/control.md "Outer loop"):
 // p_Ld from the measurement, the reference and the estimates, and for casc-ff its time
-// derivative dp_Ld/dt, one more backstepping step ("casc-ff: the pressure feed-forward").
+// derivative dp_Ld/dt, one more backstepping step (docs/control.md "casc-ff").
 // BacksteppingController runs them; the tests check the derivative against p_Ld along a
 // trajectory. On the scalar S: double, or CountingScalar for the cost count.
 
@@ -64,20 +64,11 @@ OuterLawTerms<S> EvaluateOuterLaw(const LoadModel& model, double l1, double l2, 
   return t;
 }
 
-// dx2/dt of the design model with the estimates: phi' theta + p_L / rho [- beta0 zf0 +
-// r_g beta1 zf1] (docs/control.md, the seed's load equation with the bristle z by its observer).
-template <typename S>
-S ModelAcceleration(bool lugre, const S& x1, const S& x2, const S& p_l, const S& r_g,
-                    const OuterLoopEstimates& e) {
-  S a = x1 * e.theta[0] + x2 * e.theta[1] + p_l / e.rho;
-  if (lugre) a += r_g * e.beta1 * e.zf1 - e.beta0 * S(e.zf0);
-  return a;
-}
-
-// dp_Ld/dt along the motion, by the chain rule through every argument of EvaluateOuterLaw:
-// x1 moves at x2, x2 at `acceleration` (ModelAcceleration: the measurement does not give it),
-// the reference's derivatives come from the Bessel filter (ref.higher[0] is d3y_r/dt3), the
-// adapted estimates at `rates`, the observers by their ODE (seed eqs. 19, 20).
+// dp_Ld/dt along a motion (x1, x2, dx2/dt = acceleration), by the chain rule through every
+// argument of EvaluateOuterLaw: the reference's derivatives come from the Bessel filter
+// (ref.higher[0] is d3y_r/dt3), the adapted estimates move at `rates`, the observers by their
+// ODE (seed eqs. 19, 20). `t` is EvaluateOuterLaw at the same arguments. casc-ff takes it along
+// the reference (x1 = y_r, x2 = dy_r, acceleration = ddy_r).
 template <typename S>
 S DesiredPressureRate(const LoadModel& model, double l1, double l2, bool lugre, const S& x1,
                       const S& x2, const S& acceleration, const Reference& ref,

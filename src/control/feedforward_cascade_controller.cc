@@ -38,7 +38,7 @@ ControlOutput FeedforwardCascadeController::UpdateOn(const SensorSample& sensor,
   const S p_l = S(sensor.p_a) - S(sensor.p_b);
   // As CASC: the last command's saturation pauses the adaptation.
   const auto [p_l_desired, p_l_desired_rate] =
-      outer_.UpdateWithRate<S>(sensor, reference, p_l, !inner_.saturated(), &state_);
+      outer_.UpdateWithRate<S>(sensor, reference, !inner_.saturated(), &state_);
   const S u_ff = valve_.Voltage<S>(S(sensor.v), p_l_desired_rate, p_l);
   state_.u = ValueOf(inner_.UpdateWithFeedforward(p_l_desired, p_l, u_ff));
   return {state_.u, ValueOf(p_l_desired)};

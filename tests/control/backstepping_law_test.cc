@@ -146,23 +146,5 @@ TEST(DesiredPressureRate, ConvergesToTheCentralDifferenceOfPLdViscousOnly) {
   ExpectSecondOrderConvergence(false);
 }
 
-// ModelAcceleration is the design model's load equation with the observers in place of z.
-TEST(ModelAcceleration, IsTheDesignLoadEquation) {
-  const LoadModel m = DesignModel();
-  // The estimates at the priors of the design model: the acceleration must be its force / M.
-  OuterLoopEstimates e;
-  e.zf0 = 1e-3;
-  e.zf1 = 2e-3;
-  const double x1 = 0.003, x2 = 0.05, p_l = 2e5;
-  const double r_g = 0.7;
-  const double force = -m.stiffness * x1 - (m.damping + m.sigma1 + m.sigma2) * x2 + m.area * p_l -
-                       m.sigma0 * e.zf0 + m.sigma1 * r_g * e.zf1;
-  e.theta = {-m.stiffness / m.mass, -(m.damping + m.sigma1 + m.sigma2) / m.mass};
-  e.rho = m.mass / m.area;
-  e.beta0 = m.sigma0 / m.mass;
-  e.beta1 = m.sigma1 / m.mass;
-  EXPECT_NEAR(ModelAcceleration<double>(true, x1, x2, p_l, r_g, e), force / m.mass, 1e-9);
-}
-
 }  // namespace
 }  // namespace nhms

@@ -231,7 +231,8 @@ TEST(MakeController, BuildsEachNamedController) {
     const auto controller = MakeController(name, c);
     EXPECT_EQ(controller->name(), name);
   }
-  EXPECT_EQ(ControllerNames(), (std::vector<std::string>{"casc-lugre", "casc", "pi", "bs2"}));
+  EXPECT_EQ(ControllerNames(),
+            (std::vector<std::string>{"casc-lugre", "casc", "pi", "bs2", "casc-ff"}));
 }
 
 TEST(MakeController, UnknownNameIsNamedWithTheValidOnes) {
@@ -240,7 +241,8 @@ TEST(MakeController, UnknownNameIsNamedWithTheValidOnes) {
     MakeController("bs3", c);
     FAIL() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "unknown controller 'bs3' (valid: casc-lugre, casc, pi, bs2)");
+    EXPECT_STREQ(e.what(),
+                 "unknown controller 'bs3' (valid: casc-lugre, casc, pi, bs2, casc-ff)");
   }
 }
 
