@@ -177,13 +177,14 @@ bs2:
 #   instead every point diverged (u_ff then carries -1.5e-6 V/Pa x p_Ld against the PID).
 # - Along the reference the feed-forward is a function of time and the estimates only, so it
 #   cannot destabilise the pressure loop: the scan L1 100 .. 150, L2 70 .. 100, K_P 1.0e-6 ..
-#   1.7e-6, K_I 8e-5 .. 1.5e-4 (60 points). What binds is beta x0.5 as for casc: every point
+#   1.7e-6, K_I 8e-5 .. 1.5e-4 (about 70 points). What binds is beta x0.5 as for casc: every point
 #   with nominal MPA(0-9 s) <= 1.2e-4 loses it (L1 150, K_P 1.35e-6, K_I 1e-4: nominal 9.8e-5,
 #   5 cases lost), and the stable points sit at casc's gains or next to them. The point below:
-#   nominal 1.50e-4 (9-11 s: 2.0e-5), |u| <= 4.6 V; all 16 stable, worst M x4 9.1e-4; K_P 1.2e-6
-#   .. 1.5e-6 and K_I 8e-5 .. 1e-4 stay stable on all 16. (L1 110, L2 80, K_I 8e-5: nominal
+#   nominal 1.50e-4 (9-11 s: 2.0e-5), |u| <= 4.6 V; all 16 stable, worst M x4 9.1e-4; its
+#   neighbours K_P 1.2e-6 with K_I 8e-5 or 1e-4, K_P 1.35e-6 or 1.5e-6 with K_I 8e-5 stay stable
+#   on all 16. (L1 110, L2 80, K_I 8e-5: nominal
 #   1.44e-4 but an isolated point, and it loses beta x0.5 with M x4.)
-# - The flow per volt at p_Ld instead of p_L: within 3 % on every case; at p_L as specified.
+# - The flow per volt at p_Ld instead of p_L: nominal 1.46e-4, worst case alike; kept at p_L.
 # - Beyond the box (config/sweeps/between_and_beyond.yaml): unstable at beta x0.4 and at the
 #   corners beta x0.5 with M x2 or spool x0.5, beta x1.5 with K_v x1.4 or spool x0.5, as casc;
 #   stable at spool x0.4, where casc is not.
