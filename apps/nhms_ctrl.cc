@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   return nhms::RunProgram("nhms-ctrl", [&] {
     CtrlOptions options;
     CLI::App app{"nhms-ctrl: a position controller answering nhms-sim over LCM"};
-    app.add_option("--controller", options.controller, "casc-lugre | casc | pi")
+    app.add_option("--controller", options.controller, nhms::JoinedControllerNames(" | "))
         ->check(CLI::IsMember(nhms::ControllerNames()))
         ->capture_default_str();
     app.add_option("--config", options.config_path,

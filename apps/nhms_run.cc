@@ -69,7 +69,7 @@ std::vector<std::string> ExpandControllers(const std::vector<std::string>& reque
     if (name != "all") {
       if (ideal_inner_loop && !HasPressureLoop(name)) {
         throw nhms::InputError("--controller " + name + ": has no pressure loop to make ideal "
-                               "(--ideal-inner-loop runs casc-lugre and casc)");
+                               "(--ideal-inner-loop runs the cascades)");
       }
       nhms::RequireControllerName(name);  // before any child process starts
       names.push_back(name);
@@ -217,7 +217,7 @@ int main(int argc, char** argv) {
                    "figure-of-merit windows A-B in s, comma-separated, e.g. 0-9,9-11 (default: the "
                    "scenario's: paper 0-9,9-11, others the whole run)");
     app.add_option("--controller", options.controllers,
-                   "casc-lugre | casc | pi | bs2 | all (repeatable; default all)");
+                   nhms::JoinedControllerNames(" | ") + " | all (repeatable; default all)");
     app.add_option("--transport", options.transport, "inproc | lcm")
         ->check(CLI::IsMember({"inproc", "lcm"}))
         ->capture_default_str();

@@ -75,6 +75,7 @@ BENCHMARK_CAPTURE(ControllerUpdate, casc-lugre, std::string("casc-lugre"));
 BENCHMARK_CAPTURE(ControllerUpdate, casc, std::string("casc"));
 BENCHMARK_CAPTURE(ControllerUpdate, pi, std::string("pi"));
 BENCHMARK_CAPTURE(ControllerUpdate, bs2, std::string("bs2"));
+BENCHMARK_CAPTURE(ControllerUpdate, casc-ff, std::string("casc-ff"));
 BENCHMARK(BesselStep);
 
 BENCHMARK_MAIN();

@@ -1,7 +1,7 @@
 # Points between and beyond the public robustness cases (config/sweeps/robustness.yaml): single
 # parameters past the box, and corners of the box where two cases act together.
 # Run: nhms-sweep config/sweeps/between_and_beyond.yaml --csv between_and_beyond.csv
-controllers: [casc-lugre, casc]
+controllers: [casc-lugre, casc, casc-ff]
 scenarios: [paper]
 cases:
   - name: beta x0.4

@@ -1,7 +1,7 @@
 # The public robustness cases of docs/control.md (plant edited, controller config unchanged), plus one
 # with realistic sensors (models/nhms.xml says where the values come from).
 # Run: nhms-sweep config/sweeps/robustness.yaml --csv robustness.csv
-controllers: [casc-lugre, casc, pi]
+controllers: [casc-lugre, casc, pi, casc-ff]
 scenarios: [paper]
 cases:
   - name: nominal

@@ -15,12 +15,17 @@ const std::vector<std::string>& ControllerNames() {
   return kNames;
 }
 
+std::string JoinedControllerNames(const std::string& separator) {
+  std::string joined;
+  for (const std::string& n : ControllerNames()) joined += (joined.empty() ? "" : separator) + n;
+  return joined;
+}
+
 void RequireControllerName(const std::string& name) {
   const std::vector<std::string>& names = ControllerNames();
   if (std::find(names.begin(), names.end(), name) != names.end()) return;
-  std::string valid;
-  for (const std::string& n : names) valid += (valid.empty() ? "" : ", ") + n;
-  throw InputError("unknown controller '" + name + "' (valid: " + valid + ")");
+  throw InputError("unknown controller '" + name + "' (valid: " + JoinedControllerNames(", ") +
+                   ")");
 }
 
 std::unique_ptr<Controller> MakeController(const std::string& name,

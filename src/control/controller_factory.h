@@ -14,6 +14,9 @@ namespace nhms {
 // The names MakeController accepts, in the order they are listed in messages.
 const std::vector<std::string>& ControllerNames();
 
+// The names joined by `separator`, for help texts and messages ("casc-lugre | casc | ...").
+std::string JoinedControllerNames(const std::string& separator);
+
 // Throws InputError naming `name` and the valid names if it is not one of them.
 void RequireControllerName(const std::string& name);
 

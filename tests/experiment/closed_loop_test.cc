@@ -64,6 +64,7 @@ constexpr ReadmeFigures kReadme[] = {
     {"casc-lugre", false, 1.805e-4, 6.664e-5, 1.973e-5, 6.900e-6},
     {"casc", false, 2.356e-4, 1.251e-4, 5.296e-5, 4.218e-5},
     {"pi", false, 1.470e-3, 6.836e-6, 1.148e-4, 2.810e-6},
+    {"casc-ff", false, 1.504e-4, 6.522e-5, 1.991e-5, 6.132e-6},
     {"casc-lugre", true, 8.705e-5, 5.639e-5, 3.431e-6, 3.079e-6},
     {"casc", true, 1.827e-4, 1.108e-4, 6.392e-5, 6.392e-5},
 };
@@ -90,6 +91,17 @@ TEST(PaperScenario, CascLugreMeetsTheAccuracyOfIssue9) {
   EXPECT_LE(Window(run, "0-9").mpa, 2.0e-4);  // the seed's Table 2, its plant: 3.90e-4
   EXPECT_LE(Window(run, "9-11").mpa, 6e-5);
   EXPECT_LT(run.u_max_abs, 10.0);  // never saturated on the nominal plant
+}
+
+// casc-ff's feed-forward (docs/control.md "casc-ff") closes part of the inner-loop lag: better
+// than casc-lugre over 0-9 s on the same outer loop, never saturated. Issue 13 asks for MPA 0-9
+// <= 1.0e-4 m; the shipped point, chosen for the robustness cases, does not reach it
+// (config/controllers.yaml, casc_ff).
+TEST(PaperScenario, CascFfTracksBetterThanCascLugre) {
+  const RunSummary& ff = Paper("casc-ff", false);
+  EXPECT_LE(Window(ff, "0-9").mpa, 0.9 * Window(Paper("casc-lugre", false), "0-9").mpa);
+  EXPECT_LT(ff.u_max_abs, 10.0);
+  EXPECT_EQ(ff.saturated_share, 0.0);
 }
 
 TEST(PaperScenario, FrictionCompensationHalvesTheBias) {

@@ -1,6 +1,6 @@
 // The robustness cases of docs/control.md (config/sweeps/robustness.yaml: the 15 public ones and
-// realistic sensors), run for casc-lugre and casc with the shipped config: every run stable
-// as docs/control.md defines it, none worse over 0-9 s than the worst case before the projection
+// realistic sensors), run for casc-lugre, casc and casc-ff with the shipped config: every run
+// stable as docs/control.md defines it, none worse over 0-9 s than the worst case before the projection
 // (M x4, 1.19e-3 m), and pi's known limit cycle from M x2 on reported as unstable.
 
 #include <gtest/gtest.h>
@@ -34,7 +34,7 @@ TEST(RobustnessCases, TheCascadesAreStableOnEveryCaseAndPiSaysWhereItIsNot) {
   const ControllerConfig config = LoadControllerConfig(spec.controller_config_path);
   const std::vector<SweepRow> rows =
       RunLocally(runs, config, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  ASSERT_EQ(rows.size(), 16u * 3);
+  ASSERT_EQ(rows.size(), 16u * 4);
   for (const SweepRow& row : rows) {
     const std::string which = row.controller + " on " + row.case_name;
     EXPECT_TRUE(row.fault.empty()) << which << ": " << row.fault;
