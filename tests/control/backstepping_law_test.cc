@@ -2,7 +2,7 @@
 // smooth motion: every argument of the law moves (load, reference, estimates, observers), and
 // the difference must converge to the analytic derivative as its step shrinks, at O(h^2).
 
-#include "control/backstepping_law.h"
+#include "nhms/control/backstepping_law.h"
 
 #include <gtest/gtest.h>
 
