@@ -52,7 +52,7 @@ TEST_F(LcmProgramsTest, TwoProcessesInLockstepGiveTheInProcessFiguresBitForBit) 
   const std::string url = UdpmUrl(7620);
   const nlohmann::json lcm = RunJson({"--transport", "lcm", "--json", "--lcm-url", url});
   const nlohmann::json inproc = RunJson({"--transport", "inproc", "--json"});
-  ExpectSameFigures(lcm, inproc, 4);
+  ExpectSameFigures(lcm, inproc, 5);  // casc-lugre, casc, pi, bs2, casc-ff
   EXPECT_EQ(lcm["runs"][0]["controller"], "casc-lugre");
   EXPECT_EQ(lcm["runs"][1]["controller"], "casc");
   EXPECT_EQ(lcm["runs"][2]["controller"], "pi");
