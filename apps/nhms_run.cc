@@ -247,7 +247,7 @@ int main(int argc, char** argv) {
                    "figure-of-merit windows A-B in s, comma-separated, e.g. 0-9,9-11 (default: the "
                    "scenario's: paper 0-9,9-11, others the whole run)");
     app.add_option("--controller", options.controllers,
-                   "casc-lugre | casc | pi | bs2 | all (repeatable; default all)");
+                   nhms::JoinedControllerNames(" | ") + " | all (repeatable; default all)");
     app.add_option("--controller-command", options.controller_command,
                    "with --transport lcm: run this program (and its arguments, split as a shell "
                    "would, no shell) as the controller instead of nhms-ctrl, in any language; it "

@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "nhms/control/backstepping_law.h"
 #include "nhms/control/controller.h"
 #include "nhms/control/estimate_bounds.h"
 #include "nhms/control/load_model.h"
@@ -53,6 +54,14 @@ class BacksteppingController {
   template <typename S = double>
   S Update(const SensorSample& sensor, const Reference& reference, bool adapt,
            ControllerState* state);
+
+  // The same update, and also dp_Ld/dt at t_k for casc-ff (docs/control.md "casc-ff"): the
+  // law's derivative along the reference (x1 = y_r, x2 = dy_r, dx2/dt = ddy_r, d3y_r/dt3 from the
+  // filter), with the estimates moving as this update moves them over the coming period.
+  // Returns {p_Ld (Pa), dp_Ld/dt (Pa/s)}.
+  template <typename S = double>
+  std::array<S, 2> UpdateWithRate(const SensorSample& sensor, const Reference& reference,
+                                  bool adapt, ControllerState* state);
   void Reset();
 
   Friction friction() const { return friction_; }
@@ -64,8 +73,12 @@ class BacksteppingController {
   Friction friction_;
   double period_;
 
-  std::array<double, 2> theta_hat_{};
-  double rho_hat_ = 0, beta0_hat_ = 0, beta1_hat_ = 0, zf0_hat_ = 0, zf1_hat_ = 0;
+  // The law at t_k, then the update laws. With rate given, *rate gets dp_Ld/dt.
+  template <typename S>
+  S Advance(const SensorSample& sensor, const Reference& reference, bool adapt,
+            ControllerState* state, S* rate);
+
+  OuterLoopEstimates estimates_;
 };
 
 }  // namespace nhms

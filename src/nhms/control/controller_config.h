@@ -16,6 +16,7 @@
 #include "nhms/control/load_model.h"
 #include "nhms/control/pi_position_controller.h"
 #include "nhms/control/pressure_pid.h"
+#include "nhms/control/valve_flow_inverse.h"
 
 namespace nhms {
 
@@ -30,6 +31,14 @@ struct SetpointRange {
   double stroke = 0;  // m, half-width of the joint range
   double margin = 0;  // m, kept clear of each end stop
   double limit() const { return stroke - margin; }  // m, largest |target| accepted
+};
+
+// casc-ff: its own error gains and PID (the adaptation is casc's), and the nominal hydraulic
+// data its feed-forward inverts (docs/control.md "casc-ff").
+struct FeedforwardCascadeSettings {
+  BacksteppingGains backstepping;  // l1, l2 its own; adaptation gains copied from casc's
+  PressurePidGains pid;            // no velocity feed-forward; u_max copied from u_max
+  HydraulicDesign hydraulics;      // area and u_max from nominal_plant
 };
 
 struct ControllerConfig {
@@ -48,6 +57,7 @@ struct ControllerConfig {
   // Every controller section the file has, by its key; the built-in ones are also read into
   // the fields above.
   std::map<std::string, YAML::Node> sections;
+  FeedforwardCascadeSettings casc_ff;
 
   LoadModel DesignModel() const { return model_error.Apply(nominal); }
   // The control period a controller runs at: its spec's (bs2's own), else control_period.

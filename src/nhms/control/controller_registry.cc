@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "nhms/control/cascade_controller.h"
+#include "nhms/control/feedforward_cascade_controller.h"
 #include "nhms/control/full_backstepping_controller.h"
 #include "nhms/control/pi_position_controller.h"
 #include "nhms/core/errors.h"
@@ -44,6 +45,21 @@ std::vector<ControllerSpec> BuiltIn() {
                      return std::make_unique<FullBacksteppingController>(c.bs2);
                    },
                    [](const ControllerConfig& c) { return c.bs2.period; }});
+  // casc-lugre's outer loop with its own error gains and the model-based pressure feed-forward;
+  // it adapts as casc does, so it needs the casc section too.
+  specs.push_back({"casc-ff", "casc_ff", true,
+                   [](const ControllerConfig& c) -> std::unique_ptr<Controller> {
+                     c.RequireSection("casc", "casc-ff");
+                     const FeedforwardCascadeSettings& ff = c.casc_ff;
+                     return std::make_unique<FeedforwardCascadeController>(
+                         "casc-ff",
+                         BacksteppingController(c.DesignModel(), ff.backstepping,
+                                                c.estimate_bounds,
+                                                BacksteppingController::Friction::kLuGre,
+                                                c.period),
+                         PressurePid(ff.pid, c.period), ValveFlowInverse(ff.hydraulics));
+                   },
+                   {}});
   return specs;
 }
 
@@ -95,9 +111,14 @@ const ControllerSpec& FindController(const std::string& name) {
       if (s.name == name) return s;
     }
   }
-  std::string valid;
-  for (const std::string& n : ControllerNames()) valid += (valid.empty() ? "" : ", ") + n;
-  throw InputError("unknown controller '" + name + "' (valid: " + valid + ")");
+  throw InputError("unknown controller '" + name + "' (valid: " + JoinedControllerNames(", ") +
+                   ")");
+}
+
+std::string JoinedControllerNames(const std::string& separator) {
+  std::string joined;
+  for (const std::string& n : ControllerNames()) joined += (joined.empty() ? "" : separator) + n;
+  return joined;
 }
 
 void RequireControllerName(const std::string& name) { FindController(name); }

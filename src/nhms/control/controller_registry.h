@@ -1,6 +1,6 @@
 #pragma once
 // The controllers a program can run, by the name on its command line: the built-in ones
-// (casc-lugre, casc, pi, bs2; docs/control.md) and any a program linking the library adds with
+// (casc-lugre, casc, pi, bs2, casc-ff; docs/control.md) and any a program linking the library adds with
 // RegisterController before it reads its config (README "Use it as a library").
 
 #include <functional>
@@ -33,6 +33,9 @@ void RegisterController(ControllerSpec spec);
 
 // The names MakeController accepts: the built-in ones first, then the added ones in order.
 std::vector<std::string> ControllerNames();
+
+// The names joined by `separator`, e.g. for a help text.
+std::string JoinedControllerNames(const std::string& separator);
 
 // The spec of `name`; InputError naming it and the valid names if there is none.
 const ControllerSpec& FindController(const std::string& name);
