@@ -1,7 +1,8 @@
-# One executable per program of docs/interfaces.md; all land in build/bin/. Default files (models/,
-# config/, scripts/) are found through core/project_files.h.
+# One executable per program of docs/interfaces.md; all land in build/bin/ and are installed to
+# <prefix>/bin. Default files (models/, config/, scripts/) are found through core/project_files.h.
 function(nhms_add_app name)
   add_executable(${name} ${ARGN})
+  set_property(GLOBAL APPEND PROPERTY NHMS_PROGRAMS ${name})
 endfunction()
 
 nhms_add_app(nhms-sim nhms_sim.cc)

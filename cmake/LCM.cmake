@@ -1,6 +1,5 @@
-# Debian's LCM 1.3.1 ships no CMake package: find the header, library and generator by path.
-find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp REQUIRED)
-find_library(LCM_LIBRARY lcm REQUIRED)
+# LCM's generator and tools, found beside the library that cmake/nhmsDependencies.cmake found
+# (LCM_LIBRARY, the lcm::lcm target), and the functions that run lcm-gen.
 
 # The tools come from the LCM installation the library belongs to, never from whatever is first on
 # PATH: another LCM's lcm-gen writes other headers (1.5 puts the .lcm comments into doc comments),
@@ -17,11 +16,6 @@ foreach(_tool IN ITEMS gen logger logplayer)
                DOC "lcm-${_tool} of the LCM installation beside ${LCM_LIBRARY}")
 endforeach()
 message(STATUS "LCM tools: ${LCM_GEN}, ${LCM_LOGGER}, ${LCM_LOGPLAYER}")
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(GLIB REQUIRED IMPORTED_TARGET glib-2.0)
-add_library(lcm::lcm INTERFACE IMPORTED)
-target_include_directories(lcm::lcm INTERFACE ${LCM_INCLUDE_DIR})
-target_link_libraries(lcm::lcm INTERFACE ${LCM_LIBRARY} PkgConfig::GLIB)
 
 # The Java side (types jar for lcm-spy) is optional at configure time.
 find_file(LCM_JAR lcm.jar PATHS /usr/share/java NO_DEFAULT_PATH)
@@ -58,7 +52,9 @@ function(nhms_lcm_gen_cpp)
   add_custom_target(${ARG_TARGET}_gen DEPENDS ${headers})
   add_library(${ARG_TARGET} INTERFACE)
   add_dependencies(${ARG_TARGET} ${ARG_TARGET}_gen)
-  target_include_directories(${ARG_TARGET} INTERFACE ${out_dir})
+  target_include_directories(${ARG_TARGET} INTERFACE
+    $<BUILD_INTERFACE:${out_dir}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  set_target_properties(${ARG_TARGET} PROPERTIES NHMS_GENERATED_DIR ${out_dir})
   target_link_libraries(${ARG_TARGET} INTERFACE lcm::lcm)
 endfunction()
 

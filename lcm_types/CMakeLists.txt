@@ -20,6 +20,7 @@ foreach(type_file IN LISTS NHMS_LCM_TYPE_FILES)
 endforeach()
 
 nhms_lcm_gen_cpp(TARGET nhms_lcm_types PACKAGE nhms TYPES ${NHMS_LCM_TYPE_FILES})
+nhms_export_library(nhms_lcm_types lcm_types)
 
 # The jar lands where scripts/lcm-spy looks for it: <build>/share/java/nhms_lcm_types.jar.
 set(NHMS_LCM_TYPES_JAR ${CMAKE_BINARY_DIR}/share/java/nhms_lcm_types.jar CACHE INTERNAL "")

@@ -2,14 +2,18 @@
 #   core (errors, signals, programs) <- plant, control, transport, process
 #   <- nodes (the two ends of the loop) <- experiment (the loops) <- figures, monitor, sweep,
 #   analysis (the inner loop linearised) <- apps.
-add_library(nhms_core STATIC
+add_library(nhms_core
   nhms/core/message_text.cc
   nhms/core/program.cc
   nhms/core/project_files.cc
   nhms/core/stop_signal.cc)
-target_include_directories(nhms_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(nhms_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(nhms_core PRIVATE CLI11::CLI11 Threads::Threads)
-target_compile_definitions(nhms_core PRIVATE NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Where the programs find models/, config/, scripts/ (core/project_files.h): beside an installed
+# program, else in this source tree (nhms's, also under another project's add_subdirectory).
+target_compile_definitions(nhms_core PRIVATE NHMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  NHMS_INSTALL_DATADIR="${NHMS_INSTALL_DATADIR}")
 
 add_subdirectory(nhms/plant)
 add_subdirectory(nhms/control)
@@ -21,3 +25,8 @@ add_subdirectory(nhms/figures)
 add_subdirectory(nhms/monitor)
 add_subdirectory(nhms/sweep)
 add_subdirectory(nhms/analysis)
+
+foreach(room IN ITEMS core plant control transport process nodes experiment figures monitor sweep
+                      analysis)
+  nhms_export_library(nhms_${room} ${room})
+endforeach()

@@ -45,3 +45,15 @@ set_tests_properties(build_ignores_foreign_lcm_tools PROPERTIES TIMEOUT 300)
 # No tracked file cites the specifications outside the repository; docs/ holds the project's own.
 add_test(NAME doc_citations_stay_in_the_repository
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-doc-citations ${CMAKE_SOURCE_DIR})
+
+# The install as an outside project uses it (scripts/check-install; README "Use it as a library").
+add_test(NAME install_and_consume
+  COMMAND ${CMAKE_COMMAND} -E env CMAKE=${CMAKE_COMMAND}
+          ${CMAKE_SOURCE_DIR}/scripts/check-install ${CMAKE_BINARY_DIR}
+          ${CMAKE_BINARY_DIR}/check-install)
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
+# The README's library snippets are the files that test builds.
+add_test(NAME readme_snippets_are_the_examples
+  COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-readme-snippets ${CMAKE_SOURCE_DIR}
+          examples/consumer/CMakeLists.txt examples/consumer/hold_one_volt.cc
+          examples/controller/pd_feedforward.cc)

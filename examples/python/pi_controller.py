@@ -1,7 +1,7 @@
 """A PI position controller for nhms in Python, over LCM in lockstep.
 
 u = kp e + ki int e on e = y_r - y, the integral held where it would drive |u| past u_max, u
-clamped to +-u_max: the C++ `pi` (src/control/pi_position_controller.cc). The sim owns the
+clamped to +-u_max: the C++ `pi` (src/nhms/control/pi_position_controller.cc). The sim owns the
 scenario and sends the reference with each sensor message; its status gives u_max and the period.
 nhms-run --controller-command starts it with $LCM_DEFAULT_URL and $NHMS_CHANNEL_PREFIX set; the
 types are lcm-gen's (PYTHONPATH=build/python).

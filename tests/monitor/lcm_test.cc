@@ -4,6 +4,7 @@
 // realtime nhms-sim and nhms-ctrl really publish.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +18,7 @@
 #include "spy_output.h"
 #include "support/background_program.h"
 #include "support/loopback_route.h"
+#include "support/read_file.h"
 #include "support/temp_dir.h"
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/lcm_transport.h"
@@ -31,6 +33,7 @@ using Clock = std::chrono::steady_clock;
 using test::BackgroundProgram;
 using test::BinPath;
 using test::ProgramResult;
+using test::ReadFile;
 using test::RunToEnd;
 using test::UdpmUrl;
 
@@ -46,9 +49,7 @@ class LcmMonitorTest : public ::testing::Test {
 class StockLogger {
  public:
   StockLogger(const std::string& url, const std::string& path)
-      : path_(path),
-        logger_(LCM_LOGGER_PROGRAM, {"-q", "-f", "--flush-interval=10", "--lcm-url", url, path}),
-        probe_(url) {
+      : path_(path), logger_(LoggerProgram(), LoggerArgs(url, path)), probe_(url) {
     probe_.SetDropFilter({});
   }
   // Until the logger has written a probe message: it is subscribed. False after `timeout`.
@@ -66,12 +67,11 @@ class StockLogger {
   // socket receives in order); then SIGTERM: lcm-logger writes what it has and exits with 0
   // (SIGKILL after 2 s; the destructor kills it if a test fails before).
   ProgramResult Stop() {
-    std::error_code error;
-    const auto recorded = fs::file_size(path_, error);
-    probe_.Publish("NHMS_TEST_PROBE", setpoint_t{});
-    const auto deadline = Clock::now() + std::chrono::seconds(2);
-    while (Clock::now() < deadline && !logger_.Exited() && fs::file_size(path_, error) <= recorded) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    probe_.Publish(kEndProbe, setpoint_t{});
+    const auto deadline = Clock::now() + std::chrono::seconds(5);
+    while (Clock::now() < deadline && !logger_.Exited() &&
+           ReadFile(path_).find(kEndProbe) == std::string::npos) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     logger_.Signal(SIGTERM);
     return logger_.Wait(std::chrono::seconds(2));
@@ -79,6 +79,18 @@ class StockLogger {
   std::string Stderr() const { return logger_.Stderr(); }
 
  private:
+  static constexpr const char* kEndProbe = "NHMS_TEST_PROBE_END";
+
+  // A lockstep run sends ~40 000 messages a second; lcm-logger 1.3.1 queues 30 between its
+  // receiving and its writing thread, and on 2 busy cores it loses some unless it gets the CPU
+  // when a message comes: as root (CI) it runs SCHED_FIFO, as a user records a fast rig would.
+  static std::string LoggerProgram() { return geteuid() == 0 ? "/usr/bin/chrt" : LCM_LOGGER_PROGRAM; }
+  static std::vector<std::string> LoggerArgs(const std::string& url, const std::string& path) {
+    std::vector<std::string> args{"-q", "-f", "--flush-interval=10", "--lcm-url", url, path};
+    if (geteuid() == 0) args.insert(args.begin(), {"-f", "1", LCM_LOGGER_PROGRAM});
+    return args;
+  }
+
   std::string path_;
   BackgroundProgram logger_;
   LcmTransport probe_;

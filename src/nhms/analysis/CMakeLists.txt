@@ -1,6 +1,6 @@
 # nhms_analysis: the pressure loop linearised about operating points of the paper run, sampled
 # with the hold, its frequency responses and margins (README "Inner-loop analysis").
-add_library(nhms_analysis STATIC
+add_library(nhms_analysis
   discrete_pid_model.cc
   loop_margins.cc
   paper_operating_points.cc

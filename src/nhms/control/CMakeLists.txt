@@ -1,6 +1,6 @@
 # nhms_control: trajectory initialisation, scenarios, the controllers and their configs, the
 # figures of merit. No plant, no transport.
-add_library(nhms_control STATIC
+add_library(nhms_control
   backstepping_controller.cc
   cascade_controller.cc
   config_section.cc

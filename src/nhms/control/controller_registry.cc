@@ -81,9 +81,9 @@ Registry& TheRegistry() {
 }  // namespace
 
 void RegisterController(ControllerSpec spec) {
-  if (spec.name.empty() || spec.config_section.empty() || !spec.make) {
-    throw InputError("RegisterController: a controller needs a name, a config section and a "
-                     "make function ('" + spec.name + "')");
+  if (spec.name.empty() || !spec.make) {
+    throw InputError("RegisterController: a controller needs a name and a make function ('" +
+                     spec.name + "')");
   }
   Registry& registry = TheRegistry();
   const std::lock_guard<std::mutex> lock(registry.mutex);
@@ -126,7 +126,7 @@ void RequireControllerName(const std::string& name) { FindController(name); }
 std::unique_ptr<Controller> MakeController(const std::string& name,
                                            const ControllerConfig& config) {
   const ControllerSpec& spec = FindController(name);
-  config.RequireSection(spec.config_section, name);
+  if (!spec.config_section.empty()) config.RequireSection(spec.config_section, name);
   return spec.make(config);
 }
 
@@ -134,7 +134,8 @@ std::vector<std::string> ControllerConfigSections() {
   std::vector<std::string> sections;
   for (const std::string& name : ControllerNames()) {
     const std::string& section = FindController(name).config_section;
-    if (std::find(sections.begin(), sections.end(), section) == sections.end()) {
+    if (!section.empty() &&
+        std::find(sections.begin(), sections.end(), section) == sections.end()) {
       sections.push_back(section);
     }
   }

@@ -16,7 +16,8 @@ namespace nhms {
 struct ControllerSpec {
   std::string name;            // as on the command line, e.g. "casc-lugre"
   // Its top-level key in the controller config; several controllers may share one. The section
-  // is optional in the file: it is needed only when the controller is built.
+  // is optional in the file: it is needed only when the controller is built. Empty: it reads
+  // only the shared keys (control_period, nominal_plant, ...).
   std::string config_section;
   // True when it sends a desired load pressure (ControlOutput::p_l_desired) for a pressure loop,
   // so that --ideal-inner-loop can stand in for that loop. Controllers that drive the valve

@@ -1,13 +1,14 @@
 #pragma once
 // Where the programs find the project's default files (models/, config/, scripts/): below the
-// working directory when run from a checkout, else in the source tree they were built from.
+// working directory when run from a checkout, beside an installed program
+// (<prefix>/share/nhms), else in the source tree they were built from.
 
 #include <string>
 
 namespace nhms {
 
 // `relative` (e.g. "models/nhms.xml") under the working directory if it exists there, else under
-// the source tree. The result may not exist; opening it reports that.
+// <prefix>/share/nhms for a program installed in <prefix>/bin, else under the source tree. The result may not exist; opening it reports that.
 std::string ProjectFile(const std::string& relative);
 
 }  // namespace nhms

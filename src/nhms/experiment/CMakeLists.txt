@@ -1,6 +1,6 @@
 # nhms_experiment: the loops that drive a plant (and controllers) and record what happened: in
 # process, over LCM with child processes, open loop from a voltage schedule.
-add_library(nhms_experiment STATIC
+add_library(nhms_experiment
   closed_loop.cc
   closed_loop_recorder.cc
   command_line.cc

@@ -1,6 +1,6 @@
 # nhms_figures: what a run is worth and how it is shown: the figures of merit summary (JSON), the
 # trace as CSV, the PNG figures, and where they are written.
-add_library(nhms_figures STATIC
+add_library(nhms_figures
   figures.cc
   output_paths.cc
   run_report.cc

@@ -1,7 +1,7 @@
 # nhms_nodes: the two ends of the LCM loop as testable pieces, run by nhms-sim and nhms-ctrl: the
 # plant end (SimNode, CommandGate, the lockstep and realtime protocols) and the controller end
 # (ControlNode, ControlResponder), plus the pacing clock and the scheduling the programs share.
-add_library(nhms_nodes STATIC
+add_library(nhms_nodes
   command_gate.cc
   control_node.cc
   controller_pairing.cc

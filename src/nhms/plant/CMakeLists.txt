@@ -1,6 +1,6 @@
 # nhms_plant: the MJCF load stepped by MuJoCo with the hydraulic and LuGre plugins.
 
-add_library(nhms_plant STATIC
+add_library(nhms_plant
   actuator_plugin.cc
   callback_registry.cc
   cylinder_parts.cc

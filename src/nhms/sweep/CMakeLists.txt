@@ -1,6 +1,6 @@
 # nhms_sweep: many closed-loop runs at once (nhms-sweep): the spec, its plant cases and runs, the
 # engines that run them (threads here, or Dask's distributed scheduler) and the outputs.
-add_library(nhms_sweep STATIC
+add_library(nhms_sweep
   dask_engine.cc
   local_engine.cc
   python_program.cc

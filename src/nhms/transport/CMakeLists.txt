@@ -1,6 +1,6 @@
 # nhms_transport: LCM behind a small interface (lcm_transport.h), the nhms message types and the
 # conversions from the signal structs of core (core/signals.h): no MuJoCo, no Eigen.
-add_library(nhms_transport STATIC
+add_library(nhms_transport
   channel_filter.cc
   channel_names.cc
   drop_filter.cc
