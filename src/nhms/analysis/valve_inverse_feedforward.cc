@@ -1,33 +1,23 @@
 #include "nhms/analysis/valve_inverse_feedforward.h"
 
-#include <algorithm>
-#include <cmath>
-
 namespace nhms {
 
 ValveInverseFeedforward::ValveInverseFeedforward(const ControllerConfig& config)
-    : area_(config.nominal.area),
-      compliance_(1 / config.bs2.law.h),
-      leakage_(config.bs2.law.c_l),
-      flow_gain_(config.bs2.law.k_v),
-      supply_pressure_(config.bs2.law.p_s),
-      u_max_(config.u_max) {}
-
-double ValveInverseFeedforward::FlowPerVolt(double flow, double p_l) const {
-  const double drop = std::max(supply_pressure_ - std::copysign(1.0, flow) * p_l, 0.0) / 2;
-  return flow_gain_ * std::sqrt(drop) / u_max_;
-}
+    : inverse_(config.casc_ff.hydraulics),
+      area_(config.casc_ff.hydraulics.area),
+      leakage_(config.casc_ff.hydraulics.leakage) {}
 
 double ValveInverseFeedforward::Voltage(double v, double p_l_desired_rate, double p_l) const {
-  const double flow = area_ * v + compliance_ * p_l_desired_rate + leakage_ * p_l;
-  return flow / FlowPerVolt(flow, p_l);
+  return inverse_.Voltage<double>(v, p_l_desired_rate, p_l);
 }
 
 ValveInverseFeedforward::Linear ValveInverseFeedforward::LinearAbout(double v,
                                                                      double p_l) const {
-  const double flow_per_volt = FlowPerVolt(area_ * v + leakage_ * p_l, p_l);
+  // The law is linear in dp_Ld/dt while the flow keeps its sign: a step of that sign is exact.
+  const double base = Voltage(v, 0, p_l);
+  const double rate_step = (area_ * v + leakage_ * p_l >= 0 ? 1.0 : -1.0) * 1e-3;  // Pa/s
   constexpr double kPressureStep = 1e3;  // Pa, the law is smooth in p_L away from p_S
-  return {compliance_ / flow_per_volt,
+  return {(Voltage(v, rate_step, p_l) - base) / rate_step,
           (Voltage(v, 0, p_l + kPressureStep) - Voltage(v, 0, p_l - kPressureStep)) /
               (2 * kPressureStep)};
 }

@@ -1,14 +1,14 @@
 #pragma once
-// The feedforward of casc-ff (issue 13 item 5) as the analysis models it: the flow the chambers
-// need, through the valve's flow per volt at the present load pressure,
+// casc-ff's feed-forward (control/valve_flow_inverse.h) as the analysis linearises it: the flow
+// the chambers need through the valve's flow per volt at the present load pressure,
 //
 //   u_ff = (A v + (V0 / 2 beta) dp_Ld/dt + C_l p_L) / q_u(p_L),
-//   q_u(p_L) = K_v sqrt((p_S - s p_L) / 2) / u_max,   s the sign of the flow needed,
 //
-// added to the PID's voltage, with dp_Ld/dt exact. The design values are the controller
-// config's: A of nominal_plant, V0, beta, C_l, K_v and p_S of bs2.hydraulics, u_max.
+// added to the PID's voltage, with dp_Ld/dt exact; the design values are the controller config's
+// (casc_ff.hydraulics), the law is casc-ff's own.
 
 #include "nhms/control/controller_config.h"
+#include "nhms/control/valve_flow_inverse.h"
 
 namespace nhms {
 
@@ -26,8 +26,8 @@ class ValveInverseFeedforward {
   Linear LinearAbout(double v, double p_l) const;
 
  private:
-  double FlowPerVolt(double flow, double p_l) const;  // q_u, m^3/(s V), for a flow of that sign
-  double area_, compliance_, leakage_, flow_gain_, supply_pressure_, u_max_;  // compliance V0/2beta
+  ValveFlowInverse inverse_;
+  double area_, leakage_;  // m^2, m^3/(s Pa): the flow's sign about the point
 };
 
 }  // namespace nhms
