@@ -2,8 +2,8 @@
 """The loop-rate study (issue 13 item 4): every controller on the paper scenario at 200, 500,
 1000 and 2000 Hz, nominal plant, shipped gains (no retuning per rate), in process.
 
-Stable as docs/control.md "Stability, as judged" defines it: every state finite and, over the last
-0.5 s, max |e| <= 1 mm, peak-to-peak u <= 1 V and |u| < u_max throughout. Prints a Markdown
+Stable is the run's own `stable` (docs/control.md "Stability, honestly"); the table also shows,
+over the last 0.5 s, max |e| and the peak-to-peak u it judges from. Prints a Markdown
 table (MPA/APA over 0-9 s and 9-11 s, metres) and, with --plot PATH, draws MPA 0-9 s against
 the rate.
 
@@ -20,7 +20,7 @@ import tempfile
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 RATES_HZ = [200, 500, 1000, 2000]
-CONTROLLERS = ["casc-lugre", "casc", "pi", "bs2"]
+CONTROLLERS = ["casc-lugre", "casc", "pi", "bs2", "casc-ff"]
 
 
 def config_at(text, controller, rate_hz):
@@ -43,8 +43,7 @@ def run(build, config_path, controller, csv_path):
   tail = [r for r in rows if float(r["t"]) >= end - 0.5 + 1e-9]
   e = max(abs(float(r["error"])) for r in tail)
   u = [float(r["u"]) for r in tail]
-  stable = e <= 1e-3 and max(u) - min(u) <= 1.0 and max(abs(x) for x in u) < 10.0
-  return summary, stable, (e, max(u) - min(u))
+  return summary, summary["stable"], (e, max(u) - min(u))
 
 
 def main():
