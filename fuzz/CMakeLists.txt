@@ -15,7 +15,7 @@ function(nhms_add_fuzzer name source)
 endfunction()
 
 nhms_add_fuzzer(nhms-fuzz-voltage-schedule voltage_schedule_fuzz.cc nhms_experiment)
-nhms_add_fuzzer(nhms-fuzz-controller-config controller_config_fuzz.cc nhms_control)
+nhms_add_fuzzer(nhms-fuzz-controller-config controller_config_fuzz.cc nhms_nodes)
 nhms_add_fuzzer(nhms-fuzz-lcm-messages lcm_messages_fuzz.cc nhms_transport nhms_monitor)
 nhms_add_fuzzer(nhms-fuzz-event-log event_log_fuzz.cc nhms_monitor)
 
