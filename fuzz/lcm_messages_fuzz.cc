@@ -89,6 +89,8 @@ struct Harness {
     types.push_back(
         std::make_unique<TypeCheckOf<nhms::sim_status_t>>(transport, "nhms.sim_status_t"));
     types.push_back(std::make_unique<TypeCheckOf<nhms::setpoint_t>>(transport, "nhms.setpoint_t"));
+    types.push_back(
+        std::make_unique<TypeCheckOf<nhms::reference_t>>(transport, "nhms.reference_t"));
   }
 };
 
