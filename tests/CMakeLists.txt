@@ -47,11 +47,15 @@ add_test(NAME doc_citations_stay_in_the_repository
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-doc-citations ${CMAKE_SOURCE_DIR})
 
 # The install as an outside project uses it (scripts/check-install; README "Use it as a library").
-add_test(NAME install_and_consume
-  COMMAND ${CMAKE_COMMAND} -E env CMAKE=${CMAKE_COMMAND}
-          ${CMAKE_SOURCE_DIR}/scripts/check-install ${CMAKE_BINARY_DIR}
-          ${CMAKE_BINARY_DIR}/check-install)
-set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
+# Not for a sanitizer build: its libraries need the sanitizer runtime, which a consumer's plain
+# build does not link.
+if(NOT NHMS_SANITIZE)
+  add_test(NAME install_and_consume
+    COMMAND ${CMAKE_COMMAND} -E env CMAKE=${CMAKE_COMMAND}
+            ${CMAKE_SOURCE_DIR}/scripts/check-install ${CMAKE_BINARY_DIR}
+            ${CMAKE_BINARY_DIR}/check-install)
+  set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
+endif()
 # The README's library snippets are the files that test builds.
 add_test(NAME readme_snippets_are_the_examples
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-readme-snippets ${CMAKE_SOURCE_DIR}
