@@ -45,3 +45,11 @@ set_tests_properties(build_ignores_foreign_lcm_tools PROPERTIES TIMEOUT 300)
 # No tracked file cites the specifications outside the repository; docs/ holds the project's own.
 add_test(NAME doc_citations_stay_in_the_repository
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-doc-citations ${CMAKE_SOURCE_DIR})
+
+# Every number of the paper scenario's traces and summaries against stored SHA-256 digests
+# (tests/digest/paper.sha256 says how to update them when a change is meant to move numbers).
+add_test(NAME paper_scenario_digest
+  COMMAND ${CMAKE_COMMAND} -DNHMS_RUN=$<TARGET_FILE:nhms-run>
+          -DDIGESTS=${CMAKE_CURRENT_SOURCE_DIR}/digest/paper.sha256
+          -DWORK_DIR=${CMAKE_BINARY_DIR}/paper-digest -P ${CMAKE_CURRENT_SOURCE_DIR}/digest/paper_digest.cmake)
+set_tests_properties(paper_scenario_digest PROPERTIES TIMEOUT 300 ENVIRONMENT "PATH=${NHMS_TEST_PATH}")
