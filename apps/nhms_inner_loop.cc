@@ -205,7 +205,7 @@ int Work(const Options& options) {
   const std::vector<PlantCase> cases = Cases();
   std::vector<std::vector<PointLoops>> all;
   for (const PlantCase& c : cases) all.push_back(LoopsOf(c, options, config, samples, 1, 1));
-  PrintPoints(samples, all[0], config.u_max);
+  PrintPoints(samples, all[0], config.hydraulics.u_max);
   PrintMargins(cases, all);
   if (!options.bode_csv.empty()) WriteBode(options.bode_csv, all[0]);
   if (options.retune) Retune(options, config, cases, samples);

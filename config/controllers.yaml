@@ -25,7 +25,21 @@ nominal_plant:
   f_coulomb: 100       # F_c, N
   f_static: 200        # F_s, N
   v_stribeck: 0.001    # v_s, m/s
-  u_max: 10            # V, valve input range; the inner loop and pi clamp to +-u_max
+
+# What the controller designer knows of the valve and the chambers, the defaults of docs/model.md
+# (models/nhms.xml), symmetric chambers at mid stroke (V0 = V_A0 = V_B0). One section for every
+# controller: casc's velocity feed-forward is derived from it, casc-ff's feed-forward inverts it,
+# bs2's law is built on it. The seed gives no model error for these.
+nominal_hydraulics:
+  u_max: 10                 # V, valve input range; the controllers clamp to +-u_max. The sim's
+                            # command gate uses the model's: nhms-run refuses another value (exit 2)
+  flow_gain: 3.56e-7        # K_v, m^3/(s sqrt(Pa)) at full opening
+  supply_pressure: 100e5    # p_S, Pa
+  volume: 1.2e-3            # V0, m^3
+  bulk_modulus: 7.0e8       # beta, Pa
+  leakage: 2e-12            # C_l, m^3/(s Pa)
+  spool_omega: 502.655      # w_sp, rad/s (2 pi 80 Hz)
+  spool_zeta: 0.7           # zeta_sp
 
 # The controller's model is nominal x factor (seed section 4: M* = 0.9 M, A* = 1.1 A, ...).
 model_error:
@@ -101,10 +115,11 @@ casc:
   #   as a disturbance it has to integrate out through a 5 ms hold and a 500 rad/s spool,
   #   next to the 160 rad/s hydraulic resonance.
   # - Deviation from the seed's plain PID, with that reason: velocity feedforward k_v v, the
-  #   voltage whose flow matches the load flow A v at p_L = 0, from the nominal area and the
-  #   valve's rated flow (40 L/min at 35 bar per land at 10 V -> 7.97e-5 m^3/s/V at the
-  #   50 bar drop of p_L = 0): k_v = A u_max / Q_rated = 11.9 V s/m. The PID is then left
-  #   with the compressibility and gain errors only.
+  #   voltage whose flow matches the load flow A v at p_L = 0. Not a key: the config reader
+  #   derives it from nominal_plant.area and nominal_hydraulics (src/nhms/control/
+  #   velocity_feedforward.h), k_v = A u_max / (K_v sqrt(p_S / 2)) = 11.88 V s/m, rounded to
+  #   three significant figures, 11.9 V s/m, the value tuned with (the 0.2 % would move every
+  #   trace for nothing). The PID is then left with the compressibility and gain errors only.
   # - With it, first round: K_P = 1e-6, K_I = 1.5e-4 (casc-lugre 3.46e-4, beta x0.5
   #   unstable). Retuned with the outer loop above (2026-12-15): K_P = 1.35e-6 puts the
   #   pressure loop's crossover near 125 rad/s, where beta x1.5 and spool x0.5 keep about
@@ -117,7 +132,6 @@ casc:
     ki: 1.0e-4                 # V/(Pa s) (was 1.5e-4; 1.5e-4 loses beta x1.5 and spool x0.5)
     kd: 0                      # V s/Pa
     derivative_filter: 0.0025  # s, time constant of the derivative's low-pass (with kd > 0)
-    velocity_feedforward: 11.9 # V s/m, k_v
 
 # pi: u = K_P (y_r - y) + K_I int (y_r - y). Scanned K_P 200 .. 800, K_I 0 .. 1e4: the loop
 # limit-cycles from K_P ~ 750 V/m (valve-cylinder integrator against the lightly damped
@@ -130,21 +144,12 @@ pi:
 
 # bs2: full adaptive backstepping to the voltage (docs/bs2.md), five steps:
 # position, velocity, load pressure, valve flow, spool rate. Its mechanical model is
-# model_error x nominal_plant (M*, A*, k*, d*, sigma2*; viscous friction only); u_max is
-# nominal_plant's. The spool is not measured: it is propagated with the exact ZOH model below.
+# model_error x nominal_plant (M*, A*, k*, d*, sigma2*; viscous friction only); valve, chambers
+# and spool are nominal_hydraulics'. The spool is not measured: it is propagated with the exact
+# ZOH model of nominal_hydraulics' spool.
 bs2:
   control_period: 0.005       # s, its own (nhms-run and nhms-ctrl run it at this period)
-  # Hydraulic design values, the nominal ones of models/nhms.xml (the seed gives no error for
-  # them); the design model takes symmetric chambers at mid stroke, V0 = V_A0 = V_B0.
-  hydraulics:
-    volume: 1.2e-3            # V0, m^3
-    bulk_modulus: 7.0e8       # beta, Pa
-    leakage: 2e-12            # C_l, m^3/(s Pa)
-    flow_gain: 3.56e-7        # K_v, m^3/(s sqrt(Pa)) at full opening
-    supply_pressure: 100e5    # p_S, Pa
-    spool_omega: 502.655      # w_sp, rad/s (2 pi 80 Hz)
-    spool_zeta: 0.7           # zeta_sp
-    sign_width: 0.01          # eps of the smooth sign tanh(x_v / eps) in the flow (spool units)
+  sign_width: 0.01            # eps of the smooth sign tanh(x_v / eps) in the flow (spool units)
   gains:                      # 1/s; L1 = L2 = 70 as the seed, L3..L5 near the hydraulic and
     l1: 70                    # spool scales (docs/bs2.md)
     l2: 70
@@ -197,11 +202,4 @@ casc_ff:
     ki: 1.0e-4                # V/(Pa s)
     kd: 0                     # V s/Pa
     derivative_filter: 0.0025 # s
-  # The controller's nominal hydraulic data (docs/model.md defaults; A and u_max are
-  # nominal_plant's), symmetric chambers at mid stroke.
-  hydraulics:
-    volume: 1.2e-3            # V0, m^3
-    bulk_modulus: 7.0e8       # beta, Pa
-    leakage: 2e-12            # C_l, m^3/(s Pa)
-    flow_gain: 3.56e-7        # K_v, m^3/(s sqrt(Pa)) at full opening
-    supply_pressure: 100e5    # p_S, Pa
+  # The feed-forward inverts nominal_hydraulics (A is nominal_plant's).

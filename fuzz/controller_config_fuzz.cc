@@ -27,8 +27,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   NHMS_FUZZ_CHECK(c.period > 0 && c.period <= 1, "control_period");
   NHMS_FUZZ_CHECK(c.bessel_cutoff > 0 && c.bessel_cutoff <= kPi / c.period, "bessel_cutoff");
-  NHMS_FUZZ_CHECK(std::isfinite(c.u_max) && c.u_max > 0, "u_max");
-  NHMS_FUZZ_CHECK(c.pressure_pid.u_max == c.u_max && c.pi.u_max == c.u_max, "u_max copies");
+  const double u_max = c.hydraulics.u_max;
+  NHMS_FUZZ_CHECK(std::isfinite(u_max) && u_max > 0, "u_max");
+  NHMS_FUZZ_CHECK((c.pressure_pid.u_max == u_max || c.sections.count("casc") == 0) &&
+                      c.pi.u_max == u_max, "u_max copies");
+  NHMS_FUZZ_CHECK(std::isfinite(c.pressure_pid.velocity_feedforward), "k_v");
   // A config the reader accepted builds every controller's node, Bessel filter included, with
   // no exception at all.
   for (const std::string& name : nhms::ControllerNames()) nhms::MakeControlNode(name, "paper", c);

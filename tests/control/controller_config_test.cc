@@ -53,7 +53,8 @@ TEST(ControllerConfig, ShippedConfigHasTheSeedValues) {
   EXPECT_EQ(c.nominal.area, 946e-6);
   EXPECT_EQ(c.nominal.stiffness, 65000.0);
   EXPECT_EQ(c.nominal.v_stribeck, 0.001);
-  EXPECT_EQ(c.u_max, 10.0);
+  EXPECT_EQ(c.hydraulics.u_max, 10.0);
+  EXPECT_EQ(c.hydraulics.area, c.nominal.area);
   EXPECT_EQ(c.pressure_pid.u_max, 10.0);
   EXPECT_EQ(c.pi.u_max, 10.0);
   const LoadModel d = c.DesignModel();
@@ -119,10 +120,30 @@ TEST(ControllerConfig, AControllersSectionIsNeededOnlyToBuildIt) {
                   "key 'pi.kd' is not a known key");
 }
 
+// k_v is not a key: derived from A and the nominal valve, A u_max / (K_v sqrt(p_S / 2)) = 11.88
+// V s/m to three figures, the 11.9 casc was tuned with; it follows the valve data it comes from.
+TEST(ControllerConfig, TheVelocityFeedforwardFollowsTheNominalValve) {
+  const ControllerConfig c = ParseControllerConfig(ReadFile(kShippedConfig), "<test>");
+  const HydraulicDesign& h = c.hydraulics;
+  const double exact = h.area * h.u_max / (h.flow_gain * std::sqrt(h.supply_pressure / 2));
+  EXPECT_NEAR(exact, 11.88, 0.005);
+  EXPECT_EQ(c.pressure_pid.velocity_feedforward, 11.9);
+  const ControllerConfig double_flow = ParseControllerConfig(
+      Edited(R"(\n  flow_gain: [^\n]*)", "\n  flow_gain: 7.12e-7"), "<test>");
+  EXPECT_EQ(double_flow.pressure_pid.velocity_feedforward, 5.94);  // 5.942 to three figures
+  const ControllerConfig quarter_supply = ParseControllerConfig(
+      Edited(R"(\n  supply_pressure: [^\n]*)", "\n  supply_pressure: 25e5"), "<test>");
+  EXPECT_EQ(quarter_supply.pressure_pid.velocity_feedforward, 23.8);  // 23.77
+  EXPECT_EQ(c.casc_ff.pid.velocity_feedforward, 0.0);  // u_ff carries casc-ff's load flow
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    derivative_filter: 0.0025  [^\n]*)",
+                                 "\n    derivative_filter: 0.0025\n    velocity_feedforward: 11.9")),
+                  "key 'casc.pid.velocity_feedforward' is not a known key");
+}
+
 TEST(ControllerConfig, UnknownKeyIsNamedWithItsLine) {
   const std::string e = ErrorOf(Edited(R"(\n    kd: )", "\n    kdd: 1\n    kd: "));
   EXPECT_CONTAINS(e, "key 'casc.pid.kdd' is not a known key");
-  EXPECT_CONTAINS(e, "expected: kp, ki, kd, derivative_filter, velocity_feedforward");
+  EXPECT_CONTAINS(e, "expected: kp, ki, kd, derivative_filter");
   EXPECT_CONTAINS(e, "(line ");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\npi:)", "\nbs3: {}\npi:")), "key 'bs3' is not a known key");
 }
@@ -140,7 +161,9 @@ TEST(ControllerConfig, Bs2HasItsOwnPeriodAndTheStarredDesignModel) {
   EXPECT_DOUBLE_EQ(c.bs2.law.b, m.area / m.mass);
   EXPECT_DOUBLE_EQ(c.bs2.law.a, (m.damping + m.sigma2) / m.mass);
   EXPECT_DOUBLE_EQ(c.bs2.theta_prior, m.stiffness / m.mass);
-  EXPECT_DOUBLE_EQ(c.bs2.law.u_max, c.u_max);
+  EXPECT_DOUBLE_EQ(c.bs2.law.u_max, c.hydraulics.u_max);
+  EXPECT_EQ(c.bs2.law.k_v, c.hydraulics.flow_gain);
+  EXPECT_EQ(c.bs2.law.omega, c.spool.omega);
   EXPECT_GT(c.bs2.law.c5, 0.0);
   EXPECT_TRUE(c.bs2.theta_box.Contains(c.bs2.theta_prior));
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    l5: [^\n]*)", "")), "key 'bs2.gains.l5' is missing");

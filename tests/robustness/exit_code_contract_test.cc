@@ -92,7 +92,7 @@ TEST(ExitCodeContract, AConfigUMaxThatIsNotTheModelsNamesBothFiles) {
     ExpectRefused({"nhms-run",
                    {"--config", wide, "--controller", "pi", "--duration", "1", "--transport",
                     transport, "--lcm-url", "udpm://239.255.76.67:7785?ttl=0"},
-                   {wide + ": key 'nominal_plant.u_max' (12 V)", "models/nhms.xml (10 V)"}});
+                   {wide + ": key 'nominal_hydraulics.u_max' (12 V)", "models/nhms.xml (10 V)"}});
   }
 }
 

@@ -11,7 +11,15 @@ nominal_plant:
   f_coulomb: 100
   f_static: 200
   v_stribeck: 0.001
+nominal_hydraulics:
   u_max: 10
+  flow_gain: 3.56e-7
+  supply_pressure: 100e5
+  volume: 1.2e-3
+  bulk_modulus: 7.0e8
+  leakage: 2e-12
+  spool_omega: 502.655
+  spool_zeta: 0.7
 model_error:
   mass: 0.9
   area: 1.1
@@ -33,7 +41,6 @@ casc:
     ki: 1.5e-4
     kd: 0
     derivative_filter: 0.0025
-    velocity_feedforward: 11.9
 pi:
   kp: 400
   ki: 3000

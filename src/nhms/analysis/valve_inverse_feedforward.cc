@@ -7,11 +7,11 @@ namespace nhms {
 
 ValveInverseFeedforward::ValveInverseFeedforward(const ControllerConfig& config)
     : area_(config.nominal.area),
-      compliance_(1 / config.bs2.law.h),
-      leakage_(config.bs2.law.c_l),
-      flow_gain_(config.bs2.law.k_v),
-      supply_pressure_(config.bs2.law.p_s),
-      u_max_(config.u_max) {}
+      compliance_(1 / (2 * config.hydraulics.bulk_modulus / config.hydraulics.volume)),
+      leakage_(config.hydraulics.leakage),
+      flow_gain_(config.hydraulics.flow_gain),
+      supply_pressure_(config.hydraulics.supply_pressure),
+      u_max_(config.hydraulics.u_max) {}
 
 double ValveInverseFeedforward::FlowPerVolt(double flow, double p_l) const {
   const double drop = std::max(supply_pressure_ - std::copysign(1.0, flow) * p_l, 0.0) / 2;

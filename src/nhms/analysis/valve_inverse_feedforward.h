@@ -6,7 +6,7 @@
 //   q_u(p_L) = K_v sqrt((p_S - s p_L) / 2) / u_max,   s the sign of the flow needed,
 //
 // added to the PID's voltage, with dp_Ld/dt exact. The design values are the controller
-// config's: A of nominal_plant, V0, beta, C_l, K_v and p_S of bs2.hydraulics, u_max.
+// config's: A of nominal_plant, the rest of nominal_hydraulics.
 
 #include "nhms/control/controller_config.h"
 

@@ -15,5 +15,6 @@ add_library(nhms_control STATIC
   reference_source.cc
   scenario.cc
   trajectory.cc
-  valve_flow_inverse.cc)
+  valve_flow_inverse.cc
+  velocity_feedforward.cc)
 target_link_libraries(nhms_control PUBLIC nhms_core Eigen3::Eigen yaml-cpp)

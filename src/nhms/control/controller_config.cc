@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "nhms/control/controller_registry.h"
+#include "nhms/control/velocity_feedforward.h"
 #include "nhms/core/errors.h"
 #include "nhms/core/message_text.h"
 #include "nhms/core/project_files.h"
@@ -23,7 +24,7 @@ constexpr bool kInclusive = ConfigSection::kInclusive;
 constexpr bool kExclusive = ConfigSection::kExclusive;
 using MapReader = ConfigSection;
 
-LoadModel ReadNominal(MapReader map, double* u_max) {
+LoadModel ReadNominal(MapReader map) {
   LoadModel m;
   m.mass = map.Number("mass", 0, kExclusive);
   m.area = map.Number("area", 0, kExclusive);
@@ -35,9 +36,24 @@ LoadModel ReadNominal(MapReader map, double* u_max) {
   m.f_coulomb = map.Number("f_coulomb", 0, kExclusive);
   m.f_static = map.Number("f_static", 0, kExclusive);
   m.v_stribeck = map.Number("v_stribeck", 0, kExclusive);
-  *u_max = map.Number("u_max", 0, kExclusive);
   map.Finish();
   return m;
+}
+
+// The valve and chambers the controllers are designed on; A is nominal_plant's.
+HydraulicDesign ReadNominalHydraulics(MapReader map, double area, SpoolDesign* spool) {
+  HydraulicDesign h;
+  h.area = area;
+  h.u_max = map.Number("u_max", 0, kExclusive);
+  h.flow_gain = map.Number("flow_gain", 0, kExclusive);
+  h.supply_pressure = map.Number("supply_pressure", 0, kExclusive);
+  h.volume = map.Number("volume", 0, kExclusive);
+  h.bulk_modulus = map.Number("bulk_modulus", 0, kExclusive);
+  h.leakage = map.Number("leakage", 0, kInclusive);
+  spool->omega = map.Number("spool_omega", 0, kExclusive);
+  spool->zeta = map.Number("spool_zeta", 0, kExclusive);
+  map.Finish();
+  return h;
 }
 
 ModelErrorFactors ReadFactors(MapReader map) {
@@ -117,42 +133,27 @@ void ReadAdaptation(MapReader map, const BacksteppingEstimates& prior, double st
   map.Finish();
 }
 
-// casc's PID has the velocity feed-forward k_v; casc-ff's has its own feed-forward instead.
-enum class VelocityFeedforward { kRead, kNone };
-
-PressurePidGains ReadPressurePid(MapReader map, VelocityFeedforward velocity_feedforward) {
+// The PID's gains; the feed-forward it adds and its clamp are the caller's to set.
+PressurePidGains ReadPressurePid(MapReader map, double u_max) {
   PressurePidGains g;
   g.kp = map.Number("kp", 0, kInclusive);
   g.ki = map.Number("ki", 0, kInclusive);
   g.kd = map.Number("kd", 0, kInclusive);
   g.derivative_filter = map.Number("derivative_filter", 0, kInclusive);
-  if (velocity_feedforward == VelocityFeedforward::kRead) {
-    g.velocity_feedforward = map.Number("velocity_feedforward", 0, kInclusive);
-  }
+  g.u_max = u_max;
   map.Finish();
   return g;
 }
 
-// casc-ff: error gains, PID and the hydraulic data of its feed-forward; the adaptation is
-// casc's (`casc_adaptation`), area and u_max are nominal_plant's.
+// casc-ff: error gains and PID; the adaptation is casc's (`casc_adaptation`). Its PID has no
+// velocity feed-forward: u_ff carries the load flow.
 FeedforwardCascadeSettings ReadFeedforwardCascade(MapReader map,
                                                   const BacksteppingGains& casc_adaptation,
-                                                  const LoadModel& nominal, double u_max) {
+                                                  double u_max) {
   FeedforwardCascadeSettings s;
   s.backstepping = casc_adaptation;
   ReadErrorGains(map.Map("backstepping"), &s.backstepping);
-  s.pid = ReadPressurePid(map.Map("pid"), VelocityFeedforward::kNone);
-  s.pid.u_max = u_max;
-  MapReader hydraulics = map.Map("hydraulics");
-  HydraulicDesign& h = s.hydraulics;
-  h.area = nominal.area;
-  h.volume = hydraulics.Number("volume", 0, kExclusive);
-  h.bulk_modulus = hydraulics.Number("bulk_modulus", 0, kExclusive);
-  h.leakage = hydraulics.Number("leakage", 0, kInclusive);
-  h.flow_gain = hydraulics.Number("flow_gain", 0, kExclusive);
-  h.supply_pressure = hydraulics.Number("supply_pressure", 0, kExclusive);
-  h.u_max = u_max;
-  hydraulics.Finish();
+  s.pid = ReadPressurePid(map.Map("pid"), u_max);
   map.Finish();
   return s;
 }
@@ -178,23 +179,21 @@ SetpointRange ReadSetpoint(MapReader map) {
   return r;
 }
 
-// bs2: its period, the hydraulic design values (nominal, of models/nhms.xml), gains and the
-// adaptation of theta = k/M (normalised gain as CASC's, box as factors of k*/M*).
+// bs2: its period, the smooth sign's width, gains and the adaptation of theta = k/M
+// (normalised gain as CASC's, box as factors of k*/M*); valve, chambers and spool are the
+// config's nominal ones.
 FullBacksteppingSettings ReadFullBackstepping(MapReader map, const LoadModel& design,
-                                              double u_max, double stroke) {
+                                              const HydraulicDesign& hydraulics,
+                                              const SpoolDesign& spool, double stroke) {
   FullBacksteppingSettings s;
   s.period = map.Number("control_period", kMinControlPeriodS, kInclusive, kMaxControlPeriodS);
   FullBacksteppingParameters& p = s.law;
-  MapReader hydraulics = map.Map("hydraulics");
-  const double volume = hydraulics.Number("volume", 0, kExclusive);
-  const double bulk_modulus = hydraulics.Number("bulk_modulus", 0, kExclusive);
-  p.c_l = hydraulics.Number("leakage", 0, kInclusive);
-  p.k_v = hydraulics.Number("flow_gain", 0, kExclusive);
-  p.p_s = hydraulics.Number("supply_pressure", 0, kExclusive);
-  p.omega = hydraulics.Number("spool_omega", 0, kExclusive);
-  p.zeta = hydraulics.Number("spool_zeta", 0, kExclusive);
-  p.eps = hydraulics.Number("sign_width", 0, kExclusive);
-  hydraulics.Finish();
+  p.c_l = hydraulics.leakage;
+  p.k_v = hydraulics.flow_gain;
+  p.p_s = hydraulics.supply_pressure;
+  p.omega = spool.omega;
+  p.zeta = spool.zeta;
+  p.eps = map.Number("sign_width", 0, kExclusive);
   MapReader gains = map.Map("gains");
   p.l1 = gains.Number("l1", 0, kExclusive);
   p.l2 = gains.Number("l2", 0, kExclusive);
@@ -219,8 +218,8 @@ FullBacksteppingSettings ReadFullBackstepping(MapReader map, const LoadModel& de
   p.a = (design.damping + design.sigma2) / design.mass;
   p.b = design.area / design.mass;
   p.area = design.area;
-  p.h = 2 * bulk_modulus / volume;
-  p.u_max = u_max;
+  p.h = 2 * hydraulics.bulk_modulus / hydraulics.volume;
+  p.u_max = hydraulics.u_max;
   // Each weight takes the next error to the units of the one before, over weight_rate (1/s):
   // b z3 is an acceleration, b z3 / weight_rate a velocity like z2 (docs/bs2.md).
   const double flow_scale = p.k_v * std::sqrt(p.p_s / 2);  // dQ/dx_v at p_L = 0, m^3/s
@@ -273,7 +272,8 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
   const double nyquist = kPi / c.period;
   c.bessel_cutoff = top.Number("bessel_cutoff", 0, kExclusive, nyquist);
   c.setpoint = ReadSetpoint(top.Map("setpoint"));
-  c.nominal = ReadNominal(top.Map("nominal_plant"), &c.u_max);
+  c.nominal = ReadNominal(top.Map("nominal_plant"));
+  c.hydraulics = ReadNominalHydraulics(top.Map("nominal_hydraulics"), c.nominal.area, &c.spool);
   c.model_error = ReadFactors(top.Map("model_error"));
   for (const std::string& key : ControllerConfigSections()) {
     if (!top.Has(key)) continue;
@@ -283,19 +283,20 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
       ReadErrorGains(casc.Map("backstepping"), &c.backstepping);
       ReadAdaptation(casc.Map("adaptation"), BacksteppingEstimates::Prior(c.DesignModel()),
                      c.setpoint.stroke, &c.backstepping, &c.estimate_bounds);
-      c.pressure_pid = ReadPressurePid(casc.Map("pid"), VelocityFeedforward::kRead);
+      c.pressure_pid = ReadPressurePid(casc.Map("pid"), c.hydraulics.u_max);
+      c.pressure_pid.velocity_feedforward = VelocityFeedforwardGain(c.hydraulics);
       casc.Finish();
     } else if (key == "pi") {
       c.pi = ReadPi(top.Map("pi"));
     } else if (key == "bs2") {
-      c.bs2 = ReadFullBackstepping(top.Map("bs2"), c.DesignModel(), c.u_max, c.setpoint.stroke);
+      c.bs2 = ReadFullBackstepping(top.Map("bs2"), c.DesignModel(), c.hydraulics, c.spool,
+                                   c.setpoint.stroke);
     } else if (key == "casc_ff") {
-      c.casc_ff = ReadFeedforwardCascade(top.Map("casc_ff"), c.backstepping, c.nominal, c.u_max);
+      c.casc_ff = ReadFeedforwardCascade(top.Map("casc_ff"), c.backstepping, c.hydraulics.u_max);
     }
   }
   top.Finish();
-  c.pressure_pid.u_max = c.u_max;
-  c.pi.u_max = c.u_max;
+  c.pi.u_max = c.hydraulics.u_max;
   return c;
 }
 
@@ -310,8 +311,9 @@ void CheckSetpointStroke(const ControllerConfig& config, double model_stroke_m,
 
 void CheckValveRange(const ControllerConfig& config, double model_u_max_v,
                      const std::string& model_source) {
-  if (config.u_max == model_u_max_v) return;
-  throw InputError(config.source + ": key 'nominal_plant.u_max' (" + FormatNumber(config.u_max) +
+  if (config.hydraulics.u_max == model_u_max_v) return;
+  throw InputError(config.source + ": key 'nominal_hydraulics.u_max' (" +
+                   FormatNumber(config.hydraulics.u_max) +
                    " V) must be the valve's u_max of " + model_source + " (" +
                    FormatNumber(model_u_max_v) + " V)");
 }

@@ -33,12 +33,17 @@ struct SetpointRange {
   double limit() const { return stroke - margin; }  // m, largest |target| accepted
 };
 
-// casc-ff: its own error gains and PID (the adaptation is casc's), and the nominal hydraulic
-// data its feed-forward inverts (docs/control.md "casc-ff").
+// The spool as the controller designer knows it (bs2 propagates it; the others do not).
+struct SpoolDesign {
+  double omega = 0;  // w_sp, rad/s
+  double zeta = 0;   // zeta_sp
+};
+
+// casc-ff: its own error gains and PID (the adaptation is casc's); the feed-forward inverts the
+// config's nominal hydraulics (docs/control.md "casc-ff").
 struct FeedforwardCascadeSettings {
   BacksteppingGains backstepping;  // l1, l2 its own; adaptation gains copied from casc's
-  PressurePidGains pid;            // no velocity feed-forward; u_max copied from u_max
-  HydraulicDesign hydraulics;      // area and u_max from nominal_plant
+  PressurePidGains pid;            // no velocity feed-forward; u_max the nominal valve's
 };
 
 struct ControllerConfig {
@@ -46,14 +51,17 @@ struct ControllerConfig {
   double period = 0;               // control period T, s
   double bessel_cutoff = 0;        // trajectory initialisation, rad/s
   LoadModel nominal;               // what the designer knows of the plant (docs/model.md defaults)
-  double u_max = 0;                // valve input limit, V
+  // ... and of its valve and chambers (nominal_hydraulics; area from nominal_plant): the one
+  // owner of u_max, K_v, p_S, V0, beta, C_l for every controller.
+  HydraulicDesign hydraulics;
+  SpoolDesign spool;
   ModelErrorFactors model_error;   // the controller's model = model_error.Apply(nominal)
   BacksteppingGains backstepping;  // adaptation gains in SI, from the normalised ones read
   EstimateBounds estimate_bounds;  // SI, from the factors of the prior read
-  PressurePidGains pressure_pid;   // u_max is copied from u_max above
-  PiGains pi;                      // u_max is copied from u_max above
+  PressurePidGains pressure_pid;   // u_max from hydraulics; k_v derived (velocity_feedforward.h)
+  PiGains pi;                      // u_max from hydraulics
   SetpointRange setpoint;
-  FullBacksteppingSettings bs2;    // its own period; u_max copied from u_max above
+  FullBacksteppingSettings bs2;    // its own period; valve, chambers and spool from above
   // Every controller section the file has, by its key; the built-in ones are also read into
   // the fields above.
   std::map<std::string, YAML::Node> sections;
@@ -77,9 +85,9 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
 void CheckSetpointStroke(const ControllerConfig& config, double model_stroke_m,
                          const std::string& model_source);
 
-// InputError naming both files unless the config's u_max is the model's: the controllers clamp
-// to the config's, the sim refuses commands beyond the model's, so a mismatch would run in
-// process and fail over LCM.
+// InputError naming both files unless the config's u_max is the model's. Each side has one owner:
+// the controllers clamp to the config's nominal valve, the sim's command gate refuses commands
+// beyond the model's valve; a mismatch would run in process and fail over LCM.
 void CheckValveRange(const ControllerConfig& config, double model_u_max_v,
                      const std::string& model_source);
 

@@ -57,7 +57,7 @@ std::vector<ControllerSpec> BuiltIn() {
                                                 c.estimate_bounds,
                                                 BacksteppingController::Friction::kLuGre,
                                                 c.period),
-                         PressurePid(ff.pid, c.period), ValveFlowInverse(ff.hydraulics));
+                         PressurePid(ff.pid, c.period), ValveFlowInverse(c.hydraulics));
                    },
                    {}});
   return specs;

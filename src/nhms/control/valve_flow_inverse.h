@@ -7,8 +7,8 @@
 
 namespace nhms {
 
-// The controller's nominal hydraulic data (config casc_ff.hydraulics, area and u_max from
-// nominal_plant), not the plant's.
+// The controller's nominal hydraulic data (config nominal_hydraulics, area from nominal_plant),
+// not the plant's.
 struct HydraulicDesign {
   double area = 0;             // A, m^2
   double volume = 0;           // V0, each chamber at mid stroke, m^3
