@@ -11,13 +11,11 @@
 
 #include "nhms/core/errors.h"
 #include "nhms/core/program.h"
-#include "nhms/core/project_files.h"
 #include "nhms/figures/output_paths.h"
 #include "nhms/figures/run_report.h"
 #include "nhms/figures/run_summary.h"
 #include "nhms/transport/event_log_reader.h"
 #include "nhms/monitor/log_traces.h"
-#include "nhms/plant/plant.h"
 #include "nhms/transport/channel_names.h"
 
 namespace {
@@ -27,7 +25,6 @@ struct Options {
   std::string prefix = nhms::kDefaultChannelPrefix;
   std::string scenario = "paper";
   std::string windows = "0-9,9-11";
-  std::string model_path;
   bool json = false;
   std::string csv_path;
   std::string plot_dir;
@@ -80,14 +77,18 @@ int Run(const Options& options, bool prefix_given) {
                  options.log_path.c_str(), static_cast<long long>(log.lost_bytes),
                  static_cast<long long>(log.intact_bytes), static_cast<long long>(log.events));
   }
-  // The valve's limit, to judge saturation and stability as the run itself did.
-  const double u_max = nhms::Plant::FromFile(options.model_path)->parameters().u_max;
   const std::vector<nhms::TimeWindow> windows = nhms::ParseTimeWindows(options.windows, "--windows");
 
   std::vector<nhms::RunSummary> summaries;
   for (std::size_t i = 0; i < log.traces.size(); ++i) {
     const nhms::RunTrace& trace = log.traces[i];
-    summaries.push_back(nhms::Summarize(trace, u_max, windows));
+    // The valve's limit the run had, from its sim's status: saturation judged as the run did.
+    if (trace.u_max <= 0) {
+      throw nhms::InputError(options.log_path + ": run " + std::to_string(i + 1) + " (" +
+                             trace.controller + ") has no sim status in the log, so its valve "
+                             "range u_max is unknown");
+    }
+    summaries.push_back(nhms::Summarize(trace, trace.u_max, windows));
     if (!log.complete[i]) {
       std::fprintf(stderr,
                    "nhms-report: warning: %s: run %zu (%s) is incomplete: the log ends at t = %.3f "
@@ -131,7 +132,6 @@ int Run(const Options& options, bool prefix_given) {
 int main(int argc, char** argv) {
   return nhms::RunProgram("nhms-report", [&] {
     Options options;
-    options.model_path = nhms::ProjectFile("models/nhms.xml");
     CLI::App app{"nhms-report: figures of merit, CSV and figures of the runs in an LCM log"};
     app.add_option("LOG", options.log_path, "LCM event log (nhms-run --log, lcm-logger)")
         ->required();
@@ -140,8 +140,6 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--scenario", options.scenario, "scenario label of the JSON summary")
         ->capture_default_str();
-    app.add_option("--model", options.model_path, "MJCF model: the valve limit u_max for the "
-                   "stability judgement")->capture_default_str();
     app.add_option("--windows", options.windows,
                    "figure-of-merit windows A-B in s, comma-separated (a log does not say its "
                    "scenario: give the whole run's, e.g. 0-10, for a CSV scenario)")

@@ -189,7 +189,10 @@ int Run(const Options& options) {
   std::optional<nhms::ClosedLoopRecorder> recorder;
   if (!options.log_path.empty()) {
     log = std::make_unique<nhms::EventLogWriter>(options.log_path);
-    if (!over_lcm) recorder.emplace(*log, nhms::ChannelNames(options.channel_prefix));
+    if (!over_lcm) {
+      recorder.emplace(*log, nhms::ChannelNames(options.channel_prefix),
+                       plant->parameters().u_max, plant->parameters().stroke);
+    }
   }
   nhms::ProgressLine progress(stderr, !options.json);
 

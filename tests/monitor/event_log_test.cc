@@ -170,7 +170,7 @@ TEST(ClosedLoopRecorderTest, PublishesTheStatusAsOftenAsNhmsSim) {
 TEST_F(EventLogTest, TheRecorderWritesEachPeriodAsTheTwoProcessesPublishIt) {
   {
     EventLogWriter log(path_);
-    ClosedLoopRecorder recorder(log, ChannelNames());
+    ClosedLoopRecorder recorder(log, ChannelNames(), 10, 0.05);
     for (const char* controller : {"casc", "pi"}) {
       recorder.BeginRun(controller, false);
       for (long k = 0; k < 50; ++k) {

@@ -184,6 +184,13 @@ TEST_F(ReportTest, AnIdealInnerLoopRunIsToldByTheSimStatusInTheLog) {
   ExpectSameFigures(nlohmann::json::parse(run.out), figures);
 }
 
+// The status nhms-sim publishes from seq 0 on, as far as nhms-report reads it: the valve's range.
+sim_status_t SimStatusWithUMax(double u_max) {
+  sim_status_t status{};
+  status.u_max = u_max;
+  return status;
+}
+
 TEST_F(ReportTest, ARunWithLostPeriodsIsReportedWithAWarning) {
   {
     EventLogWriter log(Path("lossy.lcm"));
@@ -196,6 +203,9 @@ TEST_F(ReportTest, ARunWithLostPeriodsIsReportedWithAWarning) {
       log.Write("NHMS_SENSOR", k, ToSensorMessage(sensor, k));
       log.Write("NHMS_CONTROLLER_STATE", k, ToControllerStateMessage(state, k, "casc"));
     }
+    sim_status_t final_status = SimStatusWithUMax(10);
+    final_status.finished = true;
+    log.Write("NHMS_SIM_STATUS", 400, final_status);
   }
   const ProgramResult report = Report({Path("lossy.lcm"), "--json"});
   EXPECT_EQ(report.exit_code(), 0) << report.err;
@@ -262,6 +272,15 @@ TEST_F(ReportTest, ALogWithoutNhmsRunsExitsWith2SayingSo) {
   }
   ExpectRefused(Report({Path("nhms.lcm"), "--channel-prefix", "RIG2_"}), Path("nhms.lcm"),
                 "0 messages on RIG2_SENSOR");
+  // The valve's range comes from the sim's status, not from a model: without one it is unknown.
+  ExpectRefused(Report({Path("nhms.lcm")}), Path("nhms.lcm"),
+                "has no sim status in the log, so its valve range u_max is unknown");
+  {
+    EventLogWriter log(Path("nhms.lcm"));
+    log.Write("NHMS_SENSOR", 1, ToSensorMessage(SensorSample{}, 0));
+    log.Write("NHMS_SIM_STATUS", 2, SimStatusWithUMax(10));
+    log.Write("NHMS_CONTROLLER_STATE", 3, controller_state_t{});
+  }
   const ProgramResult nhms = Report({Path("nhms.lcm"), "--json"});
   EXPECT_EQ(nhms.exit_code(), 0) << "the same log has a run on NHMS_: " << nhms.err;
 }

@@ -12,6 +12,7 @@ RunTrace RunClosedLoop(Plant& plant, ControlNode& node, const ClosedLoopOptions&
   trace.controller = node.controller().name();
   trace.transport = "inproc";
   trace.ideal_inner_loop = options.ideal_inner_loop;
+  trace.u_max = plant.parameters().u_max;
   trace.samples.reserve(static_cast<std::size_t>(steps));
 
   plant.Reset();

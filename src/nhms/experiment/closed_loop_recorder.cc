@@ -4,8 +4,9 @@
 
 namespace nhms {
 
-ClosedLoopRecorder::ClosedLoopRecorder(EventLogWriter& log, const ChannelNames& channels)
-    : log_(log), channels_(channels) {}
+ClosedLoopRecorder::ClosedLoopRecorder(EventLogWriter& log, const ChannelNames& channels,
+                                       double u_max, double stroke)
+    : log_(log), channels_(channels), u_max_(u_max), stroke_(stroke) {}
 
 void ClosedLoopRecorder::BeginRun(const std::string& controller, bool ideal_inner_loop) {
   if (periods_ > 0) run_start_us_ += last_utime_ + period_us_;
@@ -48,6 +49,8 @@ void ClosedLoopRecorder::WriteStatus(std::int64_t utime, bool finished) {
   status.utime = utime;
   status.mode = "lockstep";
   status.ideal_inner_loop = ideal_inner_loop_;
+  status.u_max = u_max_;
+  status.stroke = stroke_;
   status.finished = finished;
   status.steps = periods_;
   status.sensors_sent = periods_ + (finished ? 0 : 1);

@@ -23,7 +23,10 @@ class ClosedLoopRecorder {
   // it (SimOptions::status_every).
   static constexpr std::int64_t kStatusEveryPeriods = 10;
 
-  ClosedLoopRecorder(EventLogWriter& log, const ChannelNames& channels);
+  // u_max (V) and stroke (m): the plant's, carried in each status as nhms-sim carries them (a
+  // log's reader learns the valve's range there).
+  ClosedLoopRecorder(EventLogWriter& log, const ChannelNames& channels, double u_max,
+                     double stroke);
 
   // A new run: the sim starting over at seq 0 with this controller answering.
   void BeginRun(const std::string& controller, bool ideal_inner_loop);
@@ -40,6 +43,8 @@ class ClosedLoopRecorder {
   ChannelNames channels_;
   std::string controller_;
   bool ideal_inner_loop_ = false;
+  double u_max_;
+  double stroke_;
   std::int64_t run_start_us_ = 0;  // on the log's clock
   std::int64_t periods_ = 0;       // recorded in this run
   std::int64_t last_utime_ = 0;

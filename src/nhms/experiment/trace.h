@@ -20,6 +20,9 @@ struct RunTrace {
   std::string controller;  // "casc-lugre", "casc", "pi"
   std::string transport;   // "inproc", "lcm", "log"
   bool ideal_inner_loop = false;
+  // The valve's range the plant ran with, V: the plant's in process, its sim's status otherwise
+  // (0: no status came); saturation is judged against it.
+  double u_max = 0;
   double wall_time_s = 0;
   std::vector<TraceSample> samples;
 };

@@ -83,6 +83,7 @@ class TraceAssembler {
     std::map<std::int64_t, StampedCommand> commands;  // by seq
     std::map<std::int64_t, Reference> references;     // by seq
     bool ideal_inner_loop = false;
+    double u_max = 0;          // V, of its sim's status
     bool status_seen = false;  // a status of this epoch's sim came
     bool finished = false;     // its final one came
   };
