@@ -193,6 +193,7 @@ bs2:
 # - Beyond the box (config/sweeps/between_and_beyond.yaml): unstable at beta x0.4 and at the
 #   corners beta x0.5 with M x2 or spool x0.5, beta x1.5 with K_v x1.4 or spool x0.5, as casc;
 #   stable at spool x0.4, where casc is not.
+# The feed-forward inverts nominal_hydraulics (A is nominal_plant's): no hydraulic data of its own.
 casc_ff:
   backstepping:
     l1: 100                   # 1/s; 150 reaches nominal 9.8e-5 but loses beta x0.5 and x1.5
@@ -202,4 +203,3 @@ casc_ff:
     ki: 1.0e-4                # V/(Pa s)
     kd: 0                     # V s/Pa
     derivative_filter: 0.0025 # s
-  # The feed-forward inverts nominal_hydraulics (A is nominal_plant's).
