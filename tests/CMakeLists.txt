@@ -61,3 +61,11 @@ add_test(NAME readme_snippets_are_the_examples
   COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-readme-snippets ${CMAKE_SOURCE_DIR}
           examples/consumer/CMakeLists.txt examples/consumer/hold_one_volt.cc
           examples/controller/pd_feedforward.cc)
+
+# Every number of the paper scenario's traces and summaries against stored SHA-256 digests
+# (tests/digest/paper.sha256 says how to update them when a change is meant to move numbers).
+add_test(NAME paper_scenario_digest
+  COMMAND ${CMAKE_COMMAND} -DNHMS_RUN=$<TARGET_FILE:nhms-run>
+          -DDIGESTS=${CMAKE_CURRENT_SOURCE_DIR}/digest/paper.sha256
+          -DWORK_DIR=${CMAKE_BINARY_DIR}/paper-digest -P ${CMAKE_CURRENT_SOURCE_DIR}/digest/paper_digest.cmake)
+set_tests_properties(paper_scenario_digest PROPERTIES TIMEOUT 300 ENVIRONMENT "PATH=${NHMS_TEST_PATH}")

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     // Drives the valve itself (no desired pressure) and reads no section of its own.
     nhms::RegisterController({"pd-ff", "", false,
                               [](const nhms::ControllerConfig& config) {
-                                return std::make_unique<PdFeedforward>(config.u_max);
+                                return std::make_unique<PdFeedforward>(config.hydraulics.u_max);
                               },
                               {}});
     const std::string model = argc > 1 ? argv[1] : NHMS_MODEL;

@@ -3,9 +3,9 @@
 namespace nhms {
 
 ValveInverseFeedforward::ValveInverseFeedforward(const ControllerConfig& config)
-    : inverse_(config.casc_ff.hydraulics),
-      area_(config.casc_ff.hydraulics.area),
-      leakage_(config.casc_ff.hydraulics.leakage) {}
+    : inverse_(config.hydraulics),
+      area_(config.hydraulics.area),
+      leakage_(config.hydraulics.leakage) {}
 
 double ValveInverseFeedforward::Voltage(double v, double p_l_desired_rate, double p_l) const {
   return inverse_.Voltage<double>(v, p_l_desired_rate, p_l);

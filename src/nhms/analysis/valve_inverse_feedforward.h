@@ -5,7 +5,7 @@
 //   u_ff = (A v + (V0 / 2 beta) dp_Ld/dt + C_l p_L) / q_u(p_L),
 //
 // added to the PID's voltage, with dp_Ld/dt exact; the design values are the controller config's
-// (casc_ff.hydraulics), the law is casc-ff's own.
+// (nominal_hydraulics, A of nominal_plant), the law is casc-ff's own.
 
 #include "nhms/control/controller_config.h"
 #include "nhms/control/valve_flow_inverse.h"
