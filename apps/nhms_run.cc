@@ -22,7 +22,7 @@
 #include "nhms/core/project_files.h"
 #include "nhms/core/stop_signal.h"
 #include "nhms/experiment/closed_loop.h"
-#include "nhms/experiment/closed_loop_recorder.h"
+#include "nhms/experiment/simulated_time_log.h"
 #include "nhms/experiment/command_line.h"
 #include "nhms/experiment/lcm_experiment.h"
 #include "nhms/experiment/run_limits.h"
@@ -186,10 +186,10 @@ int Run(const Options& options) {
   }
 
   std::unique_ptr<nhms::EventLogWriter> log;
-  std::optional<nhms::ClosedLoopRecorder> recorder;
+  std::optional<nhms::SimulatedTimeLog> inproc_log;
   if (!options.log_path.empty()) {
     log = std::make_unique<nhms::EventLogWriter>(options.log_path);
-    if (!over_lcm) recorder.emplace(*log, nhms::ChannelNames(options.channel_prefix));
+    if (!over_lcm) inproc_log.emplace(*log);
   }
   nhms::ProgressLine progress(stderr, !options.json);
 
@@ -210,14 +210,12 @@ int Run(const Options& options) {
       nhms::ClosedLoopOptions loop;
       loop.duration_s = duration;
       loop.ideal_inner_loop = options.ideal_inner_loop;
+      loop.channels = nhms::ChannelNames(options.channel_prefix);
       loop.on_progress = on_progress;
-      if (recorder) {
-        recorder->BeginRun(names[i], options.ideal_inner_loop);
-        loop.on_step = [&](const nhms::ClosedLoopStep& step) { recorder->Record(step); };
-      }
+      if (inproc_log) loop.on_message = inproc_log->Tap();
       traces.push_back(nhms::RunClosedLoop(*plant, *node, loop));
       if (options.count_ops) ops.back() = node->ops_per_update();
-      if (recorder) recorder->EndRun();
+      if (inproc_log) inproc_log->EndRun();
     }
     summaries.push_back(nhms::Summarize(traces.back(), plant->parameters().u_max, windows));
     if (options.count_ops) summaries.back().ops_per_update = ops.back();

@@ -1,5 +1,5 @@
-// LCM event logs: what EventLogWriter and ClosedLoopRecorder write, LCM's reader reads back event
-// for event; a file that is not one whole log is refused with its name and the byte offset.
+// LCM event logs: what EventLogWriter writes, LCM's reader reads back event for event; a file that
+// is not one whole log is refused with its name and the byte offset.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,12 +9,9 @@
 #include <vector>
 
 #include "nhms/core/errors.h"
-#include "nhms/experiment/closed_loop_recorder.h"
 #include "nhms/transport/event_log_writer.h"
 #include "nhms/transport/event_log_reader.h"
 #include "nhms/monitor/log_traces.h"
-#include "nhms/nodes/sim_node.h"
-#include "nhms/plant/plant.h"
 #include "nhms/transport/messages.h"
 
 namespace nhms {
@@ -160,62 +157,6 @@ TEST_F(EventLogTest, TheWriterRefusesAPathItCannotCreate) {
               std::string::npos)
         << e.what();
   }
-}
-
-TEST(ClosedLoopRecorderTest, PublishesTheStatusAsOftenAsNhmsSim) {
-  EXPECT_EQ(ClosedLoopRecorder::kStatusEveryPeriods, SimOptions{}.status_every);
-}
-
-// A recorder fed by hand: what the two processes would publish, on the log's clock.
-TEST_F(EventLogTest, TheRecorderWritesEachPeriodAsTheTwoProcessesPublishIt) {
-  {
-    EventLogWriter log(path_);
-    ClosedLoopRecorder recorder(log, ChannelNames());
-    for (const char* controller : {"casc", "pi"}) {
-      recorder.BeginRun(controller, false);
-      for (long k = 0; k < 50; ++k) {
-        SensorSample sensor;
-        sensor.t = 0.005 * k;
-        sensor.y = 1e-3 * k;
-        PlantState plant;
-        plant.t = sensor.t;
-        ControlOutput output{0.1 * k, 0};
-        ControllerState state;
-        state.t = sensor.t;
-        state.u = output.u;
-        recorder.Record({k, sensor, plant, output, state});
-      }
-      recorder.EndRun();
-    }
-  }
-  std::map<std::string, int> per_channel;
-  std::vector<std::string> first_period;
-  std::int64_t previous = 0;
-  for (const Event& e : ReadAll()) {
-    ++per_channel[e.channel];
-    if (first_period.size() < 5) first_period.push_back(e.channel);
-    EXPECT_GE(e.timestamp, previous) << "the log's clock runs forward through both runs";
-    previous = e.timestamp;
-  }
-  EXPECT_EQ(first_period, (std::vector<std::string>{"NHMS_SENSOR", "NHMS_PLANT_STATE",
-                                                    "NHMS_SIM_STATUS", "NHMS_COMMAND",
-                                                    "NHMS_CONTROLLER_STATE"}));
-  EXPECT_EQ(per_channel["NHMS_SENSOR"], 100);
-  EXPECT_EQ(per_channel["NHMS_PLANT_STATE"], 100);
-  EXPECT_EQ(per_channel["NHMS_COMMAND"], 100);
-  EXPECT_EQ(per_channel["NHMS_CONTROLLER_STATE"], 100);
-  EXPECT_EQ(per_channel["NHMS_SIM_STATUS"], 2 * (5 + 1));  // periods 0, 10, ..., 40 and the last
-  EXPECT_EQ(previous, 2 * 250000);  // the second run's final status at 0.25 s after its start
-
-  const LogTraces log = ReadLogTraces(path_, ChannelNames());
-  ASSERT_EQ(log.traces.size(), 2u);
-  EXPECT_EQ(log.traces[0].controller, "casc");
-  EXPECT_EQ(log.traces[1].controller, "pi");
-  EXPECT_EQ(log.traces[1].transport, "log");
-  ASSERT_EQ(log.traces[1].samples.size(), 50u);
-  EXPECT_EQ(log.traces[1].samples[49].sensor.y, 1e-3 * 49);
-  EXPECT_EQ(log.traces[1].samples[49].controller.u, 0.1 * 49);
-  EXPECT_EQ(log.unpaired, 0);
 }
 
 TEST_F(EventLogTest, PeriodsTheRecorderLostAreCounted) {

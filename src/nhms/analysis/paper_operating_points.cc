@@ -4,6 +4,8 @@
 
 #include "nhms/nodes/control_node.h"
 #include "nhms/experiment/closed_loop.h"
+#include "nhms/transport/decode_exactly.h"
+#include "nhms/transport/messages.h"
 
 namespace nhms {
 namespace {
@@ -19,9 +21,14 @@ std::vector<PaperSample> PaperOperatingSamples(Plant& plant, const ControllerCon
   std::vector<PaperSample> picked(4);
   ClosedLoopOptions options;
   options.duration_s = kPaperDurationS;
-  options.on_step = [&](const ClosedLoopStep& step) {
-    const PaperSample s{step.plant.t, step.plant.y, step.plant.v, step.plant.p_a - step.plant.p_b};
-    if (step.k == 0) picked[0] = s;
+  options.on_message = [&](const RawMessage& message, double) {
+    plant_state_t plant;
+    if (message.channel != options.channels.plant_state ||
+        !DecodeExactly(plant, message.data, message.size)) {
+      return;
+    }
+    const PaperSample s{plant.t, plant.y, plant.v, plant.p_a - plant.p_b};
+    if (plant.seq == 0) picked[0] = s;
     if (s.t < kSineEndS && std::abs(s.v) > std::abs(picked[1].v)) picked[1] = s;
     if (std::abs(s.v) > std::abs(picked[2].v)) picked[2] = s;
     if (std::abs(s.p_l) > std::abs(picked[3].p_l)) picked[3] = s;

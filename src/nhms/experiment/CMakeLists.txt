@@ -2,11 +2,11 @@
 # process, over LCM with child processes, open loop from a voltage schedule.
 add_library(nhms_experiment STATIC
   closed_loop.cc
-  closed_loop_recorder.cc
   command_line.cc
   lcm_experiment.cc
   open_loop_experiment.cc
   run_limits.cc
+  simulated_time_log.cc
   trace_assembler.cc
   voltage_schedule.cc
 )
