@@ -22,7 +22,7 @@ std::vector<PaperSample> PaperOperatingSamples(Plant& plant, const ControllerCon
   ClosedLoopOptions options;
   options.duration_s = kPaperDurationS;
   options.on_message = [&](const RawMessage& message, double) {
-    plant_state_t plant;
+    plant_state_t plant{};
     if (message.channel != options.channels.plant_state ||
         !DecodeExactly(plant, message.data, message.size)) {
       return;

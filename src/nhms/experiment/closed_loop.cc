@@ -8,14 +8,14 @@
 #include "nhms/nodes/control_responder.h"
 #include "nhms/nodes/lockstep_sim.h"
 #include "nhms/nodes/sim_node.h"
-#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/in_process_transport.h"
 #include "nhms/transport/subscription.h"
 
 namespace nhms {
 
 RunTrace RunClosedLoop(Plant& plant, ControlNode& node, const ClosedLoopOptions& options) {
   const ChannelNames& channels = options.channels;
-  LcmTransport transport("memq://");
+  InProcessTransport transport;
 
   SimOptions sim_options;
   sim_options.period_s = node.period();

@@ -17,7 +17,7 @@ bool IsFinite(const sensor_t& s) {
 
 }  // namespace
 
-ControlResponder::ControlResponder(LcmTransport& transport, const ChannelNames& channels,
+ControlResponder::ControlResponder(Transport& transport, const ChannelNames& channels,
                                    ControlNode& node, std::string controller,
                                    const ControlResponderOptions& options)
     : transport_(transport),

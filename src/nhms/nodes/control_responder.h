@@ -17,7 +17,7 @@
 
 #include "nhms/nodes/control_node.h"
 #include "nhms/transport/channel_names.h"
-#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/subscription.h"
 
@@ -51,7 +51,7 @@ class ControlResponder {
   // sim it served has taken another controller after this one fell silent, and, with nothing
   // published for that message, when the controller's command or state goes non-finite
   // (ControlNode::Step).
-  ControlResponder(LcmTransport& transport, const ChannelNames& channels, ControlNode& node,
+  ControlResponder(Transport& transport, const ChannelNames& channels, ControlNode& node,
                    std::string controller, const ControlResponderOptions& options = {});
 
   // The sim this responder serves has said it is done (its final status), or it has gone past
@@ -73,7 +73,7 @@ class ControlResponder {
   void OnSetpoint(const setpoint_t& setpoint);
   void Publish();  // the cached answer
 
-  LcmTransport& transport_;
+  Transport& transport_;
   ChannelNames channels_;
   ControlNode& node_;
   std::string controller_;

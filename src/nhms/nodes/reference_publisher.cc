@@ -4,7 +4,7 @@
 
 namespace nhms {
 
-ReferencePublisher::ReferencePublisher(LcmTransport& transport, const ChannelNames& channels,
+ReferencePublisher::ReferencePublisher(Transport& transport, const ChannelNames& channels,
                                        std::unique_ptr<Scenario> scenario, double period_s,
                                        double bessel_cutoff_rad_s)
     : transport_(transport),

@@ -9,7 +9,7 @@
 
 #include "nhms/control/reference_source.h"
 #include "nhms/transport/channel_names.h"
-#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/subscription.h"
 
@@ -17,7 +17,7 @@ namespace nhms {
 
 class ReferencePublisher {
  public:
-  ReferencePublisher(LcmTransport& transport, const ChannelNames& channels,
+  ReferencePublisher(Transport& transport, const ChannelNames& channels,
                      std::unique_ptr<Scenario> scenario, double period_s,
                      double bessel_cutoff_rad_s);
 
@@ -30,7 +30,7 @@ class ReferencePublisher {
   std::int64_t setpoints_refused() const { return refused_; }
 
  private:
-  LcmTransport& transport_;
+  Transport& transport_;
   std::string channel_;
   ReferenceSource source_;
   reference_t last_{};

@@ -37,7 +37,7 @@ std::int64_t LastSeq(double duration_s, double period_s) {
 
 }  // namespace
 
-SimNode::SimNode(Plant& plant, LcmTransport& transport, const ChannelNames& channels,
+SimNode::SimNode(Plant& plant, Transport& transport, const ChannelNames& channels,
                  std::string mode, const SimOptions& options)
     : plant_(plant),
       transport_(transport),

@@ -17,7 +17,7 @@
 #include "nhms/nodes/reference_publisher.h"
 #include "nhms/plant/plant.h"
 #include "nhms/transport/channel_names.h"
-#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/subscription.h"
 
@@ -38,7 +38,7 @@ class SimNode {
  public:
   // mode: "lockstep" or "realtime", for the status. InputError if the period is not a whole
   // number of the plant's MuJoCo timesteps or the status interval is not positive.
-  SimNode(Plant& plant, LcmTransport& transport, const ChannelNames& channels, std::string mode,
+  SimNode(Plant& plant, Transport& transport, const ChannelNames& channels, std::string mode,
           const SimOptions& options);
 
   // What the protocol does with each decoded command, after the gate has judged and counted it.
@@ -74,14 +74,14 @@ class SimNode {
 
   const SimOptions& options() const { return options_; }
   const CommandGate& gate() const { return gate_; }
-  LcmTransport& transport() { return transport_; }
+  Transport& transport() { return transport_; }
   // The status as it will be published; the protocols keep their counts in it (missing,
   // watchdog), the node the rest.
   sim_status_t& status() { return status_; }
 
  private:
   Plant& plant_;
-  LcmTransport& transport_;
+  Transport& transport_;
   ChannelNames channels_;
   SimOptions options_;
   // The sensor message about to go out: the partner released if silent, and named.

@@ -1,11 +1,13 @@
-# nhms_transport: LCM behind a small interface (lcm_transport.h), the nhms message types and the
-# conversions from the signal structs of core (core/signals.h): no MuJoCo, no Eigen.
+# nhms_transport: a small message-bus interface (transport.h) over LCM or within one process, the
+# nhms message types and the conversions from the signal structs of core (core/signals.h): no
+# MuJoCo, no Eigen.
 add_library(nhms_transport STATIC
   channel_filter.cc
   channel_names.cc
   drop_filter.cc
   event_log_reader.cc
   event_log_writer.cc
+  in_process_transport.cc
   lcm_transport.cc
   lcm_url.cc
   messages.cc
@@ -13,6 +15,7 @@ add_library(nhms_transport STATIC
   raw_subscription.cc
   session_id.cc
   subscription_base.cc
+  transport.cc
   udp_sockets.cc)
 target_link_libraries(nhms_transport
   PUBLIC nhms_core nhms_lcm_types lcm::lcm)

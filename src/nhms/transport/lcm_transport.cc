@@ -5,13 +5,13 @@
 
 #include <algorithm>
 #include <iterator>
+#include <memory>
 #include <iostream>
 #include <utility>
 
 #include "nhms/core/errors.h"
 #include "nhms/transport/channel_filter.h"
 #include "nhms/transport/multicast_route.h"
-#include "nhms/transport/subscription_base.h"
 #include "nhms/transport/udp_sockets.h"
 
 namespace nhms {
@@ -76,16 +76,48 @@ void LcmTransport::RefreshChannelFilter() {
   std::vector<std::string> channels;
   bool pass_all = false;
   for (const internal::SubscriptionBase* subscription : subscriptions_) {
-    if (subscription->exact_channel().empty()) pass_all = true;  // a regex: every channel
-    channels.push_back(subscription->exact_channel());
+    const std::string& channel = ExactChannelOf(*subscription);
+    if (channel.empty()) pass_all = true;  // a regex: every channel
+    channels.push_back(channel);
   }
   if (!SetChannelFilter(receive_socket_, channels, pass_all)) {
     SetChannelFilter(receive_socket_, {}, /*pass_all=*/true);
   }
 }
 
-LcmTransport::~LcmTransport() {
-  for (internal::SubscriptionBase* subscription : subscriptions_) subscription->Detach();
+LcmTransport::~LcmTransport() = default;
+
+void LcmTransport::Subscribe(internal::SubscriptionBase& subscription,
+                             const std::string& channel_regex) {
+  // The kernel's filter lets the channel through before LCM is asked for it.
+  RefreshChannelFilter();
+  auto native = std::make_unique<NativeSubscription>(NativeSubscription{this, &subscription});
+  native->lcm = lcm_->subscribeFunction(
+      channel_regex,
+      +[](const lcm::ReceiveBuffer* buffer, const std::string& channel, NativeSubscription* self) {
+        self->transport->Deliver(*self->ours, channel,
+                                 static_cast<const std::uint8_t*>(buffer->data),
+                                 static_cast<int>(buffer->data_size), buffer->recv_utime);
+      },
+      native.get());
+  if (native->lcm == nullptr) {
+    throw InputError("LCM url '" + url_.text + "': cannot subscribe to channel regex '" +
+                     channel_regex + "'");
+  }
+  // LCM drops the newest message of a subscription whose queue is full (default 30), which
+  // would make a drain end on a stale message; 0 = unbounded, so a drain ends on the newest.
+  native->lcm->setQueueCapacity(0);
+  native_.push_back(std::move(native));
+}
+
+void LcmTransport::Unsubscribe(internal::SubscriptionBase& subscription) {
+  const auto it = std::find_if(native_.begin(), native_.end(),
+                               [&](const auto& native) { return native->ours == &subscription; });
+  if (it != native_.end()) {
+    lcm_->unsubscribe((*it)->lcm);
+    native_.erase(it);
+  }
+  RefreshChannelFilter();
 }
 
 void LcmTransport::PublishBytes(const std::string& channel, const void* data, int size) {
@@ -113,20 +145,8 @@ int LcmTransport::HandleFor(std::chrono::milliseconds timeout) {
     wait_ms = 0;
   }
   stats_.handled += handled;
-  if (handler_error_) std::rethrow_exception(std::exchange(handler_error_, nullptr));
+  RethrowHandlerError();
   return handled;
-}
-
-bool LcmTransport::HandleUntil(const std::function<bool()>& done,
-                               std::chrono::milliseconds timeout) {
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point deadline = Clock::now() + timeout;
-  while (!done()) {
-    const auto remaining = deadline - Clock::now();
-    if (remaining <= Clock::duration::zero()) return false;
-    HandleFor(std::chrono::ceil<std::chrono::milliseconds>(remaining));
-  }
-  return true;
 }
 
 }  // namespace nhms

@@ -4,7 +4,7 @@
 
 namespace nhms {
 
-RawSubscription::RawSubscription(LcmTransport& transport, const std::string& channel_regex,
+RawSubscription::RawSubscription(Transport& transport, const std::string& channel_regex,
                                  Handler on_message)
     : SubscriptionBase(transport, channel_regex), on_message_(std::move(on_message)) {}
 

@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/transport.h"
 #include "nhms/transport/subscription_base.h"
 
 namespace nhms {
@@ -23,7 +23,7 @@ class RawSubscription final : public internal::SubscriptionBase {
   using Handler = std::function<void(const RawMessage&)>;
 
   // `channel_regex` as LCM takes it, anchored: ".*" is every channel, "NHMS_.*" one experiment.
-  RawSubscription(LcmTransport& transport, const std::string& channel_regex, Handler on_message);
+  RawSubscription(Transport& transport, const std::string& channel_regex, Handler on_message);
 
   std::int64_t received_count() const { return received_count_; }
 

@@ -11,7 +11,7 @@
 #include <utility>
 
 #include "nhms/transport/decode_exactly.h"
-#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/transport.h"
 #include "nhms/transport/subscription_base.h"
 
 namespace nhms {
@@ -22,7 +22,7 @@ class Subscription final : public internal::SubscriptionBase {
   // Called for every message that decodes, after latest() has been updated.
   using Handler = std::function<void(const Msg&)>;
 
-  Subscription(LcmTransport& transport, const std::string& channel, Handler on_message = {})
+  Subscription(Transport& transport, const std::string& channel, Handler on_message = {})
       : SubscriptionBase(transport, internal::ExactChannelRegex(channel), channel),
         channel_(channel),
         on_message_(std::move(on_message)) {}
