@@ -61,7 +61,7 @@ std::int64_t RunLockstep(SimNode& node, const LockstepOptions& options) {
     throw;
   }
   node.PublishStatus(/*finished=*/true);
-  return node.status().steps;
+  return node.counts().steps;
 }
 
 }  // namespace nhms

@@ -38,21 +38,21 @@ std::int64_t RunRealtime(SimNode& node, const RealtimeOptions& options) {
     answered = answered || verdict == CommandVerdict::kOnTime;
   });
 
-  sim_status_t& status = node.status();
+  ProtocolCounts counts;
   // Simulates the period now running with the held command, or 0 V under the watchdog; a change
   // of the watchdog's state is published at once.
   const auto advance = [&] {
     const bool silent = !held || Clock::now() - taken_at > options.watchdog;
-    const bool changes = silent != static_cast<bool>(status.watchdog_active);
-    if (changes && silent) ++status.watchdog_trips;
-    status.watchdog_active = silent;
+    const bool changes = silent != counts.watchdog_active;
+    if (changes && silent) ++counts.watchdog_trips;
+    counts.watchdog_active = silent;
     node.Advance(silent ? nullptr : &*held);
     if (changes) node.PublishStatus();
   };
 
   try {
-    node.Start();
-    status.watchdog_active = true;  // no command yet
+    counts.watchdog_active = true;  // no command yet
+    node.Start(&counts);
     const DeadlineClock clock(node.options().period_s / options.realtime_factor, Clock::now());
     node.PublishSensor();
     while (!node.done() && !node.stop_requested()) {
@@ -75,7 +75,7 @@ std::int64_t RunRealtime(SimNode& node, const RealtimeOptions& options) {
       if (node.stop_requested()) break;
       node.transport().Drain();
       if (!simulated) {
-        if (!answered) ++status.commands_missing;
+        if (!answered) ++counts.commands_missing;
         advance();
       }
       answered = false;
@@ -86,7 +86,7 @@ std::int64_t RunRealtime(SimNode& node, const RealtimeOptions& options) {
     throw;
   }
   node.PublishStatus(/*finished=*/true);
-  return status.steps;
+  return node.counts().steps;
 }
 
 }  // namespace nhms

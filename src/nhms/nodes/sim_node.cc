@@ -59,7 +59,7 @@ SimNode::SimNode(Plant& plant, Transport& transport, const ChannelNames& channel
     throw InputError("status interval must be at least one period (got " +
                      std::to_string(options_.status_every) + ")");
   }
-  status_.mode = std::move(mode);
+  mode_ = std::move(mode);
 }
 
 void SimNode::RefuseIfAnotherSimIsLive(std::chrono::milliseconds listen) {
@@ -88,13 +88,13 @@ void SimNode::OnOwnChannelSensor(const sensor_t& sensor) {
 }
 
 void SimNode::NameUnpaired(const command_t& command) {
-  status_.unpaired_controller =
+  unpaired_controller_ =
       command.controller + " (" + DescribeSession(command.controller_session) + ")";
   if (command.controller_session == unpaired_named_) return;
   unpaired_named_ = command.controller_session;
   std::fprintf(stderr,
                "nhms-sim: %s: refusing the commands of controller %s: this sim obeys %s\n",
-               channels_.command.c_str(), status_.unpaired_controller.c_str(),
+               channels_.command.c_str(), unpaired_controller_.c_str(),
                DescribeSession(gate_.partner()).c_str());
 }
 
@@ -104,17 +104,12 @@ void SimNode::StampSessions() {
   sensor_.controller_session = gate_.partner();
 }
 
-void SimNode::Start() {
+void SimNode::Start(const ProtocolCounts* protocol) {
   plant_.Reset();
   gate_.Reset();
-  const std::string mode = status_.mode;
-  status_ = {};
-  status_.mode = mode;
-  status_.ideal_inner_loop = options_.ideal_inner_loop;
-  status_.sim_session = session_;
-  status_.u_max = plant_.parameters().u_max;
-  status_.stroke = plant_.parameters().stroke;
-  status_.control_period = options_.period_s;
+  counts_ = {};
+  protocol_ = protocol;
+  unpaired_controller_.clear();
   if (references_ != nullptr) references_->Reset();
   other_sim_sensors_ = 0;
   started_ = true;
@@ -130,7 +125,7 @@ void SimNode::PublishSensor() {
   if (references_ != nullptr) references_->Publish(seq_, sensor_.t, session_);
   transport_.Publish(channels_.sensor, sensor_);
   transport_.Publish(channels_.plant_state, ToPlantStateMessage(plant_.Truth(), seq_));
-  ++status_.sensors_sent;
+  ++counts_.sensors_sent;
   if (seq_ % options_.status_every == 0) PublishStatus();
 }
 
@@ -138,50 +133,69 @@ void SimNode::RepeatSensor() {
   StampSessions();
   if (references_ != nullptr) references_->Repeat();
   transport_.Publish(channels_.sensor, sensor_);
-  ++status_.sensors_sent;
-  ++status_.sensor_repeats;
+  ++counts_.sensors_sent;
+  ++counts_.sensor_repeats;
   // A controller that started late or lost it learns u_max and the period before it answers.
   PublishStatus();
 }
 
 void SimNode::Advance(const command_t* command) {
   if (command != nullptr && command->seq != last_applied_seq_) {
-    ++status_.commands_applied;
+    ++counts_.commands_applied;
     last_applied_seq_ = command->seq;
   }
   if (options_.ideal_inner_loop) {
-    status_.u_applied = 0;
-    status_.p_l_applied = command != nullptr ? command->p_l_desired : 0.0;
-    plant_.AdvanceLoadPressure(status_.p_l_applied, options_.period_s);
+    counts_.u_applied = 0;
+    counts_.p_l_applied = command != nullptr ? command->p_l_desired : 0.0;
+    plant_.AdvanceLoadPressure(counts_.p_l_applied, options_.period_s);
   } else {
-    status_.u_applied = command != nullptr ? command->u : 0.0;
-    status_.p_l_applied = 0;
-    plant_.AdvanceVoltage(status_.u_applied, options_.period_s);
+    counts_.u_applied = command != nullptr ? command->u : 0.0;
+    counts_.p_l_applied = 0;
+    plant_.AdvanceVoltage(counts_.u_applied, options_.period_s);
   }
-  ++status_.steps;
+  ++counts_.steps;
   ++seq_;
 }
 
 void SimNode::PublishStatus(bool finished) {
+  sim_status_t status{};
+  status.utime = ToUtime(plant_.time());
+  status.mode = mode_;
+  status.ideal_inner_loop = options_.ideal_inner_loop;
+  status.finished = finished;
+  status.steps = counts_.steps;
+  status.sensors_sent = counts_.sensors_sent;
+  status.sensor_repeats = counts_.sensor_repeats;
+  status.commands_applied = counts_.commands_applied;
+  status.u_applied = counts_.u_applied;
+  status.p_l_applied = counts_.p_l_applied;
+  if (protocol_ != nullptr) {
+    status.commands_missing = protocol_->commands_missing;
+    status.watchdog_active = protocol_->watchdog_active;
+    status.watchdog_trips = protocol_->watchdog_trips;
+  }
   const CommandCounts& counts = gate_.counts();
-  status_.utime = ToUtime(plant_.time());
-  status_.finished = finished;
-  status_.commands_received = counts.received;
-  status_.commands_late = counts.late;
-  status_.commands_stale = counts.stale;
-  status_.commands_out_of_order = counts.out_of_order;
-  status_.commands_foreign = counts.foreign;
-  status_.commands_non_finite = counts.non_finite;
-  status_.commands_out_of_range = counts.out_of_range;
-  status_.commands_undecodable = commands_.undecodable_count();
-  status_.controller_session = gate_.partner();
-  status_.commands_unpaired = counts.unpaired;
-  status_.commands_for_other_sim = counts.for_other_sim;
-  status_.sensors_other_sim = other_sim_sensors_;
+  status.commands_received = counts.received;
+  status.commands_late = counts.late;
+  status.commands_stale = counts.stale;
+  status.commands_out_of_order = counts.out_of_order;
+  status.commands_foreign = counts.foreign;
+  status.commands_non_finite = counts.non_finite;
+  status.commands_out_of_range = counts.out_of_range;
+  status.commands_undecodable = commands_.undecodable_count();
+  status.sim_session = session_;
+  status.controller_session = gate_.partner();
+  status.commands_unpaired = counts.unpaired;
+  status.unpaired_controller = unpaired_controller_;
+  status.commands_for_other_sim = counts.for_other_sim;
+  status.sensors_other_sim = other_sim_sensors_;
+  status.u_max = plant_.parameters().u_max;
+  status.stroke = plant_.parameters().stroke;
+  status.control_period = options_.period_s;
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  status_.realtime_factor = wall_s > 0 ? plant_.time() / wall_s : 0.0;
-  transport_.Publish(channels_.sim_status, status_);
+  status.realtime_factor = wall_s > 0 ? plant_.time() / wall_s : 0.0;
+  transport_.Publish(channels_.sim_status, status);
 }
 
 }  // namespace nhms

@@ -1,5 +1,6 @@
 #pragma once
-// The plant end of the LCM loop, what the lockstep and realtime protocols share: the plant, the
+// The plant end of the loop (over LCM, or in process: closed_loop.h), what the lockstep and
+// realtime protocols share: the plant, the
 // sensor, plant-state and status messages it publishes, and the commands it takes through a
 // CommandGate. The protocols (lockstep_sim.h, realtime_sim.h) decide when to wait, repeat and step.
 //
@@ -34,6 +35,24 @@ struct SimOptions {
   std::function<bool()> stop_requested;  // polled between waits; empty: never
 };
 
+// What a protocol counts itself (realtime_sim.h), published in the sim's status; lockstep counts
+// nothing of its own.
+struct ProtocolCounts {
+  std::int64_t commands_missing = 0;  // periods simulated without their answer
+  bool watchdog_active = false;       // valve held at 0 V: commands stopped (or not started)
+  std::int64_t watchdog_trips = 0;    // times the watchdog took over
+};
+
+// What the node counts of a run, published in its status (sim_status_t says what each is).
+struct SimCounts {
+  std::int64_t steps = 0;
+  std::int64_t sensors_sent = 0;
+  std::int64_t sensor_repeats = 0;
+  std::int64_t commands_applied = 0;
+  double u_applied = 0;    // V
+  double p_l_applied = 0;  // Pa
+};
+
 class SimNode {
  public:
   // mode: "lockstep" or "realtime", for the status. InputError if the period is not a whole
@@ -54,7 +73,9 @@ class SimNode {
   void PublishReferences(ReferencePublisher* publisher) { references_ = publisher; }
 
   // A new run: plant, gate, counts and reference reset, seq 0, no partner. Publishes nothing yet.
-  void Start();
+  // `protocol`: the protocol's own counts, read whenever the status goes out; it must outlive the
+  // run (nullptr: none).
+  void Start(const ProtocolCounts* protocol = nullptr);
   // Samples the plant as sensor message seq() and publishes it with the plant state, then the
   // status when due (every status_every periods, from seq 0).
   void PublishSensor();
@@ -75,9 +96,7 @@ class SimNode {
   const SimOptions& options() const { return options_; }
   const CommandGate& gate() const { return gate_; }
   Transport& transport() { return transport_; }
-  // The status as it will be published; the protocols keep their counts in it (missing,
-  // watchdog), the node the rest.
-  sim_status_t& status() { return status_; }
+  const SimCounts& counts() const { return counts_; }
 
  private:
   Plant& plant_;
@@ -102,7 +121,10 @@ class SimNode {
   ReferencePublisher* references_ = nullptr;
   std::int64_t seq_ = 0;
   sensor_t sensor_{};  // the newest published, for repeats
-  sim_status_t status_{};
+  std::string mode_;
+  SimCounts counts_;
+  const ProtocolCounts* protocol_ = nullptr;
+  std::string unpaired_controller_;  // the newest refused as unpaired: name, pid and session
   std::int64_t last_applied_seq_ = -1;
   std::chrono::steady_clock::time_point start_;
 };
