@@ -1,6 +1,6 @@
 #pragma once
-// The controller end of the loop (nhms-ctrl; in process, closed_loop.h): each new sensor message gets one
-// ControlNode::Step, answered with the command (echoing its seq and utime), the controller
+// The controller end of the loop (nhms-ctrl; in process, closed_loop.h): each new sensor message
+// gets one ControlNode::Step, answered with the command (echoing its seq and utime), the controller
 // state and the reference it tracked (NHMS_REFERENCE: nhms-ctrl owns its scenario). A repeated seq (the sim's lockstep recovery) gets the same answer again from a cache, no
 // second Step, so a lost packet leaves no trace in the numbers. All the work happens in the
 // subscriptions' handlers: whoever handles the transport drives the responder.

@@ -1,8 +1,7 @@
 #pragma once
 // The plant end of the loop (over LCM, or in process: closed_loop.h), what the lockstep and
-// realtime protocols share: the plant, the
-// sensor, plant-state and status messages it publishes, and the commands it takes through a
-// CommandGate. The protocols (lockstep_sim.h, realtime_sim.h) decide when to wait, repeat and step.
+// realtime protocols share: the plant, the sensor, plant-state and status messages it publishes,
+// and the commands it takes through a CommandGate. The protocols (lockstep_sim.h, realtime_sim.h) decide when to wait, repeat and step.
 //
 // Isolation (docs/interfaces.md): the node draws a session id, carries it and the controller it is
 // paired with in every sensor message, obeys only that controller, and counts and names (status,
