@@ -1,7 +1,7 @@
 # nhms_transport: a small message-bus interface (transport.h) over LCM or within one process, the
 # nhms message types and the conversions from the signal structs of core (core/signals.h): no
 # MuJoCo, no Eigen.
-add_library(nhms_transport STATIC
+add_library(nhms_transport
   channel_filter.cc
   channel_names.cc
   drop_filter.cc
