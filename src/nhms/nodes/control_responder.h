@@ -1,6 +1,6 @@
 #pragma once
-// The controller end of the LCM loop (nhms-ctrl): each new sensor message gets one
-// ControlNode::Step, answered with the command (echoing its seq and utime), the controller
+// The controller end of the loop (nhms-ctrl; in process, closed_loop.h): each new sensor message
+// gets one ControlNode::Step, answered with the command (echoing its seq and utime), the controller
 // state and the reference it tracked (NHMS_REFERENCE: nhms-ctrl owns its scenario). A repeated seq (the sim's lockstep recovery) gets the same answer again from a cache, no
 // second Step, so a lost packet leaves no trace in the numbers. All the work happens in the
 // subscriptions' handlers: whoever handles the transport drives the responder.
@@ -17,7 +17,7 @@
 
 #include "nhms/nodes/control_node.h"
 #include "nhms/transport/channel_names.h"
-#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/subscription.h"
 
@@ -51,7 +51,7 @@ class ControlResponder {
   // sim it served has taken another controller after this one fell silent, and, with nothing
   // published for that message, when the controller's command or state goes non-finite
   // (ControlNode::Step).
-  ControlResponder(LcmTransport& transport, const ChannelNames& channels, ControlNode& node,
+  ControlResponder(Transport& transport, const ChannelNames& channels, ControlNode& node,
                    std::string controller, const ControlResponderOptions& options = {});
 
   // The sim this responder serves has said it is done (its final status), or it has gone past
@@ -73,7 +73,7 @@ class ControlResponder {
   void OnSetpoint(const setpoint_t& setpoint);
   void Publish();  // the cached answer
 
-  LcmTransport& transport_;
+  Transport& transport_;
   ChannelNames channels_;
   ControlNode& node_;
   std::string controller_;

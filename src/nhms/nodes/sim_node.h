@@ -1,7 +1,7 @@
 #pragma once
-// The plant end of the LCM loop, what the lockstep and realtime protocols share: the plant, the
-// sensor, plant-state and status messages it publishes, and the commands it takes through a
-// CommandGate. The protocols (lockstep_sim.h, realtime_sim.h) decide when to wait, repeat and step.
+// The plant end of the loop (over LCM, or in process: closed_loop.h), what the lockstep and
+// realtime protocols share: the plant, the sensor, plant-state and status messages it publishes,
+// and the commands it takes through a CommandGate. The protocols (lockstep_sim.h, realtime_sim.h) decide when to wait, repeat and step.
 //
 // Isolation (docs/interfaces.md): the node draws a session id, carries it and the controller it is
 // paired with in every sensor message, obeys only that controller, and counts and names (status,
@@ -17,7 +17,7 @@
 #include "nhms/nodes/reference_publisher.h"
 #include "nhms/plant/plant.h"
 #include "nhms/transport/channel_names.h"
-#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/subscription.h"
 
@@ -34,11 +34,29 @@ struct SimOptions {
   std::function<bool()> stop_requested;  // polled between waits; empty: never
 };
 
+// What a protocol counts itself (realtime_sim.h), published in the sim's status; lockstep counts
+// nothing of its own.
+struct ProtocolCounts {
+  std::int64_t commands_missing = 0;  // periods simulated without their answer
+  bool watchdog_active = false;       // valve held at 0 V: commands stopped (or not started)
+  std::int64_t watchdog_trips = 0;    // times the watchdog took over
+};
+
+// What the node counts of a run, published in its status (sim_status_t says what each is).
+struct SimCounts {
+  std::int64_t steps = 0;
+  std::int64_t sensors_sent = 0;
+  std::int64_t sensor_repeats = 0;
+  std::int64_t commands_applied = 0;
+  double u_applied = 0;    // V
+  double p_l_applied = 0;  // Pa
+};
+
 class SimNode {
  public:
   // mode: "lockstep" or "realtime", for the status. InputError if the period is not a whole
   // number of the plant's MuJoCo timesteps or the status interval is not positive.
-  SimNode(Plant& plant, LcmTransport& transport, const ChannelNames& channels, std::string mode,
+  SimNode(Plant& plant, Transport& transport, const ChannelNames& channels, std::string mode,
           const SimOptions& options);
 
   // What the protocol does with each decoded command, after the gate has judged and counted it.
@@ -54,7 +72,9 @@ class SimNode {
   void PublishReferences(ReferencePublisher* publisher) { references_ = publisher; }
 
   // A new run: plant, gate, counts and reference reset, seq 0, no partner. Publishes nothing yet.
-  void Start();
+  // `protocol`: the protocol's own counts, read whenever the status goes out; it must outlive the
+  // run (nullptr: none).
+  void Start(const ProtocolCounts* protocol = nullptr);
   // Samples the plant as sensor message seq() and publishes it with the plant state, then the
   // status when due (every status_every periods, from seq 0).
   void PublishSensor();
@@ -74,14 +94,12 @@ class SimNode {
 
   const SimOptions& options() const { return options_; }
   const CommandGate& gate() const { return gate_; }
-  LcmTransport& transport() { return transport_; }
-  // The status as it will be published; the protocols keep their counts in it (missing,
-  // watchdog), the node the rest.
-  sim_status_t& status() { return status_; }
+  Transport& transport() { return transport_; }
+  const SimCounts& counts() const { return counts_; }
 
  private:
   Plant& plant_;
-  LcmTransport& transport_;
+  Transport& transport_;
   ChannelNames channels_;
   SimOptions options_;
   // The sensor message about to go out: the partner released if silent, and named.
@@ -102,7 +120,10 @@ class SimNode {
   ReferencePublisher* references_ = nullptr;
   std::int64_t seq_ = 0;
   sensor_t sensor_{};  // the newest published, for repeats
-  sim_status_t status_{};
+  std::string mode_;
+  SimCounts counts_;
+  const ProtocolCounts* protocol_ = nullptr;
+  std::string unpaired_controller_;  // the newest refused as unpaired: name, pid and session
   std::int64_t last_applied_seq_ = -1;
   std::chrono::steady_clock::time_point start_;
 };
