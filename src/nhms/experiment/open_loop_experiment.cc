@@ -5,10 +5,10 @@
 #include <cmath>
 #include <vector>
 
-#include "nhms/plant/model_names.h"
-
 #include "nhms/core/errors.h"
 #include "nhms/core/message_text.h"
+#include "nhms/core/whole_steps.h"
+#include "nhms/plant/model_names.h"
 
 namespace nhms {
 namespace {
@@ -40,13 +40,13 @@ long long StepsPerPeriod(double rate_hz, double timestep) {
     throw InputError("control rate must be a positive number of Hz (got " + FormatNumber(rate_hz) +
                      ")");
   }
-  const double steps = std::round(1.0 / (rate_hz * timestep));
-  if (steps < 1 || std::abs(steps * timestep * rate_hz - 1) > 1e-9) {
+  const std::optional<long long> steps = WholeSteps(1.0 / rate_hz, timestep);
+  if (!steps || *steps < 1) {
     throw InputError("control rate " + FormatNumber(rate_hz) + " Hz: the period " +
                      FormatNumber(1 / rate_hz) + " s is not a whole number of MuJoCo timesteps (" +
                      FormatNumber(timestep) + " s)");
   }
-  return static_cast<long long>(steps);
+  return *steps;
 }
 
 }  // namespace

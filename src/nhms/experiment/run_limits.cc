@@ -4,11 +4,9 @@
 
 #include "nhms/core/errors.h"
 #include "nhms/core/message_text.h"
+#include "nhms/core/whole_steps.h"
 
 namespace nhms {
-namespace {
-
-}  // namespace
 
 void RequireRunDuration(const std::string& flag, double duration_s, double period_s,
                         const std::string& period_source) {
@@ -32,8 +30,8 @@ void RequireRunDuration(const std::string& flag, double duration_s, double perio
 
 void RequireWholeTimesteps(const std::string& what, double period_s, double timestep_s,
                            const std::string& model) {
-  const double steps = std::round(period_s / timestep_s);
-  if (steps < 1 || std::abs(steps * timestep_s - period_s) > 1e-6 * timestep_s) {
+  const std::optional<long long> steps = WholeSteps(period_s, timestep_s);
+  if (!steps || *steps < 1) {
     throw InputError(what + " " + FormatNumber(period_s) +
                      " s is not a whole number of the model's MuJoCo timesteps (" +
                      FormatNumber(timestep_s) + " s, " + model + ")");

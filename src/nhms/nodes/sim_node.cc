@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/whole_steps.h"
 #include "nhms/transport/session_id.h"
 
 namespace nhms {
@@ -12,8 +13,8 @@ namespace {
 
 double CheckedPeriod(const Plant& plant, double period_s) {
   const double h = plant.timestep();
-  const double steps = std::round(period_s / h);
-  if (!std::isfinite(period_s) || steps < 1 || std::fabs(steps * h - period_s) > 1e-6 * h) {
+  const std::optional<long long> steps = WholeSteps(period_s, h);
+  if (!steps || *steps < 1) {
     char text[200];
     std::snprintf(text, sizeof text,
                   "control period %.9g s (rate %.9g Hz) is not a whole number of the model's "

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/whole_steps.h"
 #include "nhms/plant/callback_registry.h"
 #include "nhms/plant/cylinder_parts.h"
 #include "nhms/plant/hydraulic_actuator.h"
@@ -200,15 +201,15 @@ const Plant::Cylinder& Plant::Single() const {
 
 long long Plant::StepsIn(double duration) const {
   const double h = timestep();
-  const double n = std::round(duration / h);
-  if (!std::isfinite(duration) || duration < 0 || std::abs(n * h - duration) > 1e-6 * h) {
+  const std::optional<long long> n = WholeSteps(duration, h);
+  if (!n) {
     char text[160];
     std::snprintf(text, sizeof text,
                   "plant: duration %.9g s is not a whole number of MuJoCo timesteps (%.9g s)",
                   duration, h);
     throw InputError(text);
   }
-  return static_cast<long long>(n);
+  return *n;
 }
 
 void Plant::AdvanceVoltage(double u_volts, double duration) {
