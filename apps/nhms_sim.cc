@@ -47,6 +47,9 @@ struct SimOptions {
   std::string channel_prefix = nhms::kDefaultChannelPrefix;
   std::string mode = "realtime";
   double rate_hz = 200;
+  // The control period, s: --period exactly as given (nhms-run passes its config's, 17 digits), else
+  // 1 / --rate. One value then serves the node, the reference and the checks.
+  double period_s = 0;
   double duration_s = 0;
   double realtime_factor = 1;
   bool ideal_inner_loop = false;
@@ -72,7 +75,7 @@ std::unique_ptr<nhms::ReferencePublisher> MakeReferencePublisher(
     nhms::CheckSetpointStroke(config, plant.parameters().stroke, options.model);
   }
   nhms::ScenarioLimits limits = nhms::ScenarioLimitsOf(config);
-  limits.period_s = 1 / options.rate_hz;
+  limits.period_s = options.period_s;
   return std::make_unique<nhms::ReferencePublisher>(
       transport, channels, nhms::MakeScenario(options.scenario, limits), limits.period_s,
       config.bessel_cutoff);
@@ -109,7 +112,7 @@ int RunLcm(const SimOptions& options) {
   nhms::LcmTransport transport(options.lcm_url);
   const nhms::ChannelNames channels(options.channel_prefix);
   nhms::SimOptions sim;
-  sim.period_s = 1 / options.rate_hz;
+  sim.period_s = options.period_s;
   sim.duration_s = options.duration_s;
   sim.ideal_inner_loop = options.ideal_inner_loop;
   sim.stop_requested = nhms::StopRequested;
@@ -151,7 +154,11 @@ int main(int argc, char** argv) {
     auto* mode = app.add_option("--mode", options.mode, "lockstep or realtime")
                      ->check(CLI::IsMember({"lockstep", "realtime"}))
                      ->capture_default_str();
-    app.add_option("--rate", options.rate_hz, "control rate, Hz")->capture_default_str();
+    auto* rate = app.add_option("--rate", options.rate_hz, "control rate, Hz")->capture_default_str();
+    auto* period = app.add_option("--period", options.period_s,
+                                  "control period, s, in place of --rate (exact: nhms-run passes "
+                                  "its config's control period)");
+    period->excludes(rate);
     app.add_option("--duration", options.duration_s, "simulated time, s (0 = until stopped)")
         ->capture_default_str();
     auto* factor = app.add_option("--realtime-factor", options.realtime_factor,
@@ -192,11 +199,16 @@ int main(int argc, char** argv) {
     open_loop->needs(output);
     output->needs(open_loop);
     for (CLI::Option* lcm_only : {lcm_url, prefix, mode, factor, ideal, timeout, retries, watchdog,
-                                   priority, scenario, config}) {
+                                   priority, scenario, config, period}) {
       open_loop->excludes(lcm_only);
     }
     nhms::ParseCommandLine(app, argc, argv);
     nhms::RequireFlagValue("--rate", options.rate_hz, options.rate_hz > 0, "> 0");
+    if (app.count("--period") > 0) {
+      nhms::RequireFlagValue("--period", options.period_s, options.period_s > 0, "> 0");
+    } else {
+      options.period_s = 1 / options.rate_hz;
+    }
     nhms::RequireFlagValue("--duration", options.duration_s, options.duration_s >= 0, ">= 0");
     nhms::RequireFlagValue("--realtime-factor", options.realtime_factor,
                            options.realtime_factor > 0, "> 0");

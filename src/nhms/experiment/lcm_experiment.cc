@@ -46,7 +46,7 @@ std::vector<std::string> CtrlArguments(const std::string& controller,
 std::vector<std::string> SimArguments(const LcmExperimentOptions& options) {
   std::vector<std::string> args{"--mode", "lockstep",
                                 "--duration", FormatNumber(options.duration_s, 17),
-                                "--rate", FormatNumber(1 / options.period_s, 17), "--lcm-url",
+                                "--period", FormatNumber(options.period_s, 17), "--lcm-url",
                                 options.lcm_url, "--channel-prefix", options.channel_prefix};
   if (!options.model_path.empty()) args.insert(args.end(), {"--model", options.model_path});
   if (options.ideal_inner_loop) args.push_back("--ideal-inner-loop");
