@@ -31,7 +31,7 @@ std::int64_t RunLockstep(SimNode& node, const LockstepOptions& options) {
     if (verdict == CommandVerdict::kOnTime) answer = command;
   });
 
-  try {
+  return node.RunToFinalStatus([&] {
     node.Start();
     node.PublishSensor();
     int repeats = 0;
@@ -56,12 +56,7 @@ std::int64_t RunLockstep(SimNode& node, const LockstepOptions& options) {
         ++repeats;
       }
     }
-  } catch (...) {
-    node.PublishStatus(/*finished=*/true);
-    throw;
-  }
-  node.PublishStatus(/*finished=*/true);
-  return node.counts().steps;
+  });
 }
 
 }  // namespace nhms

@@ -50,7 +50,7 @@ std::int64_t RunRealtime(SimNode& node, const RealtimeOptions& options) {
     if (changes) node.PublishStatus();
   };
 
-  try {
+  return node.RunToFinalStatus([&] {
     counts.watchdog_active = true;  // no command yet
     node.Start(&counts);
     const DeadlineClock clock(node.options().period_s / options.realtime_factor, Clock::now());
@@ -81,12 +81,7 @@ std::int64_t RunRealtime(SimNode& node, const RealtimeOptions& options) {
       answered = false;
       if (!node.done()) node.PublishSensor();
     }
-  } catch (...) {
-    node.PublishStatus(/*finished=*/true);
-    throw;
-  }
-  node.PublishStatus(/*finished=*/true);
-  return node.counts().steps;
+  });
 }
 
 }  // namespace nhms

@@ -158,6 +158,17 @@ void SimNode::Advance(const command_t* command) {
   ++seq_;
 }
 
+std::int64_t SimNode::RunToFinalStatus(const std::function<void()>& protocol) {
+  try {
+    protocol();
+  } catch (...) {
+    PublishStatus(/*finished=*/true);
+    throw;
+  }
+  PublishStatus(/*finished=*/true);
+  return counts_.steps;
+}
+
 void SimNode::PublishStatus(bool finished) {
   sim_status_t status{};
   status.utime = ToUtime(plant_.time());

@@ -85,6 +85,9 @@ class SimNode {
   // loop); nullptr holds 0 V (0 Pa). Then seq() is the next period's, not yet published.
   void Advance(const command_t* command);
   void PublishStatus(bool finished = false);
+  // Runs a protocol's loop (lockstep_sim.h, realtime_sim.h); the final status goes out however
+  // it ends, a fault included, so monitors and nhms-run see the end. Returns the steps simulated.
+  std::int64_t RunToFinalStatus(const std::function<void()>& protocol);
 
   std::int64_t seq() const { return seq_; }       // of the period now running
   std::int64_t session() const { return session_; }
