@@ -1,5 +1,7 @@
 // Models with several cylinders (docs/model.md, "Cylinders"): each cylinder its own parameters and
-// states, two cylinders on independent loads each the one of models/nhms.xml to 1e-12 m; every model
+// states, two cylinders on independent loads each the one of models/nhms.xml bit for bit in free
+// motion (to 1e-12 m when both press on end stops, where MuJoCo's constraint solver takes the two
+// limits as one problem); every model
 // that would leave a part inert refused by nhms-sim with exit 2 and one line naming the part; the
 // single-cylinder paths refuse a model of several.
 
@@ -68,8 +70,10 @@ TEST(Cylinders, TwoOnIndependentLoadsGiveEachTheSingleCylinderTrace) {
     moved_a = std::max(moved_a, std::abs(pair->Truth(0).y));
     moved_b = std::max(moved_b, std::abs(pair->Truth(1).y));
   }
-  // Not always to the bit: in one model the two loads share MuJoCo's state vectors and step, and
-  // some last bits differ (measured: 2e-17 m, 5e-9 Pa).
+  // Not always to the bit: these voltages drive both loads onto their end stops, and MuJoCo's
+  // constraint solver solves the two active limits as one problem (one tolerance, one iteration
+  // count), so a few last bits differ there (measured: 2e-17 m, 5e-9 Pa). In free motion the
+  // test below asks for every bit.
   for (const Differences& d : {a, b}) {
     EXPECT_LT(d.y, 1e-12);    // m
     EXPECT_LT(d.v, 1e-12);    // m/s
@@ -83,6 +87,43 @@ TEST(Cylinders, TwoOnIndependentLoadsGiveEachTheSingleCylinderTrace) {
   EXPECT_GT(moved_a, 1e-3);
   EXPECT_GT(moved_b, 1e-3);
   EXPECT_NE(pair->Truth(0).y, pair->Truth(1).y);
+}
+
+// Away from the end stops nothing couples the two loads in MuJoCo's step: each cylinder's trace is
+// the single cylinder's, every state bit for bit.
+TEST(Cylinders, TwoOnIndependentLoadsInFreeMotionAreTheSingleCylinderBitForBit) {
+  TempDir dir;
+  const auto pair = PlantFromText(dir, TwoCylinderModelText());
+  const auto alone_a = Plant::FromFile(std::string(NHMS_SOURCE_DIR) + "/models/nhms.xml");
+  const auto alone_b = Plant::FromFile(std::string(NHMS_SOURCE_DIR) + "/models/nhms.xml");
+  const auto voltage_a = [](double t) { return 0.6 * std::sin(2.0 * M_PI * 1.5 * t); };
+  const auto voltage_b = [](double t) { return t < 0.2 ? 0.0 : -0.5 * std::cos(2.0 * M_PI * 4 * t); };
+  double moved_a = 0, moved_b = 0, nearest_stop = 1;
+  for (int k = 0; k < 2 * kPeriods; ++k) {
+    const double t = k * kPeriod;
+    pair->AdvanceVoltages({voltage_a(t), voltage_b(t)}, kPeriod);
+    alone_a->AdvanceVoltage(voltage_a(t), kPeriod);
+    alone_b->AdvanceVoltage(voltage_b(t), kPeriod);
+    for (const auto& [alone, cylinder] : {std::pair{alone_a.get(), 0}, std::pair{alone_b.get(), 1}}) {
+      const PlantState want = alone->Truth(), got = pair->Truth(cylinder);
+      ASSERT_EQ(got.y, want.y) << "cylinder " << cylinder << " at t = " << t;
+      ASSERT_EQ(got.v, want.v);
+      ASSERT_EQ(got.z, want.z);
+      ASSERT_EQ(got.x_v, want.x_v);
+      ASSERT_EQ(got.w_v, want.w_v);
+      ASSERT_EQ(got.p_a, want.p_a);
+      ASSERT_EQ(got.p_b, want.p_b);
+      ASSERT_EQ(got.f_friction, want.f_friction);
+      ASSERT_EQ(got.f_hydraulic, want.f_hydraulic);
+    }
+    moved_a = std::max(moved_a, std::abs(pair->Truth(0).y));
+    moved_b = std::max(moved_b, std::abs(pair->Truth(1).y));
+    nearest_stop = std::min({nearest_stop, 0.05 - std::abs(pair->Truth(0).y),
+                             0.05 - std::abs(pair->Truth(1).y)});
+  }
+  EXPECT_GT(moved_a, 1e-3);  // m: both moved through reversals...
+  EXPECT_GT(moved_b, 1e-4);
+  EXPECT_GT(nearest_stop, 5e-3);  // m: ...and never came near an end stop
 }
 
 TEST(Cylinders, EachCylinderHasItsOwnParameters) {

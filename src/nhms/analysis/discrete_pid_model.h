@@ -1,5 +1,5 @@
 #pragma once
-// PressurePid (src/control/pressure_pid.*) as the discrete linear system it is away from its
+// PressurePid (src/nhms/control/pressure_pid.*) as the discrete linear system it is away from its
 // clamp: input the error e_k = p_Ld,k - p_L,k (Pa), output the voltage u_k (V) held over
 // [t_k, t_k+1). The velocity feedforward is left out: the analysis holds the load's velocity.
 //
