@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The seed's Table 2 beside ours, from `nhms-run --json` summaries.
 
 Usage: paper_table.py REAL.json [IDEAL.json]

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Figures in the manner of the seed's Figs. 3-7 from an nhms trace CSV.
 
 Usage: plot_run.py TRACE.csv OUT_DIR

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Heatmaps of an nhms-sweep CSV: one PNG per pair of grid parameters.
 
 Usage: plot_sweep.py SWEEP.csv OUT_DIR PARAM PARAM [PARAM...]

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Runs nhms-sweep's runs on Dask's distributed scheduler: one task per run.
 
 Usage: sweep_dask.py --binary NHMS_SWEEP --runs RUNS.jsonl --rows ROWS.jsonl
