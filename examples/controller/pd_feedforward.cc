@@ -21,7 +21,9 @@ namespace {
 
 class PdFeedforward : public nhms::Controller {
  public:
-  explicit PdFeedforward(double u_max) : u_max_(u_max) {}
+  // k_v (V s/m) as the config derives it for casc (velocity_feedforward.h), u_max its valve's.
+  PdFeedforward(double velocity_feedforward, double u_max)
+      : velocity_feedforward_(velocity_feedforward), u_max_(u_max) {}
 
   const std::string& name() const override { return name_; }
   void Reset() override { state_ = nhms::ControllerState{}; }
@@ -37,7 +39,6 @@ class PdFeedforward : public nhms::Controller {
   const nhms::ControllerState& state() const override { return state_; }
 
  private:
-  static constexpr double kVelocityFeedforward = 11.9;  // V s/m, A u_max / Q_rated
   static constexpr double kP = 300;                     // V/m
   static constexpr double kD = 2;                       // V s/m
 
@@ -46,7 +47,7 @@ class PdFeedforward : public nhms::Controller {
                                const nhms::Reference& reference) {
     const S e = S(reference.y) - S(sensor.y);
     const S de = S(reference.dy) - S(sensor.v);
-    const S u = kVelocityFeedforward * S(reference.dy) + kP * e + kD * de;
+    const S u = velocity_feedforward_ * S(reference.dy) + kP * e + kD * de;
     state_.t = sensor.t;
     state_.reference = reference;
     state_.z1 = nhms::ValueOf(-e);
@@ -55,7 +56,8 @@ class PdFeedforward : public nhms::Controller {
   }
 
   const std::string name_ = "pd-ff";
-  double u_max_;
+  double velocity_feedforward_;  // V s/m
+  double u_max_;                 // V
   nhms::ControllerState state_;
 };
 
@@ -66,7 +68,9 @@ int main(int argc, char** argv) {
     // Drives the valve itself (no desired pressure) and reads no section of its own.
     nhms::RegisterController({"pd-ff", "", false,
                               [](const nhms::ControllerConfig& config) {
-                                return std::make_unique<PdFeedforward>(config.hydraulics.u_max);
+                                return std::make_unique<PdFeedforward>(
+                                    config.pressure_pid.velocity_feedforward,
+                                    config.hydraulics.u_max);
                               },
                               {}});
     const std::string model = argc > 1 ? argv[1] : NHMS_MODEL;
