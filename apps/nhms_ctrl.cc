@@ -54,6 +54,7 @@ int Run(const CtrlOptions& options) {
   nhms::ControlResponderOptions responder_options;
   responder_options.duration_s = options.duration_s;
   responder_options.follow_setpoints = options.scenario == "setpoint";
+  responder_options.config = &config;  // the sim's u_max and stroke must be the config's
   const nhms::ChannelNames channels(options.channel_prefix);
   nhms::ControlResponder responder(transport, channels, *node, options.controller,
                                    responder_options);

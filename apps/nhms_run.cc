@@ -61,9 +61,10 @@ struct Options {
 
 // The config's period for a controller of the project, or for an outside one (controller_command
 // given): control_period.
-double PeriodOf(const nhms::ControllerConfig& config, const Options& options,
-                const std::string& controller) {
-  return options.controller_command.empty() ? config.PeriodOf(controller) : config.period;
+nhms::RunPeriod PeriodOf(const nhms::ControllerConfig& config, const Options& options,
+                         const std::string& controller) {
+  if (!options.controller_command.empty()) return {config.period, "control_period"};
+  return {config.PeriodOf(controller), config.PeriodKeyOf(controller)};
 }
 
 // A controller that drives the valve directly (pi, bs2) has no pressure loop to make ideal:
@@ -93,10 +94,7 @@ std::vector<std::string> ExpandControllers(const std::vector<std::string>& reque
 }
 
 // --transport lcm: nhms-sim and nhms-ctrl as two child processes in lockstep.
-nhms::RunTrace RunOverLcm(const std::string& controller, const Options& options,
-                          const nhms::ControllerConfig& config, double duration,
-                          nhms::EventLogWriter* log,
-                          const std::function<void(double)>& on_progress) {
+nhms::LcmExperimentOptions LcmOptions(const Options& options) {
   nhms::LcmExperimentOptions lcm;
   lcm.lcm_url = options.lcm_url;
   lcm.channel_prefix = options.channel_prefix;
@@ -104,8 +102,6 @@ nhms::RunTrace RunOverLcm(const std::string& controller, const Options& options,
   lcm.scenario = nhms::IsScenarioFile(options.scenario)
                      ? std::filesystem::absolute(options.scenario).string()
                      : options.scenario;
-  lcm.duration_s = duration;
-  lcm.period_s = PeriodOf(config, options, controller);
   if (!options.controller_command.empty()) {
     lcm.controller_command =
         nhms::SplitCommandLine(options.controller_command, "--controller-command");
@@ -114,6 +110,16 @@ nhms::RunTrace RunOverLcm(const std::string& controller, const Options& options,
   lcm.model_path = options.model_path;
   lcm.config_path = options.config_path;
   lcm.stop_requested = nhms::StopRequested;
+  return lcm;
+}
+
+nhms::RunTrace RunOverLcm(const std::string& controller, const Options& options,
+                          const nhms::ControllerConfig& config, double duration,
+                          nhms::EventLogWriter* log,
+                          const std::function<void(double)>& on_progress) {
+  nhms::LcmExperimentOptions lcm = LcmOptions(options);
+  lcm.duration_s = duration;
+  lcm.period_s = PeriodOf(config, options, controller).period_s;
   lcm.on_progress = on_progress;
   if (log != nullptr) {
     lcm.on_message = [log](const nhms::RawMessage& m) {
@@ -154,12 +160,6 @@ int Run(const Options& options) {
   if (over_lcm) nhms::InstallStopSignals();  // Ctrl-C stops the children, then nhms-run
   const nhms::ControllerConfig config = nhms::LoadControllerConfig(
       options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
-  const auto plant = nhms::Plant::FromFile(options.model_path);
-  nhms::CheckValveRange(config, plant->parameters().u_max, options.model_path);
-  // Only setpoints use the config's stroke: other scenarios run on any model.
-  if (options.scenario == "setpoint") {
-    nhms::CheckSetpointStroke(config, plant->parameters().stroke, options.model_path);
-  }
   // Read here too (over LCM the child reads it again): a malformed file fails before any run.
   const auto scenario = nhms::MakeScenario(options.scenario, nhms::ScenarioLimitsOf(config));
   const double duration = options.duration_given ? options.duration_s : scenario->duration();
@@ -172,17 +172,23 @@ int Run(const Options& options) {
   const std::vector<std::string> names =
       outside ? std::vector<std::string>{options.controller_name}
               : ExpandControllers(options.controllers, options.ideal_inner_loop);
-  // Each controller at its own period (bs2's is its own), all checked before any run.
-  for (const std::string& name : names) {
-    const double period = PeriodOf(config, options, name);
-    const std::string key = name == "bs2" && !outside ? "bs2.control_period" : "control_period";
-    nhms::RequireWholeTimesteps(config.source + ": " + key, period, plant->timestep(),
-                                options.model_path);
-    nhms::RequireRunDuration("--duration", duration, period, config.source);
-  }
   if (options.count_ops && over_lcm) {
     throw nhms::InputError("--count-ops: counts the controller in this process; use "
                            "--transport inproc");
+  }
+  // Each controller at its own period (bs2's is its own), all checked before any run; what needs
+  // the model by the process that has it: this one in process, the sim over LCM.
+  std::vector<nhms::RunPeriod> periods;
+  for (const std::string& name : names) {
+    periods.push_back(PeriodOf(config, options, name));
+    nhms::RequireRunDuration("--duration", duration, periods.back().period_s, config.source);
+  }
+  std::unique_ptr<nhms::Plant> plant;
+  if (over_lcm) {
+    nhms::CheckRunsInTheSim(outside ? std::vector<std::string>{} : names, LcmOptions(options));
+  } else {
+    plant = nhms::Plant::FromFile(options.model_path);
+    nhms::CheckRunsAgainstModel(config, periods, options.scenario, *plant);
   }
 
   std::unique_ptr<nhms::EventLogWriter> log;
@@ -217,7 +223,7 @@ int Run(const Options& options) {
       if (options.count_ops) ops.back() = node->ops_per_update();
       if (inproc_log) inproc_log->EndRun();
     }
-    summaries.push_back(nhms::Summarize(traces.back(), plant->parameters().u_max, windows));
+    summaries.push_back(nhms::Summarize(traces.back(), traces.back().u_max, windows));
     if (options.count_ops) summaries.back().ops_per_update = ops.back();
   }
   progress.Clear();

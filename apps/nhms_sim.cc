@@ -3,7 +3,8 @@
 // loop (--mode lockstep|realtime; src/nodes/lockstep_sim.h and realtime_sim.h say how). With
 // --scenario it owns the scenario and publishes the reference with each sensor message
 // (NHMS_REFERENCE), for a controller that has no trajectory filter of its own.
-// SIGINT/SIGTERM end an LCM run cleanly: the final sim status, then exit 0.
+// SIGINT/SIGTERM end an LCM run cleanly: the final sim status, then exit 0. --check answers, for
+// nhms-run over LCM (which loads no plant), whether runs of a config would start on this model.
 
 #include <CLI/CLI.hpp>
 
@@ -12,7 +13,9 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "nhms/control/controller_config.h"
 #include "nhms/control/scenario.h"
@@ -58,46 +61,59 @@ struct SimOptions {
   int watchdog_ms = 50;
   int realtime_priority = 0;  // SCHED_FIFO priority; 0: an ordinary process
   std::string scenario;     // empty: the controller owns the scenario
-  std::string config_path;  // --scenario: Bessel cutoff and setpoint range; empty: the default
+  std::string config_path;  // the run's controller config; empty: the default (if one is needed)
+  bool check = false;       // check runs of `controllers` against the model, then exit
+  std::vector<std::string> controllers;  // --check: the runs' controllers; none: control_period
   std::string open_loop_csv;
   std::string output_csv;
 };
 
+nhms::ControllerConfig LoadConfig(const SimOptions& options) {
+  return nhms::LoadControllerConfig(
+      options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
+}
+
+// --check: exit 0 when every run would start (the model's checks of nhms-run, run_limits.h); the
+// refusal is the one line any run would give.
+int RunCheck(const SimOptions& options) {
+  const auto plant = nhms::Plant::FromFile(options.model);
+  const nhms::ControllerConfig config = LoadConfig(options);
+  std::vector<nhms::RunPeriod> periods;
+  for (const std::string& name : options.controllers) {
+    periods.push_back({config.PeriodOf(name), config.PeriodKeyOf(name)});
+  }
+  if (periods.empty()) periods.push_back({config.period, "control_period"});
+  nhms::CheckRunsAgainstModel(config, periods, options.scenario, *plant);
+  return nhms::kExitOk;
+}
+
 // --scenario: the reference publisher of the scenario, its filter at the sim's period and the
 // config's cutoff. A setpoint scenario takes the config's range, which the model's stroke bounds.
 std::unique_ptr<nhms::ReferencePublisher> MakeReferencePublisher(
-    const SimOptions& options, const nhms::Plant& plant, nhms::LcmTransport& transport,
-    const nhms::ChannelNames& channels) {
+    const SimOptions& options, const std::optional<nhms::ControllerConfig>& config,
+    const nhms::Plant& plant, nhms::LcmTransport& transport, const nhms::ChannelNames& channels) {
   if (options.scenario.empty()) return nullptr;
-  const nhms::ControllerConfig config = nhms::LoadControllerConfig(
-      options.config_path.empty() ? nhms::DefaultControllerConfigPath() : options.config_path);
   if (options.scenario == "setpoint") {
-    nhms::CheckSetpointStroke(config, plant.parameters().stroke, options.model);
+    nhms::CheckSetpointStroke(*config, plant.parameters().stroke, plant.source());
   }
-  nhms::ScenarioLimits limits = nhms::ScenarioLimitsOf(config);
+  nhms::ScenarioLimits limits = nhms::ScenarioLimitsOf(*config);
   limits.period_s = options.period_s;
   return std::make_unique<nhms::ReferencePublisher>(
       transport, channels, nhms::MakeScenario(options.scenario, limits), limits.period_s,
-      config.bessel_cutoff);
+      config->bessel_cutoff);
 }
 
 int RunOpenLoop(const SimOptions& options) {
   nhms::RequireDistinctFiles("--open-loop", options.open_loop_csv, "--output", options.output_csv);
   const auto plant = nhms::Plant::FromFile(options.model);
-  char rate[64];
-  std::snprintf(rate, sizeof rate, "control rate %g Hz (--rate): period", options.rate_hz);
-  nhms::RequireWholeTimesteps(rate, 1 / options.rate_hz, plant->timestep(), options.model);
-  if (options.duration_s > nhms::kMaxScheduleTimeS) {
-    throw nhms::InputError("--duration " + std::to_string(options.duration_s) +
-                           ": an open-loop experiment lasts at most " +
-                           std::to_string(nhms::kMaxScheduleTimeS) + " s");
-  }
+  const nhms::OpenLoopOptions open_loop{options.rate_hz, options.duration_s};
+  nhms::CheckOpenLoopOptions(*plant, open_loop);
   // The whole input is checked before the output exists: a refused schedule leaves no file.
   const auto schedule =
       nhms::VoltageSchedule::FromFile(options.open_loop_csv, nhms::VoltageColumns(*plant));
   std::ofstream out(options.output_csv);
   if (!out) throw nhms::InputError(options.output_csv + ": cannot write the output");
-  nhms::RunOpenLoopExperiment(*plant, schedule, {options.rate_hz, options.duration_s}, out);
+  nhms::RunOpenLoopExperiment(*plant, schedule, open_loop, out);
   out.close();
   if (!out) throw nhms::RuntimeFault(options.output_csv + ": writing the output failed");
   return nhms::kExitOk;
@@ -107,6 +123,13 @@ int RunLcm(const SimOptions& options) {
   nhms::InstallStopSignals();
   nhms::StopWithParent();
   const auto plant = nhms::Plant::FromFile(options.model);
+  // The config the run names, or the default one a scenario needs; a named one must agree with
+  // the model on u_max, as nhms-run checks.
+  std::optional<nhms::ControllerConfig> config;
+  if (!options.config_path.empty() || !options.scenario.empty()) config = LoadConfig(options);
+  if (!options.config_path.empty()) {
+    nhms::CheckValveRange(*config, plant->parameters().u_max, plant->source());
+  }
   // Priority before LCM starts: its receive thread inherits it (realtime_priority.h).
   if (options.realtime_priority > 0) nhms::EnterRealtimePriority(options.realtime_priority);
   nhms::LcmTransport transport(options.lcm_url);
@@ -118,7 +141,7 @@ int RunLcm(const SimOptions& options) {
   sim.stop_requested = nhms::StopRequested;
   sim.takeover_after = std::chrono::milliseconds(options.watchdog_ms);
   nhms::SimNode node(*plant, transport, channels, options.mode, sim);
-  const auto references = MakeReferencePublisher(options, *plant, transport, channels);
+  const auto references = MakeReferencePublisher(options, config, *plant, transport, channels);
   node.PublishReferences(references.get());
   node.RefuseIfAnotherSimIsLive(kListenForAnotherSim);
   if (options.mode == "lockstep") {
@@ -188,9 +211,18 @@ int main(int argc, char** argv) {
                                      "its reference with each sensor message (NHMS_REFERENCE), "
                                      "for a controller that has none (default: none)");
     auto* config = app.add_option("--config", options.config_path,
-                                  "--scenario: controller YAML for the Bessel cutoff and the "
-                                  "setpoint range (default config/controllers.yaml)");
-    config->needs(scenario);
+                                  "controller YAML: --scenario takes the Bessel cutoff and the "
+                                  "setpoint range from it, --check checks it (default "
+                                  "config/controllers.yaml)");
+    auto* check = app.add_flag("--check", options.check,
+                               "check, without LCM, that runs of --config's controllers would "
+                               "start on --model (u_max, each period on the timestep grid, the "
+                               "setpoint stroke for --scenario setpoint), then exit: 0 or 2");
+    app.add_option("--controller", options.controllers,
+                   "--check: a run's controller, for its control period (repeatable; none: "
+                   "control_period)")
+        ->needs(check);
+    check->excludes(period, rate);
     auto* open_loop = app.add_option("--open-loop", options.open_loop_csv,
                                      "open-loop experiment, no LCM: voltage schedule CSV 't,u' "
                                      "('t,N1,N2,...' for a model of several cylinders)");
@@ -199,7 +231,7 @@ int main(int argc, char** argv) {
     open_loop->needs(output);
     output->needs(open_loop);
     for (CLI::Option* lcm_only : {lcm_url, prefix, mode, factor, ideal, timeout, retries, watchdog,
-                                   priority, scenario, config, period}) {
+                                   priority, scenario, config, period, check}) {
       open_loop->excludes(lcm_only);
     }
     nhms::ParseCommandLine(app, argc, argv);
@@ -222,6 +254,7 @@ int main(int argc, char** argv) {
                            ">= 1");
 
     if (options.model.empty()) options.model = nhms::ProjectFile("models/nhms.xml");
+    if (options.check) return RunCheck(options);
     return options.open_loop_csv.empty() ? RunLcm(options) : RunOpenLoop(options);
   });
 }

@@ -6,7 +6,8 @@ add_library(nhms_core
   nhms/core/message_text.cc
   nhms/core/program.cc
   nhms/core/project_files.cc
-  nhms/core/stop_signal.cc)
+  nhms/core/stop_signal.cc
+  nhms/core/whole_steps.cc)
 target_include_directories(nhms_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(nhms_core PRIVATE CLI11::CLI11 Threads::Threads)

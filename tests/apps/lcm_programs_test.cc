@@ -357,8 +357,9 @@ TEST_F(LcmProgramsTest, CtrlRefusesASimAtAnotherRate) {
   const ProgramResult c = ctrl.Wait(5s);
   EXPECT_EQ(c.status.code, 2) << Describe(c);
   EXPECT_EQ(c.err,
-            "nhms-ctrl: sensor messages on NHMS_SENSOR come every 0.01 s but the controller's "
-            "period is 0.005 s (control_period): run nhms-sim with --rate 200\n");
+            "nhms-ctrl: the sim on NHMS_SIM_STATUS runs a control period of 0.01 s but the "
+            "controller's is 0.005 s (control_period): run nhms-sim with --period "
+            "0.005\n");
   EXPECT_EQ(sim.status.code, 3) << "its controller left: " << Describe(sim);
 }
 

@@ -222,7 +222,7 @@ TEST_F(ScenarioFileTest, SetpointsBeyondTheStrokeAreRefusedByTheController) {
     transport.HandleFor(std::chrono::milliseconds(10));
     const double t = plant.has_message() ? plant.latest().t : 0.0;
     if ((sent == 0 && t > 0.5) || (sent == 1 && t > 1.5)) {
-      for (const std::string mm : sent == 0 ? std::vector<std::string>{"5"}
+      for (const std::string& mm : sent == 0 ? std::vector<std::string>{"5"}
                                             : std::vector<std::string>{"80", "1e300"}) {
         EXPECT_TRUE(RunToEnd(BinPath("nhms-setpoint"), {mm, "--lcm-url", url}).status.ok()) << mm;
       }

@@ -615,6 +615,7 @@ TEST_F(ResponderOverMemq, FinishesOnTheSimsFinalStatusOrPastItsDuration) {
   ControlResponder responder(transport_, channels_, *node, "pi", {/*duration_s=*/0.1});
   sim_status_t status{};
   status.finished = true;
+  status.control_period = 0.005;  // the controller's: a status that disagrees is refused
   transport_.Publish(channels_.sim_status, status);
   transport_.Drain();
   EXPECT_FALSE(responder.finished()) << "a final status before any answer is another run's";
@@ -715,19 +716,62 @@ TEST_F(ResponderOverMemq, ANonFiniteControllerStopsAnswering) {
 TEST_F(ResponderOverMemq, RefusesASimAtAnotherRate) {
   const auto node = MakeControlNode("pi", "paper", Config());
   ControlResponder responder(transport_, channels_, *node, "pi");
-  Send(Sensor(0));
-  sensor_t at_100_hz = Sensor(1);
-  at_100_hz.t = 0.01;
-  transport_.Publish(channels_.sensor, at_100_hz);
+  const sensor_t first = Sensor(0);
+  Send(first);
+  sim_status_t at_100_hz{};
+  at_100_hz.sim_session = first.sim_session;
+  at_100_hz.control_period = 0.01;
+  transport_.Publish(channels_.sim_status, at_100_hz);
   try {
     transport_.Drain();
     FAIL() << "a sim at 100 Hz and a controller at 200 Hz do not make a loop";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "sensor messages on TEST_SENSOR come every 0.01 s but the controller's period is "
-                 "0.005 s (control_period): run nhms-sim with --rate 200");
+                 "the sim on TEST_SIM_STATUS runs a control period of 0.01 s but the controller's "
+                 "is 0.005 s (control_period): run nhms-sim with --period 0.005");
   }
   EXPECT_EQ(responder.stats().answered, 1);
+}
+
+// The sim declares its valve range and stroke in its status (its model's): a controller whose
+// config says otherwise would clamp to one u_max while the sim's gate refuses beyond another.
+TEST_F(ResponderOverMemq, RefusesASimWhoseModelIsNotItsConfigs) {
+  const auto node = MakeControlNode("pi", "setpoint", Config());
+  ControlResponderOptions options;
+  options.follow_setpoints = true;
+  options.config = &Config();
+  ControlResponder responder(transport_, channels_, *node, "pi", options);
+  const sensor_t first = Sensor(0);
+  Send(first);
+  sim_status_t status{};
+  status.sim_session = first.sim_session;
+  status.control_period = 0.005;
+  status.u_max = 12;
+  status.stroke = 0.05;
+  transport_.Publish(channels_.sim_status, status);
+  try {
+    transport_.Drain();
+    FAIL() << "a sim whose valve takes 12 V and a controller that clamps to 10 V";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'nominal_hydraulics.u_max' (10 V) must be the "
+                                         "valve's u_max of the sim on TEST_SIM_STATUS (12 V)"),
+              std::string::npos)
+        << e.what();
+  }
+  status.u_max = 10;
+  status.stroke = 0.03;  // shorter than the config's setpoint range
+  ControlResponder second(transport_, ChannelNames("TEST2_"), *node, "pi", options);
+  transport_.Publish("TEST2_SENSOR", first);
+  transport_.Publish("TEST2_SIM_STATUS", status);
+  try {
+    transport_.Drain();
+    FAIL() << "setpoints up to 48 mm on a stroke of 30 mm";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'setpoint.stroke' (0.05 m) must not exceed the stroke "
+                                         "of the sim on TEST2_SIM_STATUS (0.03 m)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(ResponderOverMemq, SetpointsNeedTheSetpointScenario) {

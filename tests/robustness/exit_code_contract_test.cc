@@ -4,6 +4,7 @@
 // Each case below once ran silently, allocated until bad_alloc, froze the plant or exited 1.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -77,6 +78,18 @@ TEST(ExitCodeContract, AControlPeriodOutOfRangeOrOffTheTimestepGridNamesFileAndK
   ExpectRefused({"nhms-run", {"--config", off, "--controller", "pi", "--duration", "1"},
                  {off + ": control_period 0.00015 s", "not a whole number", "timesteps"}});
   ExpectRefused({"nhms-ctrl", {"--config", tiny}, {tiny, "control_period"}});
+  // Over LCM the sim checks (nhms-run loads no plant), every run's period before the first run.
+  const std::string bs2_line = "  control_period: 0.005       # s, its own";
+  ASSERT_NE(shipped.find(bs2_line), std::string::npos);
+  const std::string bs2_off = dir.Write(
+      "bs2_off.yaml", Replace(shipped, bs2_line, "  control_period: 0.00015     # s, its own"));
+  const auto start = std::chrono::steady_clock::now();
+  ExpectRefused({"nhms-run",
+                 {"--config", bs2_off, "--controller", "pi", "--controller", "bs2", "--duration",
+                  "1", "--transport", "lcm", "--lcm-url", "udpm://239.255.76.67:7786?ttl=0"},
+                 {bs2_off + ": bs2.control_period 0.00015 s", "not a whole number", "timesteps"}});
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1))
+      << "refused before pi's run of 1 s";
 }
 
 // The controllers clamp to the config's u_max, the sim's command gate to the model's: a mismatch

@@ -237,6 +237,11 @@ double ControllerConfig::PeriodOf(const std::string& controller) const {
   return spec.period ? spec.period(*this) : period;
 }
 
+std::string ControllerConfig::PeriodKeyOf(const std::string& controller) const {
+  const ControllerSpec& spec = FindController(controller);
+  return spec.period ? spec.config_section + ".control_period" : "control_period";
+}
+
 void ControllerConfig::RequireSection(const std::string& key,
                                       const std::string& controller) const {
   if (sections.count(key)) return;

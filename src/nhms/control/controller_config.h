@@ -71,6 +71,9 @@ struct ControllerConfig {
   // The control period a controller runs at: its spec's (bs2's own), else control_period.
   // Throws InputError for an unknown name.
   double PeriodOf(const std::string& controller) const;
+  // The key PeriodOf reads, for messages: "bs2.control_period" (its section's), else
+  // "control_period".
+  std::string PeriodKeyOf(const std::string& controller) const;
   // InputError naming the file, the key and `controller` if the file has no section `key`.
   void RequireSection(const std::string& key, const std::string& controller) const;
   // A strict reader of section `key` (RequireSection first), for a controller added from outside.

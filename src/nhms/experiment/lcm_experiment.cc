@@ -10,6 +10,7 @@
 
 #include "nhms/core/errors.h"
 #include "nhms/core/message_text.h"
+#include "nhms/core/whole_steps.h"
 #include "nhms/process/child_process.h"
 #include "nhms/experiment/trace_assembler.h"
 #include "nhms/transport/lcm_transport.h"
@@ -113,12 +114,28 @@ void RequireChannelsOfItsOwn(LcmTransport& transport, const ChannelNames& channe
 
 }  // namespace
 
-LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOptions& options) {
-  const std::int64_t periods = std::llround(options.duration_s / options.period_s);
-  if (periods < 1) {
-    throw InputError("--duration " + FormatNumber(options.duration_s, 17) +
-                     " s is shorter than one control period");
+void CheckRunsInTheSim(const std::vector<std::string>& controllers,
+                       const LcmExperimentOptions& options) {
+  std::vector<std::string> args{"--check", "--scenario", options.scenario};
+  if (!options.model_path.empty()) args.insert(args.end(), {"--model", options.model_path});
+  if (!options.config_path.empty()) args.insert(args.end(), {"--config", options.config_path});
+  for (const std::string& name : controllers) args.insert(args.end(), {"--controller", name});
+  ChildProcess check("nhms-sim --check", Program(options, "nhms-sim"), args, {},
+                     ChildOutput::kCaptured);
+  std::string said = check.ReadOutputToEnd();
+  if (check.status()->ok()) return;
+  while (!said.empty() && said.back() == '\n') said.pop_back();
+  const std::string own_name = "nhms-sim: ";
+  if (check.status()->code == kExitBadInput && !check.status()->signaled &&
+      said.rfind(own_name, 0) == 0 && said.find('\n') == std::string::npos) {
+    throw InputError(said.substr(own_name.size()));
   }
+  throw RuntimeFault(check.name() + " failed (" + check.status()->Describe() + "): " + said);
+}
+
+LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOptions& options) {
+  const std::int64_t periods =
+      RequirePeriodsIn("--duration", options.duration_s, options.period_s, "the run's period");
   const bool outside = !options.controller_command.empty();
   if (!outside) Program(options, "nhms-ctrl");  // InputError before anything starts
   const std::string sim_program = Program(options, "nhms-sim");

@@ -56,4 +56,12 @@ struct LcmRun {
 // is sent SIGTERM, and may end by it.
 LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOptions& options);
 
+// Before any run over LCM, by the program that owns the plant (nhms-run loads none): nhms-sim
+// --check says whether runs of `controllers` (none: an outside controller, at control_period)
+// would start on options.model_path with options.config_path and options.scenario
+// (CheckRunsAgainstModel). Its refusal comes back as the InputError it is, in its words;
+// RuntimeFault if it cannot run or fails otherwise.
+void CheckRunsInTheSim(const std::vector<std::string>& controllers,
+                       const LcmExperimentOptions& options);
+
 }  // namespace nhms

@@ -34,22 +34,21 @@ void WriteRow(std::ostream& out, double t, const Plant& plant) {
   out.put('\n');
 }
 
-// MuJoCo steps per control period; InputError unless whole.
-long long StepsPerPeriod(double rate_hz, double timestep) {
-  if (!std::isfinite(rate_hz) || rate_hz <= 0) {
-    throw InputError("control rate must be a positive number of Hz (got " + FormatNumber(rate_hz) +
-                     ")");
-  }
-  const std::optional<long long> steps = WholeSteps(1.0 / rate_hz, timestep);
-  if (!steps || *steps < 1) {
-    throw InputError("control rate " + FormatNumber(rate_hz) + " Hz: the period " +
-                     FormatNumber(1 / rate_hz) + " s is not a whole number of MuJoCo timesteps (" +
-                     FormatNumber(timestep) + " s)");
-  }
-  return *steps;
-}
-
 }  // namespace
+
+long long CheckOpenLoopOptions(const Plant& plant, const OpenLoopOptions& options) {
+  if (!std::isfinite(options.rate_hz) || options.rate_hz <= 0) {
+    throw InputError("control rate must be a positive number of Hz (got " +
+                     FormatNumber(options.rate_hz) + ")");
+  }
+  if (!std::isfinite(options.duration_s) || options.duration_s < 0 ||
+      options.duration_s > kMaxScheduleTimeS) {
+    throw InputError("duration must be >= 0 s and <= " + FormatNumber(kMaxScheduleTimeS) +
+                     " s (got " + FormatNumber(options.duration_s) + ")");
+  }
+  return RequireWholeTimesteps("control rate " + FormatNumber(options.rate_hz) + " Hz: the period",
+                               1 / options.rate_hz, plant.timestep(), plant.source());
+}
 
 std::vector<std::string> VoltageColumns(const Plant& plant) {
   if (plant.cylinders() == 1) return {kSingleVoltageColumn};
@@ -70,10 +69,7 @@ std::string OpenLoopHeader(const Plant& plant) {
 void RunOpenLoopExperiment(Plant& plant, const VoltageSchedule& schedule,
                            const OpenLoopOptions& options, std::ostream& out) {
   const double h = plant.timestep();
-  const long long n = StepsPerPeriod(options.rate_hz, h);
-  if (!std::isfinite(options.duration_s) || options.duration_s < 0) {
-    throw InputError("duration must be >= 0 s (got " + FormatNumber(options.duration_s) + ")");
-  }
+  const long long n = CheckOpenLoopOptions(plant, options);
   const double end = options.duration_s > 0 ? options.duration_s : schedule.last_time();
   const long long periods = static_cast<long long>(std::floor(end * options.rate_hz + 1e-9));
   if (periods < 1) {

@@ -26,6 +26,11 @@ std::vector<std::string> VoltageColumns(const Plant& plant);
 // The output header for the plant: kOpenLoopHeader for one cylinder, "t,N1/y,...,N2/y,..." else.
 std::string OpenLoopHeader(const Plant& plant);
 
+// MuJoCo steps per control period. InputError unless the rate's period is a whole number of the
+// plant's timesteps and the duration is within 0 .. kMaxScheduleTimeS. RunOpenLoopExperiment
+// checks this first; a program calls it before it creates the output, to leave none when refused.
+long long CheckOpenLoopOptions(const Plant& plant, const OpenLoopOptions& options);
+
 // Runs the plant from its present state; t = 0 is now. Writes the header and one row per control
 // period, the first at t = 0, the last at the last whole period within the duration. A row of
 // the schedule takes effect at the first MuJoCo step at or after its t (exactly at t when t lies

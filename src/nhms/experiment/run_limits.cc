@@ -14,28 +14,26 @@ void RequireRunDuration(const std::string& flag, double duration_s, double perio
   if (!std::isfinite(duration_s) || duration_s <= 0) {
     throw InputError(given + "must be a finite number of seconds > 0");
   }
-  const double periods = duration_s / period_s;
   const std::string period =
       FormatNumber(period_s) + " s (control_period in " + period_source + ")";
-  if (periods < 1 - 1e-9) {
-    throw InputError(given + "shorter than one control period, " + period);
-  }
-  if (periods > static_cast<double>(kMaxPeriodsPerRun)) {
+  if (duration_s / period_s > static_cast<double>(kMaxPeriodsPerRun)) {
     throw InputError(given + "more than " + std::to_string(kMaxPeriodsPerRun) +
                      " control periods of " + period + ", at most " +
                      FormatNumber(static_cast<double>(kMaxPeriodsPerRun) * period_s) +
                      " s (each period's sample is kept in memory)");
   }
+  RequirePeriodsIn(flag, duration_s, period_s, "control_period in " + period_source);
 }
 
-void RequireWholeTimesteps(const std::string& what, double period_s, double timestep_s,
-                           const std::string& model) {
-  const std::optional<long long> steps = WholeSteps(period_s, timestep_s);
-  if (!steps || *steps < 1) {
-    throw InputError(what + " " + FormatNumber(period_s) +
-                     " s is not a whole number of the model's MuJoCo timesteps (" +
-                     FormatNumber(timestep_s) + " s, " + model + ")");
+void CheckRunsAgainstModel(const ControllerConfig& config, const std::vector<RunPeriod>& periods,
+                           const std::string& scenario, const Plant& plant) {
+  CheckValveRange(config, plant.parameters().u_max, plant.source());
+  for (const RunPeriod& run : periods) {
+    RequireWholeTimesteps(config.source + ": " + run.key, run.period_s, plant.timestep(),
+                          plant.source());
   }
+  // Only setpoints use the config's stroke: other scenarios run on any model.
+  if (scenario == "setpoint") CheckSetpointStroke(config, plant.parameters().stroke, plant.source());
 }
 
 }  // namespace nhms

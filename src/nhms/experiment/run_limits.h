@@ -4,6 +4,10 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include "nhms/control/controller_config.h"
+#include "nhms/plant/plant.h"
 
 namespace nhms {
 
@@ -16,9 +20,17 @@ inline constexpr std::int64_t kMaxPeriodsPerRun = 1000000;
 void RequireRunDuration(const std::string& flag, double duration_s, double period_s,
                         const std::string& period_source);
 
-// InputError unless period_s (named by `what`, e.g. "config.yaml: control_period") is a whole
-// number, at least 1, of the model's MuJoCo timestep (timestep_s, of `model`).
-void RequireWholeTimesteps(const std::string& what, double period_s, double timestep_s,
-                           const std::string& model);
+// One run's control period and the config key it is read from, e.g. {0.005, "control_period"}.
+struct RunPeriod {
+  double period_s = 0;
+  std::string key;
+};
+
+// What the runs need of the model, checked before any starts, by whoever has the model loaded
+// (nhms-run in process, nhms-sim --check over LCM): the config's u_max is the model's, each
+// period a whole number of the model's timesteps, and for the setpoint scenario the config's
+// stroke within the model's. InputError naming the config file and key, and the model file.
+void CheckRunsAgainstModel(const ControllerConfig& config, const std::vector<RunPeriod>& periods,
+                           const std::string& scenario, const Plant& plant);
 
 }  // namespace nhms

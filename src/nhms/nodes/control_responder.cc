@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/message_text.h"
 #include "nhms/transport/session_id.h"
 
 namespace nhms {
@@ -28,9 +29,8 @@ ControlResponder::ControlResponder(Transport& transport, const ChannelNames& cha
       session_(NewSessionId()),
       sensors_(transport, channels.sensor, [this](const sensor_t& m) { OnSensor(m); }),
       setpoints_(transport, channels.setpoint, [this](const setpoint_t& m) { OnSetpoint(m); }),
-      sim_status_(transport, channels.sim_status, [this](const sim_status_t& m) {
-        if (m.finished && stats_.answered > 0 && m.sim_session == served_sim_) finished_ = true;
-      }) {
+      sim_status_(transport, channels.sim_status,
+                  [this](const sim_status_t& m) { OnSimStatus(m); }) {
   if (options_.follow_setpoints) {
     if (node_.setpoint_scenario() == nullptr) {
       throw InputError("controller node: following setpoints needs the setpoint scenario (has '" +
@@ -72,14 +72,10 @@ void ControlResponder::OnSensor(const sensor_t& sensor) {
   if (new_run) {
     if (answered_seq_) node_.Reset();
     ++stats_.runs;
-    period_checked_ = false;
-  } else if (!period_checked_) {
-    CheckPeriod(sensor);
-    period_checked_ = true;
+    if (other_sim) sim_checked_ = false;
   }
   const ControlOutput output = node_.Step(ToSensorSample(sensor));
   answered_seq_ = sensor.seq;
-  answered_t_ = sensor.t;
   command_ = ToCommandMessage(output, sensor, controller_, session_);
   state_ = ToControllerStateMessage(node_.state(), sensor.seq, controller_);
   state_.controller_session = session_;
@@ -91,16 +87,26 @@ void ControlResponder::OnSensor(const sensor_t& sensor) {
   Publish();
 }
 
-void ControlResponder::CheckPeriod(const sensor_t& sensor) const {
-  const double spacing = (sensor.t - answered_t_) / static_cast<double>(sensor.seq - *answered_seq_);
-  if (std::fabs(spacing - node_.period()) > 1e-6 * node_.period()) {
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "sensor messages on %s come every %.6g s but the controller's period is %.6g s "
-                  "(control_period): run nhms-sim with --rate %.6g",
-                  channels_.sensor.c_str(), spacing, node_.period(), 1 / node_.period());
-    throw InputError(text);
+void ControlResponder::OnSimStatus(const sim_status_t& status) {
+  if (!answered_seq_ || status.sim_session != served_sim_) return;  // not the sim served
+  if (!sim_checked_) {
+    CheckSim(status);
+    sim_checked_ = true;
   }
+  if (status.finished && stats_.answered > 0) finished_ = true;
+}
+
+void ControlResponder::CheckSim(const sim_status_t& status) const {
+  const std::string sim = "the sim on " + channels_.sim_status;
+  if (std::fabs(status.control_period - node_.period()) > 1e-9 * node_.period()) {
+    throw InputError(sim + " runs a control period of " + FormatNumber(status.control_period) +
+                     " s but the controller's is " + FormatNumber(node_.period()) +
+                     " s (control_period): run nhms-sim with --period " +
+                     FormatNumber(node_.period()));
+  }
+  if (options_.config == nullptr) return;
+  CheckValveRange(*options_.config, status.u_max, sim);
+  if (options_.follow_setpoints) CheckSetpointStroke(*options_.config, status.stroke, sim);
 }
 
 void ControlResponder::CheckPartner(const sensor_t& sensor) {

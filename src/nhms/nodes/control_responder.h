@@ -29,6 +29,9 @@ struct ControlResponderOptions {
   // The served sim's silence (wall time) after which another sim's sensor messages are answered,
   // as a new run.
   std::chrono::milliseconds takeover_after{500};
+  // The config the node was built from: the served sim's status must agree with it on u_max,
+  // and on the stroke when following setpoints. nullptr: only the period is checked.
+  const ControllerConfig* config = nullptr;
 };
 
 struct ControlResponderStats {
@@ -46,8 +49,9 @@ class ControlResponder {
  public:
   // controller: the name the messages carry. InputError if follow_setpoints is asked of a node
   // whose scenario is not a SetpointScenario. Handling the transport throws InputError when the
-  // sim's sensor messages are not one controller period apart (nhms-sim --rate against the
-  // config's control_period) or the sim there obeys another controller; RuntimeFault when the
+  // served sim's first status declares another control period than the node's (nhms-sim
+  // --period against the config's), another u_max or a shorter stroke than options.config's, or
+  // when the sim there obeys another controller; RuntimeFault when the
   // sim it served has taken another controller after this one fell silent, and, with nothing
   // published for that message, when the controller's command or state goes non-finite
   // (ControlNode::Step).
@@ -66,8 +70,9 @@ class ControlResponder {
 
  private:
   void OnSensor(const sensor_t& sensor);
-  // InputError unless the sim's sensor messages are one controller period apart.
-  void CheckPeriod(const sensor_t& sensor) const;
+  void OnSimStatus(const sim_status_t& status);
+  // InputError unless the sim's declared period, u_max and stroke are the controller's.
+  void CheckSim(const sim_status_t& status) const;
   // Throws unless the sensor's sim obeys no controller or this one.
   void CheckPartner(const sensor_t& sensor);
   void OnSetpoint(const setpoint_t& setpoint);
@@ -85,8 +90,7 @@ class ControlResponder {
   bool paired_ = false;  // the served sim has named this controller as its partner
   bool finished_ = false;
   std::optional<std::int64_t> answered_seq_;
-  double answered_t_ = 0;            // s, of the sensor message answered last
-  bool period_checked_ = false;      // in this run
+  bool sim_checked_ = false;         // the served sim's status agreed with the controller
   command_t command_{};              // the cached answer to answered_seq_
   controller_state_t state_{};
   reference_t reference_{};          // what the update tracked: nhms-ctrl owns the scenario

@@ -12,28 +12,14 @@ namespace nhms {
 namespace {
 
 double CheckedPeriod(const Plant& plant, double period_s) {
-  const double h = plant.timestep();
-  const std::optional<long long> steps = WholeSteps(period_s, h);
-  if (!steps || *steps < 1) {
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "control period %.9g s (rate %.9g Hz) is not a whole number of the model's "
-                  "MuJoCo timesteps (%.9g s)",
-                  period_s, 1 / period_s, h);
-    throw InputError(text);
-  }
+  RequireWholeTimesteps("control period", period_s, plant.timestep(), plant.source());
   return period_s;
 }
 
 // The seq of the last period that starts within [0, duration): duration / T periods in all.
 std::int64_t LastSeq(double duration_s, double period_s) {
   if (duration_s <= 0) return -1;
-  const std::int64_t periods = std::llround(duration_s / period_s);
-  if (periods < 1) {
-    throw InputError("--duration " + std::to_string(duration_s) +
-                     " s is shorter than one control period");
-  }
-  return periods - 1;
+  return RequirePeriodsIn("--duration", duration_s, period_s, "the sim's control period") - 1;
 }
 
 }  // namespace

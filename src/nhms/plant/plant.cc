@@ -200,16 +200,7 @@ const Plant::Cylinder& Plant::Single() const {
 }
 
 long long Plant::StepsIn(double duration) const {
-  const double h = timestep();
-  const std::optional<long long> n = WholeSteps(duration, h);
-  if (!n) {
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "plant: duration %.9g s is not a whole number of MuJoCo timesteps (%.9g s)",
-                  duration, h);
-    throw InputError(text);
-  }
-  return *n;
+  return RequireWholeTimesteps("plant: duration", duration, timestep(), impl_->source);
 }
 
 void Plant::AdvanceVoltage(double u_volts, double duration) {

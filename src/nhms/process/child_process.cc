@@ -76,15 +76,17 @@ std::string Resolve(const std::string& program) {
 }
 
 // In the child between fork and exec (async-signal-safe calls only): its own process group,
-// SIGINT/SIGTERM/SIGPIPE at their defaults and unblocked, stdout to our stderr, SIGTERM when the
-// parent dies (even by SIGKILL); exec's errno, if it fails, down `report` and exit 127.
+// SIGINT/SIGTERM/SIGPIPE at their defaults and unblocked, stdout to our stderr (or both to
+// `output`, when >= 0), SIGTERM when the parent dies (even by SIGKILL); exec's errno, if it fails,
+// down `report` and exit 127.
 [[noreturn]] void ExecChild(const char* program, char* const* argv, char* const* envp,
-                            pid_t parent, int report) {
+                            pid_t parent, int report, int output) {
   setpgid(0, 0);
   for (const int signal_number : {SIGINT, SIGTERM, SIGPIPE}) signal(signal_number, SIG_DFL);
   sigset_t none;
   sigemptyset(&none);
   sigprocmask(SIG_SETMASK, &none, nullptr);
+  if (output >= 0) dup2(output, STDERR_FILENO);
   dup2(STDERR_FILENO, STDOUT_FILENO);
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (getppid() != parent) _exit(127);  // it died before the request took effect
@@ -102,7 +104,7 @@ std::string ExitStatus::Describe() const {
 
 ChildProcess::ChildProcess(std::string name, const std::string& program,
                            const std::vector<std::string>& args,
-                           const std::vector<std::string>& environment)
+                           const std::vector<std::string>& environment, ChildOutput output)
     : name_(std::move(name)) {
   const std::string path = Resolve(program);
   if (path.empty()) throw RuntimeFault("cannot start " + name_ + ": " + program + " is not on PATH");
@@ -116,11 +118,20 @@ ChildProcess::ChildProcess(std::string name, const std::string& program,
   if (pipe2(report, O_CLOEXEC) != 0) {
     throw RuntimeFault("cannot start " + name_ + ": pipe: " + std::strerror(errno));
   }
+  int captured[2] = {-1, -1};
+  if (output == ChildOutput::kCaptured && pipe2(captured, O_CLOEXEC) != 0) {
+    const int pipe_error = errno;
+    close(report[0]);
+    close(report[1]);
+    throw RuntimeFault("cannot start " + name_ + ": pipe: " + std::strerror(pipe_error));
+  }
   const pid_t parent = getpid();
   pid_ = fork();
-  if (pid_ == 0) ExecChild(path.c_str(), argv.data(), envp.data(), parent, report[1]);
+  if (pid_ == 0) ExecChild(path.c_str(), argv.data(), envp.data(), parent, report[1], captured[1]);
   const int fork_error = errno;
   close(report[1]);
+  if (captured[1] >= 0) close(captured[1]);
+  output_fd_ = captured[0];
   int exec_error = 0;
   ssize_t got = 0;
   if (pid_ > 0) {
@@ -129,6 +140,7 @@ ChildProcess::ChildProcess(std::string name, const std::string& program,
   }
   close(report[0]);
   if (pid_ < 0) {
+    if (output_fd_ >= 0) close(output_fd_);
     throw RuntimeFault("cannot start " + name_ + " (" + program + "): fork: " +
                        std::strerror(fork_error));
   }
@@ -137,12 +149,14 @@ ChildProcess::ChildProcess(std::string name, const std::string& program,
     while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
     }
     pid_ = -1;
+    if (output_fd_ >= 0) close(output_fd_);
     throw RuntimeFault("cannot start " + name_ + " (" + path + "): " + std::strerror(exec_error));
   }
   exit_fd_ = static_cast<int>(syscall(SYS_pidfd_open, pid_, 0));
   if (exit_fd_ < 0) {
     const int open_error = errno;
     Stop(std::chrono::milliseconds(0));
+    if (output_fd_ >= 0) close(output_fd_);
     throw RuntimeFault("cannot watch " + name_ + " (pidfd_open): " + std::strerror(open_error));
   }
 }
@@ -150,6 +164,21 @@ ChildProcess::ChildProcess(std::string name, const std::string& program,
 ChildProcess::~ChildProcess() {
   if (pid_ > 0 && !status_) Stop(std::chrono::milliseconds(1000));
   if (exit_fd_ >= 0) close(exit_fd_);
+  if (output_fd_ >= 0) close(output_fd_);
+}
+
+std::string ChildProcess::ReadOutputToEnd() {
+  std::string text;
+  char buffer[4096];
+  while (output_fd_ >= 0) {
+    const ssize_t got = read(output_fd_, buffer, sizeof buffer);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(got));
+  }
+  while (!WaitFor(std::chrono::milliseconds(1000))) {
+  }
+  return text;
 }
 
 bool ChildProcess::Exited() {

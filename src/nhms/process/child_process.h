@@ -2,7 +2,7 @@
 // A program that nhms-run starts and owns (nhms-sim, nhms-ctrl, an outside controller). Started in
 // its own process group (a Ctrl-C at the terminal reaches nhms-run only, which stops its children
 // in order), with SIGINT/SIGTERM unblocked and at their defaults, its stdout sent to our stderr (so
-// `nhms-run --json` keeps stdout to itself), and sent SIGTERM when we die, even by SIGKILL
+// `nhms-run --json` keeps stdout to itself) or both captured, and sent SIGTERM when we die, even by SIGKILL
 // (PR_SET_PDEATHSIG, set before its exec; $NHMS_EXIT_WITH_PARENT tells the nhms programs the same,
 // nodes/stop_signal.h). The destructor stops it: no child outlives its owner.
 
@@ -22,13 +22,18 @@ struct ExitStatus {
   std::string Describe() const;  // "exit code 3", "signal 9"
 };
 
+// Where a child's stdout and stderr go: to our stderr, or into a pipe that ReadOutputToEnd reads
+// (for a short task whose one-line answer the owner relays in its own words).
+enum class ChildOutput { kOurStderr, kCaptured };
+
 class ChildProcess {
  public:
   // name: how messages call it, e.g. "nhms-ctrl (casc-lugre)". program: a path, or a name looked up
   // on PATH. environment: NAME=VALUE entries added to ours (replacing ours of the same name).
   // RuntimeFault naming it and why if it cannot start (not found, not executable, exec failed).
   ChildProcess(std::string name, const std::string& program, const std::vector<std::string>& args,
-               const std::vector<std::string>& environment = {});
+               const std::vector<std::string>& environment = {},
+               ChildOutput output = ChildOutput::kOurStderr);
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -42,6 +47,9 @@ class ChildProcess {
                          std::chrono::milliseconds timeout);
   // SIGTERM, up to `grace` to exit, then SIGKILL. Returns how it ended (at once if it had).
   ExitStatus Stop(std::chrono::milliseconds grace);
+  // ChildOutput::kCaptured: all it writes, read until it closes its end, then waits for its exit
+  // (status() says how it ended).
+  std::string ReadOutputToEnd();
 
   const std::optional<ExitStatus>& status() const { return status_; }
   const std::string& name() const { return name_; }
@@ -50,7 +58,8 @@ class ChildProcess {
  private:
   std::string name_;
   pid_t pid_ = -1;
-  int exit_fd_ = -1;  // pidfd: readable once the child has exited
+  int exit_fd_ = -1;    // pidfd: readable once the child has exited
+  int output_fd_ = -1;  // ChildOutput::kCaptured: the read end of its stdout and stderr
   std::optional<ExitStatus> status_;
 };
 
