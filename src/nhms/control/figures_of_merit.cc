@@ -2,20 +2,18 @@
 
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <set>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/message_text.h"
 
 namespace nhms {
 
 std::vector<TimeWindow> PaperWindows() { return {{"0-9", 0.0, 9.0}, {"9-11", 9.0, 11.0}}; }
 
 std::vector<TimeWindow> WholeRunWindow(double duration_s) {
-  char label[48];
-  std::snprintf(label, sizeof label, "0-%.6g", duration_s);
-  return {{label, 0.0, duration_s}};
+  return {{"0-" + FormatNumber(duration_s, 6), 0.0, duration_s}};
 }
 
 namespace {

@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <exception>
 #include <iostream>
 #include <new>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/message_text.h"
 
 namespace nhms {
 namespace {
@@ -61,9 +61,8 @@ void ParseCommandLine(CLI::App& app, int argc, const char* const* argv) {
 
 void RequireFlagValue(const char* flag, double value, bool ok, const char* rule) {
   if (!std::isfinite(value) || !ok) {
-    char text[160];
-    std::snprintf(text, sizeof text, "%s must be %s (got %g)", flag, rule, value);
-    throw InputError(text);
+    throw InputError(std::string(flag) + " must be " + rule + " (got " + FormatNumber(value, 6) +
+                     ")");
   }
 }
 

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/message_text.h"
 
 namespace nhms {
 namespace {
@@ -43,11 +43,7 @@ double ParseNumber(const std::string& field, const std::string& where, const cha
   return value;
 }
 
-std::string Bound(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
+std::string Bound(double value) { return FormatNumber(value, 6); }
 
 // Which column each voltage field of the header holds: t first, then every column once, in any
 // order. Empty if the header is not that.

@@ -1,9 +1,9 @@
 #include "nhms/monitor/message_fields.h"
 
 #include <cinttypes>
-#include <cstdio>
 #include <string_view>
 
+#include "nhms/core/message_text.h"
 #include "nhms/transport/decode_exactly.h"
 #include "nhms/transport/messages.h"
 
@@ -17,9 +17,7 @@ class FieldList {
     return *this;
   }
   FieldList& Add(const char* name, double value) {
-    char text[32];
-    std::snprintf(text, sizeof(text), "%.6g", value);
-    fields_.push_back({name, text});
+    fields_.push_back({name, FormatNumber(value, 6)});
     return *this;
   }
   FieldList& Add(const char* name, const std::string& value) {

@@ -1,10 +1,10 @@
 #include "nhms/nodes/lockstep_sim.h"
 
-#include <cstdio>
 #include <optional>
 #include <string>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/message_text.h"
 
 namespace nhms {
 namespace {
@@ -46,11 +46,10 @@ std::int64_t RunLockstep(SimNode& node, const LockstepOptions& options) {
         if (!node.done()) node.PublishSensor();
       } else if (!node.stop_requested()) {
         if (repeats == options.retries) {
-          char text[160];
-          std::snprintf(text, sizeof text,
-                        "lockstep: no command for seq %lld at t=%.9g s after %d repeats",
-                        static_cast<long long>(node.seq()), node.time(), repeats);
-          throw RuntimeFault(text + RefusedSummary(node.gate().counts()));
+          throw RuntimeFault("lockstep: no command for seq " + std::to_string(node.seq()) +
+                             " at t=" + FormatNumber(node.time()) + " s after " +
+                             std::to_string(repeats) + " repeats" +
+                             RefusedSummary(node.gate().counts()));
         }
         node.RepeatSensor();
         ++repeats;

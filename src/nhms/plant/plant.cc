@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <random>
 #include <vector>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/message_text.h"
 #include "nhms/core/whole_steps.h"
 #include "nhms/plant/callback_registry.h"
 #include "nhms/plant/cylinder_parts.h"
@@ -28,11 +28,9 @@ std::string OneLine(std::string text) {
 }
 
 std::string Describe(const PlantState& s) {
-  char text[256];
-  std::snprintf(text, sizeof text,
-                "y=%.9g m v=%.9g m/s z=%.9g m x_v=%.9g w_v=%.9g 1/s p_a=%.9g Pa p_b=%.9g Pa", s.y,
-                s.v, s.z, s.x_v, s.w_v, s.p_a, s.p_b);
-  return text;
+  return "y=" + FormatNumber(s.y) + " m v=" + FormatNumber(s.v) + " m/s z=" + FormatNumber(s.z) +
+         " m x_v=" + FormatNumber(s.x_v) + " w_v=" + FormatNumber(s.w_v) + " 1/s p_a=" +
+         FormatNumber(s.p_a) + " Pa p_b=" + FormatNumber(s.p_b) + " Pa";
 }
 
 bool AllFinite(const mjtNum* x, int n) {
@@ -272,9 +270,7 @@ void Plant::Step(long long n) {
 
 void Plant::Fault(bool mujoco_reset) {
   Impl& s = *impl_;
-  char when[64];
-  std::snprintf(when, sizeof when, "t=%.9g s: ", time());
-  std::string what = when;
+  std::string what = "t=" + FormatNumber(time()) + " s: ";
   what += mujoco_reset ? "MuJoCo found a bad state (" + OneLine(TakeMujocoWarning()) + ")"
                        : "plant state not finite (" + DescribeTruth() + ")";
   // Back to the last finite state, so that Truth() reports it and the plant stays usable.
@@ -283,8 +279,8 @@ void Plant::Fault(bool mujoco_reset) {
   std::copy(s.last_act.begin(), s.last_act.end(), data_->act);
   for (mjWarningStat& warning : data_->warning) warning = mjWarningStat{};
   --s.steps;
-  std::snprintf(when, sizeof when, "t=%.9g s: ", time());
-  throw RuntimeFault(what + "; last finite state at " + when + DescribeTruth());
+  throw RuntimeFault(what + "; last finite state at t=" + FormatNumber(time()) + " s: " +
+                     DescribeTruth());
 }
 
 std::string Plant::DescribeTruth() const {

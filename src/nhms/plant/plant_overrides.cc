@@ -1,9 +1,9 @@
 #include "nhms/plant/plant_overrides.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/message_text.h"
 #include "nhms/plant/cylinder_parts.h"
 
 namespace nhms {
@@ -72,11 +72,8 @@ void ApplyOverrides(mjModel* m, const PlantOverrides& overrides, const std::stri
 }
 
 std::string Describe(const ParameterOverride& override_) {
-  char text[64];
-  std::snprintf(text, sizeof text,
-                override_.kind == ParameterOverride::Kind::kFactor ? " x%.6g" : " %.6g",
-                override_.amount);
-  return override_.name + text;
+  return override_.name + (override_.kind == ParameterOverride::Kind::kFactor ? " x" : " ") +
+         FormatNumber(override_.amount, 6);
 }
 
 }  // namespace nhms

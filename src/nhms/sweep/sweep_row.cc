@@ -1,10 +1,10 @@
 #include "nhms/sweep/sweep_row.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/message_text.h"
 
 namespace nhms {
 namespace {
@@ -13,11 +13,7 @@ double NumberOrNan(const nlohmann::ordered_json& json) {
   return json.is_null() ? std::numeric_limits<double>::quiet_NaN() : json.get<double>();
 }
 
-std::string CsvNumber(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", x);
-  return text;
-}
+std::string CsvNumber(double x) { return FormatNumber(x, 17); }
 
 // Quoted when it holds a comma, a quote or a line break (RFC 4180).
 std::string CsvField(const std::string& text) {
