@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <string>
 
+#include "nhms/control/scenario.h"
 #include "nhms/nodes/control_node.h"
 #include "nhms/control/controller_config.h"
 #include "nhms/control/controller_registry.h"
@@ -35,7 +36,7 @@ constexpr auto kWait = std::chrono::milliseconds(50);
 struct CtrlOptions {
   std::string controller = "casc-lugre";
   std::string config_path;
-  std::string scenario = "paper";
+  std::string scenario = nhms::kPaperScenario;
   std::string lcm_url = nhms::DefaultLcmUrl();
   std::string channel_prefix = nhms::kDefaultChannelPrefix;
   double duration_s = 0;
@@ -53,7 +54,7 @@ int Run(const CtrlOptions& options) {
   nhms::LcmTransport transport(options.lcm_url);
   nhms::ControlResponderOptions responder_options;
   responder_options.duration_s = options.duration_s;
-  responder_options.follow_setpoints = options.scenario == "setpoint";
+  responder_options.follow_setpoints = options.scenario == nhms::kSetpointScenario;
   responder_options.config = &config;  // the sim's u_max and stroke must be the config's
   const nhms::ChannelNames channels(options.channel_prefix);
   nhms::ControlResponder responder(transport, channels, *node, options.controller,

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "nhms/control/scenario.h"
 #include "nhms/core/errors.h"
 #include "nhms/core/program.h"
 #include "nhms/figures/output_paths.h"
@@ -23,7 +24,7 @@ namespace {
 struct Options {
   std::string log_path;
   std::string prefix = nhms::kDefaultChannelPrefix;
-  std::string scenario = "paper";
+  std::string scenario = nhms::kPaperScenario;
   std::string windows = "0-9,9-11";
   bool json = false;
   std::string csv_path;

@@ -39,7 +39,7 @@
 namespace {
 
 struct Options {
-  std::string scenario = "paper";
+  std::string scenario = nhms::kPaperScenario;
   std::optional<std::string> windows;  // "0-9,9-11"; none: the scenario's
   std::vector<std::string> controllers;
   std::string transport = "inproc";

@@ -93,7 +93,7 @@ std::unique_ptr<nhms::ReferencePublisher> MakeReferencePublisher(
     const SimOptions& options, const std::optional<nhms::ControllerConfig>& config,
     const nhms::Plant& plant, nhms::LcmTransport& transport, const nhms::ChannelNames& channels) {
   if (options.scenario.empty()) return nullptr;
-  if (options.scenario == "setpoint") {
+  if (options.scenario == nhms::kSetpointScenario) {
     nhms::CheckSetpointStroke(*config, plant.parameters().stroke, plant.source());
   }
   nhms::ScenarioLimits limits = nhms::ScenarioLimitsOf(*config);

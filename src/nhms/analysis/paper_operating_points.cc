@@ -17,7 +17,7 @@ const char* const kPointNames[4] = {"rest", "sine peak v", "peak velocity", "pea
 }  // namespace
 
 std::vector<PaperSample> PaperOperatingSamples(Plant& plant, const ControllerConfig& config) {
-  const auto node = MakeControlNode("casc-lugre", "paper", config);
+  const auto node = MakeControlNode("casc-lugre", kPaperScenario, config);
   std::vector<PaperSample> picked(4);
   ClosedLoopOptions options;
   options.duration_s = kPaperDurationS;

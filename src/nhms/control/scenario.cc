@@ -12,7 +12,7 @@ namespace {
 class PaperScenario : public Scenario {
  public:
   const std::string& name() const override {
-    static const std::string kName = "paper";
+    static const std::string kName = kPaperScenario;
     return kName;
   }
 
@@ -39,16 +39,17 @@ bool IsScenarioFile(const std::string& name) {
 }
 
 std::unique_ptr<Scenario> MakeScenario(const std::string& name, const ScenarioLimits& limits) {
-  if (name == "paper") return std::make_unique<PaperScenario>();
-  if (name == "setpoint") return std::make_unique<SetpointScenario>(limits.setpoint_limit_m);
+  if (name == kPaperScenario) return std::make_unique<PaperScenario>();
+  if (name == kSetpointScenario) return std::make_unique<SetpointScenario>(limits.setpoint_limit_m);
   if (IsScenarioFile(name)) return std::make_unique<CsvScenario>(name, limits.period_s);
-  throw InputError("unknown scenario '" + name + "' (valid: paper, setpoint, FILE.csv)");
+  throw InputError("unknown scenario '" + name + "' (valid: " + kPaperScenario + ", " +
+                   kSetpointScenario + ", FILE.csv)");
 }
 
 SetpointScenario::SetpointScenario(double limit_m) : limit_(limit_m) {}
 
 const std::string& SetpointScenario::name() const {
-  static const std::string kName = "setpoint";
+  static const std::string kName = kSetpointScenario;
   return kName;
 }
 

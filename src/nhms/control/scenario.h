@@ -30,8 +30,13 @@ struct ScenarioLimits {
   double setpoint_limit_m = 0;  // m
 };
 
-// "paper" (docs/control.md table, 12 s), "setpoint" (a SetpointScenario starting at 0 m), or a file
-// whose name ends in ".csv" (CsvScenario). Throws InputError naming the scenario otherwise.
+// The built-in scenarios' names, as on every command line.
+inline constexpr char kPaperScenario[] = "paper";
+inline constexpr char kSetpointScenario[] = "setpoint";
+
+// kPaperScenario (docs/control.md table, 12 s), kSetpointScenario (a SetpointScenario starting at
+// 0 m), or a file whose name ends in ".csv" (CsvScenario). Throws InputError naming the scenario
+// otherwise.
 std::unique_ptr<Scenario> MakeScenario(const std::string& name, const ScenarioLimits& limits);
 
 // Whether `name` names a scenario file rather than a built-in scenario.

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "nhms/control/scenario.h"
 #include "nhms/experiment/trace.h"
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/lcm_url.h"
@@ -26,7 +27,7 @@ namespace nhms {
 struct LcmExperimentOptions {
   std::string lcm_url = DefaultLcmUrl();
   std::string channel_prefix = kDefaultChannelPrefix;
-  std::string scenario = "paper";
+  std::string scenario = kPaperScenario;
   double duration_s = 0;          // simulated, s; > 0
   double period_s = 0.005;        // control period (the controller config's): the sim's --rate
   bool ideal_inner_loop = false;  // passed to nhms-sim

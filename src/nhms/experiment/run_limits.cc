@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "nhms/control/scenario.h"
 #include "nhms/core/errors.h"
 #include "nhms/core/message_text.h"
 #include "nhms/core/whole_steps.h"
@@ -33,7 +34,7 @@ void CheckRunsAgainstModel(const ControllerConfig& config, const std::vector<Run
                           plant.source());
   }
   // Only setpoints use the config's stroke: other scenarios run on any model.
-  if (scenario == "setpoint") CheckSetpointStroke(config, plant.parameters().stroke, plant.source());
+  if (scenario == kSetpointScenario) CheckSetpointStroke(config, plant.parameters().stroke, plant.source());
 }
 
 }  // namespace nhms

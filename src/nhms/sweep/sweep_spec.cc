@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "nhms/control/controller_config.h"
+#include "nhms/control/scenario.h"
 #include "nhms/core/errors.h"
 #include "nhms/core/message_text.h"
 #include "nhms/core/project_files.h"
@@ -218,7 +219,7 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const std::string& source
   if (!root["controllers"]) r.Fail("controllers", "is missing", root);
   spec.controllers = r.Strings(root["controllers"], "controllers");
   spec.scenarios = root["scenarios"] ? r.Strings(root["scenarios"], "scenarios")
-                                     : std::vector<std::string>{"paper"};
+                                     : std::vector<std::string>{kPaperScenario};
   if (root["duration"]) {
     spec.duration_s = r.Number(root["duration"], "duration");
     if (spec.duration_s <= 0) r.Fail("duration", "must be > 0", root["duration"]);
