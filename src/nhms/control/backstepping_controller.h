@@ -64,8 +64,6 @@ class BacksteppingController {
                                   bool adapt, ControllerState* state);
   void Reset();
 
-  Friction friction() const { return friction_; }
-
  private:
   LoadModel model_;
   BacksteppingGains gains_;

@@ -24,7 +24,6 @@ class BesselTrajectory {
   // |H(j w)| of the analog filter, for tests and documentation.
   double AnalogMagnitude(double omega_rad_s) const;
 
-  double cutoff() const { return cutoff_; }
 
  private:
   using Matrix = Eigen::Matrix<double, kOrder, kOrder>;

@@ -9,7 +9,7 @@
 namespace nhms {
 
 ChannelStatistics::ChannelStatistics(double window_s, const ChannelNames& project)
-    : window_us_(std::llround(window_s * 1e6)), window_s_(window_s) {
+    : window_us_(std::llround(window_s * 1e6)) {
   if (!(window_s > 0) || !std::isfinite(window_s)) {
     throw InputError("rate window must be a positive number of seconds (got " +
                      std::to_string(window_s) + ")");

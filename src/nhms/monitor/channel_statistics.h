@@ -39,7 +39,6 @@ class ChannelStatistics {
   // Every channel heard so far, by name, with rate and jitter over (now - window, now].
   std::vector<ChannelSnapshot> Snapshot(std::int64_t now_utime) const;
 
-  double window_s() const { return window_s_; }
 
  private:
   struct Channel {
@@ -52,7 +51,6 @@ class ChannelStatistics {
   };
 
   std::int64_t window_us_;
-  double window_s_;
   std::map<std::string, std::string> expected_types_;  // project channel -> type
   std::map<std::string, Channel> channels_;
 };

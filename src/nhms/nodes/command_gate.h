@@ -67,8 +67,6 @@ class CommandGate {
   void Reset();  // a new run: no sensor published, no command taken, no partner
 
   const CommandCounts& counts() const { return counts_; }
-  double u_max() const { return u_max_; }
-  std::int64_t sim_session() const { return sim_session_; }
   std::int64_t partner() const { return pairing_.partner(); }  // controller session; 0: none
 
  private:

@@ -16,7 +16,6 @@ class DeadlineClock {
   DeadlineClock(double period_s, Clock::time_point start);
 
   Clock::time_point deadline(std::int64_t k) const;
-  Clock::time_point start() const { return start_; }
 
   // Returns at `t` (at once if it has passed).
   static void SleepUntil(Clock::time_point t);

@@ -68,9 +68,7 @@ class HydraulicActuator final : public ActuatorPlugin {
     ideal_inner_loop_ = true;
     load_pressure_command_ = p_l;
   }
-  bool ideal_inner_loop() const { return ideal_inner_loop_; }
 
-  const HydraulicEquations& equations() const { return equations_; }
   State StateOf(const mjData* d) const;
   void SetState(mjData* d, const State& s) const;
   double Force(const mjData* d) const;  // on the load, N

@@ -41,7 +41,6 @@ class LuGreFriction final : public ActuatorPlugin {
                                                const CylinderParts& parts,
                                                const std::string& source);
 
-  const LuGreEquations& equations() const { return equations_; }
   // F_f at the state in d, N.
   double Force(const mjData* d) const;
   double BristleDeflection(const mjData* d) const { return d->act[bristle_act_]; }

@@ -41,7 +41,6 @@ class LcmTransport final : public Transport {
   int HandleFor(std::chrono::milliseconds timeout) override;
 
   void SetDropFilter(const DropFilterConfig& config) { drop_filter_ = DropFilter(config); }
-  const DropFilter& drop_filter() const { return drop_filter_; }
 
  private:
   void Subscribe(internal::SubscriptionBase& subscription,

@@ -24,10 +24,8 @@ class Subscription final : public internal::SubscriptionBase {
 
   Subscription(Transport& transport, const std::string& channel, Handler on_message = {})
       : SubscriptionBase(transport, internal::ExactChannelRegex(channel), channel),
-        channel_(channel),
         on_message_(std::move(on_message)) {}
 
-  const std::string& channel() const { return channel_; }
 
   bool has_message() const { return received_count_ > 0; }
   const Msg& latest() const { return latest_; }  // value-initialised before the first message
@@ -59,7 +57,6 @@ class Subscription final : public internal::SubscriptionBase {
     if (on_message_) on_message_(latest_);
   }
 
-  std::string channel_;
   Handler on_message_;
   Msg latest_{};
   std::int64_t latest_receive_utime_ = 0;
