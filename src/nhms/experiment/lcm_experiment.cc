@@ -158,12 +158,20 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
         assembler.AddControllerState(m, states.latest_receive_utime());
         state_seqs.Add(m.seq);
       });
-  Subscription<command_t> commands(transport, channels.command, [&](const command_t& m) {
-    assembler.AddCommand(m, commands.latest_receive_utime());
-    command_seqs.Add(m.seq);
-  });
-  Subscription<reference_t> references(transport, channels.reference,
-                                       [&](const reference_t& m) { assembler.AddReference(m); });
+  // nhms-ctrl's controller state holds its reference and command; an outside controller's trace
+  // is its commands with the sim's references. What the trace does not need is not subscribed,
+  // so the kernel drops it before this process wakes (channel_filter.h).
+  std::unique_ptr<Subscription<command_t>> commands;
+  std::unique_ptr<Subscription<reference_t>> references;
+  if (outside) {
+    commands = std::make_unique<Subscription<command_t>>(
+        transport, channels.command, [&](const command_t& m) {
+          assembler.AddCommand(m, commands->latest_receive_utime());
+          command_seqs.Add(m.seq);
+        });
+    references = std::make_unique<Subscription<reference_t>>(
+        transport, channels.reference, [&](const reference_t& m) { assembler.AddReference(m); });
+  }
   Subscription<sim_status_t> status(transport, channels.sim_status, [&](const sim_status_t& m) {
     assembler.AddSimStatus(m);
     if (m.finished) run.final_status = m;
