@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -27,8 +29,9 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(20);
 constexpr auto kQuietAfterEnd = std::chrono::milliseconds(50);
 constexpr auto kLongestDrain = std::chrono::seconds(1);
 // Before the controller starts: the time to hear a live sim on the run's channels (as nhms-sim
-// listens before its first sensor message, meanwhile).
+// listens before its first sensor message, meanwhile: it starts after this listening has).
 constexpr auto kListenForALiveSim = std::chrono::milliseconds(100);
+constexpr char kSimName[] = "nhms-sim: ";  // how nhms-sim's one-line messages begin
 
 std::string Program(const LcmExperimentOptions& options, const std::string& name) {
   if (options.program_dir.empty()) return ProgramBesideThisOne(name);
@@ -88,19 +91,22 @@ class SeqTally {
     ++count_;
   }
   bool whole() const { return count_ == static_cast<std::int64_t>(seen_.size()); }
+  bool none() const { return count_ == 0; }
 
  private:
   std::vector<bool> seen_;
   std::int64_t count_ = 0;
 };
 
-// InputError naming the channel and the sim if a sim publishes on `channels` already: a run
-// never joins a live pair (docs/interfaces.md, isolation), and starts no child to be refused (a
-// child would report the refusal too: one line, this process's, says it).
-void RequireChannelsOfItsOwn(LcmTransport& transport, const ChannelNames& channels) {
+// InputError naming the channel and the sim if a sim other than the run's own (process own_sim)
+// publishes on `channels` already: a run never joins a live pair (docs/interfaces.md,
+// isolation). The run's sim loads its model meanwhile; its output is captured, so the refusal is
+// one line, this process's.
+void RequireChannelsOfItsOwn(LcmTransport& transport, const ChannelNames& channels,
+                             pid_t own_sim) {
   std::optional<sensor_t> other;
   Subscription<sensor_t> live(transport, channels.sensor, [&](const sensor_t& m) {
-    if (!other) other = m;
+    if (!other && ProcessOfSession(m.sim_session) != own_sim) other = m;
   });
   transport.HandleUntil([&] { return other.has_value(); }, kListenForALiveSim);
   if (!other) return;
@@ -125,10 +131,9 @@ void CheckRunsInTheSim(const std::vector<std::string>& controllers,
   std::string said = check.ReadOutputToEnd();
   if (check.status()->ok()) return;
   while (!said.empty() && said.back() == '\n') said.pop_back();
-  const std::string own_name = "nhms-sim: ";
   if (check.status()->code == kExitBadInput && !check.status()->signaled &&
-      said.rfind(own_name, 0) == 0 && said.find('\n') == std::string::npos) {
-    throw InputError(said.substr(own_name.size()));
+      said.rfind(kSimName, 0) == 0 && said.find('\n') == std::string::npos) {
+    throw InputError(said.substr(std::strlen(kSimName)));
   }
   throw RuntimeFault(check.name() + " failed (" + check.status()->Describe() + "): " + said);
 }
@@ -187,13 +192,19 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
   };
 
   const auto interrupted = [&] { return options.stop_requested && options.stop_requested(); };
-  RequireChannelsOfItsOwn(transport, channels);
   // The sim first: it loads its model and listens for another sim (publishing nothing) while
-  // the controller starts, so the controller is there for its first sensor message (else
-  // lockstep repeats it; an outside controller may take longer to start).
+  // this process listens too and then starts the controller, so the controller is there for its
+  // first sensor message (else lockstep repeats it; an outside controller may take longer).
   const std::string sim_name = "nhms-sim (" + (outside ? options.controller_command.front()
                                                         : controller) + ")";
-  ChildProcess sim(sim_name, sim_program, SimArguments(options));
+  ChildProcess sim(sim_name, sim_program, SimArguments(options), {}, ChildOutput::kCaptured);
+  const auto relay_sim_output = [&] { std::fputs(sim.ReadAvailableOutput().c_str(), stderr); };
+  try {
+    RequireChannelsOfItsOwn(transport, channels, sim.pid());
+  } catch (const InputError&) {
+    sim.Stop(std::chrono::milliseconds(0));  // still listening: gone before it publishes
+    throw;
+  }
   const std::unique_ptr<ChildProcess> ctrl_process = StartController(controller, options);
   ChildProcess& ctrl = *ctrl_process;
   const std::string run_name = outside ? ctrl.name() : controller;
@@ -204,6 +215,7 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
                                            : std::vector<ChildProcess*>{&sim, &ctrl},
                              kPollPeriod);
     transport.Drain();
+    relay_sim_output();
     if (interrupted()) {
       sim.Stop(options.stop_grace);
       ctrl.Stop(options.stop_grace);
@@ -215,12 +227,22 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
       throw RuntimeFault(ctrl.name() + " died: " + ctrl.status()->Describe());
     }
   }
+  std::string said = sim.ReadOutputToEnd();
   if (!sim.status()->ok()) {
     const std::string ctrl_note =
         ctrl.Exited() ? " (" + ctrl.name() + " had exited: " + ctrl.status()->Describe() + ")" : "";
     ctrl.Stop(options.stop_grace);
+    // Refused before its first period (e.g. another sim heard after this process listened): its
+    // one line is this run's.
+    const bool one_line = said.rfind(kSimName, 0) == 0 && said.find('\n') + 1 == said.size();
+    if (sim.status()->code == kExitBadInput && !sim.status()->signaled && one_line &&
+        sensor_seqs.none()) {
+      throw InputError(said.substr(std::strlen(kSimName), said.size() - std::strlen(kSimName) - 1));
+    }
+    std::fputs(said.c_str(), stderr);
     throw RuntimeFault(sim.name() + " died: " + sim.status()->Describe() + ctrl_note);
   }
+  std::fputs(said.c_str(), stderr);
   // The controller leaves on the sim's final status, having published all it will.
   ctrl.WaitFor(kQuietAfterEnd);
   transport.Drain();

@@ -167,6 +167,19 @@ ChildProcess::~ChildProcess() {
   if (output_fd_ >= 0) close(output_fd_);
 }
 
+std::string ChildProcess::ReadAvailableOutput() {
+  std::string text;
+  char buffer[4096];
+  pollfd ready{output_fd_, POLLIN, 0};
+  while (output_fd_ >= 0 && poll(&ready, 1, 0) > 0 && (ready.revents & POLLIN) != 0) {
+    const ssize_t got = read(output_fd_, buffer, sizeof buffer);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(got));
+  }
+  return text;
+}
+
 std::string ChildProcess::ReadOutputToEnd() {
   std::string text;
   char buffer[4096];

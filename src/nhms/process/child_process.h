@@ -50,6 +50,8 @@ class ChildProcess {
   // ChildOutput::kCaptured: all it writes, read until it closes its end, then waits for its exit
   // (status() says how it ended).
   std::string ReadOutputToEnd();
+  // ChildOutput::kCaptured: what it has written since the last read, without waiting.
+  std::string ReadAvailableOutput();
 
   const std::optional<ExitStatus>& status() const { return status_; }
   const std::string& name() const { return name_; }

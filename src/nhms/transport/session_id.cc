@@ -16,10 +16,15 @@ std::int64_t NewSessionId() {
                                    (static_cast<std::uint64_t>(entropy()) & 0xffffffffu));
 }
 
+std::int64_t ProcessOfSession(std::int64_t session) {
+  return static_cast<std::int64_t>(static_cast<std::uint64_t>(session) >> 32);
+}
+
 std::string DescribeSession(std::int64_t session) {
   const auto id = static_cast<std::uint64_t>(session);
   char text[64];
-  std::snprintf(text, sizeof text, "pid %" PRIu64 ", session %016" PRIx64, id >> 32, id);
+  std::snprintf(text, sizeof text, "pid %" PRId64 ", session %016" PRIx64,
+                ProcessOfSession(session), id);
   return text;
 }
 

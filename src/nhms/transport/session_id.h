@@ -13,6 +13,9 @@ namespace nhms {
 // A new id for this process: (pid << 32) | 32 random bits, never 0 (0 means "none" in messages).
 std::int64_t NewSessionId();
 
+// The process id an id holds: whose session it is (nhms-run tells its own sim's messages apart).
+std::int64_t ProcessOfSession(std::int64_t session);
+
 // "pid 1234, session 000004d2a1b2c3d4": the process behind an id, for one-line messages.
 std::string DescribeSession(std::int64_t session);
 
