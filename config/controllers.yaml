@@ -94,6 +94,7 @@ casc:
       rho: 0.28
       beta0: 3                # 0.3 .. 3 alike within 1 %
       beta1: 1.42             # 500 in SI (the seed's 50: 0.14); 0.14 .. 14 within 5 % MPA
+      bias: 5
     # Boxes, [lower, upper] x the prior (docs/control.md "Adaptation as built"): rho = M/A within the
     # seed's +-20 % model error of M* and A* (the true nominal rho is 1.22 x the prior; M x2
     # and x4 sit on the upper face: stable, slower); theta and beta over the stiffness,
@@ -104,6 +105,7 @@ casc:
       rho: [0.8, 1.25]
       beta0: [0.2, 3]
       beta1: [0.2, 3]
+      bias: 1.5
     end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop (setpoint.stroke)
   # Inner loop: u = k_v v + K_P e + K_I int e + K_D de/dt, e = p_Ld - p_L (Pa).
   # Method: grid search over K_P (2.5e-7 .. 6e-6), K_I (0 .. 1e-3), K_D (0 .. 2e-8) and the

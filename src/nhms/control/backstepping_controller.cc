@@ -87,13 +87,15 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
     state->p_l_desired = ValueOf(law.p_l_desired);
   }
 
-  // Update laws (seed eqs. 15-20), all right-hand sides at t_k, each estimate projected.
+  // Update laws (seed eqs. 15-20, and the bias's: regressor 1), all right-hand sides at t_k,
+  // each estimate projected.
   const double T = period_;
   adapt = adapt && fabs(x1) <= bounds_.adaptation_stroke;
   if (adapt) {
     e.theta[0] = bounds_.theta[0].Project(ValueOf(e.theta[0] + T * gains_.gamma_theta[0] * x1 * z2));
     e.theta[1] = bounds_.theta[1].Project(ValueOf(e.theta[1] + T * gains_.gamma_theta[1] * x2 * z2));
     e.rho = bounds_.rho.Project(ValueOf(e.rho - T * gains_.gamma_rho * demand * z2));
+    e.bias = bounds_.bias.Project(ValueOf(e.bias + T * gains_.gamma_bias * z2));
   }
   if (lugre) {
     if (adapt) {
@@ -115,6 +117,7 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
       };
       rates.theta = {slope(e.theta[0], at_sample.theta[0]), slope(e.theta[1], at_sample.theta[1])};
       rates.rho = slope(e.rho, at_sample.rho);
+      rates.bias = slope(e.bias, at_sample.bias);
       if (lugre) {
         rates.beta0 = slope(e.beta0, at_sample.beta0);
         rates.beta1 = slope(e.beta1, at_sample.beta1);

@@ -22,6 +22,7 @@ struct BacksteppingGains {
   std::array<double, 2> gamma_theta{50, 50};  // Gamma = diag, 1/(m^2 s) and 1/m^2
   double gamma_rho = 0;                       // gamma, adaptation of rho = M/A, kg s^2/m^4
   double gamma_beta0 = 50, gamma_beta1 = 50;  // gamma_0 1/(m^2 s), gamma_1 1/m^2
+  double gamma_bias = 0;                      // gamma_b, adaptation of F_bias/M, 1/s
 };
 
 // The initial estimates from the controller's model (docs/control.md): the priors that the
@@ -44,8 +45,9 @@ class BacksteppingController {
                          const EstimateBounds& bounds, Friction friction, double period_s);
 
   // The law at t_k from the estimates at t_k, then the update laws advance one period:
-  // theta, rho and beta by explicit Euler, the bristle observers zf0, zf1 by the exact step of
-  // their linear ODE with x2, r_g and z2 held (stable for every |v|, as LuGre solvers do).
+  // theta, rho, beta and the bias by explicit Euler, the bristle observers zf0, zf1 by the
+  // exact step of their linear ODE with x2, r_g and z2 held (stable for every |v|, as LuGre
+  // solvers do).
   // Each advanced estimate is projected onto its box. With `adapt` false (the valve saturated,
   // the load near an end stop) the estimates hold and only the observers advance: what the
   // error does then says nothing about the parameters. Returns p_Ld, Pa. Fills the
@@ -63,6 +65,10 @@ class BacksteppingController {
   std::array<S, 2> UpdateWithRate(const SensorSample& sensor, const Reference& reference,
                                   bool adapt, ControllerState* state);
   void Reset();
+
+  // The estimates the next Update starts from (its law uses them; ControllerState reports all
+  // but the bias).
+  const OuterLoopEstimates& estimates() const { return estimates_; }
 
  private:
   LoadModel model_;

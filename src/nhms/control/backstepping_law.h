@@ -19,6 +19,7 @@ struct OuterLoopEstimates {
   double rho = 0;                 // M/A, kg/m^2
   double beta0 = 0, beta1 = 0;    // sigma_0/M (1/s^2), sigma_1/M (1/s)
   double zf0 = 0, zf1 = 0;        // filtered bristle estimates, m
+  double bias = 0;                // F_bias/M, m/s^2: a constant force (friction's mean, offsets)
 };
 
 // d/dt of the adapted estimates (the observers' rates follow from their own ODE).
@@ -26,6 +27,7 @@ struct EstimateRates {
   std::array<double, 2> theta{};  // 1/s^3, 1/s^2
   double rho = 0;                 // kg/(m^2 s)
   double beta0 = 0, beta1 = 0;    // 1/s^3, 1/s^2
+  double bias = 0;                // m/s^3
 };
 
 // The law's intermediate terms at one sample: what the update laws and the derivative reuse.
@@ -39,8 +41,8 @@ struct OuterLawTerms {
   S p_l_desired;  // rho_hat demand, Pa
 };
 
-// The law (seed eq. 13, reconstructed): z1 = x1 - y_r, z2 = x2 - dy_r + L1 z1,
-// alpha2 = -z1 - L2 z2 - phi' theta - L1 (x2 - dy_r) [+ beta0 zf0 - r_g beta1 zf1],
+// The law (seed eq. 13, reconstructed, with a bias): z1 = x1 - y_r, z2 = x2 - dy_r + L1 z1,
+// alpha2 = -z1 - L2 z2 - phi' theta - bias - L1 (x2 - dy_r) [+ beta0 zf0 - r_g beta1 zf1],
 // p_Ld = rho (alpha2 + ddy_r). `lugre` false drops the bracket (casc).
 template <typename S>
 OuterLawTerms<S> EvaluateOuterLaw(const LoadModel& model, double l1, double l2, bool lugre,
@@ -57,7 +59,7 @@ OuterLawTerms<S> EvaluateOuterLaw(const LoadModel& model, double l1, double l2, 
   const S alpha1 = -l1 * t.z1;
   t.z2 = x2 - ref.dy - alpha1;
   const S dalpha1 = -l1 * (x2 - ref.dy);
-  S alpha2 = -t.z1 - l2 * t.z2 - (x1 * e.theta[0] + x2 * e.theta[1]) + dalpha1;
+  S alpha2 = -t.z1 - l2 * t.z2 - (x1 * e.theta[0] + x2 * e.theta[1] + e.bias) + dalpha1;
   if (lugre) alpha2 += e.beta0 * S(e.zf0) - t.r_g * e.beta1 * e.zf1;
   t.demand = alpha2 + ref.ddy;
   t.p_l_desired = e.rho * t.demand;
@@ -80,7 +82,7 @@ S DesiredPressureRate(const LoadModel& model, double l1, double l2, bool lugre, 
   const S dz2 = a - ref.ddy + l1 * dz1;
   const S ddalpha1 = -l1 * (a - ref.ddy);
   const S dregression =
-      x2 * e.theta[0] + a * e.theta[1] + x1 * rates.theta[0] + x2 * rates.theta[1];
+      x2 * e.theta[0] + a * e.theta[1] + x1 * rates.theta[0] + x2 * rates.theta[1] + rates.bias;
   S dalpha2 = -dz1 - l2 * dz2 - dregression + ddalpha1;
   if (lugre) {
     // r_g = |x2| / g(x2): d r_g / d x2 = sign(x2) (1 + |x2| (F_s - F_c) exp(-|x2|/v_s) /

@@ -89,8 +89,12 @@ double SiAdaptationGain(double normalised, double prior, double regressor_scale,
   return normalised * std::fabs(prior) / (regressor_scale * velocity_scale);
 }
 
-void ReadAdaptation(MapReader map, const BacksteppingEstimates& prior, double stroke,
-                    BacksteppingGains* g, EstimateBounds* bounds) {
+// The bias F_bias/M has no prior (it starts at 0): its scale is F_s*/M*, the static friction's
+// acceleration, and its gain and box are relative to that.
+void ReadAdaptation(MapReader map, const LoadModel& design, double stroke, BacksteppingGains* g,
+                    EstimateBounds* bounds) {
+  const BacksteppingEstimates prior = BacksteppingEstimates::Prior(design);
+  const double bias_scale = design.f_static / design.mass;
   MapReader scales_map = map.Map("scales");
   AdaptationScales s;
   s.position = scales_map.Number("position", 0, kExclusive);
@@ -114,6 +118,7 @@ void ReadAdaptation(MapReader map, const BacksteppingEstimates& prior, double st
   g->gamma_rho = si(gains.Number("rho", 0, kInclusive), prior.rho, s.acceleration);
   g->gamma_beta0 = si(gains.Number("beta0", 0, kInclusive), prior.beta0, s.bristle);
   g->gamma_beta1 = si(gains.Number("beta1", 0, kInclusive), prior.beta1, s.velocity);
+  g->gamma_bias = si(gains.Number("bias", 0, kInclusive), bias_scale, 1.0);
   gains.Finish();
 
   MapReader box = map.Map("bounds");
@@ -127,6 +132,8 @@ void ReadAdaptation(MapReader map, const BacksteppingEstimates& prior, double st
   bounds->rho = interval("rho", prior.rho);
   bounds->beta0 = interval("beta0", prior.beta0);
   bounds->beta1 = interval("beta1", prior.beta1);
+  const double bias_bound = bias_scale * box.Number("bias", 0, kInclusive);
+  bounds->bias = Interval{-bias_bound, bias_bound};
   box.Finish();
 
   bounds->adaptation_stroke = stroke - map.Number("end_stop_margin", 0, kInclusive, stroke);
@@ -286,7 +293,7 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
     if (key == "casc") {
       MapReader casc = top.Map("casc");
       ReadErrorGains(casc.Map("backstepping"), &c.backstepping);
-      ReadAdaptation(casc.Map("adaptation"), BacksteppingEstimates::Prior(c.DesignModel()),
+      ReadAdaptation(casc.Map("adaptation"), c.DesignModel(),
                      c.setpoint.stroke, &c.backstepping, &c.estimate_bounds);
       c.pressure_pid = ReadPressurePid(casc.Map("pid"), c.hydraulics.u_max);
       c.pressure_pid.velocity_feedforward = VelocityFeedforwardGain(c.hydraulics);

@@ -27,6 +27,7 @@ struct EstimateBounds {
   Interval rho;       // M/A, kg/m^2; its lower bound must be > 0 (p_Ld = rho_hat (...))
   Interval beta0;     // sigma_0/M, 1/s^2
   Interval beta1;     // sigma_1/M, 1/s
+  Interval bias;      // F_bias/M, m/s^2
   // |y| beyond which the estimates are frozen (the load near an end stop), m.
   double adaptation_stroke = std::numeric_limits<double>::infinity();
 };
