@@ -70,6 +70,24 @@ model_error:
 # 9.7e-4. Beyond the box: beta x0.4 and spool x0.4 are unstable, and so are corners where two
 # cases move the pressure loop the same way (beta x0.5 with M x2 or spool x0.5; beta x1.5 with
 # K_v x1.4 or spool x0.5).
+# Bias (2026-12-21, issue 9: casc settling each step of config/scenarios/steps.csv to 0.1 mm in
+# 1 s): the outer loop's force at rest, A rho_hat (1 + L1 L2) |z1|, is below F_s = 200 N within
+# ~0.8 mm, and casc stopped 0.17-0.19 mm off. An adaptive constant force (adaptation.gains.bias)
+# removes that offset. Scanned its gain 0 .. 30 with the rest as below, in casc alone and in
+# both variants (steps: worst max |y - r| over [t_i + 1 s, t_i+1); paper nominal; 15 cases):
+#   casc alone, gain 1 .. 30: casc's APA(0-9) falls from 1.25e-4 to 3e-6 .. 2e-8 (the bias
+#     removes casc's mean error, on the sine as on the steps), casc-lugre's stays 6.66e-5: APA
+#     ratio 19 .. 2800 (bound 0.6). So the bias is in both (and casc-ff, whose outer loop is
+#     casc-lugre's).
+#   both: gain 1: casc steps 0.23 mm; 3: 0.099 mm (at the bound); 5: 0.046 mm, casc-lugre
+#     0.009 mm, nominal casc-lugre 1.58e-4 (9-11: 3.0e-5), casc 1.66e-4, ratio 0.085; 7: 0.020
+#     mm, ratio 0.096, 9-11 3.3e-5; 10: 0.005 mm but beta x0.5 unstable for casc-lugre (so from
+#     gain 10 on; 9 is stable); 14: 9-11 5.6e-5; 20: ratio 0.38, 9-11 6.6e-5 (bound 6e-5).
+#   Gain 5 sits a factor ~1.7 from both ends (3: the steps bound, 9.5: beta x0.5). No hunting
+#   on the steps: the load creeps into the target with no velocity reversal after 1 s, u moves
+#   by < 2 mV over each settled second, and after 30 s at 5 mm the error is 1e-16 m (the LuGre
+#   bristle lets the load creep). APA(0-9) is now 2.5e-7 (casc-lugre) and 3.0e-6 (casc): both
+#   means are near zero, so their ratio (0.085) says little beyond "casc-lugre no worse".
 casc:
   backstepping:
     l1: 100                   # 1/s (seed: 70); 110 with L2 85 loses beta x0.5
@@ -86,6 +104,7 @@ casc:
       velocity: 0.1           # m/s: the sine's peak is 0.17 m/s
       acceleration: 10        # m/s^2: the sine's peak is 5.4 m/s^2
       bristle: 0.03           # m: F_s / sigma_0, the bristle's largest deflection
+      # the bias: regressor 1, its scale F_s*/M* (5.4 m/s^2), fixed, not a key
     gains:                    # normalised, 1/s
       # theta: 0.05 .. 0.3 lower MPA by 1-10 % but raise casc-lugre's APA (0.1: ratio 0.58,
       # 0.3: 0.74); 3 and more drift (the inner loop's lag looks like a stiffness).
@@ -94,6 +113,8 @@ casc:
       rho: 0.28
       beta0: 3                # 0.3 .. 3 alike within 1 %
       beta1: 1.42             # 500 in SI (the seed's 50: 0.14); 0.14 .. 14 within 5 % MPA
+      # bias: F_bias/M*, a constant force (friction's mean, load offsets); from 0, SI gain
+      # 5 F_s*/(M* s_v) = 271 1/s. 3: casc steps 0.099 mm; 10: beta x0.5 lost (scan above).
       bias: 5
     # Boxes, [lower, upper] x the prior (docs/control.md "Adaptation as built"): rho = M/A within the
     # seed's +-20 % model error of M* and A* (the true nominal rho is 1.22 x the prior; M x2
@@ -105,7 +126,7 @@ casc:
       rho: [0.8, 1.25]
       beta0: [0.2, 3]
       beta1: [0.2, 3]
-      bias: 1.5
+      bias: 1.5               # |F_bias| <= 1.5 F_s* (x F_s*/M*, symmetric about 0)
     end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop (setpoint.stroke)
   # Inner loop: u = k_v v + K_P e + K_I int e + K_D de/dt, e = p_Ld - p_L (Pa).
   # Method: grid search over K_P (2.5e-7 .. 6e-6), K_I (0 .. 1e-3), K_D (0 .. 2e-8) and the

@@ -38,10 +38,12 @@ BacksteppingGains SeedGains() {
 }
 
 // The load of docs/model.md with the load pressure as its input (ideal inner loop):
-// M dv/dt = -k y - d v + A p_L - F_f, LuGre F_f, integrated by RK4 at 1/50 of a period.
+// M dv/dt = -k y - d v + A p_L - F_f + F_load, LuGre F_f, a constant F_load (N),
+// integrated by RK4 at 1/50 of a period.
 class LoadWithLuGre {
  public:
-  explicit LoadWithLuGre(const LoadModel& m, double y0) : m_(m), x_{y0, 0, 0} {}
+  LoadWithLuGre(const LoadModel& m, double y0, double load_force)
+      : m_(m), load_force_(load_force), x_{y0, 0, 0} {}
 
   void Advance(double p_l, double duration) {
     const int n = 50;
@@ -66,19 +68,24 @@ class LoadWithLuGre {
     const double dz = x[1] - m_.sigma0 * std::fabs(x[1]) * x[2] / g;
     const double friction = m_.sigma0 * x[2] + m_.sigma1 * dz + m_.sigma2 * x[1];
     const double dv =
-        (-m_.stiffness * x[0] - m_.damping * x[1] + m_.area * p_l - friction) / m_.mass;
+        (-m_.stiffness * x[0] - m_.damping * x[1] + m_.area * p_l - friction + load_force_) /
+        m_.mass;
     return {x[1], dv, dz};
   }
   LoadModel m_;
+  double load_force_;
   State x_;
 };
 
 // Seed eq. (23) with the true parameters of `plant` and the estimates and errors at t_k:
 // V = z1^2/2 + z2^2/2 + theta~' Gamma^-1 theta~ / 2 + b rho~^2 / (2 gamma)
-//     + beta0 zf0~^2 / 2 + beta1 zf1~^2 / 2 + beta0~^2 / (2 gamma0) + beta1~^2 / (2 gamma1),
-// x~ = x - x_hat; the bristle state z of the plant is what both zf observers estimate.
+//     + beta0 zf0~^2 / 2 + beta1 zf1~^2 / 2 + beta0~^2 / (2 gamma0) + beta1~^2 / (2 gamma1)
+//     + bias~^2 / (2 gamma_b),
+// x~ = x - x_hat; the bristle state z of the plant is what both zf observers estimate, the
+// bias F_load / M. Without bias adaptation (gamma_b = 0) the bias term is left out: the
+// estimate stays 0 and the plant has no load force.
 double Lyapunov(const LoadModel& plant, const BacksteppingGains& g, const ControllerState& s,
-                double z) {
+                double z, double bias, double bias_hat) {
   const double theta1 = -plant.stiffness / plant.mass;
   const double theta2 = -(plant.damping + plant.sigma1 + plant.sigma2) / plant.mass;
   const double rho = plant.mass / plant.area, b = 1 / rho;
@@ -88,7 +95,8 @@ double Lyapunov(const LoadModel& plant, const BacksteppingGains& g, const Contro
          sq(theta2 - s.theta_hat[1]) / (2 * g.gamma_theta[1]) +
          b * sq(rho - s.rho_hat) / (2 * g.gamma_rho) + beta0 * sq(z - s.zf0_hat) / 2 +
          beta1 * sq(z - s.zf1_hat) / 2 + sq(beta0 - s.beta0_hat) / (2 * g.gamma_beta0) +
-         sq(beta1 - s.beta1_hat) / (2 * g.gamma_beta1);
+         sq(beta1 - s.beta1_hat) / (2 * g.gamma_beta1) +
+         (g.gamma_bias > 0 ? sq(bias - bias_hat) / (2 * g.gamma_bias) : 0.0);
 }
 
 // The dissipation rate of seed eq. (24): -dV/dt = L1 z1^2 + L2 z2^2 + r_g (beta0 zf0~^2 +
@@ -113,13 +121,14 @@ struct LyapunovRun {
   double v_end = 0;
   double z1_max_last = 0; // max |z1| over the last second
   double z1_max = 0;
-  // Where each estimate went: theta_hat[0], theta_hat[1], rho_hat, beta0_hat, beta1_hat.
-  std::array<double, 5> lowest, highest;
+  // Where each estimate went: theta_hat[0], theta_hat[1], rho_hat, beta0_hat, beta1_hat, bias.
+  std::array<double, 6> lowest, highest;
+  double bias_end = 0;        // the bias estimate at the end, m/s^2
   long samples_on_bound = 0;  // samples with some estimate on a face of the law's box
 
   bool StayedIn(const EstimateBounds& b) const {
-    const Interval box[] = {b.theta[0], b.theta[1], b.rho, b.beta0, b.beta1};
-    for (int i = 0; i < 5; ++i) {
+    const Interval box[] = {b.theta[0], b.theta[1], b.rho, b.beta0, b.beta1, b.bias};
+    for (int i = 0; i < 6; ++i) {
       if (!box[i].Contains(lowest[i]) || !box[i].Contains(highest[i])) return false;
     }
     return true;
@@ -132,14 +141,16 @@ struct Sine {
 constexpr Sine kGentle{0.002, 2.0};
 constexpr Sine kPaperFast{0.005, 5.0};  // the paper's 5 Hz sine: |v| to 0.16 m/s
 
-// 2 mm off at t = 0, then the filtered sine, for `duration` s.
+// 2 mm off at t = 0, then the filtered sine, for `duration` s, a constant `load_force` (N) on
+// the load.
 LyapunovRun Closed(const LoadModel& plant, const LoadModel& design, double period, Sine sine,
                    double duration = 4.0, const BacksteppingGains& gains = SeedGains(),
-                   const EstimateBounds& bounds = {}) {
+                   const EstimateBounds& bounds = {}, double load_force = 0) {
   BacksteppingController law(design, gains, bounds, BacksteppingController::Friction::kLuGre,
                              period);
   BesselTrajectory trajectory(150.0, period);
-  LoadWithLuGre load(plant, 0.002);
+  LoadWithLuGre load(plant, 0.002, load_force);
+  const double bias = load_force / plant.mass;
   LyapunovRun run;
   double last = 0, last_rate = 0;
   const long steps = std::lround(duration / period);
@@ -150,8 +161,9 @@ LyapunovRun Closed(const LoadModel& plant, const LoadModel& design, double perio
     s.y = load.y();
     s.v = load.v();
     ControllerState state;
+    const double bias_hat = law.estimates().bias;  // the one the law at t_k uses
     const double p_l = law.Update(s, trajectory.output(), true, &state);
-    const double v = Lyapunov(plant, gains, state, load.z());
+    const double v = Lyapunov(plant, gains, state, load.z(), bias, bias_hat);
     const double rate = Dissipation(plant, gains, state, load.v(), load.z());
     if (k > 0) run.dissipated += period * (last_rate + rate) / 2;  // trapezoidal rule
     last_rate = rate;
@@ -163,11 +175,11 @@ LyapunovRun Closed(const LoadModel& plant, const LoadModel& design, double perio
     last = v;
     run.z1_max = std::max(run.z1_max, std::fabs(state.z1));
     const Interval box[] = {bounds.theta[0], bounds.theta[1], bounds.rho, bounds.beta0,
-                            bounds.beta1};
+                            bounds.beta1, bounds.bias};
     const double estimate[] = {state.theta_hat[0], state.theta_hat[1], state.rho_hat,
-                               state.beta0_hat, state.beta1_hat};
+                               state.beta0_hat, state.beta1_hat, bias_hat};
     bool on_bound = false;
-    for (int i = 0; i < 5; ++i) {
+    for (int i = 0; i < 6; ++i) {
       run.lowest[i] = k == 0 ? estimate[i] : std::min(run.lowest[i], estimate[i]);
       run.highest[i] = k == 0 ? estimate[i] : std::max(run.highest[i], estimate[i]);
       on_bound = on_bound || estimate[i] == box[i].lower || estimate[i] == box[i].upper;
@@ -178,6 +190,7 @@ LyapunovRun Closed(const LoadModel& plant, const LoadModel& design, double perio
     load.Advance(p_l, period);
   }
   run.v_end = last;
+  run.bias_end = law.estimates().bias;
   return run;
 }
 
@@ -229,8 +242,10 @@ TEST(BacksteppingController, WhatGrowthThereIsIsDiscretisationAndVanishesWithThe
 }
 
 // The box between each prior and the true value, a little wider: the estimates start inside,
-// the true parameters are inside, and fast adaptation overshoots onto the faces.
-EstimateBounds BoxAroundPriorAndTruth(const LoadModel& plant, const LoadModel& design) {
+// the true parameters are inside, and fast adaptation overshoots onto the faces. The bias's
+// prior is 0, its true value F_load / M.
+EstimateBounds BoxAroundPriorAndTruth(const LoadModel& plant, const LoadModel& design,
+                                      double load_force) {
   const BacksteppingEstimates truth = BacksteppingEstimates::Prior(plant);
   const BacksteppingEstimates prior = BacksteppingEstimates::Prior(design);
   const auto box = [](double a, double b) {
@@ -243,28 +258,55 @@ EstimateBounds BoxAroundPriorAndTruth(const LoadModel& plant, const LoadModel& d
   bounds.rho = box(truth.rho, prior.rho);
   bounds.beta0 = box(truth.beta0, prior.beta0);
   bounds.beta1 = box(truth.beta1, prior.beta1);
+  bounds.bias = box(load_force / plant.mass, 0.0);
   return bounds;
 }
 
 TEST(BacksteppingController, ProjectionKeepsTheEstimatesInTheirBoxAndVStillFalls) {
   // The design model with the seed's errors, adapting 100x faster than the seed so that the
-  // estimates reach the faces; at 0.5 ms the sampled law is close to the continuous one.
+  // estimates reach the faces; at 0.5 ms the sampled law is close to the continuous one. A
+  // constant load force of 100 N (F_s / 2) gives the bias estimate a true value to find.
   const LoadModel plant = Nominal(), design = EstimateErrorsWithKnownG().Apply(plant);
   BacksteppingGains fast = SeedGains();
   fast.gamma_theta = {5e7, 5e4};
   fast.gamma_rho = 1e6;
   fast.gamma_beta0 = fast.gamma_beta1 = 5e3;
-  const EstimateBounds bounds = BoxAroundPriorAndTruth(plant, design);
-  const LyapunovRun free = Closed(plant, design, 0.0005, kPaperFast, 4.0, fast);
-  const LyapunovRun boxed = Closed(plant, design, 0.0005, kPaperFast, 4.0, fast, bounds);
+  fast.gamma_bias = 1e4;
+  const double load_force = 100;
+  const EstimateBounds bounds = BoxAroundPriorAndTruth(plant, design, load_force);
+  const LyapunovRun free = Closed(plant, design, 0.0005, kPaperFast, 4.0, fast, {}, load_force);
+  const LyapunovRun boxed =
+      Closed(plant, design, 0.0005, kPaperFast, 4.0, fast, bounds, load_force);
   ASSERT_FALSE(free.StayedIn(bounds));  // unprojected, some estimate leaves the box
   EXPECT_TRUE(boxed.StayedIn(bounds));
   EXPECT_GT(boxed.samples_on_bound, 100);  // the projection acted
+  // The bias among them: unprojected it leaves its box, projected it reaches a face.
+  const Interval& bias_box = bounds.bias;
+  EXPECT_FALSE(bias_box.Contains(free.lowest[5]) && bias_box.Contains(free.highest[5]));
+  EXPECT_TRUE(boxed.lowest[5] == bias_box.lower || boxed.highest[5] == bias_box.upper);
   // V' <= -(L1 z1^2 + L2 z2^2 + ...) still holds: V(t) - V(0) + dissipated <= the sampled
   // law's first-order error (as in the unprojected test, 8 % of what was dissipated).
   EXPECT_LT(boxed.v_end - boxed.v0 + boxed.dissipated, 0.08 * boxed.dissipated);
   EXPECT_LT(boxed.growth, 0.01 * boxed.v0 + free.growth);
   EXPECT_LT(boxed.z1_max_last, 2 * free.z1_max_last + 1e-6);
+}
+
+TEST(BacksteppingController, TheBiasLearnsAConstantLoadForceAndVStillFalls) {
+  // A constant 150 N on the load (3/4 of F_s), the matched model, 0.5 ms, the gentle sine:
+  // without the bias the load runs up to 0.24 mm off in the last second; with it 2 um, the
+  // estimate finds F_load / M (to 0.7 %), and V(t) - V(0) + dissipated stays within the
+  // sampled law's error (V includes the bias term).
+  const LoadModel plant = Nominal();
+  const double load_force = 150, truth = load_force / plant.mass;
+  BacksteppingGains with_bias = SeedGains();
+  with_bias.gamma_bias = 1e3;
+  const LyapunovRun without =
+      Closed(plant, plant, 0.0005, kGentle, 4.0, SeedGains(), {}, load_force);
+  const LyapunovRun with = Closed(plant, plant, 0.0005, kGentle, 4.0, with_bias, {}, load_force);
+  EXPECT_NEAR(with.bias_end, truth, 0.01 * truth);
+  EXPECT_EQ(without.bias_end, 0.0);
+  EXPECT_LT(with.z1_max_last, without.z1_max_last / 10);
+  EXPECT_LT(std::fabs(with.v_end - with.v0 + with.dissipated), 0.08 * with.dissipated);
 }
 
 TEST(BacksteppingController, AdaptationHoldsWhilePausedAndNearTheEndStop) {

@@ -11,12 +11,11 @@ inline constexpr double kStepTargets[] = {0, 0.045, 0.005, -0.040, 0};  // m
 inline constexpr double kSettlingTime = 1.0;                          // s after each step
 
 // m, the largest |y - r| over [t_i + 1 s, t_i+1). 0.1 mm for the controllers that compensate
-// friction or integrate the position error. casc and bs2 do neither: at rest casc's outer loop
-// pushes with about A rho_hat (1 + L1 L2) |z1| = 2.6e5 N/m |z1|, so the LuGre static friction
-// (F_s = 200 N) can hold the load anywhere within 0.8 mm; casc stops 0.19 mm off, bs2 (viscous
-// friction only, its L1 = L2 = 70) 0.48 mm (measured).
+// friction or integrate the position error: casc and casc-lugre through their bias estimate
+// (docs/control.md "The bias"; casc 0.046 mm, measured). bs2 does neither: at rest its
+// outer loop (viscous friction only, L1 = L2 = 70) pushes less than the LuGre static friction
+// (F_s = 200 N) near the target, and it stops 0.48 mm off (measured).
 inline double SettledWithin(const std::string& controller) {
-  if (controller == "casc") return 2.5e-4;
   if (controller == "bs2") return 6e-4;
   return 1e-4;
 }
