@@ -51,7 +51,7 @@ Reference ReferenceAt(double t) {
 }
 
 // The adapted estimates drift linearly at constant rates.
-const EstimateRates kRates{{-300, -4}, 2000, 20, 0.5};
+const EstimateRates kRates{{-300, -4}, 2000, 20, 0.5, 3};
 
 OuterLoopEstimates AdaptedAt(double t) {
   OuterLoopEstimates e;
@@ -59,6 +59,7 @@ OuterLoopEstimates AdaptedAt(double t) {
   e.rho = 35460 + kRates.rho * t;
   e.beta0 = 127.5 + kRates.beta0 * t;
   e.beta1 = 3.51 + kRates.beta1 * t;
+  e.bias = 1.2 + kRates.bias * t;
   return e;
 }
 

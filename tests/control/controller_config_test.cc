@@ -79,6 +79,12 @@ TEST(ControllerConfig, ShippedConfigHasTheSeedValues) {
                                                       (scales["position"].as<double>() * s_v));
   EXPECT_DOUBLE_EQ(c.backstepping.gamma_beta1,
                    gains["beta1"].as<double>() * prior.beta1 / (s_v * s_v));
+  // The bias starts at 0: its gain and box are relative to F_s*/M*, its regressor is 1.
+  const double bias_scale = d.f_static / d.mass;
+  EXPECT_DOUBLE_EQ(c.backstepping.gamma_bias, gains["bias"].as<double>() * bias_scale / s_v);
+  const double bias_bound = adaptation["bounds"]["bias"].as<double>() * bias_scale;
+  EXPECT_DOUBLE_EQ(c.estimate_bounds.bias.upper, bias_bound);
+  EXPECT_DOUBLE_EQ(c.estimate_bounds.bias.lower, -bias_bound);
   // Boxes are factors of the prior, ordered also for the negative theta.
   const YAML::Node rho_box = adaptation["bounds"]["rho"];
   EXPECT_DOUBLE_EQ(c.estimate_bounds.rho.lower, rho_box[0].as<double>() * prior.rho);
@@ -99,6 +105,10 @@ TEST(ControllerConfig, MissingKeyIsNamedWithItsPath) {
   EXPECT_CONTAINS(e, "key 'casc.pid.kp' is missing");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\ncontrol_period: [^\n]*)", "")),
                   "key 'control_period' is missing");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n      bias: 5\n)", "\n")),
+                  "key 'casc.adaptation.gains.bias' is missing");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n      bias: 1.5 )", "\n      bias: -1.5 ")),
+                  "casc.adaptation.bounds.bias");
 }
 
 // A controller's section may be left out of a file that is not used to build it: the file
