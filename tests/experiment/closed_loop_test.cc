@@ -61,12 +61,12 @@ struct ReadmeFigures {
   double mpa_0_9, apa_0_9, mpa_9_11, apa_9_11;  // m
 };
 constexpr ReadmeFigures kReadme[] = {
-    {"casc-lugre", false, 1.805e-4, 6.664e-5, 1.973e-5, 6.900e-6},
-    {"casc", false, 2.356e-4, 1.251e-4, 5.296e-5, 4.218e-5},
+    {"casc-lugre", false, 1.584e-4, 2.512e-7, 2.961e-5, 6.490e-6},
+    {"casc", false, 1.662e-4, 2.954e-6, 1.943e-5, 1.044e-5},
     {"pi", false, 1.470e-3, 6.836e-6, 1.148e-4, 2.810e-6},
-    {"casc-ff", false, 1.504e-4, 6.522e-5, 1.991e-5, 6.132e-6},
-    {"casc-lugre", true, 8.705e-5, 5.639e-5, 3.431e-6, 3.079e-6},
-    {"casc", true, 1.827e-4, 1.108e-4, 6.392e-5, 6.392e-5},
+    {"casc-ff", false, 1.280e-4, 8.019e-7, 2.267e-5, 4.238e-6},
+    {"casc-lugre", true, 8.709e-5, 2.069e-6, 4.260e-6, 4.248e-6},
+    {"casc", true, 1.392e-4, 3.235e-6, 9.410e-6, 9.067e-6},
 };
 
 TEST(PaperScenario, EveryControllerMatchesTheReadmeWithin10Percent) {
@@ -104,6 +104,9 @@ TEST(PaperScenario, CascFfTracksBetterThanCascLugre) {
   EXPECT_EQ(ff.saturated_share, 0.0);
 }
 
+// The seed's claim, as issue 9 bounds it. With the bias estimate in both variants both means
+// are near zero (casc-lugre 2.5e-7 m, casc 3.0e-6 m): the bound now says casc-lugre's is no
+// worse, not by how much friction compensation removes a bias.
 TEST(PaperScenario, FrictionCompensationHalvesTheBias) {
   EXPECT_LE(Window(Paper("casc-lugre", false), "0-9").apa,
             0.6 * Window(Paper("casc", false), "0-9").apa);
