@@ -72,22 +72,31 @@ model_error:
 # K_v x1.4 or spool x0.5).
 # Bias (2026-12-21, issue 9: casc settling each step of config/scenarios/steps.csv to 0.1 mm in
 # 1 s): the outer loop's force at rest, A rho_hat (1 + L1 L2) |z1|, is below F_s = 200 N within
-# ~0.8 mm, and casc stopped 0.17-0.19 mm off. An adaptive constant force (adaptation.gains.bias)
-# removes that offset. Scanned its gain 0 .. 30 with the rest as below, in casc alone and in
-# both variants (steps: worst max |y - r| over [t_i + 1 s, t_i+1); paper nominal; 15 cases):
-#   casc alone, gain 1 .. 30: casc's APA(0-9) falls from 1.25e-4 to 3e-6 .. 2e-8 (the bias
-#     removes casc's mean error, on the sine as on the steps), casc-lugre's stays 6.66e-5: APA
-#     ratio 19 .. 2800 (bound 0.6). So the bias is in both (and casc-ff, whose outer loop is
-#     casc-lugre's).
-#   both: gain 1: casc steps 0.23 mm; 3: 0.099 mm (at the bound); 5: 0.046 mm, casc-lugre
-#     0.009 mm, nominal casc-lugre 1.58e-4 (9-11: 3.0e-5), casc 1.66e-4, ratio 0.085; 7: 0.020
-#     mm, ratio 0.096, 9-11 3.3e-5; 10: 0.005 mm but beta x0.5 unstable for casc-lugre (so from
-#     gain 10 on; 9 is stable); 14: 9-11 5.6e-5; 20: ratio 0.38, 9-11 6.6e-5 (bound 6e-5).
-#   Gain 5 sits a factor ~1.7 from both ends (3: the steps bound, 9.5: beta x0.5). No hunting
-#   on the steps: the load creeps into the target with no velocity reversal after 1 s, u moves
-#   by < 2 mV over each settled second, and after 30 s at 5 mm the error is 1e-16 m (the LuGre
-#   bristle lets the load creep). APA(0-9) is now 2.5e-7 (casc-lugre) and 3.0e-6 (casc): both
-#   means are near zero, so their ratio (0.085) says little beyond "casc-lugre no worse".
+# ~0.8 mm, and casc stopped 0.17-0.19 mm off. An adaptive constant force (adaptation.gains.bias,
+# docs/control.md "The bias") removes that offset. Measured with nhms-run in process: steps =
+# worst max |y - r| over [t_i + 1 s, t_i+1); paper nominal; the 15 cases + sensors; hunting =
+# 20 s holds after steps of 45/5, -40/0, 10/-1, 5/5.3, 1, 0.5, 0.2 and 0.1 mm, a limit cycle
+# being u p-p > 1 mV over the hold's last 5 s (the settled loops move u by < 1e-5 V).
+# - casc alone, gain 1 .. 30 (no dead zone): casc's APA(0-9) falls from 1.25e-4 to 3e-6 .. 2e-8
+#   (the bias removes casc's mean error, on the sine as on the steps), casc-lugre's stays
+#   6.66e-5: APA ratio 19 .. 2800 (bound 0.6). So the bias is in both variants (and casc-ff).
+# - Both, no dead zone: gain 1: casc steps 0.23 mm; 3: 0.099 mm; 5: 0.046 mm, ratio 0.085;
+#   10: 0.005 mm but beta x0.5 unstable for casc-lugre (9 is stable); 20: casc-lugre 9-11 s
+#   6.6e-5 (bound 6e-5). But from gain 2 on casc hunts after 0.1-0.2 mm steps (23 um, u 0.43 V
+#   p-p at ~25 Hz, below the `stable` flag's 1 V), and at 5 casc-lugre also after 1 mm.
+#   The shipped config before the bias already had casc-lugre and casc-ff hunting after 0.1 and
+#   0.2 mm steps (11 um, u 0.41 V p-p; casc, stuck, did not): the Stribeck drop from F_s to F_c
+#   within v_s = 1 mm/s is a negative damping the loop cannot hold still against.
+# - So a dead zone (bias_dead_zone): the bias holds while |z1| <= it. Scan gain 4 .. 10 x dead
+#   zone 1e-5 .. 6e-5 m: casc stops hunting from 3e-5 at gain 4 .. 7 (at 10, from 6e-5);
+#   steps grow with it (gain 5: 0.045, 0.045, 0.054 mm at 1e-5, 4e-5, 6e-5). The APA ratio is
+#   no guide there: both means are ~1e-6 m or less and the ratio jumps between neighbouring
+#   points (gain 4: 0.72, 1.17, 0.022 at 3e-5, 4e-5, 6e-5; gain 5: 0.73, 0.64, 2.2; gain 7:
+#   2.0, 1.6, 2.5). The point below (gain 4, 6e-5 m): casc steps 0.073 mm (0.024, 0.073, 0.029,
+#   0.055), casc-lugre 0.030 mm; paper casc-lugre 1.67e-4 (9-11 s: 2.6e-5, APA 2.2e-8), casc
+#   1.80e-4 (APA 9.7e-7), ratio 0.022; all 16 cases stable, worst M x4 9.6e-4; casc hunts in no
+#   probe, casc-lugre and casc-ff as before the bias (0.1, 0.2 mm) and after 0.5 mm (11 um,
+#   0.41 V). The ratio meets its bound here by chance, not by margin: see docs/control.md.
 casc:
   backstepping:
     l1: 100                   # 1/s (seed: 70); 110 with L2 85 loses beta x0.5
@@ -114,8 +123,8 @@ casc:
       beta0: 3                # 0.3 .. 3 alike within 1 %
       beta1: 1.42             # 500 in SI (the seed's 50: 0.14); 0.14 .. 14 within 5 % MPA
       # bias: F_bias/M*, a constant force (friction's mean, load offsets); from 0, SI gain
-      # 5 F_s*/(M* s_v) = 271 1/s. 3: casc steps 0.099 mm; 10: beta x0.5 lost (scan above).
-      bias: 5
+      # 4 F_s*/(M* s_v) = 217 1/s. 3: casc steps 0.099 mm; 10: beta x0.5 lost (scan above).
+      bias: 4
     # Boxes, [lower, upper] x the prior (docs/control.md "Adaptation as built"): rho = M/A within the
     # seed's +-20 % model error of M* and A* (the true nominal rho is 1.22 x the prior; M x2
     # and x4 sit on the upper face: stable, slower); theta and beta over the stiffness,
@@ -128,6 +137,7 @@ casc:
       beta1: [0.2, 3]
       bias: 1.5               # |F_bias| <= 1.5 F_s* (x F_s*/M*, symmetric about 0)
     end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop (setpoint.stroke)
+    bias_dead_zone: 6.0e-5    # m: the bias holds while |z1| <= 60 um (casc hunts below 3e-5)
   # Inner loop: u = k_v v + K_P e + K_I int e + K_D de/dt, e = p_Ld - p_L (Pa).
   # Method: grid search over K_P (2.5e-7 .. 6e-6), K_I (0 .. 1e-3), K_D (0 .. 2e-8) and the
   # derivative filter (0 .. 10 ms), then a robustness check of the chosen point: each gain x2

@@ -337,6 +337,25 @@ TEST(BacksteppingController, AdaptationHoldsWhilePausedAndNearTheEndStop) {
   EXPECT_NE(state.rho_hat, prior.rho);
 }
 
+TEST(BacksteppingController, TheBiasHoldsInsideItsDeadZone) {
+  const LoadModel m = Nominal();
+  BacksteppingGains g = SeedGains();
+  g.gamma_bias = 100;
+  EstimateBounds bounds;
+  bounds.bias_dead_zone = 6e-5;
+  BacksteppingController law(m, g, bounds, BacksteppingController::Friction::kViscousOnly, 0.005);
+  SensorSample s;
+  s.y = 5e-5;  // at rest, |z1| = 50 um: inside
+  const Reference r;
+  ControllerState state;
+  law.Update(s, r, true, &state);
+  EXPECT_EQ(law.estimates().bias, 0.0);
+  EXPECT_NE(law.estimates().theta, BacksteppingEstimates::Prior(m).theta);  // the others adapt
+  s.y = -7e-5;  // outside: the bias moves along z2 = L1 z1 < 0
+  law.Update(s, r, true, &state);
+  EXPECT_DOUBLE_EQ(law.estimates().bias, 0.005 * 100 * 70 * -7e-5);
+}
+
 TEST(BacksteppingController, InitialEstimatesComeFromTheDesignModel) {
   const LoadModel d = ModelErrorFactors{0.9, 1.1, 0.8, 0.8, 0.8, 1.2, 0.9}.Apply(Nominal());
   BacksteppingController law(d, SeedGains(), EstimateBounds{}, BacksteppingController::Friction::kLuGre, 0.005);

@@ -85,6 +85,7 @@ TEST(ControllerConfig, ShippedConfigHasTheSeedValues) {
   const double bias_bound = adaptation["bounds"]["bias"].as<double>() * bias_scale;
   EXPECT_DOUBLE_EQ(c.estimate_bounds.bias.upper, bias_bound);
   EXPECT_DOUBLE_EQ(c.estimate_bounds.bias.lower, -bias_bound);
+  EXPECT_EQ(c.estimate_bounds.bias_dead_zone, adaptation["bias_dead_zone"].as<double>());
   // Boxes are factors of the prior, ordered also for the negative theta.
   const YAML::Node rho_box = adaptation["bounds"]["rho"];
   EXPECT_DOUBLE_EQ(c.estimate_bounds.rho.lower, rho_box[0].as<double>() * prior.rho);
@@ -105,7 +106,7 @@ TEST(ControllerConfig, MissingKeyIsNamedWithItsPath) {
   EXPECT_CONTAINS(e, "key 'casc.pid.kp' is missing");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\ncontrol_period: [^\n]*)", "")),
                   "key 'control_period' is missing");
-  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n      bias: 5\n)", "\n")),
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n      bias: 4\n)", "\n")),
                   "key 'casc.adaptation.gains.bias' is missing");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\n      bias: 1.5 )", "\n      bias: -1.5 ")),
                   "casc.adaptation.bounds.bias");

@@ -12,7 +12,7 @@ inline constexpr double kSettlingTime = 1.0;                          // s after
 
 // m, the largest |y - r| over [t_i + 1 s, t_i+1). 0.1 mm for the controllers that compensate
 // friction or integrate the position error: casc and casc-lugre through their bias estimate
-// (docs/control.md "The bias"; casc 0.046 mm, measured). bs2 does neither: at rest its
+// (docs/control.md "The bias"; casc 0.073 mm, measured). bs2 does neither: at rest its
 // outer loop (viscous friction only, L1 = L2 = 70) pushes less than the LuGre static friction
 // (F_s = 200 N) near the target, and it stops 0.48 mm off (measured).
 inline double SettledWithin(const std::string& controller) {

@@ -95,7 +95,9 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
     e.theta[0] = bounds_.theta[0].Project(ValueOf(e.theta[0] + T * gains_.gamma_theta[0] * x1 * z2));
     e.theta[1] = bounds_.theta[1].Project(ValueOf(e.theta[1] + T * gains_.gamma_theta[1] * x2 * z2));
     e.rho = bounds_.rho.Project(ValueOf(e.rho - T * gains_.gamma_rho * demand * z2));
-    e.bias = bounds_.bias.Project(ValueOf(e.bias + T * gains_.gamma_bias * z2));
+    if (fabs(law.z1) > bounds_.bias_dead_zone) {
+      e.bias = bounds_.bias.Project(ValueOf(e.bias + T * gains_.gamma_bias * z2));
+    }
   }
   if (lugre) {
     if (adapt) {

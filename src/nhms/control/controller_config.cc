@@ -137,6 +137,7 @@ void ReadAdaptation(MapReader map, const LoadModel& design, double stroke, Backs
   box.Finish();
 
   bounds->adaptation_stroke = stroke - map.Number("end_stop_margin", 0, kInclusive, stroke);
+  bounds->bias_dead_zone = map.Number("bias_dead_zone", 0, kInclusive, stroke);
   map.Finish();
 }
 

@@ -30,6 +30,9 @@ struct EstimateBounds {
   Interval bias;      // F_bias/M, m/s^2
   // |y| beyond which the estimates are frozen (the load near an end stop), m.
   double adaptation_stroke = std::numeric_limits<double>::infinity();
+  // |z1| within which the bias holds, m: a dead zone, so that it does not integrate the small
+  // error in which the Stribeck friction makes the loop hunt.
+  double bias_dead_zone = 0;
 };
 
 }  // namespace nhms
