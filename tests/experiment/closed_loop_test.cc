@@ -61,12 +61,12 @@ struct ReadmeFigures {
   double mpa_0_9, apa_0_9, mpa_9_11, apa_9_11;  // m
 };
 constexpr ReadmeFigures kReadme[] = {
-    {"casc-lugre", false, 1.584e-4, 2.512e-7, 2.961e-5, 6.490e-6},
-    {"casc", false, 1.662e-4, 2.954e-6, 1.943e-5, 1.044e-5},
+    {"casc-lugre", false, 1.671e-4, 2.174e-8, 2.572e-5, 6.282e-6},
+    {"casc", false, 1.796e-4, 9.672e-7, 3.012e-5, 1.460e-5},
     {"pi", false, 1.470e-3, 6.836e-6, 1.148e-4, 2.810e-6},
-    {"casc-ff", false, 1.280e-4, 8.019e-7, 2.267e-5, 4.238e-6},
-    {"casc-lugre", true, 8.709e-5, 2.069e-6, 4.260e-6, 4.248e-6},
-    {"casc", true, 1.392e-4, 3.235e-6, 9.410e-6, 9.067e-6},
+    {"casc-ff", false, 1.358e-4, 2.729e-6, 2.717e-5, 6.203e-6},
+    {"casc-lugre", true, 9.205e-5, 2.909e-6, 6.806e-6, 6.475e-6},
+    {"casc", true, 1.484e-4, 9.647e-7, 1.947e-5, 1.329e-6},
 };
 
 TEST(PaperScenario, EveryControllerMatchesTheReadmeWithin10Percent) {
@@ -105,8 +105,8 @@ TEST(PaperScenario, CascFfTracksBetterThanCascLugre) {
 }
 
 // The seed's claim, as issue 9 bounds it. With the bias estimate in both variants both means
-// are near zero (casc-lugre 2.5e-7 m, casc 3.0e-6 m): the bound now says casc-lugre's is no
-// worse, not by how much friction compensation removes a bias.
+// are near zero (casc-lugre 2.2e-8 m, casc 9.7e-7 m) and their ratio (0.022) is noise-level:
+// neighbouring tunings give 0.6 to 2.5 (docs/control.md "The bias").
 TEST(PaperScenario, FrictionCompensationHalvesTheBias) {
   EXPECT_LE(Window(Paper("casc-lugre", false), "0-9").apa,
             0.6 * Window(Paper("casc", false), "0-9").apa);
