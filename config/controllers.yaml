@@ -70,6 +70,33 @@ model_error:
 # 9.7e-4. Beyond the box: beta x0.4 and spool x0.4 are unstable, and so are corners where two
 # cases move the pressure loop the same way (beta x0.5 with M x2 or spool x0.5; beta x1.5 with
 # K_v x1.4 or spool x0.5).
+# Bias (2026-12-21, issue 9: casc settling each step of config/scenarios/steps.csv to 0.1 mm in
+# 1 s): the outer loop's force at rest, A rho_hat (1 + L1 L2) |z1|, is below F_s = 200 N within
+# ~0.8 mm, and casc stopped 0.17-0.19 mm off. An adaptive constant force (adaptation.gains.bias,
+# docs/control.md "The bias") removes that offset. Measured with nhms-run in process: steps =
+# worst max |y - r| over [t_i + 1 s, t_i+1); paper nominal; the 15 cases + sensors; hunting =
+# 20 s holds after steps of 45/5, -40/0, 10/-1, 5/5.3, 1, 0.5, 0.2 and 0.1 mm, a limit cycle
+# being u p-p > 1 mV over the hold's last 5 s (the settled loops move u by < 1e-5 V).
+# - casc alone, gain 1 .. 30 (no dead zone): casc's APA(0-9) falls from 1.25e-4 to 3e-6 .. 2e-8
+#   (the bias removes casc's mean error, on the sine as on the steps), casc-lugre's stays
+#   6.66e-5: APA ratio 19 .. 2800 (bound 0.6). So the bias is in both variants (and casc-ff).
+# - Both, no dead zone: gain 1: casc steps 0.23 mm; 3: 0.099 mm; 5: 0.046 mm, ratio 0.085;
+#   10: 0.005 mm but beta x0.5 unstable for casc-lugre (9 is stable); 20: casc-lugre 9-11 s
+#   6.6e-5 (bound 6e-5). But from gain 2 on casc hunts after 0.1-0.2 mm steps (23 um, u 0.43 V
+#   p-p at ~25 Hz, below the `stable` flag's 1 V), and at 5 casc-lugre also after 1 mm.
+#   The shipped config before the bias already had casc-lugre and casc-ff hunting after 0.1 and
+#   0.2 mm steps (11 um, u 0.41 V p-p; casc, stuck, did not): the Stribeck drop from F_s to F_c
+#   within v_s = 1 mm/s is a negative damping the loop cannot hold still against.
+# - So a dead zone (bias_dead_zone): the bias holds while |z1| <= it. Scan gain 4 .. 10 x dead
+#   zone 1e-5 .. 6e-5 m: casc stops hunting from 3e-5 at gain 4 .. 7 (at 10, from 6e-5);
+#   steps grow with it (gain 5: 0.045, 0.045, 0.054 mm at 1e-5, 4e-5, 6e-5). The APA ratio is
+#   no guide there: both means are ~1e-6 m or less and the ratio jumps between neighbouring
+#   points (gain 4: 0.72, 1.17, 0.022 at 3e-5, 4e-5, 6e-5; gain 5: 0.73, 0.64, 2.2; gain 7:
+#   2.0, 1.6, 2.5). The point below (gain 4, 6e-5 m): casc steps 0.073 mm (0.024, 0.073, 0.029,
+#   0.055), casc-lugre 0.030 mm; paper casc-lugre 1.67e-4 (9-11 s: 2.6e-5, APA 2.2e-8), casc
+#   1.80e-4 (APA 9.7e-7), ratio 0.022; all 16 cases stable, worst M x4 9.6e-4; casc hunts in no
+#   probe, casc-lugre and casc-ff as before the bias (0.1, 0.2 mm) and after 0.5 mm (11 um,
+#   0.41 V). The ratio meets its bound here by chance, not by margin: see docs/control.md.
 casc:
   backstepping:
     l1: 100                   # 1/s (seed: 70); 110 with L2 85 loses beta x0.5
@@ -86,6 +113,7 @@ casc:
       velocity: 0.1           # m/s: the sine's peak is 0.17 m/s
       acceleration: 10        # m/s^2: the sine's peak is 5.4 m/s^2
       bristle: 0.03           # m: F_s / sigma_0, the bristle's largest deflection
+      # the bias: regressor 1, its scale F_s*/M* (5.4 m/s^2), fixed, not a key
     gains:                    # normalised, 1/s
       # theta: 0.05 .. 0.3 lower MPA by 1-10 % but raise casc-lugre's APA (0.1: ratio 0.58,
       # 0.3: 0.74); 3 and more drift (the inner loop's lag looks like a stiffness).
@@ -94,6 +122,9 @@ casc:
       rho: 0.28
       beta0: 3                # 0.3 .. 3 alike within 1 %
       beta1: 1.42             # 500 in SI (the seed's 50: 0.14); 0.14 .. 14 within 5 % MPA
+      # bias: F_bias/M*, a constant force (friction's mean, load offsets); from 0, SI gain
+      # 4 F_s*/(M* s_v) = 217 1/s. 3: casc steps 0.099 mm; 10: beta x0.5 lost (scan above).
+      bias: 4
     # Boxes, [lower, upper] x the prior (docs/control.md "Adaptation as built"): rho = M/A within the
     # seed's +-20 % model error of M* and A* (the true nominal rho is 1.22 x the prior; M x2
     # and x4 sit on the upper face: stable, slower); theta and beta over the stiffness,
@@ -104,7 +135,9 @@ casc:
       rho: [0.8, 1.25]
       beta0: [0.2, 3]
       beta1: [0.2, 3]
+      bias: 1.5               # |F_bias| <= 1.5 F_s* (x F_s*/M*, symmetric about 0)
     end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop (setpoint.stroke)
+    bias_dead_zone: 6.0e-5    # m: the bias holds while |z1| <= 60 um (casc hunts below 3e-5)
   # Inner loop: u = k_v v + K_P e + K_I int e + K_D de/dt, e = p_Ld - p_L (Pa).
   # Method: grid search over K_P (2.5e-7 .. 6e-6), K_I (0 .. 1e-3), K_D (0 .. 2e-8) and the
   # derivative filter (0 .. 10 ms), then a robustness check of the chosen point: each gain x2
