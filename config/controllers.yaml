@@ -132,6 +132,15 @@ casc:
     ki: 1.0e-4                 # V/(Pa s) (was 1.5e-4; 1.5e-4 loses beta x1.5 and spool x0.5)
     kd: 0                      # V s/Pa
     derivative_filter: 0.0025  # s, time constant of the derivative's low-pass (with kd > 0)
+  # The pressure loop's gain estimated online (docs/control.md "Inner loop: the gain it knows"):
+  # K_P, K_D over theta_q = beta K_v / (beta K_v)*, K_I over max(theta_q, 1), k_v x theta_b /
+  # theta_q (theta_b = beta / beta*). initial_covariance 0 switches it off (theta stays 1).
+  pressure_gain_estimator:
+    filter_rate: 50           # 1/s, lambda of the filter on both sides of the chamber equation
+    forgetting_time: 2        # s, RLS forgetting factor exp(-T / 2 s)
+    initial_covariance: 1     # P_0 on theta (dimensionless); its trace caps P's
+    bounds: [0.3, 3]          # theta_q and theta_b, x nominal
+    min_opening: 0.05         # filtered |x_v| (share of full opening) below which theta holds
 
 # pi: u = K_P (y_r - y) + K_I int (y_r - y). Scanned K_P 200 .. 800, K_I 0 .. 1e4: the loop
 # limit-cycles from K_P ~ 750 V/m (valve-cylinder integrator against the lightly damped

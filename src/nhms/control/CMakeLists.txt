@@ -11,6 +11,7 @@ add_library(nhms_control
   figures_of_merit.cc
   full_backstepping_controller.cc
   pi_position_controller.cc
+  pressure_loop_gain_estimator.cc
   pressure_pid.cc
   reference_source.cc
   scenario.cc

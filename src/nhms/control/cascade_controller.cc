@@ -1,5 +1,7 @@
 #include "nhms/control/cascade_controller.h"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include "nhms/control/op_count.h"
@@ -7,14 +9,21 @@
 namespace nhms {
 
 CascadeController::CascadeController(std::string name, const BacksteppingController& outer,
-                                     const PressurePid& inner)
-    : name_(std::move(name)), outer_(outer), inner_(inner) {
+                                     const PressurePid& inner,
+                                     const PressureLoopGainEstimator& gain,
+                                     double adaptation_stroke)
+    : name_(std::move(name)),
+      outer_(outer),
+      inner_(inner),
+      gain_(gain),
+      adaptation_stroke_(adaptation_stroke) {
   Reset();
 }
 
 void CascadeController::Reset() {
   outer_.Reset();
   inner_.Reset();
+  gain_.Reset();
   state_ = ControllerState{};
 }
 
@@ -32,9 +41,21 @@ ControlOutput CascadeController::UpdateOn(const SensorSample& sensor, const Refe
   state_.t = sensor.t;
   state_.reference = reference;
   // The last command's saturation pauses the adaptation: the error it leaves is the valve's.
-  const S p_l_desired = outer_.Update<S>(sensor, reference, !inner_.saturated(), &state_);
+  const bool adapt = !inner_.saturated();
+  const S p_l_desired = outer_.Update<S>(sensor, reference, adapt, &state_);
   // p_L = p_A - p_B is computed from the measurement: one subtraction of the law's.
-  state_.u = ValueOf(inner_.Update(p_l_desired, S(sensor.p_a) - S(sensor.p_b), S(sensor.v)));
+  const S p_l = S(sensor.p_a) - S(sensor.p_b);
+  const S v(sensor.v);
+  gain_.Observe<S>(p_l, adapt && std::fabs(sensor.y) <= adaptation_stroke_);
+  // K_P and K_D over the loop's gain beta K_v: every plant sees the nominal crossover. K_I only
+  // down: below the hydraulic resonance the loop's gain is the load's, not beta's, and raising
+  // K_I with 1/beta there brings a slow oscillation (docs/control.md). k_v over K_v's ratio.
+  const double gain = gain_.gain_ratio();
+  const PidGainScale scale{1 / gain, 1 / std::max(gain, 1.0)};
+  const double k_v = inner_.velocity_feedforward() * gain_.bulk_ratio() / gain;
+  const S u = inner_.UpdateScaled<S>(p_l_desired, p_l, k_v * v, scale);
+  gain_.Command<S>(u, p_l, v);
+  state_.u = ValueOf(u);
   return {state_.u, ValueOf(p_l_desired)};
 }
 

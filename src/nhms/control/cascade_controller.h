@@ -7,20 +7,24 @@
 
 #include "nhms/control/backstepping_controller.h"
 #include "nhms/control/controller.h"
+#include "nhms/control/pressure_loop_gain_estimator.h"
 #include "nhms/control/pressure_pid.h"
 
 namespace nhms {
 
 class CascadeController : public Controller {
  public:
+  // `adaptation_stroke`: |y| (m) beyond which the gain estimate holds, as the outer loop's.
   CascadeController(std::string name, const BacksteppingController& outer,
-                    const PressurePid& inner);
+                    const PressurePid& inner, const PressureLoopGainEstimator& gain,
+                    double adaptation_stroke);
 
   const std::string& name() const override { return name_; }
   void Reset() override;
   ControlOutput Update(const SensorSample& sensor, const Reference& reference) override;
   ControlOutput CountedUpdate(const SensorSample& sensor, const Reference& reference) override;
   const ControllerState& state() const override { return state_; }
+  const PressureLoopGainEstimator& gain_estimator() const { return gain_; }
 
  private:
   template <typename S>
@@ -29,6 +33,8 @@ class CascadeController : public Controller {
   std::string name_;
   BacksteppingController outer_;
   PressurePid inner_;
+  PressureLoopGainEstimator gain_;
+  double adaptation_stroke_;
   ControllerState state_;
 };
 

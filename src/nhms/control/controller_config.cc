@@ -145,6 +145,19 @@ PressurePidGains ReadPressurePid(MapReader map, double u_max) {
   return g;
 }
 
+// The gain estimator of casc's inner loop (pressure_loop_gain_estimator.h).
+PressureGainEstimatorSettings ReadPressureGainEstimator(MapReader map) {
+  PressureGainEstimatorSettings s;
+  s.filter_rate = map.Number("filter_rate", 0, kExclusive);
+  s.forgetting_time = map.Number("forgetting_time", 0, kExclusive);
+  s.initial_covariance = map.Number("initial_covariance", 0, kInclusive);
+  const std::array<double, 2> box = map.FactorBox("bounds");
+  s.box = Interval{box[0], box[1]};
+  s.min_opening = map.Number("min_opening", 0, kInclusive, 1);
+  map.Finish();
+  return s;
+}
+
 // casc-ff: error gains and PID; the adaptation is casc's (`casc_adaptation`). Its PID has no
 // velocity feed-forward: u_ff carries the load flow.
 FeedforwardCascadeSettings ReadFeedforwardCascade(MapReader map,
@@ -285,6 +298,8 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
                      c.setpoint.stroke, &c.backstepping, &c.estimate_bounds);
       c.pressure_pid = ReadPressurePid(casc.Map("pid"), c.hydraulics.u_max);
       c.pressure_pid.velocity_feedforward = VelocityFeedforwardGain(c.hydraulics);
+      c.pressure_gain_estimator =
+          ReadPressureGainEstimator(casc.Map("pressure_gain_estimator"));
       casc.Finish();
     } else if (key == "pi") {
       c.pi = ReadPi(top.Map("pi"));

@@ -15,6 +15,7 @@
 #include "nhms/control/full_backstepping_controller.h"
 #include "nhms/control/load_model.h"
 #include "nhms/control/pi_position_controller.h"
+#include "nhms/control/pressure_loop_gain_estimator.h"
 #include "nhms/control/pressure_pid.h"
 #include "nhms/control/valve_flow_inverse.h"
 
@@ -31,12 +32,6 @@ struct SetpointRange {
   double stroke = 0;  // m, half-width of the joint range
   double margin = 0;  // m, kept clear of each end stop
   double limit() const { return stroke - margin; }  // m, largest |target| accepted
-};
-
-// The spool as the controller designer knows it (bs2 propagates it; the others do not).
-struct SpoolDesign {
-  double omega = 0;  // w_sp, rad/s
-  double zeta = 0;   // zeta_sp
 };
 
 // casc-ff: its own error gains and PID (the adaptation is casc's); the feed-forward inverts the
@@ -59,6 +54,7 @@ struct ControllerConfig {
   BacksteppingGains backstepping;  // adaptation gains in SI, from the normalised ones read
   EstimateBounds estimate_bounds;  // SI, from the factors of the prior read
   PressurePidGains pressure_pid;   // u_max from hydraulics; k_v derived (velocity_feedforward.h)
+  PressureGainEstimatorSettings pressure_gain_estimator;  // casc's, normalises its PID
   PiGains pi;                      // u_max from hydraulics
   SetpointRange setpoint;
   FullBacksteppingSettings bs2;    // its own period; valve, chambers and spool from above

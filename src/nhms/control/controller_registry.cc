@@ -20,7 +20,10 @@ std::unique_ptr<Controller> MakeCascade(const std::string& name,
       name,
       BacksteppingController(config.DesignModel(), config.backstepping, config.estimate_bounds,
                              friction, config.period),
-      PressurePid(config.pressure_pid, config.period));
+      PressurePid(config.pressure_pid, config.period),
+      PressureLoopGainEstimator(config.pressure_gain_estimator, config.hydraulics, config.spool,
+                                config.period),
+      config.estimate_bounds.adaptation_stroke);
 }
 
 std::vector<ControllerSpec> BuiltIn() {

@@ -17,26 +17,28 @@ void PressurePid::Reset() {
 }
 
 double PressurePid::Update(double p_l_desired, double p_l, double velocity) {
-  return UpdateOn<double>(p_l_desired, p_l, gains_.velocity_feedforward * velocity);
+  return UpdateScaled<double>(p_l_desired, p_l, gains_.velocity_feedforward * velocity, {});
 }
 
 CountingScalar PressurePid::Update(const CountingScalar& p_l_desired, const CountingScalar& p_l,
                                    const CountingScalar& velocity) {
-  return UpdateOn<CountingScalar>(p_l_desired, p_l, gains_.velocity_feedforward * velocity);
+  return UpdateScaled<CountingScalar>(p_l_desired, p_l, gains_.velocity_feedforward * velocity,
+                                      {});
 }
 
 double PressurePid::UpdateWithFeedforward(double p_l_desired, double p_l, double u_ff) {
-  return UpdateOn<double>(p_l_desired, p_l, u_ff);
+  return UpdateScaled<double>(p_l_desired, p_l, u_ff, {});
 }
 
 CountingScalar PressurePid::UpdateWithFeedforward(const CountingScalar& p_l_desired,
                                                   const CountingScalar& p_l,
                                                   const CountingScalar& u_ff) {
-  return UpdateOn<CountingScalar>(p_l_desired, p_l, u_ff);
+  return UpdateScaled<CountingScalar>(p_l_desired, p_l, u_ff, {});
 }
 
 template <typename S>
-S PressurePid::UpdateOn(const S& p_l_desired, const S& p_l, const S& u_ff) {
+S PressurePid::UpdateScaled(const S& p_l_desired, const S& p_l, const S& u_ff,
+                            const PidGainScale& scale) {
   const S e = p_l_desired - p_l;
   const double T = period_;
   // No derivative kick on the first sample: the error has no history yet.
@@ -44,17 +46,22 @@ S PressurePid::UpdateOn(const S& p_l_desired, const S& p_l, const S& u_ff) {
   first_ = false;
   // K_D s / (tau s + 1), backward Euler: stable for every tau >= 0.
   const double tau = gains_.derivative_filter;
-  const S derivative = (tau * S(derivative_) + gains_.kd * (e - last_error_)) / (tau + T);
+  const S derivative = (tau * S(derivative_) + (scale.proportional * gains_.kd) * (e - last_error_)) / (tau + T);
   derivative_ = ValueOf(derivative);
   last_error_ = ValueOf(e);
 
-  const S fixed = u_ff + gains_.kp * e + derivative;
+  const S fixed = u_ff + (scale.proportional * gains_.kp) * e + derivative;
   const double u_max = gains_.u_max;
-  const S integral = IntegrateWithinLimit<S>(integral_, gains_.ki * T * e, fixed, u_max);
+  const S integral = IntegrateWithinLimit<S>(integral_, (scale.integral * gains_.ki * T) * e, fixed, u_max);
   integral_ = ValueOf(integral);
   const S u = fixed + integral;
   saturated_ = u > u_max || u < -u_max;
   return std::clamp<S>(u, -u_max, u_max);
 }
+
+template double PressurePid::UpdateScaled(const double&, const double&, const double&,
+                                          const PidGainScale&);
+template CountingScalar PressurePid::UpdateScaled(const CountingScalar&, const CountingScalar&,
+                                                  const CountingScalar&, const PidGainScale&);
 
 }  // namespace nhms

@@ -9,6 +9,14 @@
 
 namespace nhms {
 
+// Factors on the PID's gains for one update (casc: from the pressure loop's estimated gain,
+// docs/control.md "Inner loop: the gain it knows"): K_P and K_D times `proportional`, K_I
+// times `integral`.
+struct PidGainScale {
+  double proportional = 1;
+  double integral = 1;
+};
+
 struct PressurePidGains {
   double kp = 0;                 // V/Pa
   double ki = 0;                 // V/(Pa s)
@@ -32,15 +40,17 @@ class PressurePid {
   double UpdateWithFeedforward(double p_l_desired, double p_l, double u_ff);
   CountingScalar UpdateWithFeedforward(const CountingScalar& p_l_desired,
                                        const CountingScalar& p_l, const CountingScalar& u_ff);
+  // The PID with u_ff ahead of it and its gains scaled by `scale` for this update; the integral
+  // keeps what it has summed (V), so a moving scale moves u smoothly.
+  template <typename S>
+  S UpdateScaled(const S& p_l_desired, const S& p_l, const S& u_ff, const PidGainScale& scale);
   void Reset();
 
+  double velocity_feedforward() const { return gains_.velocity_feedforward; }  // k_v, V s/m
   double integral() const { return integral_; }  // V
   bool saturated() const { return saturated_; }
 
  private:
-  template <typename S>
-  S UpdateOn(const S& p_l_desired, const S& p_l, const S& u_ff);
-
   PressurePidGains gains_;
   double period_;
   double integral_ = 0;    // V

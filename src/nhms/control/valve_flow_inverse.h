@@ -19,6 +19,13 @@ struct HydraulicDesign {
   double u_max = 0;            // V, the voltage of full opening
 };
 
+// The spool as the controller designer knows it (config nominal_hydraulics): bs2 propagates it,
+// casc's gain estimator drives its regressor through it.
+struct SpoolDesign {
+  double omega = 0;  // w_sp, rad/s
+  double zeta = 0;   // zeta_sp
+};
+
 class ValveFlowInverse {
  public:
   explicit ValveFlowInverse(const HydraulicDesign& design);
