@@ -40,6 +40,7 @@ nominal_hydraulics:
   leakage: 2e-12            # C_l, m^3/(s Pa)
   spool_omega: 502.655      # w_sp, rad/s (2 pi 80 Hz)
   spool_zeta: 0.7           # zeta_sp
+  overlap: 0.02             # x_ov, share of the spool stroke with no flow (casc's gain estimator)
 
 # The controller's model is nominal x factor (seed section 4: M* = 0.9 M, A* = 1.1 A, ...).
 model_error:
@@ -139,7 +140,7 @@ casc:
     filter_rate: 50           # 1/s, lambda of the filter on both sides of the chamber equation
     forgetting_time: 2        # s, RLS forgetting factor exp(-T / 2 s)
     initial_covariance: 1     # P_0 on theta (dimensionless); its trace caps P's
-    bounds: [0.3, 3]          # theta_q and theta_b, x nominal
+    bounds: [1, 3]            # theta_q and theta_b, x nominal
     min_opening: 0.05         # filtered |x_v| (share of full opening) below which theta holds
 
 # pi: u = K_P (y_r - y) + K_I int (y_r - y). Scanned K_P 200 .. 800, K_I 0 .. 1e4: the loop

@@ -46,7 +46,7 @@ ControlOutput CascadeController::UpdateOn(const SensorSample& sensor, const Refe
   // p_L = p_A - p_B is computed from the measurement: one subtraction of the law's.
   const S p_l = S(sensor.p_a) - S(sensor.p_b);
   const S v(sensor.v);
-  gain_.Observe<S>(p_l, adapt && std::fabs(sensor.y) <= adaptation_stroke_);
+  gain_.Observe<S>(p_l, S(sensor.y), adapt && std::fabs(sensor.y) <= adaptation_stroke_);
   // K_P and K_D over the loop's gain beta K_v: every plant sees the nominal crossover. K_I only
   // down: below the hydraulic resonance the loop's gain is the load's, not beta's, and raising
   // K_I with 1/beta there brings a slow oscillation (docs/control.md). k_v over K_v's ratio.
@@ -54,7 +54,7 @@ ControlOutput CascadeController::UpdateOn(const SensorSample& sensor, const Refe
   const PidGainScale scale{1 / gain, 1 / std::max(gain, 1.0)};
   const double k_v = inner_.velocity_feedforward() * gain_.bulk_ratio() / gain;
   const S u = inner_.UpdateScaled<S>(p_l_desired, p_l, k_v * v, scale);
-  gain_.Command<S>(u, p_l, v);
+  gain_.Command<S>(u, p_l);
   state_.u = ValueOf(u);
   return {state_.u, ValueOf(p_l_desired)};
 }

@@ -50,6 +50,7 @@ HydraulicDesign ReadNominalHydraulics(MapReader map, double area, SpoolDesign* s
   h.volume = map.Number("volume", 0, kExclusive);
   h.bulk_modulus = map.Number("bulk_modulus", 0, kExclusive);
   h.leakage = map.Number("leakage", 0, kInclusive);
+  h.overlap = map.Number("overlap", 0, kInclusive, 1);
   spool->omega = map.Number("spool_omega", 0, kExclusive);
   spool->zeta = map.Number("spool_zeta", 0, kExclusive);
   map.Finish();

@@ -48,26 +48,36 @@ void PressureLoopGainEstimator::Reset() {
   p_ = {{{p0, 0}, {0, p0}}};
   spool_[0] = spool_[1] = 0;
   phi_ = psi_ = {0, 0};
-  p_l_mean_ = last_p_l_ = 0;
+  p_l_mean_ = last_p_l_ = last_y_ = 0;
   opening_ = 0;
   first_ = true;
 }
 
 template <typename S>
-void PressureLoopGainEstimator::Observe(const S& p_l, bool adapt) {
-  // The filter's state starts at the first sample: no step into it.
-  if (first_) p_l_mean_ = last_p_l_ = ValueOf(p_l);
+void PressureLoopGainEstimator::Observe(const S& p_l, const S& y, bool adapt) {
+  // The filters' states start at the first sample: no step into them.
+  if (first_) {
+    p_l_mean_ = last_p_l_ = ValueOf(p_l);
+    last_y_ = ValueOf(y);
+  }
+  // The load and leakage flow over the period just ended: A (y_k - y_k-1) is the exact integral
+  // of A v, the leakage takes p_L's mean over the period.
+  if (!first_) {
+    phi_[1] = ValueOf(-rate_scale_ * (design_.area / period_ * (y - last_y_) +
+                                      design_.leakage * 0.5 * (p_l + last_p_l_)));
+  }
   first_ = false;
   const double c = c_;
   // (1 - c) / (1 - c z^-1) on both sides of p_L,k - p_L,k-1 = theta' Phi_k-1:
   // y_k = (1 - c) (p_L,k - mean_k), mean_k = c mean_k-1 + (1 - c) p_L,k-1.
   const S mean = c * S(p_l_mean_) + (1 - c) * S(last_p_l_);
   p_l_mean_ = ValueOf(mean);
-  const S y = (1 - c) * (p_l - mean) / pressure_scale_;
+  const S rise = (1 - c) * (p_l - mean) / pressure_scale_;
   const S psi0 = c * S(psi_[0]) + (1 - c) * S(phi_[0]);
   const S psi1 = c * S(psi_[1]) + (1 - c) * S(phi_[1]);
   psi_ = {ValueOf(psi0), ValueOf(psi1)};
   last_p_l_ = ValueOf(p_l);
+  last_y_ = ValueOf(y);
 
   if (!adapt || settings_.initial_covariance == 0 || opening_ < settings_.min_opening) return;
   // RLS with forgetting: K = P psi / (f + psi' P psi), theta += K (y - psi' theta),
@@ -78,7 +88,7 @@ void PressureLoopGainEstimator::Observe(const S& p_l, bool adapt) {
   const S p_psi1 = P[1][0] * psi0 + P[1][1] * psi1;
   const S denominator = forgetting_ + psi0 * p_psi0 + psi1 * p_psi1;
   const S k0 = p_psi0 / denominator, k1 = p_psi1 / denominator;
-  const S error = y - (psi0 * theta_[0] + psi1 * theta_[1]);
+  const S error = rise - (psi0 * theta_[0] + psi1 * theta_[1]);
   theta_ = ProjectOntoBox({ValueOf(theta_[0] + k0 * error), ValueOf(theta_[1] + k1 * error)});
   const double f = forgetting_;
   std::array<std::array<double, 2>, 2> next = {
@@ -95,7 +105,7 @@ void PressureLoopGainEstimator::Observe(const S& p_l, bool adapt) {
 }
 
 template <typename S>
-void PressureLoopGainEstimator::Command(const S& u, const S& p_l, const S& velocity) {
+void PressureLoopGainEstimator::Command(const S& u, const S& p_l) {
   using std::fabs;
   using std::sqrt;
   const S x_v = spool_a_[0][0] * S(spool_[0]) + spool_a_[0][1] * S(spool_[1]) + spool_b_[0] * u;
@@ -105,13 +115,16 @@ void PressureLoopGainEstimator::Command(const S& u, const S& p_l, const S& veloc
       (spool_a_[2][0] * S(spool_[0]) + spool_a_[2][1] * S(spool_[1]) + spool_b_[2] * u) / period_;
   spool_[0] = ValueOf(x_v);
   spool_[1] = ValueOf(w);
+  // What the lands pass of it: nothing within the overlap.
+  const double overlap = design_.overlap;
+  const S open = opening > overlap ? opening - overlap
+                                   : (opening < -overlap ? opening + overlap : S(0.0));
   // Flow into chamber A (opening > 0) drops p_S - p_L across the lands, out of it p_S + p_L;
   // in units of the drop at p_L = 0.
   const S drop = opening >= 0.0 ? design_.supply_pressure - p_l : design_.supply_pressure + p_l;
   const S root = sqrt(std::max<S>(drop, min_drop_) / design_.supply_pressure);
-  phi_[0] = ValueOf(opening * root);
-  phi_[1] = ValueOf(-rate_scale_ * (design_.area * velocity + design_.leakage * p_l));
-  opening_ = ValueOf(c_ * opening_ + (1 - c_) * fabs(opening));
+  phi_[0] = ValueOf(open * root);
+  opening_ = ValueOf(c_ * opening_ + (1 - c_) * fabs(open));
 }
 
 std::array<double, 2> PressureLoopGainEstimator::ProjectOntoBox(
@@ -144,10 +157,10 @@ std::array<double, 2> PressureLoopGainEstimator::ProjectOntoBox(
   return best;
 }
 
-template void PressureLoopGainEstimator::Observe(const double&, bool);
-template void PressureLoopGainEstimator::Observe(const CountingScalar&, bool);
-template void PressureLoopGainEstimator::Command(const double&, const double&, const double&);
-template void PressureLoopGainEstimator::Command(const CountingScalar&, const CountingScalar&,
-                                                 const CountingScalar&);
+template void PressureLoopGainEstimator::Observe(const double&, const double&, bool);
+template void PressureLoopGainEstimator::Observe(const CountingScalar&, const CountingScalar&,
+                                                 bool);
+template void PressureLoopGainEstimator::Command(const double&, const double&);
+template void PressureLoopGainEstimator::Command(const CountingScalar&, const CountingScalar&);
 
 }  // namespace nhms

@@ -5,9 +5,10 @@
 //     dp_L/dt = (2 beta / V0) (K_v x_v sqrt((p_S - s p_L) / 2) - A v - C_l p_L),
 //
 // is linear in theta = [beta K_v / (beta K_v)*, beta / beta*] (starred: nominal_hydraulics):
-// dp_L/dt = theta_q phi_q - theta_b phi_b, phi_q the nominal valve flow of the nominal spool's
-// response to the controller's own past voltages, phi_b the nominal load and leakage flow, both
-// times 2 beta* / V0. Over one period (p_L, v held) p_L,k+1 - p_L,k = theta' Phi_k. Both sides
+// dp_L/dt = theta_q phi_q - theta_b phi_b, phi_q the nominal valve flow (its overlap removed) of
+// the nominal spool's response to the controller's own past voltages, phi_b the load and leakage
+// flow, both times 2 beta* / V0. Over one period p_L,k+1 - p_L,k = theta' Phi_k, the load flow's
+// integral exact from the measured A (y_k+1 - y_k). Both sides
 // go through the same first-order filter (1 - c) / (1 - c z^-1), c = exp(-lambda T), so p_L is
 // never differenced on its own; RLS with exponential forgetting fits theta, the covariance capped
 // against wind-up, each step projected onto the box in the metric of P^-1. It holds still while
@@ -38,14 +39,15 @@ class PressureLoopGainEstimator {
                             const HydraulicDesign& design, const SpoolDesign& spool,
                             double period_s);
 
-  // At t_k, before the command: the measured p_L (Pa), whether the last command saturated, and
-  // whether the load is clear of the end stops. Advances the filters and, when allowed, theta.
+  // At t_k, before the command: the measured p_L (Pa) and y (m); `adapt` false while the last
+  // command saturated or the load is near an end stop. Advances the filters and, when allowed,
+  // theta.
   template <typename S>
-  void Observe(const S& p_l, bool adapt);
-  // After the command: the voltage u_k (clamped, V), p_L and v at t_k (Pa, m/s) make Phi_k;
-  // the nominal spool advances over the period.
+  void Observe(const S& p_l, const S& y, bool adapt);
+  // After the command: the voltage u_k (clamped, V) and p_L at t_k (Pa) make the flow
+  // regressor of the period; the nominal spool advances over it.
   template <typename S>
-  void Command(const S& u, const S& p_l, const S& velocity);
+  void Command(const S& u, const S& p_l);
   void Reset();
 
   // theta_q: the loop's gain (beta K_v) over the nominal one.
@@ -77,6 +79,7 @@ class PressureLoopGainEstimator {
   std::array<double, 2> psi_{};             // filtered Phi
   double p_l_mean_ = 0;                     // filtered p_L, Pa
   double last_p_l_ = 0;                     // p_L,k-1, Pa
+  double last_y_ = 0;                       // y_k-1, m
   double opening_ = 0;                      // filtered |x_v| over the period
   bool first_ = true;
 };

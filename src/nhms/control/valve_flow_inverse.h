@@ -17,6 +17,7 @@ struct HydraulicDesign {
   double flow_gain = 0;        // K_v, m^3/(s sqrt(Pa)) at full opening
   double supply_pressure = 0;  // p_S, Pa
   double u_max = 0;            // V, the voltage of full opening
+  double overlap = 0;          // x_ov, share of the spool stroke the lands overlap the ports
 };
 
 // The spool as the controller designer knows it (config nominal_hydraulics): bs2 propagates it,
