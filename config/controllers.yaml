@@ -139,7 +139,7 @@ casc:
   pressure_gain_estimator:
     filter_rate: 50           # 1/s, lambda of the filter on both sides of the chamber equation
     forgetting_time: 2        # s, RLS forgetting factor exp(-T / 2 s)
-    initial_covariance: 1     # P_0 on theta (dimensionless); its trace caps P's
+    initial_covariance: 1e4   # P_0 on theta (dimensionless); its trace caps P's
     bounds: [1, 3]            # theta_q and theta_b, x nominal
     min_opening: 0.05         # filtered |x_v| (share of full opening) below which theta holds
 

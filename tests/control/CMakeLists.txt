@@ -8,6 +8,7 @@ nhms_add_test(control_test
     full_backstepping_controller_test.cc
     op_count_test.cc
     pi_position_controller_test.cc
+    pressure_loop_gain_estimator_test.cc
     pressure_pid_test.cc
     scenario_test.cc
     trajectory_test.cc
