@@ -448,9 +448,9 @@ TEST(NhmsRunCountOps, PutsTheAveragedCountsInTheJsonAndLeavesTheFiguresAlone) {
     EXPECT_FALSE(plain["runs"][i].contains("ops_per_update"));
     EXPECT_EQ(counted["runs"][i]["windows"], plain["runs"][i]["windows"]) << i;
   }
-  // bs2's law is an order of magnitude more arithmetic than casc's.
+  // bs2's law is several times casc's arithmetic, casc's pressure-gain estimator included.
   EXPECT_GT(counted["runs"][1]["ops_per_update"]["mul_div"].get<double>(),
-            10 * counted["runs"][0]["ops_per_update"]["mul_div"].get<double>());
+            5 * counted["runs"][0]["ops_per_update"]["mul_div"].get<double>());
   const ProgramResult over_lcm =
       RunToEnd(BinPath("nhms-run"), {"--count-ops", "--transport", "lcm", "--json"});
   EXPECT_EQ(over_lcm.exit_code(), 2) << Describe(over_lcm);

@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "nhms/control/cascade_controller.h"
 #include "nhms/control/controller_config.h"
 #include "nhms/control/controller_registry.h"
 #include "nhms/experiment/closed_loop.h"
@@ -124,6 +125,26 @@ TEST(PaperScenario, IdealInnerLoopGivesTheOuterLoopAlone) {
   EXPECT_TRUE(ideal.stable);
   // The real inner loop can only add error to what the outer loop leaves.
   EXPECT_LE(Window(ideal, "0-9").mpa, Window(Paper("casc-lugre", false), "0-9").mpa);
+}
+
+// casc's gain estimator (docs/control.md "Inner loop: the gain it knows") on the real plant at
+// beta x1.5 with K_v x1.4, where the pressure loop's gain is 2.1 x nominal and the fixed PID
+// limit-cycles: the estimate lands near the true gain and the run is stable.
+TEST(PaperScenario, CascEstimatesAHigherPressureLoopGainAndStaysStable) {
+  const PlantOverrides stiff = {{"bulk_modulus", ParameterOverride::Kind::kFactor, 1.5},
+                                {"flow_gain", ParameterOverride::Kind::kFactor, 1.4}};
+  const auto plant = Plant::FromFile(kModel, stiff);
+  const auto node = MakeControlNode("casc-lugre", "paper", LoadControllerConfig(kConfig));
+  ClosedLoopOptions options;
+  options.duration_s = 12.0;
+  const RunSummary run =
+      Summarize(RunClosedLoop(*plant, *node, options), plant->parameters().u_max, PaperWindows());
+  EXPECT_TRUE(run.stable);
+  EXPECT_EQ(run.saturated_share, 0.0);
+  const auto& casc = dynamic_cast<const CascadeController&>(node->controller());
+  // 2.03 and 1.45 as built: within 10 % of beta K_v x2.1 and beta x1.5.
+  EXPECT_NEAR(casc.gain_estimator().gain_ratio(), 2.1, 0.1 * 2.1);
+  EXPECT_NEAR(casc.gain_estimator().bulk_ratio(), 1.5, 0.1 * 1.5);
 }
 
 // pi on twice the mass limit-cycles at 6-8.5 V (it does from M x1.6 on) without saturating the
