@@ -136,6 +136,24 @@ casc:
   # The pressure loop's gain estimated online (docs/control.md "Inner loop: the gain it knows"):
   # K_P, K_D over theta_q = beta K_v / (beta K_v)*, K_I over max(theta_q, 1), k_v x theta_b /
   # theta_q (theta_b = beta / beta*). initial_covariance 0 switches it off (theta stays 1).
+  # Method (2026-12-21, nhms-sweep, paper scenario, the 15 cases and the corners of
+  # config/sweeps/corners.yaml and between_and_beyond.yaml):
+  # - Oracle first (PID scaled by the true beta K_v): kp and ki both / (beta K_v) lose beta x0.5
+  #   (it is K_I that does it: ki x1.5 loses it, kp x1.5 improves it to 2.2e-4); kp / g with ki /
+  #   max(g, 1) keeps every case and fixes beta x0.5 with M x2, beta x1.5 with K_v x1.4 or spool
+  #   x0.5, K_v x1.4 with spool x0.5 and beta x0.4. Spool x0.5 with M x2 or beta x0.5, and spool
+  #   x0.4, need K_I halved, which costs the nominal plant 2.8e-4.
+  # - Estimated: the regressor needs the overlap (nominal_hydraulics.overlap) and the load flow
+  #   from A (y_k+1 - y_k) (with A v_k held it read 0.81 on the nominal plant); P_0 = 1 leaves
+  #   beta's weakly excited direction unmoved (1.38 / 1.0 at beta x1.5 K_v x1.4), 1e4 gives
+  #   2.03 / 1.45 against 2.1 / 1.5. A slower spool than the model's drags theta_q down (spool
+  #   x0.5: 0.56), which raises K_P and loses spool x0.5: hence the box's lower face at 1, the
+  #   estimate only lowers the PID. With [0.3, 3] beta x0.5 with M x2 and beta x0.4 become
+  #   stable but spool x0.5 and K_v x1.4 with spool x0.5 are lost.
+  # - As shipped: nominal casc-lugre 1.81e-4 (9-11 s: 1.98e-5), APA ratio 0.53; all 16 cases
+  #   stable (beta x1.5 2.6e-4, M x4 9.7e-4); corners now stable: beta x1.5 with K_v x1.4
+  #   (2.9e-4), K_v x1.4 with spool x0.5 (2.9e-4); still unstable: beta x0.5 with M x2 or spool
+  #   x0.5, beta x1.5 with spool x0.5, M x2 with spool x0.5, beta x0.4, spool x0.4.
   pressure_gain_estimator:
     filter_rate: 50           # 1/s, lambda of the filter on both sides of the chamber equation
     forgetting_time: 2        # s, RLS forgetting factor exp(-T / 2 s)
