@@ -158,7 +158,10 @@ casc:
     filter_rate: 50           # 1/s, lambda of the filter on both sides of the chamber equation
     forgetting_time: 2        # s, RLS forgetting factor exp(-T / 2 s)
     initial_covariance: 1e4   # P_0 on theta (dimensionless); its trace caps P's
-    bounds: [1, 3]            # theta_q and theta_b, x nominal
+    bounds: [0.3, 3]          # theta_q and theta_b, x nominal
+    lag_bounds: [-1, 4]       # theta_l: the spool's lag behind the model's, periods x theta_q
+    lag_proportional: 0.5     # K_P, K_D / (1 + 0.5 lag), the lag in periods (>= 0)
+    lag_integral: 2           # K_I / (1 + 2 lag)
     min_opening: 0.05         # filtered |x_v| (share of full opening) below which theta holds
 
 # pi: u = K_P (y_r - y) + K_I int (y_r - y). Scanned K_P 200 .. 800, K_I 0 .. 1e4: the loop

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace nhms {
 namespace {
@@ -29,15 +30,19 @@ HydraulicDesign Nominal() {
 // The design model, integrated finely over each period with the voltage held: spool (nominal),
 // dp_L/dt = (2 beta* / V0) (theta_q K_v* x_e sqrt((p_S - s p_L) / 2) - theta_b (A v + C_l p_L)),
 // v(t) = v0 sin(w t). Returns the estimator's theta after `seconds`.
-std::array<double, 2> Identify(double theta_q, double theta_b, double seconds, double p0 = 1) {
+// `spool_slowdown` divides the plant's spool bandwidth (the estimator keeps the nominal one).
+std::array<double, 3> Identify(double theta_q, double theta_b, double seconds, double p0,
+                              double spool_slowdown = 1) {
   const HydraulicDesign h = Nominal();
   const SpoolDesign spool{502.655, 0.7};
+  const SpoolDesign plant_spool{spool.omega / spool_slowdown, spool.zeta};
   const double T = 0.005;
   PressureGainEstimatorSettings settings;
   settings.filter_rate = 50;
   settings.forgetting_time = 2;
   settings.initial_covariance = p0;
   settings.box = Interval{0.3, 3};
+  settings.lag_box = Interval{-1, 4};
   settings.min_opening = 0.05;
   PressureLoopGainEstimator estimator(settings, h, spool, T);
 
@@ -62,7 +67,8 @@ std::array<double, 2> Identify(double theta_q, double theta_b, double seconds, d
       // Explicit midpoint.
       const auto rates = [&](double xv, double wv, double pl, double time, double out[3]) {
         out[0] = wv;
-        out[1] = spool.omega * spool.omega * (u / h.u_max - xv) - 2 * spool.zeta * spool.omega * wv;
+        out[1] = plant_spool.omega * plant_spool.omega * (u / h.u_max - xv) -
+                 2 * plant_spool.zeta * plant_spool.omega * wv;
         const double xe = xv > h.overlap ? xv - h.overlap : (xv < -h.overlap ? xv + h.overlap : 0);
         const double drop = xe >= 0 ? h.supply_pressure - pl : h.supply_pressure + pl;
         out[2] = stiffness * (theta_q * h.flow_gain * xe * std::sqrt(std::max(drop, 0.0) / 2) -
@@ -77,19 +83,29 @@ std::array<double, 2> Identify(double theta_q, double theta_b, double seconds, d
     }
     t += T;
   }
-  return {estimator.gain_ratio(), estimator.bulk_ratio()};
+  return {estimator.gain_ratio(), estimator.bulk_ratio(), estimator.lag_periods()};
 }
 
 TEST(PressureLoopGainEstimator, ConvergesToTheGainsOfItsDesignModel) {
   for (const auto& [q, b] : {std::pair{1.0, 1.0}, {2.1, 1.5}, {0.5, 0.5}, {1.4, 1.0}}) {
-    const std::array<double, 2> theta = Identify(q, b, 20.0, 1e4);
+    const std::array<double, 3> theta = Identify(q, b, 20.0, 1e4);
     EXPECT_NEAR(theta[0], q, 0.02 * q) << "theta_q for " << q << ", " << b;
     EXPECT_NEAR(theta[1], b, 0.02 * b) << "theta_b for " << q << ", " << b;
+    EXPECT_NEAR(theta[2], 0, 0.05) << "lag for " << q << ", " << b;
   }
 }
 
+// A spool at half the model's bandwidth lags it by about 2 zeta (1/w - 1/w*) = 2.8 ms, 0.56
+// periods: the lag term takes it, and the gain stays unbiased.
+TEST(PressureLoopGainEstimator, TakesASlowerSpoolAsALagNotAsALowerGain) {
+  const std::array<double, 3> theta = Identify(1.0, 1.0, 20.0, 1e4, 2.0);
+  std::printf("%g %g %g\n", theta[0], theta[1], theta[2]);
+  EXPECT_NEAR(theta[0], 1.0, 0.05);
+  EXPECT_NEAR(theta[2], 0.56, 0.15);
+}
+
 TEST(PressureLoopGainEstimator, StaysInItsBox) {
-  const std::array<double, 2> theta = Identify(5.0, 4.0, 4.0);
+  const std::array<double, 3> theta = Identify(5.0, 4.0, 4.0, 1e4);
   EXPECT_LE(theta[0], 3.0);
   EXPECT_LE(theta[1], 3.0);
   EXPECT_GE(theta[0], 0.3);

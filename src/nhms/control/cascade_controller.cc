@@ -1,6 +1,5 @@
 #include "nhms/control/cascade_controller.h"
 
-#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -11,11 +10,13 @@ namespace nhms {
 CascadeController::CascadeController(std::string name, const BacksteppingController& outer,
                                      const PressurePid& inner,
                                      const PressureLoopGainEstimator& gain,
+                                     const PidNormalisation& normalisation,
                                      double adaptation_stroke)
     : name_(std::move(name)),
       outer_(outer),
       inner_(inner),
       gain_(gain),
+      normalisation_(normalisation),
       adaptation_stroke_(adaptation_stroke) {
   Reset();
 }
@@ -47,11 +48,10 @@ ControlOutput CascadeController::UpdateOn(const SensorSample& sensor, const Refe
   const S p_l = S(sensor.p_a) - S(sensor.p_b);
   const S v(sensor.v);
   gain_.Observe<S>(p_l, S(sensor.y), adapt && std::fabs(sensor.y) <= adaptation_stroke_);
-  // K_P and K_D over the loop's gain beta K_v: every plant sees the nominal crossover. K_I only
-  // down: below the hydraulic resonance the loop's gain is the load's, not beta's, and raising
-  // K_I with 1/beta there brings a slow oscillation (docs/control.md). k_v over K_v's ratio.
+  // The PID over the loop's gain beta K_v, so every plant sees the nominal crossover, and lower
+  // for a spool that lags the model's; k_v over K_v's ratio.
   const double gain = gain_.gain_ratio();
-  const PidGainScale scale{1 / gain, 1 / std::max(gain, 1.0)};
+  const PidGainScale scale = normalisation_.For(gain, gain_.lag_periods());
   const double k_v = inner_.velocity_feedforward() * gain_.bulk_ratio() / gain;
   const S u = inner_.UpdateScaled<S>(p_l_desired, p_l, k_v * v, scale);
   gain_.Command<S>(u, p_l);

@@ -17,7 +17,7 @@ class CascadeController : public Controller {
   // `adaptation_stroke`: |y| (m) beyond which the gain estimate holds, as the outer loop's.
   CascadeController(std::string name, const BacksteppingController& outer,
                     const PressurePid& inner, const PressureLoopGainEstimator& gain,
-                    double adaptation_stroke);
+                    const PidNormalisation& normalisation, double adaptation_stroke);
 
   const std::string& name() const override { return name_; }
   void Reset() override;
@@ -34,6 +34,7 @@ class CascadeController : public Controller {
   BacksteppingController outer_;
   PressurePid inner_;
   PressureLoopGainEstimator gain_;
+  PidNormalisation normalisation_;
   double adaptation_stroke_;
   ControllerState state_;
 };

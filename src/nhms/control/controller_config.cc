@@ -147,13 +147,23 @@ PressurePidGains ReadPressurePid(MapReader map, double u_max) {
 }
 
 // The gain estimator of casc's inner loop (pressure_loop_gain_estimator.h).
-PressureGainEstimatorSettings ReadPressureGainEstimator(MapReader map) {
+PressureGainEstimatorSettings ReadPressureGainEstimator(MapReader map,
+                                                        PidNormalisation* normalisation) {
   PressureGainEstimatorSettings s;
   s.filter_rate = map.Number("filter_rate", 0, kExclusive);
   s.forgetting_time = map.Number("forgetting_time", 0, kExclusive);
   s.initial_covariance = map.Number("initial_covariance", 0, kInclusive);
   const std::array<double, 2> box = map.FactorBox("bounds");
   s.box = Interval{box[0], box[1]};
+  const std::array<double, 2> lag =
+      map.Pair("lag_bounds", -std::numeric_limits<double>::infinity(), kExclusive);
+  if (!(lag[0] <= 0 && 0 <= lag[1])) {
+    map.Fail("key 'casc.pressure_gain_estimator.lag_bounds'",
+             "must be [lower, upper] with lower <= 0 <= upper", map.Node()["lag_bounds"]);
+  }
+  s.lag_box = Interval{lag[0], lag[1]};
+  normalisation->lag_proportional = map.Number("lag_proportional", 0, kInclusive);
+  normalisation->lag_integral = map.Number("lag_integral", 0, kInclusive);
   s.min_opening = map.Number("min_opening", 0, kInclusive, 1);
   map.Finish();
   return s;
@@ -300,7 +310,7 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
       c.pressure_pid = ReadPressurePid(casc.Map("pid"), c.hydraulics.u_max);
       c.pressure_pid.velocity_feedforward = VelocityFeedforwardGain(c.hydraulics);
       c.pressure_gain_estimator =
-          ReadPressureGainEstimator(casc.Map("pressure_gain_estimator"));
+          ReadPressureGainEstimator(casc.Map("pressure_gain_estimator"), &c.pid_normalisation);
       casc.Finish();
     } else if (key == "pi") {
       c.pi = ReadPi(top.Map("pi"));

@@ -55,6 +55,7 @@ struct ControllerConfig {
   EstimateBounds estimate_bounds;  // SI, from the factors of the prior read
   PressurePidGains pressure_pid;   // u_max from hydraulics; k_v derived (velocity_feedforward.h)
   PressureGainEstimatorSettings pressure_gain_estimator;  // casc's, normalises its PID
+  PidNormalisation pid_normalisation;                     // ... this way
   PiGains pi;                      // u_max from hydraulics
   SetpointRange setpoint;
   FullBacksteppingSettings bs2;    // its own period; valve, chambers and spool from above

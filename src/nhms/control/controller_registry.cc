@@ -23,7 +23,7 @@ std::unique_ptr<Controller> MakeCascade(const std::string& name,
       PressurePid(config.pressure_pid, config.period),
       PressureLoopGainEstimator(config.pressure_gain_estimator, config.hydraulics, config.spool,
                                 config.period),
-      config.estimate_bounds.adaptation_stroke);
+      config.pid_normalisation, config.estimate_bounds.adaptation_stroke);
 }
 
 std::vector<ControllerSpec> BuiltIn() {

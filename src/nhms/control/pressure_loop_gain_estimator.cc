@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace nhms {
 
@@ -21,7 +22,8 @@ PressureLoopGainEstimator::PressureLoopGainEstimator(const PressureGainEstimator
       period_(period_s),
       c_(std::exp(-settings.filter_rate * period_s)),
       forgetting_(std::exp(-period_s / settings.forgetting_time)),
-      min_drop_(kMinDropShare * design.supply_pressure) {
+      min_drop_(kMinDropShare * design.supply_pressure),
+      box_{settings.box, settings.lag_box, settings.box} {
   const double stiffness = 2 * design.bulk_modulus / design.volume;  // Pa/m^3
   pressure_scale_ =
       stiffness * design.flow_gain * std::sqrt(design.supply_pressure / 2) * period_s;
@@ -43,11 +45,13 @@ PressureLoopGainEstimator::PressureLoopGainEstimator(const PressureGainEstimator
 }
 
 void PressureLoopGainEstimator::Reset() {
-  theta_ = {1, 1};
-  const double p0 = settings_.initial_covariance;
-  p_ = {{{p0, 0}, {0, p0}}};
+  theta_ = {1, 0, 1};
+  for (int i = 0; i < kParameters; ++i) {
+    for (int j = 0; j < kParameters; ++j) p_[i][j] = i == j ? settings_.initial_covariance : 0;
+  }
   spool_[0] = spool_[1] = 0;
-  phi_ = psi_ = {0, 0};
+  phi_ = psi_ = {0, 0, 0};
+  last_flow_ = 0;
   p_l_mean_ = last_p_l_ = last_y_ = 0;
   opening_ = 0;
   first_ = true;
@@ -63,8 +67,8 @@ void PressureLoopGainEstimator::Observe(const S& p_l, const S& y, bool adapt) {
   // The load and leakage flow over the period just ended: A (y_k - y_k-1) is the exact integral
   // of A v, the leakage takes p_L's mean over the period.
   if (!first_) {
-    phi_[1] = ValueOf(-rate_scale_ * (design_.area / period_ * (y - last_y_) +
-                                      design_.leakage * 0.5 * (p_l + last_p_l_)));
+    phi_[kBulk] = ValueOf(-rate_scale_ * (design_.area / period_ * (y - last_y_) +
+                                          design_.leakage * 0.5 * (p_l + last_p_l_)));
   }
   first_ = false;
   const double c = c_;
@@ -73,9 +77,11 @@ void PressureLoopGainEstimator::Observe(const S& p_l, const S& y, bool adapt) {
   const S mean = c * S(p_l_mean_) + (1 - c) * S(last_p_l_);
   p_l_mean_ = ValueOf(mean);
   const S rise = (1 - c) * (p_l - mean) / pressure_scale_;
-  const S psi0 = c * S(psi_[0]) + (1 - c) * S(phi_[0]);
-  const S psi1 = c * S(psi_[1]) + (1 - c) * S(phi_[1]);
-  psi_ = {ValueOf(psi0), ValueOf(psi1)};
+  std::array<S, kParameters> psi;
+  for (int i = 0; i < kParameters; ++i) {
+    psi[i] = c * S(psi_[i]) + (1 - c) * S(phi_[i]);
+    psi_[i] = ValueOf(psi[i]);
+  }
   last_p_l_ = ValueOf(p_l);
   last_y_ = ValueOf(y);
 
@@ -83,19 +89,31 @@ void PressureLoopGainEstimator::Observe(const S& p_l, const S& y, bool adapt) {
   // RLS with forgetting: K = P psi / (f + psi' P psi), theta += K (y - psi' theta),
   // P = (P - K psi' P) / f, its trace capped at P_0's (no wind-up while the excitation is
   // poor).
-  const auto& P = p_;
-  const S p_psi0 = P[0][0] * psi0 + P[0][1] * psi1;
-  const S p_psi1 = P[1][0] * psi0 + P[1][1] * psi1;
-  const S denominator = forgetting_ + psi0 * p_psi0 + psi1 * p_psi1;
-  const S k0 = p_psi0 / denominator, k1 = p_psi1 / denominator;
-  const S error = rise - (psi0 * theta_[0] + psi1 * theta_[1]);
-  theta_ = ProjectOntoBox({ValueOf(theta_[0] + k0 * error), ValueOf(theta_[1] + k1 * error)});
-  const double f = forgetting_;
-  std::array<std::array<double, 2>, 2> next = {
-      {{ValueOf((P[0][0] - k0 * p_psi0) / f), ValueOf((P[0][1] - k0 * p_psi1) / f)},
-       {ValueOf((P[1][0] - k1 * p_psi0) / f), ValueOf((P[1][1] - k1 * p_psi1) / f)}}};
-  const double trace = next[0][0] + next[1][1];
-  const double cap = 2 * settings_.initial_covariance;
+  std::array<S, kParameters> p_psi;
+  S denominator(forgetting_);
+  S error = rise;
+  for (int i = 0; i < kParameters; ++i) {
+    p_psi[i] = S(0.0);
+    for (int j = 0; j < kParameters; ++j) p_psi[i] += p_[i][j] * psi[j];
+    denominator += psi[i] * p_psi[i];
+    error -= psi[i] * theta_[i];
+  }
+  Vector candidate;
+  std::array<S, kParameters> gain;
+  for (int i = 0; i < kParameters; ++i) {
+    gain[i] = p_psi[i] / denominator;
+    candidate[i] = ValueOf(theta_[i] + gain[i] * error);
+  }
+  theta_ = ProjectOntoBox(candidate);
+  Matrix next;
+  double trace = 0;
+  for (int i = 0; i < kParameters; ++i) {
+    for (int j = 0; j < kParameters; ++j) {
+      next[i][j] = ValueOf((p_[i][j] - gain[i] * p_psi[j]) / forgetting_);
+    }
+    trace += next[i][i];
+  }
+  const double cap = kParameters * settings_.initial_covariance;
   if (trace > cap) {
     for (auto& row : next) {
       for (double& x : row) x *= cap / trace;
@@ -123,35 +141,66 @@ void PressureLoopGainEstimator::Command(const S& u, const S& p_l) {
   // in units of the drop at p_L = 0.
   const S drop = opening >= 0.0 ? design_.supply_pressure - p_l : design_.supply_pressure + p_l;
   const S root = sqrt(std::max<S>(drop, min_drop_) / design_.supply_pressure);
-  phi_[0] = ValueOf(open * root);
+  const S flow = open * root;
+  // The change of the flow over the period: a spool slower than the model's by delta passes
+  // about flow - (delta / T) change, the lag term.
+  phi_[kLag] = ValueOf(S(last_flow_) - flow);
+  phi_[kGain] = ValueOf(flow);
+  last_flow_ = ValueOf(flow);
   opening_ = ValueOf(c_ * opening_ + (1 - c_) * fabs(open));
 }
 
-std::array<double, 2> PressureLoopGainEstimator::ProjectOntoBox(
-    const std::array<double, 2>& candidate) const {
-  const Interval& box = settings_.box;
-  if (box.Contains(candidate[0]) && box.Contains(candidate[1])) return candidate;
-  // The point of the box nearest in (theta - candidate)' P^-1 (theta - candidate): on one of
-  // the four edges, where the quadratic in the free coordinate has its minimum at the
-  // conditional shift P_ji / P_ii (bound - candidate_i), clamped to the edge.
-  const double det = p_[0][0] * p_[1][1] - p_[0][1] * p_[1][0];
-  const double inverse[2][2] = {{p_[1][1] / det, -p_[0][1] / det},
-                                {-p_[1][0] / det, p_[0][0] / det}};
-  std::array<double, 2> best = candidate;
+PressureLoopGainEstimator::Vector PressureLoopGainEstimator::ProjectOntoBox(
+    const Vector& candidate) const {
+  const auto inside = [&](const Vector& theta) {
+    for (int i = 0; i < kParameters; ++i) {
+      if (!box_[i].Contains(theta[i])) return false;
+    }
+    return true;
+  };
+  if (inside(candidate)) return candidate;
+  // The point of the box nearest in (theta - candidate)' P^-1 (theta - candidate), a convex
+  // quadratic programme: for every choice of coordinates held on a face (lower or upper) the
+  // others take their conditional minimum, candidate_F + P_FH P_HH^-1 (bound_H - candidate_H);
+  // the nearest of the choices that land inside is the projection.
+  Eigen::Matrix<double, kParameters, kParameters> p;
+  for (int i = 0; i < kParameters; ++i) {
+    for (int j = 0; j < kParameters; ++j) p(i, j) = p_[i][j];
+  }
+  const Eigen::Matrix<double, kParameters, kParameters> information = p.inverse();
+  Vector best = candidate;
   double best_distance = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 2; ++i) {
-    const int j = 1 - i;
-    for (double bound : {box.lower, box.upper}) {
-      std::array<double, 2> edge;
-      edge[i] = bound;
-      edge[j] = box.Project(candidate[j] + p_[j][i] / p_[i][i] * (bound - candidate[i]));
-      const double d0 = edge[0] - candidate[0], d1 = edge[1] - candidate[1];
-      const double distance = d0 * (inverse[0][0] * d0 + inverse[0][1] * d1) +
-                              d1 * (inverse[1][0] * d0 + inverse[1][1] * d1);
-      if (distance < best_distance) {
-        best_distance = distance;
-        best = edge;
-      }
+  int choices = 1;
+  for (int i = 0; i < kParameters; ++i) choices *= 3;
+  for (int choice = 1; choice < choices; ++choice) {
+    // Coordinate i: free (0), on its lower face (1) or its upper face (2).
+    std::array<int, kParameters> face;
+    std::vector<int> held, free;
+    for (int i = 0, code = choice; i < kParameters; ++i, code /= 3) {
+      face[i] = code % 3;
+      (face[i] == 0 ? free : held).push_back(i);
+    }
+    Vector theta = candidate;
+    Eigen::VectorXd shift(held.size());
+    for (std::size_t h = 0; h < held.size(); ++h) {
+      const int i = held[h];
+      theta[i] = face[i] == 1 ? box_[i].lower : box_[i].upper;
+      shift(h) = theta[i] - candidate[i];
+    }
+    Eigen::MatrixXd p_hh(held.size(), held.size()), p_fh(free.size(), held.size());
+    for (std::size_t a = 0; a < held.size(); ++a) {
+      for (std::size_t b = 0; b < held.size(); ++b) p_hh(a, b) = p(held[a], held[b]);
+      for (std::size_t f = 0; f < free.size(); ++f) p_fh(f, a) = p(free[f], held[a]);
+    }
+    const Eigen::VectorXd moved = p_fh * p_hh.ldlt().solve(shift);
+    for (std::size_t f = 0; f < free.size(); ++f) theta[free[f]] = candidate[free[f]] + moved(f);
+    if (!inside(theta)) continue;
+    Eigen::Matrix<double, kParameters, 1> d;
+    for (int i = 0; i < kParameters; ++i) d(i) = theta[i] - candidate[i];
+    const double distance = d.dot(information * d);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = theta;
     }
   }
   return best;

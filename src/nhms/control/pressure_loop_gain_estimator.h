@@ -28,6 +28,7 @@ struct PressureGainEstimatorSettings {
   double forgetting_time = 0;     // s: the forgetting factor is exp(-T / forgetting_time)
   double initial_covariance = 0;  // P_0 = this x I, on theta (dimensionless); 0: never adapts
   Interval box{1, 1};             // theta_q and theta_b, x nominal
+  Interval lag_box{0, 0};         // theta_l, periods x theta_q
   double min_opening = 0;         // filtered |x_v| below which the estimate holds
 };
 
@@ -51,13 +52,19 @@ class PressureLoopGainEstimator {
   void Reset();
 
   // theta_q: the loop's gain (beta K_v) over the nominal one.
-  double gain_ratio() const { return theta_[0]; }
+  double gain_ratio() const { return theta_[kGain]; }
   // theta_b: beta over the nominal.
-  double bulk_ratio() const { return theta_[1]; }
+  double bulk_ratio() const { return theta_[kBulk]; }
+  // The spool's lag behind the model's, in control periods: theta_l / theta_q.
+  double lag_periods() const { return theta_[kLag] / theta_[kGain]; }
 
  private:
-  // The estimate after one RLS step toward `candidate`, projected onto the box in P^-1's metric.
-  std::array<double, 2> ProjectOntoBox(const std::array<double, 2>& candidate) const;
+  static constexpr int kGain = 0, kLag = 1, kBulk = 2, kParameters = 3;
+  using Vector = std::array<double, kParameters>;
+  using Matrix = std::array<Vector, kParameters>;
+
+  // `candidate` (the RLS step) projected onto the box in P^-1's metric.
+  Vector ProjectOntoBox(const Vector& candidate) const;
 
   PressureGainEstimatorSettings settings_;
   HydraulicDesign design_;
@@ -72,11 +79,14 @@ class PressureLoopGainEstimator {
   double spool_a_[3][2];
   double spool_b_[3];
 
-  std::array<double, 2> theta_;
-  std::array<std::array<double, 2>, 2> p_;  // covariance
+  Interval box_[kParameters];
+
+  Vector theta_;                            // [theta_q, theta_l, theta_b]
+  Matrix p_;                                // covariance
   double spool_[2] = {0, 0};                // x_v, w (1/s) of the nominal spool
-  std::array<double, 2> phi_{};             // Phi_k-1, in pressure_scale
-  std::array<double, 2> psi_{};             // filtered Phi
+  Vector phi_{};                            // Phi_k-1, in pressure_scale
+  Vector psi_{};                            // filtered Phi
+  double last_flow_ = 0;                    // the flow regressor of the period before
   double p_l_mean_ = 0;                     // filtered p_L, Pa
   double last_p_l_ = 0;                     // p_L,k-1, Pa
   double last_y_ = 0;                       // y_k-1, m

@@ -7,6 +7,14 @@
 
 namespace nhms {
 
+PidGainScale PidNormalisation::For(double gain_ratio, double lag_periods) const {
+  // K_I only down with the gain: below the hydraulic resonance (which falls with sqrt(beta))
+  // the loop's gain is the load's, and K_I raised with 1/beta there makes beta x0.5 oscillate.
+  const double lag = std::max(lag_periods, 0.0);
+  return {1 / (gain_ratio * (1 + lag_proportional * lag)),
+          1 / (std::max(gain_ratio, 1.0) * (1 + lag_integral * lag))};
+}
+
 PressurePid::PressurePid(const PressurePidGains& gains, double period_s)
     : gains_(gains), period_(period_s) {}
 

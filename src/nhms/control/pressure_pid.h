@@ -17,6 +17,17 @@ struct PidGainScale {
   double integral = 1;
 };
 
+// How casc's PID follows the pressure loop's estimated gain and lag (docs/control.md "Inner
+// loop: the gain it knows"): K_P, K_D / (theta_q (1 + lag_proportional lag)), K_I /
+// (max(theta_q, 1) (1 + lag_integral lag)), the lag in control periods, counted from 0 up (a
+// spool faster than the model's raises nothing).
+struct PidNormalisation {
+  double lag_proportional = 0;  // per control period of lag
+  double lag_integral = 0;      // per control period of lag
+
+  PidGainScale For(double gain_ratio, double lag_periods) const;
+};
+
 struct PressurePidGains {
   double kp = 0;                 // V/Pa
   double ki = 0;                 // V/(Pa s)
