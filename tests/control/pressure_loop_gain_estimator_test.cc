@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace nhms {
 namespace {
@@ -99,7 +98,6 @@ TEST(PressureLoopGainEstimator, ConvergesToTheGainsOfItsDesignModel) {
 // periods: the lag term takes it, and the gain stays unbiased.
 TEST(PressureLoopGainEstimator, TakesASlowerSpoolAsALagNotAsALowerGain) {
   const std::array<double, 3> theta = Identify(1.0, 1.0, 20.0, 1e4, 2.0);
-  std::printf("%g %g %g\n", theta[0], theta[1], theta[2]);
   EXPECT_NEAR(theta[0], 1.0, 0.05);
   EXPECT_NEAR(theta[2], 0.56, 0.15);
 }
