@@ -133,33 +133,41 @@ casc:
     ki: 1.0e-4                 # V/(Pa s) (was 1.5e-4; 1.5e-4 loses beta x1.5 and spool x0.5)
     kd: 0                      # V s/Pa
     derivative_filter: 0.0025  # s, time constant of the derivative's low-pass (with kd > 0)
-  # The pressure loop's gain estimated online (docs/control.md "Inner loop: the gain it knows"):
-  # K_P, K_D over theta_q = beta K_v / (beta K_v)*, K_I over max(theta_q, 1), k_v x theta_b /
-  # theta_q (theta_b = beta / beta*). initial_covariance 0 switches it off (theta stays 1).
-  # Method (2026-12-21, nhms-sweep, paper scenario, the 15 cases and the corners of
-  # config/sweeps/corners.yaml and between_and_beyond.yaml):
-  # - Oracle first (PID scaled by the true beta K_v): kp and ki both / (beta K_v) lose beta x0.5
-  #   (it is K_I that does it: ki x1.5 loses it, kp x1.5 improves it to 2.2e-4); kp / g with ki /
-  #   max(g, 1) keeps every case and fixes beta x0.5 with M x2, beta x1.5 with K_v x1.4 or spool
-  #   x0.5, K_v x1.4 with spool x0.5 and beta x0.4. Spool x0.5 with M x2 or beta x0.5, and spool
-  #   x0.4, need K_I halved, which costs the nominal plant 2.8e-4.
-  # - Estimated: the regressor needs the overlap (nominal_hydraulics.overlap) and the load flow
-  #   from A (y_k+1 - y_k) (with A v_k held it read 0.81 on the nominal plant); P_0 = 1 leaves
-  #   beta's weakly excited direction unmoved (1.38 / 1.0 at beta x1.5 K_v x1.4), 1e4 gives
-  #   2.03 / 1.45 against 2.1 / 1.5. A slower spool than the model's drags theta_q down (spool
-  #   x0.5: 0.56), which raises K_P and loses spool x0.5: hence the box's lower face at 1, the
-  #   estimate only lowers the PID. With [0.3, 3] beta x0.5 with M x2 and beta x0.4 become
-  #   stable but spool x0.5 and K_v x1.4 with spool x0.5 are lost.
-  # - As shipped: nominal casc-lugre 1.81e-4 (9-11 s: 1.98e-5), APA ratio 0.53; all 16 cases
-  #   stable (beta x1.5 2.6e-4, M x4 9.7e-4); corners now stable: beta x1.5 with K_v x1.4
-  #   (2.9e-4), K_v x1.4 with spool x0.5 (2.9e-4); still unstable: beta x0.5 with M x2 or spool
-  #   x0.5, beta x1.5 with spool x0.5, M x2 with spool x0.5, beta x0.4, spool x0.4.
+  # The pressure loop's gain and the spool's lag estimated online (docs/control.md "Inner loop:
+  # the gain it knows"): K_P, K_D / (theta_q (1 + lag_proportional lag)), K_I / (max(theta_q, 1)
+  # (1 + lag_integral lag)), k_v x theta_b / theta_q; theta_q = beta K_v / (beta K_v)*, theta_b =
+  # beta / beta*, lag in control periods. initial_covariance 0 switches it off (the fixed PID).
+  # Method (2026-12-21, nhms-sweep, paper scenario, the 16 cases, the points of corners.yaml and
+  # between_and_beyond.yaml, then the 64 corners of M, k, beta, K_v, spool, p_S):
+  # - Oracle first (the PID scaled by the true beta K_v): K_P and K_I both / (beta K_v) lose
+  #   beta x0.5 (K_I does it: ki x1.5 loses it, kp x1.5 improves it to 2.2e-4); K_P / g with
+  #   K_I / max(g, 1) and the true k_v keeps every case and fixes beta x0.5 with M x2, beta x1.5
+  #   with K_v x1.4 or spool x0.5, K_v x1.4 with spool x0.5, beta x0.4. The spool corners need K_I
+  #   halved (M x2 with spool x0.5: ki x0.5 or kp x0.75); halved everywhere it costs the nominal
+  #   plant 2.8e-4.
+  # - Estimated, gain and beta only: with A v_k held the nominal plant read 0.81 (the load flow
+  #   from A (y_k+1 - y_k) fixed it), without the overlap small openings biased it low; P_0 = 1
+  #   left beta's direction unmoved (1.38 / 1.0 at beta x1.5 K_v x1.4; 1e4: 2.03 / 1.45); and a
+  #   slower spool read as a lower gain (spool x0.5: theta_q 0.56, K_P raised, spool x0.5 lost).
+  # - Hence the lag parameter: spool x0.5 reads lag 0.57-0.61 periods (2 zeta (1/w - 1/w*) =
+  #   0.56) and theta_q 1.00. Lag factors scanned on nominal and the spool corners (spool x0.5,
+  #   x0.4, with beta x0.5, x1.5, K_v x1.4, M x2): (kp 0, ki 1) and (0, 2) lose beta x0.5 with
+  #   spool x0.5 and spool x0.4; (0.5, 1) loses casc on beta x0.5 with spool x0.5; (0.5, 2) keeps
+  #   all, nominal unchanged.
+  # - k_v: not scaled (k_v x1), or x (theta_b / theta_q)^0.5, loses 36 and 24 of the 128 box
+  #   corners, against 14 with the full ratio. K_P raised only by g^-0.5 for g < 1: 11 of 128, but
+  #   other corners (M x4, k x0.5); not taken. The rho box [0.5, 1.25]: 13 of 128; not taken.
+  # - As shipped: nominal casc-lugre 1.79e-4 (9-11 s: 1.99e-5), APA ratio 0.53; all 16 cases
+  #   stable, worst M x4 9.7e-4; every point of corners.yaml and between_and_beyond.yaml stable
+  #   (beta x0.4 1.8e-4, spool x0.4 6.7e-4, M x5 1.3e-3); 14 of the 128 runs on the 64 six-way
+  #   corners unstable (the fixed PID: 53), mostly M x0.5 with beta x0.5 and K_v x1.4 or p_S 140.
   pressure_gain_estimator:
     filter_rate: 50           # 1/s, lambda of the filter on both sides of the chamber equation
     forgetting_time: 2        # s, RLS forgetting factor exp(-T / 2 s)
     initial_covariance: 1e4   # P_0 on theta (dimensionless); its trace caps P's
     bounds: [0.3, 3]          # theta_q and theta_b, x nominal
     lag_bounds: [-1, 4]       # theta_l: the spool's lag behind the model's, periods x theta_q
+    raise_exponent: 0.5       # theta_q < 1 raises K_P, K_D by theta_q^-0.5 only (K_I not)
     lag_proportional: 0.5     # K_P, K_D / (1 + 0.5 lag), the lag in periods (>= 0)
     lag_integral: 2           # K_I / (1 + 2 lag)
     min_opening: 0.05         # filtered |x_v| (share of full opening) below which theta holds

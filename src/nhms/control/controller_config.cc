@@ -162,6 +162,7 @@ PressureGainEstimatorSettings ReadPressureGainEstimator(MapReader map,
              "must be [lower, upper] with lower <= 0 <= upper", map.Node()["lag_bounds"]);
   }
   s.lag_box = Interval{lag[0], lag[1]};
+  normalisation->raise_exponent = map.Number("raise_exponent", 0, kInclusive, 1);
   normalisation->lag_proportional = map.Number("lag_proportional", 0, kInclusive);
   normalisation->lag_integral = map.Number("lag_integral", 0, kInclusive);
   s.min_opening = map.Number("min_opening", 0, kInclusive, 1);
