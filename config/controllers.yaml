@@ -68,9 +68,9 @@ model_error:
 # x0.5 is unstable even with rho_hat held at the true M/A). The box [0.8, 1.25], the seed's
 # +-20 % model error, caps that gain and lets rho adapt 10x faster. The point below: nominal
 # 1.81e-4 (9-11 s: 2.0e-5), APA ratio 0.53, |u| <= 5.3 V; all 15 cases stable, worst M x4
-# 9.7e-4. Beyond the box: beta x0.4 and spool x0.4 are unstable, and so are corners where two
+# 9.7e-4. Beyond the box: beta x0.4 and spool x0.4 were unstable, and so were corners where two
 # cases move the pressure loop the same way (beta x0.5 with M x2 or spool x0.5; beta x1.5 with
-# K_v x1.4 or spool x0.5).
+# K_v x1.4 or spool x0.5); the pressure-gain estimator below (2026-12-21) makes them stable.
 casc:
   backstepping:
     l1: 100                   # 1/s (seed: 70); 110 with L2 85 loses beta x0.5
@@ -134,9 +134,10 @@ casc:
     kd: 0                      # V s/Pa
     derivative_filter: 0.0025  # s, time constant of the derivative's low-pass (with kd > 0)
   # The pressure loop's gain and the spool's lag estimated online (docs/control.md "Inner loop:
-  # the gain it knows"): K_P, K_D / (theta_q (1 + lag_proportional lag)), K_I / (max(theta_q, 1)
-  # (1 + lag_integral lag)), k_v x theta_b / theta_q; theta_q = beta K_v / (beta K_v)*, theta_b =
-  # beta / beta*, lag in control periods. initial_covariance 0 switches it off (the fixed PID).
+  # the gain it knows"): K_P, K_D / (g (1 + lag_proportional lag)), g = theta_q above 1 and
+  # theta_q^raise_exponent below, K_I / (max(theta_q, 1) (1 + lag_integral lag)), k_v x theta_b /
+  # theta_q; theta_q = beta K_v / (beta K_v)*, theta_b = beta / beta*, lag in control periods.
+  # initial_covariance 0 switches it off (the fixed PID).
   # Method (2026-12-21, nhms-sweep, paper scenario, the 16 cases, the points of corners.yaml and
   # between_and_beyond.yaml, then the 64 corners of M, k, beta, K_v, spool, p_S):
   # - Oracle first (the PID scaled by the true beta K_v): K_P and K_I both / (beta K_v) lose
@@ -154,13 +155,16 @@ casc:
   #   x0.4, with beta x0.5, x1.5, K_v x1.4, M x2): (kp 0, ki 1) and (0, 2) lose beta x0.5 with
   #   spool x0.5 and spool x0.4; (0.5, 1) loses casc on beta x0.5 with spool x0.5; (0.5, 2) keeps
   #   all, nominal unchanged.
-  # - k_v: not scaled (k_v x1), or x (theta_b / theta_q)^0.5, loses 36 and 24 of the 128 box
-  #   corners, against 14 with the full ratio. K_P raised only by g^-0.5 for g < 1: 11 of 128, but
-  #   other corners (M x4, k x0.5); not taken. The rho box [0.5, 1.25]: 13 of 128; not taken.
-  # - As shipped: nominal casc-lugre 1.79e-4 (9-11 s: 1.99e-5), APA ratio 0.53; all 16 cases
-  #   stable, worst M x4 9.7e-4; every point of corners.yaml and between_and_beyond.yaml stable
-  #   (beta x0.4 1.8e-4, spool x0.4 6.7e-4, M x5 1.3e-3); 14 of the 128 runs on the 64 six-way
-  #   corners unstable (the fixed PID: 53), mostly M x0.5 with beta x0.5 and K_v x1.4 or p_S 140.
+  # - k_v: not scaled (k_v x1), or x (theta_b / theta_q)^0.5, loses 36 and 24 of the 128 runs
+  #   on the 64 six-way corners, against 14 with the full ratio. K_P raised in full for theta_q <
+  #   1 loses M x0.5 with beta x0.5 (the fixed PID: stable, 1.7e-4); not raised (exponent 0) it
+  #   loses beta x0.5 with M x2, p_S 70 bar or K_v x0.7, and 24 of the 128; exponent 0.5 keeps
+  #   every listed point and loses 11 of the 128. The rho box [0.5, 1.25] instead: 13 of 128.
+  # - As shipped: nominal casc-lugre 1.80e-4 (9-11 s: 1.99e-5), APA ratio 0.53; all 16 cases
+  #   stable, worst M x4 9.7e-4; every point of corners.yaml, between_and_beyond.yaml,
+  #   mass_bulk.yaml and box_draws.yaml stable (beta x0.4 1.8e-4, spool x0.4 6.7e-4, M x5
+  #   1.3e-3); 11 of the 128 runs on the 64 six-way corners unstable (the fixed PID: 53): M x4
+  #   with k x0.5 (casc-lugre), M x0.5 with beta x0.5, K_v x1.4 and p_S 140 bar.
   pressure_gain_estimator:
     filter_rate: 50           # 1/s, lambda of the filter on both sides of the chamber equation
     forgetting_time: 2        # s, RLS forgetting factor exp(-T / 2 s)
