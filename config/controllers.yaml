@@ -136,7 +136,7 @@ casc:
   # The pressure loop's gain and the spool's lag estimated online (docs/control.md "Inner loop:
   # the gain it knows"): K_P, K_D / (g (1 + lag_proportional lag)), g = theta_q above 1 and
   # theta_q^raise_exponent below, K_I / (max(theta_q, 1) (1 + lag_integral lag)), k_v x theta_b /
-  # theta_q; theta_q = beta K_v / (beta K_v)*, theta_b = beta / beta*, lag in control periods.
+  # theta_q; theta_q = beta K_v / (beta K_v)*, theta_b = beta / beta*, lag in s.
   # initial_covariance 0 switches it off (the fixed PID).
   # Method (2026-12-21, nhms-sweep, paper scenario, the 16 cases, the points of corners.yaml and
   # between_and_beyond.yaml, then the 64 corners of M, k, beta, K_v, spool, p_S):
@@ -150,11 +150,11 @@ casc:
   #   from A (y_k+1 - y_k) fixed it), without the overlap small openings biased it low; P_0 = 1
   #   left beta's direction unmoved (1.38 / 1.0 at beta x1.5 K_v x1.4; 1e4: 2.03 / 1.45); and a
   #   slower spool read as a lower gain (spool x0.5: theta_q 0.56, K_P raised, spool x0.5 lost).
-  # - Hence the lag parameter: spool x0.5 reads lag 0.57-0.61 periods (2 zeta (1/w - 1/w*) =
-  #   0.56) and theta_q 1.00. Lag factors scanned on nominal and the spool corners (spool x0.5,
-  #   x0.4, with beta x0.5, x1.5, K_v x1.4, M x2): (kp 0, ki 1) and (0, 2) lose beta x0.5 with
-  #   spool x0.5 and spool x0.4; (0.5, 1) loses casc on beta x0.5 with spool x0.5; (0.5, 2) keeps
-  #   all, nominal unchanged.
+  # - Hence the lag parameter: spool x0.5 reads lag 2.8-3.0 ms (2 zeta (1/w - 1/w*) = 2.8 ms)
+  #   and theta_q 1.00. Lag factors (per 5 ms period of lag) scanned on nominal and the spool corners (spool
+  #   x0.5, x0.4, with beta x0.5, x1.5, K_v x1.4, M x2): (kp 0, ki 1) and (0, 2) lose beta x0.5
+  #   with spool x0.5 and spool x0.4; (0.5, 1) loses casc on beta x0.5 with spool x0.5; (0.5, 2),
+  #   i.e. 100 and 400 1/s, keeps all, nominal unchanged.
   # - k_v: not scaled (k_v x1), or x (theta_b / theta_q)^0.5, loses 36 and 24 of the 128 runs
   #   on the 64 six-way corners, against 14 with the full ratio. K_P raised in full for theta_q <
   #   1 loses M x0.5 with beta x0.5 (the fixed PID: stable, 1.7e-4); not raised (exponent 0) it
@@ -170,10 +170,10 @@ casc:
     forgetting_time: 2        # s, RLS forgetting factor exp(-T / 2 s)
     initial_covariance: 1e4   # P_0 on theta (dimensionless); its trace caps P's
     bounds: [0.3, 3]          # theta_q and theta_b, x nominal
-    lag_bounds: [-1, 4]       # theta_l: the spool's lag behind the model's, periods x theta_q
+    lag_bounds: [-0.005, 0.02]  # s, the spool's lag behind the model's
     raise_exponent: 0.5       # theta_q < 1 raises K_P, K_D by theta_q^-0.5 only (K_I not)
-    lag_proportional: 0.5     # K_P, K_D / (1 + 0.5 lag), the lag in periods (>= 0)
-    lag_integral: 2           # K_I / (1 + 2 lag)
+    lag_proportional: 100     # 1/s: K_P, K_D / (1 + 100 lag), the lag in s (>= 0)
+    lag_integral: 400         # 1/s: K_I / (1 + 400 lag)
     min_opening: 0.05         # filtered |x_v| (share of full opening) below which theta holds
 
 # pi: u = K_P (y_r - y) + K_I int (y_r - y). Scanned K_P 200 .. 800, K_I 0 .. 1e4: the loop

@@ -41,7 +41,7 @@ std::array<double, 3> Identify(double theta_q, double theta_b, double seconds, d
   settings.forgetting_time = 2;
   settings.initial_covariance = p0;
   settings.box = Interval{0.3, 3};
-  settings.lag_box = Interval{-1, 4};
+  settings.lag_box = Interval{-0.005, 0.02};
   settings.min_opening = 0.05;
   PressureLoopGainEstimator estimator(settings, h, spool, T);
 
@@ -82,7 +82,7 @@ std::array<double, 3> Identify(double theta_q, double theta_b, double seconds, d
     }
     t += T;
   }
-  return {estimator.gain_ratio(), estimator.bulk_ratio(), estimator.lag_periods()};
+  return {estimator.gain_ratio(), estimator.bulk_ratio(), estimator.lag()};
 }
 
 TEST(PressureLoopGainEstimator, ConvergesToTheGainsOfItsDesignModel) {
@@ -90,16 +90,16 @@ TEST(PressureLoopGainEstimator, ConvergesToTheGainsOfItsDesignModel) {
     const std::array<double, 3> theta = Identify(q, b, 20.0, 1e4);
     EXPECT_NEAR(theta[0], q, 0.02 * q) << "theta_q for " << q << ", " << b;
     EXPECT_NEAR(theta[1], b, 0.02 * b) << "theta_b for " << q << ", " << b;
-    EXPECT_NEAR(theta[2], 0, 0.05) << "lag for " << q << ", " << b;
+    EXPECT_NEAR(theta[2], 0, 2.5e-4) << "lag for " << q << ", " << b;
   }
 }
 
-// A spool at half the model's bandwidth lags it by about 2 zeta (1/w - 1/w*) = 2.8 ms, 0.56
-// periods: the lag term takes it, and the gain stays unbiased.
+// A spool at half the model's bandwidth lags it by about 2 zeta (1/w - 1/w*) = 2.8 ms: the lag
+// term takes it, and the gain stays unbiased.
 TEST(PressureLoopGainEstimator, TakesASlowerSpoolAsALagNotAsALowerGain) {
   const std::array<double, 3> theta = Identify(1.0, 1.0, 20.0, 1e4, 2.0);
   EXPECT_NEAR(theta[0], 1.0, 0.05);
-  EXPECT_NEAR(theta[2], 0.56, 0.15);
+  EXPECT_NEAR(theta[2], 2.8e-3, 0.75e-3);
 }
 
 TEST(PressureLoopGainEstimator, StaysInItsBox) {

@@ -51,7 +51,7 @@ ControlOutput CascadeController::UpdateOn(const SensorSample& sensor, const Refe
   // The PID over the loop's gain beta K_v, so every plant sees the nominal crossover, and lower
   // for a spool that lags the model's; k_v over K_v's ratio.
   const double gain = gain_.gain_ratio();
-  const PidGainScale scale = normalisation_.For(gain, gain_.lag_periods());
+  const PidGainScale scale = normalisation_.For(gain, gain_.lag());
   const double k_v = inner_.velocity_feedforward() * gain_.bulk_ratio() / gain;
   const S u = inner_.UpdateScaled<S>(p_l_desired, p_l, k_v * v, scale);
   gain_.Command<S>(u, p_l);

@@ -155,7 +155,7 @@ PressureGainEstimatorSettings ReadPressureGainEstimator(MapReader map,
   s.initial_covariance = map.Number("initial_covariance", 0, kInclusive);
   const std::array<double, 2> box = map.FactorBox("bounds");
   s.box = Interval{box[0], box[1]};
-  const std::array<double, 2> lag =
+  const std::array<double, 2> lag =  // s
       map.Pair("lag_bounds", -std::numeric_limits<double>::infinity(), kExclusive);
   if (!(lag[0] <= 0 && 0 <= lag[1])) {
     map.Fail("key 'casc.pressure_gain_estimator.lag_bounds'",

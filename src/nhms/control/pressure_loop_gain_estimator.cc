@@ -23,7 +23,11 @@ PressureLoopGainEstimator::PressureLoopGainEstimator(const PressureGainEstimator
       c_(std::exp(-settings.filter_rate * period_s)),
       forgetting_(std::exp(-period_s / settings.forgetting_time)),
       min_drop_(kMinDropShare * design.supply_pressure),
-      box_{settings.box, settings.lag_box, settings.box} {
+      box_{settings.box,
+           // theta_l = theta_q lag / T: the lag's box times theta_q's widest reach.
+           Interval{std::min(settings.lag_box.lower * settings.box.upper, 0.0) / period_s,
+                    settings.lag_box.upper * settings.box.upper / period_s},
+           settings.box} {
   const double stiffness = 2 * design.bulk_modulus / design.volume;  // Pa/m^3
   pressure_scale_ =
       stiffness * design.flow_gain * std::sqrt(design.supply_pressure / 2) * period_s;

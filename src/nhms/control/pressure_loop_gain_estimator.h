@@ -28,7 +28,7 @@ struct PressureGainEstimatorSettings {
   double forgetting_time = 0;     // s: the forgetting factor is exp(-T / forgetting_time)
   double initial_covariance = 0;  // P_0 = this x I, on theta (dimensionless); 0: never adapts
   Interval box{1, 1};             // theta_q and theta_b, x nominal
-  Interval lag_box{0, 0};         // theta_l, periods x theta_q
+  Interval lag_box{0, 0};         // s: the spool's lag behind the model's, theta_l T / theta_q
   double min_opening = 0;         // filtered |x_v| below which the estimate holds
 };
 
@@ -55,8 +55,8 @@ class PressureLoopGainEstimator {
   double gain_ratio() const { return theta_[kGain]; }
   // theta_b: beta over the nominal.
   double bulk_ratio() const { return theta_[kBulk]; }
-  // The spool's lag behind the model's, in control periods: theta_l / theta_q.
-  double lag_periods() const { return theta_[kLag] / theta_[kGain]; }
+  // The spool's lag behind the model's, s: theta_l T / theta_q.
+  double lag() const { return theta_[kLag] / theta_[kGain] * period_; }
 
  private:
   static constexpr int kGain = 0, kLag = 1, kBulk = 2, kParameters = 3;

@@ -8,14 +8,14 @@
 
 namespace nhms {
 
-PidGainScale PidNormalisation::For(double gain_ratio, double lag_periods) const {
+PidGainScale PidNormalisation::For(double gain_ratio, double lag_s) const {
   // Lowered with the gain in full; raised, K_P only by gain^-raise_exponent and K_I not at all:
   // below the hydraulic resonance (which falls with sqrt(beta)) the loop's gain is the load's,
   // not beta's, and a full raise there makes beta x0.5 (K_I) or M x0.5 with beta x0.5 (K_P)
   // oscillate.
   const double proportional =
       gain_ratio >= 1 ? gain_ratio : std::pow(gain_ratio, raise_exponent);
-  const double lag = std::max(lag_periods, 0.0);
+  const double lag = std::max(lag_s, 0.0);
   return {1 / (proportional * (1 + lag_proportional * lag)),
           1 / (std::max(gain_ratio, 1.0) * (1 + lag_integral * lag))};
 }

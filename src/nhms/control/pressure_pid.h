@@ -20,14 +20,14 @@ struct PidGainScale {
 // How casc's PID follows the pressure loop's estimated gain theta_q and lag (docs/control.md
 // "Inner loop: the gain it knows"): K_P, K_D / (g (1 + lag_proportional lag)) with g = theta_q
 // for theta_q >= 1 and theta_q^raise_exponent below; K_I / (max(theta_q, 1) (1 + lag_integral
-// lag)). The lag in control periods, counted from 0 up (a spool faster than the model's raises
+// lag)). The lag in s, counted from 0 up (a spool faster than the model's raises
 // nothing).
 struct PidNormalisation {
   double raise_exponent = 1;    // of theta_q < 1 in K_P's raise
-  double lag_proportional = 0;  // per control period of lag
-  double lag_integral = 0;      // per control period of lag
+  double lag_proportional = 0;  // 1/s, per second of lag
+  double lag_integral = 0;      // 1/s
 
-  PidGainScale For(double gain_ratio, double lag_periods) const;
+  PidGainScale For(double gain_ratio, double lag_s) const;
 };
 
 struct PressurePidGains {
