@@ -235,8 +235,13 @@ bs2:
 # - The flow per volt at p_Ld instead of p_L: nominal 1.46e-4, worst case alike; kept at p_L.
 # - Beyond the box (config/sweeps/between_and_beyond.yaml): unstable at beta x0.4 and at the
 #   corners beta x0.5 with M x2 or spool x0.5, beta x1.5 with K_v x1.4 or spool x0.5, as casc;
-#   stable at spool x0.4, where casc is not.
-# The feed-forward inverts nominal_hydraulics (A is nominal_plant's): no hydraulic data of its own.
+#   stable at spool x0.4, where casc was not (both before the gain estimator below).
+# - With casc's pressure-gain estimator (2026-12-21; the PID normalised as casc's, u_ff on the
+#   estimated beta and K_v): nominal 1.49e-4, stable on all 16, corners.yaml,
+#   between_and_beyond.yaml, mass_bulk.yaml and the 30 box draws; 5 of the 64 six-way corners
+#   unstable. L1 150 with it: nominal 1.007e-4 but beta x0.5 and 12 more points lost.
+# The feed-forward inverts nominal_hydraulics (A is nominal_plant's): no hydraulic data of its own;
+# the gain estimator and its use are casc's (casc.pressure_gain_estimator).
 casc_ff:
   backstepping:
     l1: 100                   # 1/s; 150 reaches nominal 9.8e-5 but loses beta x0.5 and x1.5

@@ -53,16 +53,16 @@ TEST(RobustnessCases, TheCascadesAreStableOnEveryCaseAndPiSaysWhereItIsNot) {
 // The corners of the box where two cases push the pressure loop the same way, and the points
 // between and beyond it (config/sweeps/corners.yaml, between_and_beyond.yaml): casc-lugre and
 // casc, whose PID follows the estimated pressure-loop gain and spool lag, stay stable on all of
-// them (casc-ff, with the fixed PID, does not: docs/control.md).
-TEST(RobustnessCases, CascIsStableOnTheBoxCornersAndBeyond) {
+// them, and so does casc-ff, which shares the estimate.
+TEST(RobustnessCases, TheCascadesAreStableOnTheBoxCornersAndBeyond) {
   for (const char* file : {"/config/sweeps/corners.yaml", "/config/sweeps/between_and_beyond.yaml"}) {
     SweepSpec spec = LoadSweepSpec(std::string(NHMS_SOURCE_DIR) + file);
-    spec.controllers = {"casc-lugre", "casc"};
+    spec.controllers = {"casc-lugre", "casc", "casc-ff"};
     const std::vector<SweepRun> runs = PlanRuns(spec, 0);
     const ControllerConfig config = LoadControllerConfig(spec.controller_config_path);
     const std::vector<SweepRow> rows = RunLocally(
         runs, config, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-    ASSERT_EQ(rows.size(), spec.cases.size() * 2) << file;
+    ASSERT_EQ(rows.size(), spec.cases.size() * 3) << file;
     for (const SweepRow& row : rows) {
       const std::string which = row.controller + " on " + row.case_name;
       EXPECT_TRUE(row.fault.empty()) << which << ": " << row.fault;

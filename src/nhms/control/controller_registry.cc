@@ -60,7 +60,10 @@ std::vector<ControllerSpec> BuiltIn() {
                                                 c.estimate_bounds,
                                                 BacksteppingController::Friction::kLuGre,
                                                 c.period),
-                         PressurePid(ff.pid, c.period), ValveFlowInverse(c.hydraulics));
+                         PressurePid(ff.pid, c.period), ValveFlowInverse(c.hydraulics),
+                         PressureLoopGainEstimator(c.pressure_gain_estimator, c.hydraulics,
+                                                   c.spool, c.period),
+                         c.pid_normalisation, c.estimate_bounds.adaptation_stroke);
                    },
                    {}});
   return specs;

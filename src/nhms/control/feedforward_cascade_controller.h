@@ -2,12 +2,15 @@
 // casc-ff (docs/control.md "casc-ff: the pressure feed-forward"): CASC with LuGre friction
 // compensation whose inner loop is told, besides p_Ld, the voltage that makes the chambers
 // follow it: dp_Ld/dt from the outer loop's law (one more backstepping derivative) through the
-// valve's inverse flow characteristic, added to the PID, which corrects the rest.
+// valve's inverse flow characteristic, added to the PID, which corrects the rest. As casc, the
+// PID follows the pressure loop's estimated gain and spool lag, and the inverse the estimated
+// beta and K_v (pressure_loop_gain_estimator.h).
 
 #include <string>
 
 #include "nhms/control/backstepping_controller.h"
 #include "nhms/control/controller.h"
+#include "nhms/control/pressure_loop_gain_estimator.h"
 #include "nhms/control/pressure_pid.h"
 #include "nhms/control/valve_flow_inverse.h"
 
@@ -16,7 +19,11 @@ namespace nhms {
 class FeedforwardCascadeController : public Controller {
  public:
   FeedforwardCascadeController(std::string name, const BacksteppingController& outer,
-                               const PressurePid& inner, const ValveFlowInverse& valve);
+                               const PressurePid& inner, const ValveFlowInverse& valve,
+                               const PressureLoopGainEstimator& gain,
+                               const PidNormalisation& normalisation, double adaptation_stroke);
+
+  const PressureLoopGainEstimator& gain_estimator() const { return gain_; }
 
   const std::string& name() const override { return name_; }
   void Reset() override;
@@ -32,6 +39,9 @@ class FeedforwardCascadeController : public Controller {
   BacksteppingController outer_;
   PressurePid inner_;
   ValveFlowInverse valve_;
+  PressureLoopGainEstimator gain_;
+  PidNormalisation normalisation_;
+  double adaptation_stroke_;
   ControllerState state_;
 };
 

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 namespace nhms {
 
@@ -178,26 +177,39 @@ PressureLoopGainEstimator::Vector PressureLoopGainEstimator::ProjectOntoBox(
   for (int i = 0; i < kParameters; ++i) choices *= 3;
   for (int choice = 1; choice < choices; ++choice) {
     // Coordinate i: free (0), on its lower face (1) or its upper face (2).
-    std::array<int, kParameters> face;
-    std::vector<int> held, free;
+    std::array<int, kParameters> face, held, free;
+    int n_held = 0, n_free = 0;
     for (int i = 0, code = choice; i < kParameters; ++i, code /= 3) {
       face[i] = code % 3;
-      (face[i] == 0 ? free : held).push_back(i);
+      if (face[i] == 0) {
+        free[n_free++] = i;
+      } else {
+        held[n_held++] = i;
+      }
     }
     Vector theta = candidate;
-    Eigen::VectorXd shift(held.size());
-    for (std::size_t h = 0; h < held.size(); ++h) {
+    double shift[kParameters];
+    for (int h = 0; h < n_held; ++h) {
       const int i = held[h];
       theta[i] = face[i] == 1 ? box_[i].lower : box_[i].upper;
-      shift(h) = theta[i] - candidate[i];
+      shift[h] = theta[i] - candidate[i];
     }
-    Eigen::MatrixXd p_hh(held.size(), held.size()), p_fh(free.size(), held.size());
-    for (std::size_t a = 0; a < held.size(); ++a) {
-      for (std::size_t b = 0; b < held.size(); ++b) p_hh(a, b) = p(held[a], held[b]);
-      for (std::size_t f = 0; f < free.size(); ++f) p_fh(f, a) = p(free[f], held[a]);
+    // P_HH^-1 shift for one or two held coordinates (with three none is free).
+    double solved[2] = {0, 0};
+    if (n_held == 1) {
+      solved[0] = shift[0] / p_[held[0]][held[0]];
+    } else if (n_held == 2) {
+      const double a = p_[held[0]][held[0]], b = p_[held[0]][held[1]];
+      const double c = p_[held[1]][held[0]], d = p_[held[1]][held[1]];
+      const double det_hh = a * d - b * c;
+      solved[0] = (d * shift[0] - b * shift[1]) / det_hh;
+      solved[1] = (a * shift[1] - c * shift[0]) / det_hh;
     }
-    const Eigen::VectorXd moved = p_fh * p_hh.ldlt().solve(shift);
-    for (std::size_t f = 0; f < free.size(); ++f) theta[free[f]] = candidate[free[f]] + moved(f);
+    for (int f = 0; f < n_free; ++f) {
+      double moved = 0;
+      for (int h = 0; h < n_held && h < 2; ++h) moved += p_[free[f]][held[h]] * solved[h];
+      theta[free[f]] = candidate[free[f]] + moved;
+    }
     if (!inside(theta)) continue;
     Eigen::Matrix<double, kParameters, 1> d;
     for (int i = 0; i < kParameters; ++i) d(i) = theta[i] - candidate[i];
