@@ -140,6 +140,31 @@ TEST(ControllerConfig, TheVelocityFeedforwardFollowsTheNominalValve) {
                   "key 'casc.pid.velocity_feedforward' is not a known key");
 }
 
+// casc's pressure-gain estimator (pressure_loop_gain_estimator.h) and how its PID follows it.
+TEST(ControllerConfig, ThePressureGainEstimatorIsReadStrictly) {
+  const ControllerConfig c = LoadControllerConfig(kShippedConfig);
+  const PressureGainEstimatorSettings& g = c.pressure_gain_estimator;
+  EXPECT_EQ(g.filter_rate, 50.0);
+  EXPECT_EQ(g.initial_covariance, 1e4);
+  EXPECT_EQ(g.box.lower, 0.3);
+  EXPECT_EQ(g.box.upper, 3.0);
+  EXPECT_EQ(g.lag_box.upper, 0.02);
+  EXPECT_EQ(c.pid_normalisation.raise_exponent, 0.5);
+  EXPECT_EQ(c.pid_normalisation.lag_integral, 400.0);
+  EXPECT_EQ(c.hydraulics.overlap, 0.02);
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    forgetting_time: [^\n]*)", "")),
+                  "key 'casc.pressure_gain_estimator.forgetting_time' is missing");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n  overlap: [^\n]*)", "")),
+                  "key 'nominal_hydraulics.overlap' is missing");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(lag_bounds: \[[^\]]*\])", "lag_bounds: [0.001, 0.02]")),
+                  "key 'casc.pressure_gain_estimator.lag_bounds' must be [lower, upper] with "
+                  "lower <= 0 <= upper");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    raise_exponent: [^\n]*)", "\n    raise_exponent: 2")),
+                  "casc.pressure_gain_estimator.raise_exponent");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    filter_rate: [^\n]*)", "\n    filter_rate: 0")),
+                  "casc.pressure_gain_estimator.filter_rate");
+}
+
 TEST(ControllerConfig, UnknownKeyIsNamedWithItsLine) {
   const std::string e = ErrorOf(Edited(R"(\n    kd: )", "\n    kdd: 1\n    kd: "));
   EXPECT_CONTAINS(e, "key 'casc.pid.kdd' is not a known key");
