@@ -162,7 +162,7 @@ casc:
   #   every listed point and loses 11 of the 128. The rho box [0.5, 1.25] instead: 13 of 128.
   # - As shipped: nominal casc-lugre 1.80e-4 (9-11 s: 1.99e-5), APA ratio 0.53; all 16 cases
   #   stable, worst M x4 9.7e-4; every point of corners.yaml, between_and_beyond.yaml,
-  #   mass_bulk.yaml and box_draws.yaml stable (beta x0.4 1.8e-4, spool x0.4 6.7e-4, M x5
+  #   mass_bulk.yaml and box_draws.yaml stable (beta x0.4 3.7e-4, spool x0.4 7.0e-4, M x5
   #   1.3e-3); 11 of the 128 runs on the 64 six-way corners unstable (the fixed PID: 53): M x4
   #   with k x0.5 (casc-lugre), M x0.5 with beta x0.5, K_v x1.4 and p_S 140 bar.
   pressure_gain_estimator:
