@@ -62,10 +62,10 @@ struct ReadmeFigures {
   double mpa_0_9, apa_0_9, mpa_9_11, apa_9_11;  // m
 };
 constexpr ReadmeFigures kReadme[] = {
-    {"casc-lugre", false, 1.805e-4, 6.664e-5, 1.973e-5, 6.900e-6},
-    {"casc", false, 2.356e-4, 1.251e-4, 5.296e-5, 4.218e-5},
+    {"casc-lugre", false, 1.798e-4, 6.657e-5, 1.990e-5, 6.838e-6},
+    {"casc", false, 2.351e-4, 1.252e-4, 5.303e-5, 4.224e-5},
     {"pi", false, 1.470e-3, 6.836e-6, 1.148e-4, 2.810e-6},
-    {"casc-ff", false, 1.504e-4, 6.522e-5, 1.991e-5, 6.132e-6},
+    {"casc-ff", false, 1.492e-4, 6.515e-5, 2.002e-5, 6.165e-6},
     {"casc-lugre", true, 8.705e-5, 5.639e-5, 3.431e-6, 3.079e-6},
     {"casc", true, 1.827e-4, 1.108e-4, 6.392e-5, 6.392e-5},
 };
