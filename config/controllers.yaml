@@ -40,6 +40,7 @@ nominal_hydraulics:
   leakage: 2e-12            # C_l, m^3/(s Pa)
   spool_omega: 502.655      # w_sp, rad/s (2 pi 80 Hz)
   spool_zeta: 0.7           # zeta_sp
+  overlap: 0.02             # x_ov, share of the spool stroke with no flow (casc's gain estimator)
 
 # The controller's model is nominal x factor (seed section 4: M* = 0.9 M, A* = 1.1 A, ...).
 model_error:
@@ -67,9 +68,9 @@ model_error:
 # x0.5 is unstable even with rho_hat held at the true M/A). The box [0.8, 1.25], the seed's
 # +-20 % model error, caps that gain and lets rho adapt 10x faster. The point below: nominal
 # 1.81e-4 (9-11 s: 2.0e-5), APA ratio 0.53, |u| <= 5.3 V; all 15 cases stable, worst M x4
-# 9.7e-4. Beyond the box: beta x0.4 and spool x0.4 are unstable, and so are corners where two
+# 9.7e-4. Beyond the box: beta x0.4 and spool x0.4 were unstable, and so were corners where two
 # cases move the pressure loop the same way (beta x0.5 with M x2 or spool x0.5; beta x1.5 with
-# K_v x1.4 or spool x0.5).
+# K_v x1.4 or spool x0.5); the pressure-gain estimator below (2026-12-21) makes them stable.
 # Bias (2026-12-21, issue 9: casc settling each step of config/scenarios/steps.csv to 0.1 mm in
 # 1 s): the outer loop's force at rest, A rho_hat (1 + L1 L2) |z1|, is below F_s = 200 N within
 # ~0.8 mm, and casc stopped 0.17-0.19 mm off. An adaptive constant force (adaptation.gains.bias,
@@ -165,6 +166,52 @@ casc:
     ki: 1.0e-4                 # V/(Pa s) (was 1.5e-4; 1.5e-4 loses beta x1.5 and spool x0.5)
     kd: 0                      # V s/Pa
     derivative_filter: 0.0025  # s, time constant of the derivative's low-pass (with kd > 0)
+  # The pressure loop's gain and the spool's lag estimated online (docs/control.md "Inner loop:
+  # the gain it knows"): K_P, K_D / (g (1 + lag_proportional lag)), g = theta_q above 1 and
+  # theta_q^raise_exponent below, K_I / (max(theta_q, 1) (1 + lag_integral lag)), k_v x theta_b /
+  # theta_q; theta_q = beta K_v / (beta K_v)*, theta_b = beta / beta*, lag in s.
+  # initial_covariance 0 switches it off (the fixed PID).
+  # Method (2026-12-21, nhms-sweep, paper scenario, the 16 cases, the points of corners.yaml and
+  # between_and_beyond.yaml, then the 64 corners of M, k, beta, K_v, spool, p_S):
+  # - Oracle first (the PID scaled by the true beta K_v): K_P and K_I both / (beta K_v) lose
+  #   beta x0.5 (K_I does it: ki x1.5 loses it, kp x1.5 improves it to 2.2e-4); K_P / g with
+  #   K_I / max(g, 1) and the true k_v keeps every case and fixes beta x0.5 with M x2, beta x1.5
+  #   with K_v x1.4 or spool x0.5, K_v x1.4 with spool x0.5, beta x0.4. The spool corners need K_I
+  #   halved (M x2 with spool x0.5: ki x0.5 or kp x0.75); halved everywhere it costs the nominal
+  #   plant 2.8e-4.
+  # - Estimated, gain and beta only: with A v_k held the nominal plant read 0.81 (the load flow
+  #   from A (y_k+1 - y_k) fixed it), without the overlap small openings biased it low; P_0 = 1
+  #   left beta's direction unmoved (1.38 / 1.0 at beta x1.5 K_v x1.4; 1e4: 2.03 / 1.45); and a
+  #   slower spool read as a lower gain (spool x0.5: theta_q 0.56, K_P raised, spool x0.5 lost).
+  # - Hence the lag parameter: spool x0.5 reads lag 2.8-3.0 ms (2 zeta (1/w - 1/w*) = 2.8 ms)
+  #   and theta_q 1.00. Lag factors (per 5 ms period of lag) scanned on nominal and the spool corners (spool
+  #   x0.5, x0.4, with beta x0.5, x1.5, K_v x1.4, M x2): (kp 0, ki 1) and (0, 2) lose beta x0.5
+  #   with spool x0.5 and spool x0.4; (0.5, 1) loses casc on beta x0.5 with spool x0.5; (0.5, 2),
+  #   i.e. 100 and 400 1/s, keeps all, nominal unchanged.
+  # - k_v: not scaled (k_v x1), or x (theta_b / theta_q)^0.5, loses 36 and 24 of the 128 runs
+  #   on the 64 six-way corners, against 14 with the full ratio. K_P raised in full for theta_q <
+  #   1 loses M x0.5 with beta x0.5 (the fixed PID: stable, 1.7e-4); not raised (exponent 0) it
+  #   loses beta x0.5 with M x2, p_S 70 bar or K_v x0.7, and 24 of the 128; exponent 0.5 keeps
+  #   every listed point and loses 11 of the 128. The rho box [0.5, 1.25] instead: 13 of 128.
+  # - As shipped: nominal casc-lugre 1.80e-4 (9-11 s: 1.99e-5), APA ratio 0.53; all 16 cases
+  #   stable, worst M x4 9.7e-4; every point of corners.yaml, between_and_beyond.yaml,
+  #   mass_bulk.yaml and box_draws.yaml stable (beta x0.4 3.7e-4, spool x0.4 7.0e-4, M x5
+  #   1.3e-3); 11 of the 128 runs on the 64 six-way corners unstable (the fixed PID: 53): M x4
+  #   with k x0.5 (casc-lugre), M x0.5 with beta x0.5, K_v x1.4 and p_S 140 bar.
+  # - With the outer loop's bias estimate above (both merged, 2026-12-21): nominal casc-lugre
+  #   1.66e-4 (9-11 s: 2.6e-5, APA 2.9e-7), casc 1.80e-4 (APA 9.8e-7), ratio 0.29, |u| <= 5.2 V;
+  #   all 16 cases, corners.yaml, between_and_beyond.yaml, mass_bulk.yaml and box_draws.yaml
+  #   stable, worst M x4 9.7e-4; 12 of the 128 six-way corners unstable.
+  pressure_gain_estimator:
+    filter_rate: 50           # 1/s, lambda of the filter on both sides of the chamber equation
+    forgetting_time: 2        # s, RLS forgetting factor exp(-T / 2 s)
+    initial_covariance: 1e4   # P_0 on theta (dimensionless); its trace caps P's
+    bounds: [0.3, 3]          # theta_q and theta_b, x nominal
+    lag_bounds: [-0.005, 0.02]  # s, the spool's lag behind the model's
+    raise_exponent: 0.5       # theta_q < 1 raises K_P, K_D by theta_q^-0.5 only (K_I not)
+    lag_proportional: 100     # 1/s: K_P, K_D / (1 + 100 lag), the lag in s (>= 0)
+    lag_integral: 400         # 1/s: K_I / (1 + 400 lag)
+    min_opening: 0.05         # filtered |x_v| (share of full opening) below which theta holds
 
 # pi: u = K_P (y_r - y) + K_I int (y_r - y). Scanned K_P 200 .. 800, K_I 0 .. 1e4: the loop
 # limit-cycles from K_P ~ 750 V/m (valve-cylinder integrator against the lightly damped
@@ -225,8 +272,13 @@ bs2:
 # - The flow per volt at p_Ld instead of p_L: nominal 1.46e-4, worst case alike; kept at p_L.
 # - Beyond the box (config/sweeps/between_and_beyond.yaml): unstable at beta x0.4 and at the
 #   corners beta x0.5 with M x2 or spool x0.5, beta x1.5 with K_v x1.4 or spool x0.5, as casc;
-#   stable at spool x0.4, where casc is not.
-# The feed-forward inverts nominal_hydraulics (A is nominal_plant's): no hydraulic data of its own.
+#   stable at spool x0.4, where casc was not (both before the gain estimator below).
+# - With casc's pressure-gain estimator (2026-12-21; the PID normalised as casc's, u_ff on the
+#   estimated beta and K_v): nominal 1.49e-4, stable on all 16, corners.yaml,
+#   between_and_beyond.yaml, mass_bulk.yaml and the 30 box draws; 5 of the 64 six-way corners
+#   unstable. L1 150 with it: nominal 1.007e-4 but beta x0.5 and 12 more points lost.
+# The feed-forward inverts nominal_hydraulics (A is nominal_plant's): no hydraulic data of its own;
+# the gain estimator and its use are casc's (casc.pressure_gain_estimator).
 casc_ff:
   backstepping:
     l1: 100                   # 1/s; 150 reaches nominal 9.8e-5 but loses beta x0.5 and x1.5

@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "nhms/control/cascade_controller.h"
 #include "nhms/control/controller_config.h"
 #include "nhms/control/controller_registry.h"
 #include "nhms/experiment/closed_loop.h"
@@ -61,12 +62,12 @@ struct ReadmeFigures {
   double mpa_0_9, apa_0_9, mpa_9_11, apa_9_11;  // m
 };
 constexpr ReadmeFigures kReadme[] = {
-    {"casc-lugre", false, 1.671e-4, 2.174e-8, 2.572e-5, 6.282e-6},
-    {"casc", false, 1.796e-4, 9.672e-7, 3.012e-5, 1.460e-5},
-    {"pi", false, 1.470e-3, 6.836e-6, 1.148e-4, 2.810e-6},
-    {"casc-ff", false, 1.358e-4, 2.729e-6, 2.717e-5, 6.203e-6},
-    {"casc-lugre", true, 9.205e-5, 2.909e-6, 6.806e-6, 6.475e-6},
-    {"casc", true, 1.484e-4, 9.647e-7, 1.947e-5, 1.329e-6},
+    {"casc-lugre", false, 1.662e-04, 2.867e-07, 2.596e-05, 6.367e-06},
+    {"casc", false, 1.795e-04, 9.792e-07, 3.083e-05, 1.550e-05},
+    {"pi", false, 1.470e-03, 6.836e-06, 1.148e-04, 2.810e-06},
+    {"casc-ff", false, 1.347e-04, 2.724e-06, 2.723e-05, 6.201e-06},
+    {"casc-lugre", true, 9.205e-05, 2.909e-06, 6.806e-06, 6.475e-06},
+    {"casc", true, 1.484e-04, 9.647e-07, 1.947e-05, 1.329e-06},
 };
 
 TEST(PaperScenario, EveryControllerMatchesTheReadmeWithin10Percent) {
@@ -127,6 +128,26 @@ TEST(PaperScenario, IdealInnerLoopGivesTheOuterLoopAlone) {
   EXPECT_TRUE(ideal.stable);
   // The real inner loop can only add error to what the outer loop leaves.
   EXPECT_LE(Window(ideal, "0-9").mpa, Window(Paper("casc-lugre", false), "0-9").mpa);
+}
+
+// casc's gain estimator (docs/control.md "Inner loop: the gain it knows") on the real plant at
+// beta x1.5 with K_v x1.4, where the pressure loop's gain is 2.1 x nominal and the fixed PID
+// limit-cycles: the estimate lands near the true gain and the run is stable.
+TEST(PaperScenario, CascEstimatesAHigherPressureLoopGainAndStaysStable) {
+  const PlantOverrides stiff = {{"bulk_modulus", ParameterOverride::Kind::kFactor, 1.5},
+                                {"flow_gain", ParameterOverride::Kind::kFactor, 1.4}};
+  const auto plant = Plant::FromFile(kModel, stiff);
+  const auto node = MakeControlNode("casc-lugre", "paper", LoadControllerConfig(kConfig));
+  ClosedLoopOptions options;
+  options.duration_s = 12.0;
+  const RunSummary run =
+      Summarize(RunClosedLoop(*plant, *node, options), plant->parameters().u_max, PaperWindows());
+  EXPECT_TRUE(run.stable);
+  EXPECT_EQ(run.saturated_share, 0.0);
+  const auto& casc = dynamic_cast<const CascadeController&>(node->controller());
+  // 2.03 and 1.45 as built: within 10 % of beta K_v x2.1 and beta x1.5.
+  EXPECT_NEAR(casc.gain_estimator().gain_ratio(), 2.1, 0.1 * 2.1);
+  EXPECT_NEAR(casc.gain_estimator().bulk_ratio(), 1.5, 0.1 * 1.5);
 }
 
 // pi on twice the mass limit-cycles at 6-8.5 V (it does from M x1.6 on) without saturating the

@@ -50,6 +50,7 @@ HydraulicDesign ReadNominalHydraulics(MapReader map, double area, SpoolDesign* s
   h.volume = map.Number("volume", 0, kExclusive);
   h.bulk_modulus = map.Number("bulk_modulus", 0, kExclusive);
   h.leakage = map.Number("leakage", 0, kInclusive);
+  h.overlap = map.Number("overlap", 0, kInclusive, 1);
   spool->omega = map.Number("spool_omega", 0, kExclusive);
   spool->zeta = map.Number("spool_zeta", 0, kExclusive);
   map.Finish();
@@ -151,6 +152,30 @@ PressurePidGains ReadPressurePid(MapReader map, double u_max) {
   g.u_max = u_max;
   map.Finish();
   return g;
+}
+
+// The gain estimator of casc's inner loop (pressure_loop_gain_estimator.h).
+PressureGainEstimatorSettings ReadPressureGainEstimator(MapReader map,
+                                                        PidNormalisation* normalisation) {
+  PressureGainEstimatorSettings s;
+  s.filter_rate = map.Number("filter_rate", 0, kExclusive);
+  s.forgetting_time = map.Number("forgetting_time", 0, kExclusive);
+  s.initial_covariance = map.Number("initial_covariance", 0, kInclusive);
+  const std::array<double, 2> box = map.FactorBox("bounds");
+  s.box = Interval{box[0], box[1]};
+  const std::array<double, 2> lag =  // s
+      map.Pair("lag_bounds", -std::numeric_limits<double>::infinity(), kExclusive);
+  if (!(lag[0] <= 0 && 0 <= lag[1])) {
+    map.Fail("key 'casc.pressure_gain_estimator.lag_bounds'",
+             "must be [lower, upper] with lower <= 0 <= upper", map.Node()["lag_bounds"]);
+  }
+  s.lag_box = Interval{lag[0], lag[1]};
+  normalisation->raise_exponent = map.Number("raise_exponent", 0, kInclusive, 1);
+  normalisation->lag_proportional = map.Number("lag_proportional", 0, kInclusive);
+  normalisation->lag_integral = map.Number("lag_integral", 0, kInclusive);
+  s.min_opening = map.Number("min_opening", 0, kInclusive, 1);
+  map.Finish();
+  return s;
 }
 
 // casc-ff: error gains and PID; the adaptation is casc's (`casc_adaptation`). Its PID has no
@@ -298,6 +323,8 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
                      c.setpoint.stroke, &c.backstepping, &c.estimate_bounds);
       c.pressure_pid = ReadPressurePid(casc.Map("pid"), c.hydraulics.u_max);
       c.pressure_pid.velocity_feedforward = VelocityFeedforwardGain(c.hydraulics);
+      c.pressure_gain_estimator =
+          ReadPressureGainEstimator(casc.Map("pressure_gain_estimator"), &c.pid_normalisation);
       casc.Finish();
     } else if (key == "pi") {
       c.pi = ReadPi(top.Map("pi"));

@@ -20,7 +20,10 @@ std::unique_ptr<Controller> MakeCascade(const std::string& name,
       name,
       BacksteppingController(config.DesignModel(), config.backstepping, config.estimate_bounds,
                              friction, config.period),
-      PressurePid(config.pressure_pid, config.period));
+      PressurePid(config.pressure_pid, config.period),
+      PressureLoopGainEstimator(config.pressure_gain_estimator, config.hydraulics, config.spool,
+                                config.period),
+      config.pid_normalisation, config.estimate_bounds.adaptation_stroke);
 }
 
 std::vector<ControllerSpec> BuiltIn() {
@@ -57,7 +60,10 @@ std::vector<ControllerSpec> BuiltIn() {
                                                 c.estimate_bounds,
                                                 BacksteppingController::Friction::kLuGre,
                                                 c.period),
-                         PressurePid(ff.pid, c.period), ValveFlowInverse(c.hydraulics));
+                         PressurePid(ff.pid, c.period), ValveFlowInverse(c.hydraulics),
+                         PressureLoopGainEstimator(c.pressure_gain_estimator, c.hydraulics,
+                                                   c.spool, c.period),
+                         c.pid_normalisation, c.estimate_bounds.adaptation_stroke);
                    },
                    {}});
   return specs;
