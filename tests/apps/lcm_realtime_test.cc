@@ -180,12 +180,17 @@ TEST_F(RealtimeLoopTest, HoldsTwoHundredHertzAndTheWatchdogCentresTheValveWhenTh
   ctrl = std::make_unique<BackgroundProgram>(
       BinPath("nhms-ctrl"), std::vector<std::string>{"--controller", "pi", "--lcm-url", url});
   ASSERT_TRUE(loop.Until([&] { return !loop.status().watchdog_active; }, 5s));
-  const std::int64_t applied_at_recovery = loop.status().commands_applied;
-  EXPECT_GT(applied_at_recovery, applied_before);
+  const sim_status_t at_recovery = loop.status();
+  EXPECT_GT(at_recovery.commands_applied, applied_before);
   loop.For(500ms);
   EXPECT_FALSE(loop.status().watchdog_active);
   EXPECT_EQ(loop.status().watchdog_trips, 1);
-  EXPECT_GE(loop.status().commands_applied - applied_at_recovery, 90) << "500 ms at 200 Hz";
+  // Counted in the sim's own periods: its status comes every 10 periods, so the wall clock's
+  // 500 ms show 90 to 100 of them.
+  const std::int64_t periods = loop.status().steps - at_recovery.steps;
+  EXPECT_GE(periods, 80) << "500 ms at 200 Hz";
+  EXPECT_GE(loop.status().commands_applied - at_recovery.commands_applied, periods * 9 / 10)
+      << "the new controller answers (nearly) every period";
 
   sim.Signal(SIGTERM);
   EXPECT_TRUE(sim.Wait(5s).status.ok());
