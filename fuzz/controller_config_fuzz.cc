@@ -32,8 +32,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   NHMS_FUZZ_CHECK((c.pressure_pid.u_max == u_max || c.sections.count("casc") == 0) &&
                       c.pi.u_max == u_max, "u_max copies");
   NHMS_FUZZ_CHECK(std::isfinite(c.pressure_pid.velocity_feedforward), "k_v");
-  // A config the reader accepted builds every controller's node, Bessel filter included, with
-  // no exception at all.
-  for (const std::string& name : nhms::ControllerNames()) nhms::MakeControlNode(name, "paper", c);
+  // A config the reader accepted that has every controller's section builds every controller,
+  // Bessel filter included, with no exception at all; one that lacks a section a controller is
+  // built from (casc-ff also reads casc's) refuses that controller in one line naming the file.
+  bool every_section = true;
+  for (const std::string& section : nhms::ControllerConfigSections()) {
+    every_section = every_section && c.sections.count(section) > 0;
+  }
+  for (const std::string& name : nhms::ControllerNames()) {
+    if (every_section) {
+      nhms::MakeControlNode(name, "paper", c);
+      continue;
+    }
+    try {
+      nhms::MakeControlNode(name, "paper", c);
+    } catch (const nhms::InputError& e) {
+      nhms::fuzz::CheckOneLineNaming(e.what(), source);
+    }
+  }
   return 0;
 }
