@@ -33,22 +33,6 @@ double PressurePid::Update(double p_l_desired, double p_l, double velocity) {
   return UpdateScaled<double>(p_l_desired, p_l, gains_.velocity_feedforward * velocity, {});
 }
 
-CountingScalar PressurePid::Update(const CountingScalar& p_l_desired, const CountingScalar& p_l,
-                                   const CountingScalar& velocity) {
-  return UpdateScaled<CountingScalar>(p_l_desired, p_l, gains_.velocity_feedforward * velocity,
-                                      {});
-}
-
-double PressurePid::UpdateWithFeedforward(double p_l_desired, double p_l, double u_ff) {
-  return UpdateScaled<double>(p_l_desired, p_l, u_ff, {});
-}
-
-CountingScalar PressurePid::UpdateWithFeedforward(const CountingScalar& p_l_desired,
-                                                  const CountingScalar& p_l,
-                                                  const CountingScalar& u_ff) {
-  return UpdateScaled<CountingScalar>(p_l_desired, p_l, u_ff, {});
-}
-
 template <typename S>
 S PressurePid::UpdateScaled(const S& p_l_desired, const S& p_l, const S& u_ff,
                             const PidGainScale& scale) {

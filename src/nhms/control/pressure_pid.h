@@ -43,16 +43,9 @@ class PressurePid {
  public:
   PressurePid(const PressurePidGains& gains, double period_s);
 
-  // One period: the voltage held over [t_k, t_k+1), within +-u_max. On double, or on
-  // CountingScalar for the cost count (the same arithmetic, counted).
+  // One period: the voltage held over [t_k, t_k+1), within +-u_max, with k_v v ahead of the PID
+  // at the config's gains.
   double Update(double p_l_desired, double p_l, double velocity);
-  CountingScalar Update(const CountingScalar& p_l_desired, const CountingScalar& p_l,
-                        const CountingScalar& velocity);
-  // The same PID with the caller's feed-forward voltage u_ff (V) ahead of it in place of k_v v
-  // (casc-ff: the valve's inverse flow characteristic); the PID corrects what u_ff leaves.
-  double UpdateWithFeedforward(double p_l_desired, double p_l, double u_ff);
-  CountingScalar UpdateWithFeedforward(const CountingScalar& p_l_desired,
-                                       const CountingScalar& p_l, const CountingScalar& u_ff);
   // The PID with u_ff ahead of it and its gains scaled by `scale` for this update; the integral
   // keeps what it has summed (V), so a moving scale moves u smoothly.
   template <typename S>
