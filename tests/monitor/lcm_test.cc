@@ -3,12 +3,15 @@
 // lcm-logplayer replays nhms-run's log into lcm-logger without loss; nhms-spy reports the rates a
 // realtime nhms-sim and nhms-ctrl really publish.
 #include <gtest/gtest.h>
+#include <sched.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -45,23 +48,56 @@ class LcmMonitorTest : public ::testing::Test {
   test::TempDir dir_;
 };
 
-// The stock lcm-logger as a child on `url`, recording every channel into `path`.
+// The CPUs this process may run on.
+std::vector<int> AllowedCpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  std::vector<int> cpus;
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return cpus;
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+    if (CPU_ISSET(cpu, &set)) cpus.push_back(cpu);
+  }
+  return cpus;
+}
+
+// lcm-logger 1.3.1 has three threads: LCM's receive thread queues each message for the main
+// thread, which hands it to the write thread. The queue holds 31 messages, a few ms of a lockstep
+// run: a main thread that waits longer for a CPU loses messages. So the logger gets a CPU of its
+// own, where the kernel keeps what arrives while that CPU is away (a virtual CPU can be), and as
+// root (CI) runs SCHED_FIFO, its main thread above the others so that it takes each message
+// as it comes: how a user would record a fast rig on a busy machine.
 class StockLogger {
  public:
   StockLogger(const std::string& url, const std::string& path)
-      : path_(path), logger_(LoggerProgram(), LoggerArgs(url, path)), probe_(url) {
+      : path_(path), cpus_(AllowedCpus()),
+        logger_(geteuid() == 0 ? "/usr/bin/chrt" : LCM_LOGGER_PROGRAM, LoggerArgs(url, path)),
+        probe_(url) {
     probe_.SetDropFilter({});
   }
-  // Until the logger has written a probe message: it is subscribed. False after `timeout`.
+  // Until the logger has written a probe message: it is subscribed and has all its threads.
+  // Then their CPU and priorities. False after `timeout`.
   bool WaitUntilRecording(std::chrono::milliseconds timeout) {
     const auto deadline = Clock::now() + timeout;
     while (Clock::now() < deadline && !logger_.Exited()) {
       probe_.Publish("NHMS_TEST_PROBE", setpoint_t{});
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       std::error_code error;
-      if (fs::file_size(path_, error) > 0 && !error) return true;
+      if (fs::file_size(path_, error) > 0 && !error) return PlaceThreads();
     }
     return false;
+  }
+  // The program and arguments that run `program` on the CPUs the logger leaves free (all on a
+  // machine with one).
+  std::pair<std::string, std::vector<std::string>> Elsewhere(
+      const std::string& program, const std::vector<std::string>& args) const {
+    if (cpus_.size() < 2) return {program, args};
+    std::string others;
+    for (std::size_t i = 1; i < cpus_.size(); ++i) {
+      others += (others.empty() ? "" : ",") + std::to_string(cpus_[i]);
+    }
+    std::vector<std::string> taskset_args{"-c", others, program};
+    taskset_args.insert(taskset_args.end(), args.begin(), args.end());
+    return {"/usr/bin/taskset", taskset_args};
   }
   // Once a probe published now is in the file, so is every message sent before it (one loopback
   // socket receives in order); then SIGTERM: lcm-logger writes what it has and exits with 0
@@ -81,17 +117,41 @@ class StockLogger {
  private:
   static constexpr const char* kEndProbe = "NHMS_TEST_PROBE_END";
 
-  // A lockstep run sends ~40 000 messages a second; lcm-logger 1.3.1 queues 30 between its
-  // receiving and its writing thread, and on 2 busy cores it loses some unless it gets the CPU
-  // when a message comes: as root (CI) it runs SCHED_FIFO, as a user records a fast rig would.
-  static std::string LoggerProgram() { return geteuid() == 0 ? "/usr/bin/chrt" : LCM_LOGGER_PROGRAM; }
   static std::vector<std::string> LoggerArgs(const std::string& url, const std::string& path) {
     std::vector<std::string> args{"-q", "-f", "--flush-interval=10", "--lcm-url", url, path};
     if (geteuid() == 0) args.insert(args.begin(), {"-f", "1", LCM_LOGGER_PROGRAM});
     return args;
   }
 
+  // Every thread of the logger on the first allowed CPU; as root its main thread (whose id is
+  // the process's) one SCHED_FIFO priority above the others.
+  bool PlaceThreads() const {
+    const pid_t pid = logger_.pid();
+    for (const auto& task : fs::directory_iterator("/proc/" + std::to_string(pid) + "/task")) {
+      const pid_t tid = std::stoi(task.path().filename().string());
+      if (cpus_.size() >= 2) {
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        CPU_SET(cpus_.front(), &set);
+        if (sched_setaffinity(tid, sizeof set, &set) != 0) {
+          ADD_FAILURE() << "lcm-logger thread " << tid << ": " << std::strerror(errno);
+          return false;
+        }
+      }
+      if (geteuid() == 0 && tid == pid) {
+        sched_param above{};
+        above.sched_priority = 2;
+        if (sched_setscheduler(tid, SCHED_FIFO, &above) != 0) {
+          ADD_FAILURE() << "lcm-logger main thread: " << std::strerror(errno);
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
   std::string path_;
+  std::vector<int> cpus_;
   BackgroundProgram logger_;
   LcmTransport probe_;
 };
@@ -112,11 +172,10 @@ TEST_F(LcmMonitorTest, ALockstepRunRecordedByTheStockLoggerGivesTheRunsOwnFigure
   const std::string url = UdpmUrl(7662);
   StockLogger logger(url, Path("stock.lcm"));
   ASSERT_TRUE(logger.WaitUntilRecording(std::chrono::seconds(5))) << logger.Stderr();
-  // lcm-logger 1.3.1 keeps LCM's default queue of 30 messages, a few ms of a lockstep run: a
-  // logger that waits longer for the CPU loses messages. The run yields the CPU to it.
-  const ProgramResult run =
-      RunToEnd("nice", {"-n", "10", BinPath("nhms-run"), "--transport", "lcm", "--lcm-url", url,
-                        "--controller", "casc-lugre", "--json", "--log", Path("own.lcm")});
+  const auto [program, args] =
+      logger.Elsewhere(BinPath("nhms-run"), {"--transport", "lcm", "--lcm-url", url, "--controller",
+                                             "casc-lugre", "--json", "--log", Path("own.lcm")});
+  const ProgramResult run = RunToEnd(program, args);
   const ProgramResult logged = logger.Stop();
   ASSERT_EQ(logged.exit_code(), 0) << logged.err;
   ASSERT_EQ(run.exit_code(), 0) << run.err;
@@ -142,8 +201,9 @@ TEST_F(LcmMonitorTest, TheStockLogplayerReplaysNhmsRunsLogIntoTheStockLoggerWith
   StockLogger logger(url, Path("replayed.lcm"));
   ASSERT_TRUE(logger.WaitUntilRecording(std::chrono::seconds(5))) << logger.Stderr();
   // The log's clock is simulation time: 1 s of it, replayed at twice the speed.
-  const ProgramResult play =
-      RunToEnd(LCM_LOGPLAYER_PROGRAM, {"-s", "2", "--lcm-url", url, Path("inproc.lcm")});
+  const auto [program, args] =
+      logger.Elsewhere(LCM_LOGPLAYER_PROGRAM, {"-s", "2", "--lcm-url", url, Path("inproc.lcm")});
+  const ProgramResult play = RunToEnd(program, args);
   const ProgramResult logged = logger.Stop();
   ASSERT_EQ(logged.exit_code(), 0) << logged.err;
   ASSERT_EQ(play.exit_code(), 0) << play.err;
