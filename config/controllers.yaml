@@ -135,7 +135,11 @@ casc:
       theta_damping: [0.1, 5]
       rho: [0.8, 1.25]
       beta0: [0.2, 3]
-      beta1: [0.2, 3]
+      # beta1 above 1.5: the bristle damping compensated beyond what a lighter load has; on
+      # the six-way corners with M x4 and k x0.5 beta1_hat ran to 3 within 0.2 s, the law
+      # cancelling damping the loop needs ([0.2, 3]: 11 of the 64 corners lost, [0.2, 1.5]:
+      # 3, [0.2, 1]: 3 but APA ratio 0.70). The nominal run never reaches 1.5: unchanged.
+      beta1: [0.2, 1.5]
       bias: 1.5               # |F_bias| <= 1.5 F_s* (x F_s*/M*, symmetric about 0)
     end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop (setpoint.stroke)
     bias_dead_zone: 6.0e-5    # m: the bias holds while |z1| <= 60 um (casc hunts below 3e-5)
@@ -202,6 +206,10 @@ casc:
   #   1.66e-4 (9-11 s: 2.6e-5, APA 2.9e-7), casc 1.80e-4 (APA 9.8e-7), ratio 0.29, |u| <= 5.2 V;
   #   all 16 cases, corners.yaml, between_and_beyond.yaml, mass_bulk.yaml and box_draws.yaml
   #   stable, worst M x4 9.7e-4; 12 of the 128 six-way corners unstable.
+  # - With beta1's box [0.2, 1.5] (adaptation.bounds, 2026-12-21): the nominal runs unchanged;
+  #   worst M x4 9.2e-4; 4 of the 128 six-way corners unstable: casc-lugre at M x4, k x0.5,
+  #   beta x0.5, K_v x0.7, spool x0.5, p_S 70 bar, and casc-lugre (k x0.5, x2) and casc (k x2)
+  #   at M x0.5, beta x0.5, K_v x1.4, spool x1, p_S 140 bar.
   pressure_gain_estimator:
     filter_rate: 50           # 1/s, lambda of the filter on both sides of the chamber equation
     forgetting_time: 2        # s, RLS forgetting factor exp(-T / 2 s)
@@ -276,7 +284,8 @@ bs2:
 # - With casc's pressure-gain estimator (2026-12-21; the PID normalised as casc's, u_ff on the
 #   estimated beta and K_v): nominal 1.49e-4, stable on all 16, corners.yaml,
 #   between_and_beyond.yaml, mass_bulk.yaml and the 30 box draws; 5 of the 64 six-way corners
-#   unstable. L1 150 with it: nominal 1.007e-4 but beta x0.5 and 12 more points lost.
+#   unstable (10 with the bias estimate, 4 with beta1's box [0.2, 1.5]). L1 150 with it:
+#   nominal 1.007e-4 but beta x0.5 and 12 more points lost.
 # The feed-forward inverts nominal_hydraulics (A is nominal_plant's): no hydraulic data of its own;
 # the gain estimator and its use are casc's (casc.pressure_gain_estimator).
 casc_ff:

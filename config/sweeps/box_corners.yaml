@@ -1,6 +1,6 @@
 # The 64 corners of the box the robustness cases span (config/sweeps/robustness.yaml) in the six
 # parameters that move the loops most, all at once, for casc-lugre and casc (docs/control.md
-# "Inner loop: the gain it knows": 11 of the 128 runs unstable as shipped, 53 with the fixed PID).
+# "Inner loop: the gain it knows": 4 of the 128 runs unstable as shipped, 53 with the fixed PID).
 # Run: nhms-sweep config/sweeps/box_corners.yaml --csv box_corners.csv
 controllers: [casc-lugre, casc]
 scenarios: [paper]
