@@ -41,6 +41,7 @@ struct CtrlOptions {
   std::string channel_prefix = nhms::kDefaultChannelPrefix;
   double duration_s = 0;
   int realtime_priority = 0;  // SCHED_FIFO priority; 0: an ordinary process
+  bool ideal_inner_loop = false;
 };
 
 int Run(const CtrlOptions& options) {
@@ -56,6 +57,7 @@ int Run(const CtrlOptions& options) {
   responder_options.duration_s = options.duration_s;
   responder_options.follow_setpoints = options.scenario == nhms::kSetpointScenario;
   responder_options.config = &config;  // the sim's u_max and stroke must be the config's
+  responder_options.ideal_inner_loop = options.ideal_inner_loop;
   const nhms::ChannelNames channels(options.channel_prefix);
   nhms::ControlResponder responder(transport, channels, *node, options.controller,
                                    responder_options);
@@ -105,6 +107,9 @@ int main(int argc, char** argv) {
                    "run under SCHED_FIFO at this priority (1-99), memory locked; 0: an ordinary "
                    "process")
         ->capture_default_str();
+    app.add_flag("--ideal-inner-loop", options.ideal_inner_loop,
+                 "the sim runs with --ideal-inner-loop (valve bypassed): the controller's "
+                 "pressure-loop estimates hold; the sim's status must agree");
     nhms::ParseCommandLine(app, argc, argv);
     nhms::RequireFlagValue("--duration", options.duration_s, options.duration_s >= 0, ">= 0 s");
     nhms::RequireFlagValue("--realtime-priority", options.realtime_priority,

@@ -102,6 +102,14 @@ casc:
   backstepping:
     l1: 100                   # 1/s (seed: 70); 110 with L2 85 loses beta x0.5
     l2: 70                    # 1/s, seed section 4
+    # L1 on the pressure loop's estimated beta ratio theta_b (pressure_gain_estimator):
+    # l1_low at theta_b <= 0.6, l1 from 0.9, linear between (docs/control.md "L1 on the
+    # estimated beta"). On soft oil the pressure loop is slower and the outer loop has to be
+    # too: without it 4 of the 128 six-way corner runs (all beta x0.5) were unstable, none with
+    # it; l1_low 70: 2, 50: none but more error. The nominal run (theta_b ~1) never schedules.
+    l1_schedule:
+      l1_low: 60              # 1/s
+      bulk_ratio: [0.6, 0.9]  # theta_b where L1 leaves l1_low, where it reaches l1
   # Adaptation (docs/control.md "Adaptation as built"). The update laws' regressors are
   # in metres: with the seed's Gamma = 50 theta_hat moves by 1e-3 of itself over the run. So
   # the gains are normalised: g (1/s) is the relative rate of change of an estimate while its
@@ -290,8 +298,13 @@ bs2:
 # the gain estimator and its use are casc's (casc.pressure_gain_estimator).
 casc_ff:
   backstepping:
-    l1: 100                   # 1/s; 150 reaches nominal 9.8e-5 but loses beta x0.5 and x1.5
+    # 1/s. Fixed, 150 reaches nominal 9.2e-5 but loses beta x0.5 (and 120: 1.13e-4, also loses
+    # it); scheduled on theta_b as casc's, 140 with l1_low 70 keeps every case and corner.
+    l1: 140
     l2: 70                    # 1/s
+    l1_schedule:              # as casc's (its comment); l1_low 80: 1 of the 64 corners lost
+      l1_low: 70              # 1/s
+      bulk_ratio: [0.6, 0.9]
   pid:                        # e = p_Ld - p_L, Pa; no k_v v: u_ff carries the load flow
     kp: 1.35e-6               # V/Pa
     ki: 1.0e-4                # V/(Pa s)

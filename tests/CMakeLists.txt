@@ -12,15 +12,22 @@ foreach(tool IN ITEMS lcm-gen lcm-logger lcm-logplayer lcm-spy)
 endforeach()
 set(NHMS_TEST_PATH "${NHMS_FOREIGN_LCM_TOOLS}:$ENV{PATH}")
 
-# nhms_add_test(NAME SOURCES... LIBS...): one gtest executable, its tests registered with ctest.
+# nhms_add_test(NAME [ALL_CORES] SOURCES... LIBS...): one gtest executable, its tests registered
+# with ctest. ALL_CORES: its tests keep every core busy (sweeps on all threads), so ctest -jN
+# runs them alone, away from the tests that time real processes.
+cmake_host_system_information(RESULT NHMS_CORES QUERY NUMBER_OF_LOGICAL_CORES)
 function(nhms_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "ALL_CORES" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     NHMS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" NHMS_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  set(processors 1)
+  if(ARG_ALL_CORES)
+    set(processors ${NHMS_CORES})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 300 ENVIRONMENT "PATH=${NHMS_TEST_PATH}")
+    PROPERTIES TIMEOUT 300 PROCESSORS ${processors} ENVIRONMENT "PATH=${NHMS_TEST_PATH}")
 endfunction()
 
 add_subdirectory(support)

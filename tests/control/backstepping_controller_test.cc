@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "nhms/control/trajectory.h"
 
@@ -397,6 +398,45 @@ TEST(BacksteppingController, DesiredPressureFollowsTheStabilisingFunction) {
     EXPECT_NEAR(state.z1, 1e-3, 1e-15);
     EXPECT_NEAR(state.z2, 0.08, 1e-15);
   }
+}
+
+// L1 scheduled on the estimated beta ratio: the same sample as above, whose z1 = 1e-3 and
+// x2 - dy_r = 0.01 make z2 = 0.01 + L1 1e-3 and dalpha1 = -0.01 L1; l1_low 30 below theta_b
+// 0.6, the design's 70 from 0.9, linear between (50 at 0.75); no schedule: 70 at any theta_b.
+TEST(BacksteppingController, ThePositionGainFollowsItsScheduleOnTheEstimatedBeta) {
+  const LoadModel m = Nominal();
+  SensorSample s;
+  s.y = 0.002;
+  s.v = 0.02;
+  Reference r;
+  r.y = 0.001;
+  r.dy = 0.01;
+  r.ddy = 0.5;
+  const auto expected_at = [&](double l1) {
+    const double theta1 = -m.stiffness / m.mass;
+    const double theta2 = -(m.damping + m.sigma1 + m.sigma2) / m.mass;
+    const double z2 = 0.01 + l1 * 1e-3;
+    const double alpha2 = -1e-3 - 70 * z2 - (theta1 * 0.002 + theta2 * 0.02) - 0.01 * l1;
+    return m.mass / m.area * (alpha2 + 0.5);
+  };
+  BacksteppingGains gains = SeedGains();
+  gains.l1_schedule = PositionGainSchedule{30, 0.6, 0.9};
+  for (const auto& [bulk_ratio, l1] : {std::pair{0.3, 30.0}, {0.6, 30.0}, {0.75, 50.0},
+                                       {0.9, 70.0}, {1.5, 70.0}}) {
+    BacksteppingController law(m, gains, EstimateBounds{},
+                               BacksteppingController::Friction::kViscousOnly, 0.005);
+    law.ScheduleOn(bulk_ratio);
+    ControllerState state;
+    const double p_l_desired = law.Update(s, r, true, &state);
+    const double expected = expected_at(l1);
+    EXPECT_NEAR(p_l_desired, expected, 1e-9 * std::fabs(expected)) << "theta_b " << bulk_ratio;
+    EXPECT_NEAR(state.z2, 0.01 + l1 * 1e-3, 1e-15) << "theta_b " << bulk_ratio;
+  }
+  BacksteppingController fixed(m, SeedGains(), EstimateBounds{},
+                               BacksteppingController::Friction::kViscousOnly, 0.005);
+  fixed.ScheduleOn(0.3);
+  ControllerState state;
+  EXPECT_NEAR(fixed.Update(s, r, true, &state), expected_at(70), 1e-9 * std::fabs(expected_at(70)));
 }
 
 TEST(BacksteppingController, CascWithoutFrictionCompensationKeepsNoFrictionEstimates) {

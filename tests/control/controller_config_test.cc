@@ -176,6 +176,30 @@ TEST(ControllerConfig, ThePressureGainEstimatorIsReadStrictly) {
                   "casc.pressure_gain_estimator.filter_rate");
 }
 
+// L1's schedule on the estimated beta: optional per cascade, read strictly when there.
+TEST(ControllerConfig, TheL1ScheduleIsOptionalAndReadStrictly) {
+  const ControllerConfig c = LoadControllerConfig(kShippedConfig);
+  ASSERT_TRUE(c.backstepping.l1_schedule.has_value());
+  EXPECT_EQ(c.backstepping.l1_schedule->l1_low, 60.0);
+  EXPECT_EQ(c.backstepping.l1_schedule->bulk_ratio_low, 0.6);
+  EXPECT_EQ(c.backstepping.l1_schedule->bulk_ratio_high, 0.9);
+  ASSERT_TRUE(c.casc_ff.backstepping.l1_schedule.has_value());
+  EXPECT_EQ(c.casc_ff.backstepping.l1_schedule->l1_low, 70.0);
+  EXPECT_EQ(c.casc_ff.backstepping.l1, 140.0);
+
+  const std::string casc_schedule =
+      R"(\n    l1_schedule:\n      l1_low: 60[^\n]*\n      bulk_ratio: [^\n]*)";
+  EXPECT_FALSE(
+      ParseControllerConfig(Edited(casc_schedule, ""), "cfg.yaml").backstepping.l1_schedule);
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(bulk_ratio: \[0.6, 0.9\])", "bulk_ratio: [0.9, 0.6]")),
+                  "key 'casc.backstepping.l1_schedule.bulk_ratio' must be [low, high] with low "
+                  "< high");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(l1_low: 60)", "l1_low: 120")),
+                  "casc.backstepping.l1_schedule.l1_low");  // above l1 (100)
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(l1_low: 70)", "l1_low: 0")),
+                  "casc_ff.backstepping.l1_schedule.l1_low");
+}
+
 TEST(ControllerConfig, UnknownKeyIsNamedWithItsLine) {
   const std::string e = ErrorOf(Edited(R"(\n    kd: )", "\n    kdd: 1\n    kd: "));
   EXPECT_CONTAINS(e, "key 'casc.pid.kdd' is not a known key");

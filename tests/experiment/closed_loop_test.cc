@@ -65,7 +65,7 @@ constexpr ReadmeFigures kReadme[] = {
     {"casc-lugre", false, 1.662e-04, 2.867e-07, 2.596e-05, 6.367e-06},
     {"casc", false, 1.795e-04, 9.792e-07, 3.083e-05, 1.550e-05},
     {"pi", false, 1.470e-03, 6.836e-06, 1.148e-04, 2.810e-06},
-    {"casc-ff", false, 1.347e-04, 2.724e-06, 2.723e-05, 6.201e-06},
+    {"casc-ff", false, 9.787e-05, 2.670e-07, 1.782e-05, 1.286e-06},
     {"casc-lugre", true, 9.205e-05, 2.909e-06, 6.806e-06, 6.475e-06},
     {"casc", true, 1.484e-04, 9.647e-07, 1.947e-05, 1.329e-06},
 };
@@ -94,12 +94,12 @@ TEST(PaperScenario, CascLugreMeetsTheAccuracyOfIssue9) {
   EXPECT_LT(run.u_max_abs, 10.0);  // never saturated on the nominal plant
 }
 
-// casc-ff's feed-forward (docs/control.md "casc-ff") closes part of the inner-loop lag: better
-// than casc-lugre over 0-9 s on the same outer loop, never saturated. Issue 13 asks for MPA 0-9
-// <= 1.0e-4 m; the shipped point, chosen for the robustness cases, does not reach it
-// (config/controllers.yaml, casc_ff).
-TEST(PaperScenario, CascFfTracksBetterThanCascLugre) {
+// casc-ff's feed-forward (docs/control.md "casc-ff") closes part of the inner-loop lag: with
+// it the outer loop runs at L1 = 140 (scheduled down on soft oil) and tracks within issue 13's
+// MPA 0-9 <= 1.0e-4 m at 200 Hz on the real inner loop, better than casc-lugre, never saturated.
+TEST(PaperScenario, CascFfMeetsTheAccuracyOfIssue13) {
   const RunSummary& ff = Paper("casc-ff", false);
+  EXPECT_LE(Window(ff, "0-9").mpa, 1.0e-4);
   EXPECT_LE(Window(ff, "0-9").mpa, 0.9 * Window(Paper("casc-lugre", false), "0-9").mpa);
   EXPECT_LT(ff.u_max_abs, 10.0);
   EXPECT_EQ(ff.saturated_share, 0.0);

@@ -222,7 +222,9 @@ TEST_P(LockstepOverMemq, GivesTheInProcessLoopBitForBit) {
   ListenToStatus();
   TraceListener listener(transport_, channels_);
   const auto node = MakeControlNode(c.controller, "paper", Config());
-  ControlResponder responder(transport_, channels_, *node, c.controller);
+  ControlResponderOptions responder_options;
+  responder_options.ideal_inner_loop = c.ideal;  // as nhms-run tells nhms-ctrl
+  ControlResponder responder(transport_, channels_, *node, c.controller, responder_options);
   SimOptions options;
   options.period_s = Config().period;
   options.duration_s = kDuration;
@@ -731,6 +733,34 @@ TEST_F(ResponderOverMemq, RefusesASimAtAnotherRate) {
                  "is 0.005 s (control_period): run nhms-sim with --period 0.005");
   }
   EXPECT_EQ(responder.stats().answered, 1);
+}
+
+// With the valve bypassed the cascades hold their pressure-loop estimates (BypassInnerLoop): a
+// controller not told so would learn from chambers that do not move, and one told so would
+// not learn from a real valve.
+TEST_F(ResponderOverMemq, RefusesASimWhoseInnerLoopIsNotTheOneItWasToldOf) {
+  for (const bool told : {false, true}) {
+    const auto node = MakeControlNode("casc", "paper", Config());
+    ControlResponderOptions options;
+    options.ideal_inner_loop = told;
+    ControlResponder responder(transport_, channels_, *node, "casc", options);
+    const sensor_t first = Sensor(0);
+    Send(first);
+    sim_status_t status{};
+    status.sim_session = first.sim_session;
+    status.control_period = 0.005;
+    status.ideal_inner_loop = !told;
+    transport_.Publish(channels_.sim_status, status);
+    try {
+      transport_.Drain();
+      FAIL() << "told " << told;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                std::string("the sim on TEST_SIM_STATUS ") + (told ? "drives" : "bypasses") +
+                    " the valve but the controller was started " + (told ? "with" : "without") +
+                    " --ideal-inner-loop: start both with it or both without");
+    }
+  }
 }
 
 // The sim declares its valve range and stroke in its status (its model's): a controller whose

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 #include <thread>
 
@@ -74,38 +73,10 @@ TEST(RobustnessCases, TheCascadesAreStableOnTheBoxCornersAndBeyond) {
   }
 }
 
-double Parameter(const SweepRow& row, const std::string& name) {
-  for (const auto& [key, value] : row.parameters) {
-    if (key == name) return value;
-  }
-  ADD_FAILURE() << row.case_name << ": no parameter " << name;
-  return 0;
-}
-
-// The two corners of config/sweeps/box_corners.yaml (each with k x0.5 and x2) where a cascade
-// may lose stability (docs/control.md "Inner loop: the gain it knows"): the slowest plant of the
-// box, and the lightest load on the softest oil with the strongest valve. The config's nominal
-// plant is the model's.
-bool IsAKnownLostCorner(const SweepRow& row, const ControllerConfig& config) {
-  const auto is = [&](const char* name, double value) {
-    return std::abs(Parameter(row, name) / value - 1) < 1e-6;
-  };
-  const HydraulicDesign& h = config.hydraulics;
-  const bool soft_oil = is("bulk_modulus", 0.5 * h.bulk_modulus);
-  const bool slowest = is("mass", 4 * config.nominal.mass) && soft_oil &&
-                       is("flow_gain", 0.7 * h.flow_gain) &&
-                       is("spool_omega", 0.5 * config.spool.omega) &&
-                       is("supply_pressure", 70e5);
-  const bool lightest = is("mass", 0.5 * config.nominal.mass) && soft_oil &&
-                        is("flow_gain", 1.4 * h.flow_gain) && is("spool_omega", config.spool.omega) &&
-                        is("supply_pressure", 140e5);
-  return slowest || lightest;
-}
-
 // The 64 corners of the box in mass, stiffness, beta, K_v, spool bandwidth and p_S at once:
-// casc-lugre, casc and casc-ff stable on every one but the four above. With beta1_hat's box at
-// [0.2, 3] casc-lugre lost eight more, all with M x4 and k x0.5.
-TEST(RobustnessCases, TheCascadesAreStableOnTheSixWayCornersButTheTwoNamed) {
+// casc-lugre, casc and casc-ff stable on every one. With beta1_hat's box at [0.2, 3] and L1
+// not scheduled on the estimated beta, casc-lugre lost eleven, casc one and casc-ff ten.
+TEST(RobustnessCases, TheCascadesAreStableOnEverySixWayCorner) {
   SweepSpec spec = LoadSweepSpec(std::string(NHMS_SOURCE_DIR) + "/config/sweeps/box_corners.yaml");
   spec.controllers = {"casc-lugre", "casc", "casc-ff"};
   const std::vector<SweepRun> runs = PlanRuns(spec, 0);
@@ -113,16 +84,11 @@ TEST(RobustnessCases, TheCascadesAreStableOnTheSixWayCornersButTheTwoNamed) {
   const ControllerConfig config = LoadControllerConfig(spec.controller_config_path);
   const std::vector<SweepRow> rows =
       RunLocally(runs, config, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
-  ASSERT_EQ(rows.size(), 64u * 3);
-  int known = 0;
   for (const SweepRow& row : rows) {
-    if (IsAKnownLostCorner(row, config)) {
-      ++known;
-      continue;
-    }
-    EXPECT_TRUE(row.stable) << row.controller << " on " << row.case_name;
+    const std::string which = row.controller + " on " + row.case_name;
+    EXPECT_TRUE(row.fault.empty()) << which << ": " << row.fault;
+    EXPECT_TRUE(row.stable) << which;
   }
-  EXPECT_EQ(known, 4 * 3);  // the two corners, with k x0.5 and x2, for each controller
 }
 
 }  // namespace

@@ -37,12 +37,17 @@ BacksteppingController::BacksteppingController(const LoadModel& model,
 }
 
 void BacksteppingController::Reset() {
+  l1_ = gains_.l1;
   const BacksteppingEstimates prior = BacksteppingEstimates::Prior(model_);
   estimates_ = OuterLoopEstimates{};
   estimates_.theta = prior.theta;
   estimates_.rho = prior.rho;
   estimates_.beta0 = prior.beta0;
   estimates_.beta1 = prior.beta1;
+}
+
+void BacksteppingController::ScheduleOn(double bulk_ratio) {
+  if (gains_.l1_schedule) l1_ = gains_.l1_schedule->L1(gains_.l1, bulk_ratio);
 }
 
 template <typename S>
@@ -70,7 +75,7 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
   const OuterLoopEstimates at_sample = e;
 
   const OuterLawTerms<S> law =
-      EvaluateOuterLaw<S>(model_, gains_.l1, gains_.l2, lugre, x1, x2, ref, e);
+      EvaluateOuterLaw<S>(model_, l1_, gains_.l2, lugre, x1, x2, ref, e);
   const S& r_g = law.r_g;
   const S& z2 = law.z2;
   const S& demand = law.demand;
@@ -128,8 +133,8 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
     // Along the reference: x1 = y_r, x2 = dy_r, dx2/dt = ddy_r (docs/control.md "casc-ff").
     const S y(ref.y), dy(ref.dy), ddy(ref.ddy);
     const OuterLawTerms<S> on_reference =
-        EvaluateOuterLaw<S>(model_, gains_.l1, gains_.l2, lugre, y, dy, ref, at_sample);
-    *rate = DesiredPressureRate<S>(model_, gains_.l1, gains_.l2, lugre, y, dy, ddy, ref,
+        EvaluateOuterLaw<S>(model_, l1_, gains_.l2, lugre, y, dy, ref, at_sample);
+    *rate = DesiredPressureRate<S>(model_, l1_, gains_.l2, lugre, y, dy, ddy, ref,
                                    at_sample, rates, on_reference);
   }
   return law.p_l_desired;

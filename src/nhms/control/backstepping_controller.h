@@ -3,11 +3,13 @@
 // two steps, with the load pressure as its input. Produces the desired load pressure p_Ld.
 
 #include <array>
+#include <optional>
 
 #include "nhms/control/backstepping_law.h"
 #include "nhms/control/controller.h"
 #include "nhms/control/estimate_bounds.h"
 #include "nhms/control/load_model.h"
+#include "nhms/control/position_gain_schedule.h"
 #include "nhms/control/trajectory.h"
 #include "nhms/core/signals.h"
 
@@ -23,6 +25,7 @@ struct BacksteppingGains {
   double gamma_rho = 0;                       // gamma, adaptation of rho = M/A, kg s^2/m^4
   double gamma_beta0 = 50, gamma_beta1 = 50;  // gamma_0 1/(m^2 s), gamma_1 1/m^2
   double gamma_bias = 0;                      // gamma_b, adaptation of F_bias/M, 1/s
+  std::optional<PositionGainSchedule> l1_schedule;  // none: L1 = l1 throughout
 };
 
 // The initial estimates from the controller's model (docs/control.md): the priors that the
@@ -65,6 +68,10 @@ class BacksteppingController {
   std::array<S, 2> UpdateWithRate(const SensorSample& sensor, const Reference& reference,
                                   bool adapt, ControllerState* state);
   void Reset();
+  // L1 for the next updates from the pressure loop's estimated beta ratio theta_b, by the
+  // gains' schedule (none: l1). It moves as slowly as theta_b does, so the law keeps
+  // dalpha1/dt = -L1 (x2 - dy_r) and leaves out dL1/dt z1.
+  void ScheduleOn(double bulk_ratio);
 
   // The estimates the next Update starts from (its law uses them; ControllerState reports all
   // but the bias).
@@ -76,6 +83,7 @@ class BacksteppingController {
   EstimateBounds bounds_;
   Friction friction_;
   double period_;
+  double l1_;  // 1/s, the position gain in use: gains_.l1, or scheduled
 
   // The law at t_k, then the update laws. With rate given, *rate gets dp_Ld/dt.
   template <typename S>

@@ -43,11 +43,13 @@ ControlOutput CascadeController::UpdateOn(const SensorSample& sensor, const Refe
   state_.reference = reference;
   // The last command's saturation pauses the adaptation: the error it leaves is the valve's.
   const bool adapt = !inner_.saturated();
+  outer_.ScheduleOn(gain_.bulk_ratio());
   const S p_l_desired = outer_.Update<S>(sensor, reference, adapt, &state_);
   // p_L = p_A - p_B is computed from the measurement: one subtraction of the law's.
   const S p_l = S(sensor.p_a) - S(sensor.p_b);
   const S v(sensor.v);
-  gain_.Observe<S>(p_l, S(sensor.y), adapt && std::fabs(sensor.y) <= adaptation_stroke_);
+  gain_.Observe<S>(p_l, S(sensor.y),
+                   adapt && !inner_loop_bypassed_ && std::fabs(sensor.y) <= adaptation_stroke_);
   // The PID over the loop's gain beta K_v, so every plant sees the nominal crossover, and lower
   // for a spool that lags the model's; k_v over K_v's ratio.
   const double gain = gain_.gain_ratio();

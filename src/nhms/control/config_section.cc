@@ -67,6 +67,15 @@ std::array<double, 2> ConfigSection::Pair(const std::string& key, double lo, boo
           CheckNumber(node[1], Path(key) + "[1]", lo, lo_inclusive, kInf)};
 }
 
+std::array<double, 2> ConfigSection::IncreasingPair(const std::string& key, double lo,
+                                                   bool lo_inclusive) {
+  const std::array<double, 2> pair = Pair(key, lo, lo_inclusive);
+  if (!(pair[0] < pair[1])) {
+    Fail("key '" + Path(key) + "'", "must be [low, high] with low < high", node_[key]);
+  }
+  return pair;
+}
+
 std::array<double, 2> ConfigSection::FactorBox(const std::string& key) {
   const std::array<double, 2> f = Pair(key, 0, kExclusive);
   if (!(f[0] <= 1.0 && 1.0 <= f[1])) {

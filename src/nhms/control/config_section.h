@@ -34,6 +34,8 @@ class ConfigSection {
   double Number(const std::string& key, double lo, bool lo_inclusive,
                 double hi = std::numeric_limits<double>::infinity());
   std::array<double, 2> Pair(const std::string& key, double lo, bool lo_inclusive);
+  // A pair as above whose first number is below its second.
+  std::array<double, 2> IncreasingPair(const std::string& key, double lo, bool lo_inclusive);
   // [lower, upper] factors of a prior, 0 < lower <= 1 <= upper.
   std::array<double, 2> FactorBox(const std::string& key);
 

@@ -20,6 +20,10 @@ class Controller {
   // op_count_tally (control/op_count.h).
   virtual ControlOutput CountedUpdate(const SensorSample& sensor, const Reference& reference) = 0;
   virtual const ControllerState& state() const = 0;
+  // The plant takes the desired load pressure itself (--ideal-inner-loop), valve and chambers
+  // bypassed: a controller that learns its inner loop from them stops learning (for the rest
+  // of its life; Reset keeps it). Others ignore it.
+  virtual void BypassInnerLoop() {}
 };
 
 }  // namespace nhms

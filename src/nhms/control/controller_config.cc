@@ -73,6 +73,17 @@ ModelErrorFactors ReadFactors(MapReader map) {
 void ReadErrorGains(MapReader map, BacksteppingGains* g) {
   g->l1 = map.Number("l1", 0, kExclusive);
   g->l2 = map.Number("l2", 0, kExclusive);
+  g->l1_schedule.reset();
+  if (map.Has("l1_schedule")) {
+    MapReader schedule = map.Map("l1_schedule");
+    PositionGainSchedule s;
+    s.l1_low = schedule.Number("l1_low", 0, kExclusive, g->l1);
+    const std::array<double, 2> ratio = schedule.IncreasingPair("bulk_ratio", 0, kExclusive);
+    s.bulk_ratio_low = ratio[0];
+    s.bulk_ratio_high = ratio[1];
+    schedule.Finish();
+    g->l1_schedule = s;
+  }
   map.Finish();
 }
 

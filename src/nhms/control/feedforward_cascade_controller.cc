@@ -49,9 +49,11 @@ ControlOutput FeedforwardCascadeController::UpdateOn(const SensorSample& sensor,
   const S p_l = S(sensor.p_a) - S(sensor.p_b);
   // As CASC: the last command's saturation pauses the adaptation.
   const bool adapt = !inner_.saturated();
+  outer_.ScheduleOn(gain_.bulk_ratio());
   const auto [p_l_desired, p_l_desired_rate] =
       outer_.UpdateWithRate<S>(sensor, reference, adapt, &state_);
-  gain_.Observe<S>(p_l, S(sensor.y), adapt && std::fabs(sensor.y) <= adaptation_stroke_);
+  gain_.Observe<S>(p_l, S(sensor.y),
+                   adapt && !inner_loop_bypassed_ && std::fabs(sensor.y) <= adaptation_stroke_);
   // The inverse on the estimated valve and chambers: the compressibility flow over beta's ratio,
   // the voltage per flow over K_v's (theta_q / theta_b).
   const double gain = gain_.gain_ratio(), bulk = gain_.bulk_ratio();

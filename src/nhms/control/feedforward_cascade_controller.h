@@ -30,6 +30,10 @@ class FeedforwardCascadeController : public Controller {
   ControlOutput Update(const SensorSample& sensor, const Reference& reference) override;
   ControlOutput CountedUpdate(const SensorSample& sensor, const Reference& reference) override;
   const ControllerState& state() const override { return state_; }
+  // The pressure-loop estimates hold at their priors: with the valve bypassed the chambers'
+  // pressures do not move, and what the estimator made of that would reach the outer loop
+  // through L1's schedule.
+  void BypassInnerLoop() override { inner_loop_bypassed_ = true; }
 
  private:
   template <typename S>
@@ -43,6 +47,7 @@ class FeedforwardCascadeController : public Controller {
   PidNormalisation normalisation_;
   double adaptation_stroke_;
   ControllerState state_;
+  bool inner_loop_bypassed_ = false;
 };
 
 }  // namespace nhms

@@ -25,6 +25,7 @@ RunTrace RunClosedLoop(Plant& plant, ControlNode& node, const ClosedLoopOptions&
 
   ControlResponderOptions responder_options;
   responder_options.duration_s = options.duration_s;
+  responder_options.ideal_inner_loop = options.ideal_inner_loop;
   node.Reset();
   ControlResponder responder(transport, channels, node, node.controller().name(),
                              responder_options);

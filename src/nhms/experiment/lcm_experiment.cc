@@ -44,6 +44,7 @@ std::vector<std::string> CtrlArguments(const std::string& controller,
                                 "--lcm-url", options.lcm_url, "--channel-prefix",
                                 options.channel_prefix};
   if (!options.config_path.empty()) args.insert(args.end(), {"--config", options.config_path});
+  if (options.ideal_inner_loop) args.push_back("--ideal-inner-loop");
   return args;
 }
 

@@ -39,6 +39,7 @@ class ControlNode {
   // The scenario when it is the setpoint one, else nullptr.
   SetpointScenario* setpoint_scenario() { return reference_.setpoint_scenario(); }
   const Controller& controller() const { return *controller_; }
+  Controller& controller() { return *controller_; }
   double period() const { return period_; }
 
  private:

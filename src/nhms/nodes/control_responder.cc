@@ -31,6 +31,7 @@ ControlResponder::ControlResponder(Transport& transport, const ChannelNames& cha
       setpoints_(transport, channels.setpoint, [this](const setpoint_t& m) { OnSetpoint(m); }),
       sim_status_(transport, channels.sim_status,
                   [this](const sim_status_t& m) { OnSimStatus(m); }) {
+  if (options_.ideal_inner_loop) node_.controller().BypassInnerLoop();
   if (options_.follow_setpoints) {
     if (node_.setpoint_scenario() == nullptr) {
       throw InputError("controller node: following setpoints needs the setpoint scenario (has '" +
@@ -103,6 +104,12 @@ void ControlResponder::CheckSim(const sim_status_t& status) const {
                      " s but the controller's is " + FormatNumber(node_.period()) +
                      " s (control_period): run nhms-sim with --period " +
                      FormatNumber(node_.period()));
+  }
+  if (status.ideal_inner_loop != options_.ideal_inner_loop) {
+    throw InputError(sim + (status.ideal_inner_loop ? " bypasses" : " drives") +
+                     " the valve but the controller was started " +
+                     (options_.ideal_inner_loop ? "with" : "without") +
+                     " --ideal-inner-loop: start both with it or both without");
   }
   if (options_.config == nullptr) return;
   CheckValveRange(*options_.config, status.u_max, sim);

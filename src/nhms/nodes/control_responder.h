@@ -32,6 +32,9 @@ struct ControlResponderOptions {
   // The config the node was built from: the served sim's status must agree with it on u_max,
   // and on the stroke when following setpoints. nullptr: only the period is checked.
   const ControllerConfig* config = nullptr;
+  // The sim bypasses the valve (--ideal-inner-loop): the node's controller is told
+  // (Controller::BypassInnerLoop), and the served sim's status must say the same.
+  bool ideal_inner_loop = false;
 };
 
 struct ControlResponderStats {
