@@ -372,11 +372,9 @@ TEST(BacksteppingController, InitialEstimatesComeFromTheDesignModel) {
   EXPECT_EQ(s.p_l_desired, 0.0);  // at rest on a zero reference
 }
 
-TEST(BacksteppingController, DesiredPressureFollowsTheStabilisingFunction) {
-  // One sample by hand, zf_hat = 0 so both variants agree:
-  // z1 = 1e-3, z2 = 0.02 - 0.01 + 70e-3 = 0.08, dalpha1 = -70 (0.02 - 0.01) = -0.7,
-  // alpha2 = -z1 - 70 z2 - (theta1 y + theta2 v) - 0.7, p_Ld = rho (alpha2 + ddy_r).
-  const LoadModel m = Nominal();
+// The sample both hand checks below use: y 2 mm, v 20 mm/s against y_r 1 mm, dy_r 10 mm/s,
+// ddy_r 0.5 m/s^2.
+std::pair<SensorSample, Reference> HandSample() {
   SensorSample s;
   s.y = 0.002;
   s.v = 0.02;
@@ -384,6 +382,15 @@ TEST(BacksteppingController, DesiredPressureFollowsTheStabilisingFunction) {
   r.y = 0.001;
   r.dy = 0.01;
   r.ddy = 0.5;
+  return {s, r};
+}
+
+TEST(BacksteppingController, DesiredPressureFollowsTheStabilisingFunction) {
+  // One sample by hand, zf_hat = 0 so both variants agree:
+  // z1 = 1e-3, z2 = 0.02 - 0.01 + 70e-3 = 0.08, dalpha1 = -70 (0.02 - 0.01) = -0.7,
+  // alpha2 = -z1 - 70 z2 - (theta1 y + theta2 v) - 0.7, p_Ld = rho (alpha2 + ddy_r).
+  const LoadModel m = Nominal();
+  const auto [s, r] = HandSample();
   const double theta1 = -m.stiffness / m.mass;
   const double theta2 = -(m.damping + m.sigma1 + m.sigma2) / m.mass;
   const double alpha2 = -1e-3 - 70 * 0.08 - (theta1 * 0.002 + theta2 * 0.02) - 0.7;
@@ -405,13 +412,7 @@ TEST(BacksteppingController, DesiredPressureFollowsTheStabilisingFunction) {
 // 0.6, the design's 70 from 0.9, linear between (50 at 0.75); no schedule: 70 at any theta_b.
 TEST(BacksteppingController, ThePositionGainFollowsItsScheduleOnTheEstimatedBeta) {
   const LoadModel m = Nominal();
-  SensorSample s;
-  s.y = 0.002;
-  s.v = 0.02;
-  Reference r;
-  r.y = 0.001;
-  r.dy = 0.01;
-  r.ddy = 0.5;
+  const auto [s, r] = HandSample();
   const auto expected_at = [&](double l1) {
     const double theta1 = -m.stiffness / m.mass;
     const double theta2 = -(m.damping + m.sigma1 + m.sigma2) / m.mass;
