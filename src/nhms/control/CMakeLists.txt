@@ -1,6 +1,7 @@
 # nhms_control: trajectory initialisation, scenarios, the controllers and their configs, the
 # figures of merit. No plant, no transport.
 add_library(nhms_control
+  adaptive_pressure_loop.cc
   backstepping_controller.cc
   cascade_controller.cc
   config_section.cc

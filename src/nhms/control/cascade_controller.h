@@ -5,19 +5,16 @@
 
 #include <string>
 
+#include "nhms/control/adaptive_pressure_loop.h"
 #include "nhms/control/backstepping_controller.h"
 #include "nhms/control/controller.h"
-#include "nhms/control/pressure_loop_gain_estimator.h"
-#include "nhms/control/pressure_pid.h"
 
 namespace nhms {
 
 class CascadeController : public Controller {
  public:
-  // `adaptation_stroke`: |y| (m) beyond which the gain estimate holds, as the outer loop's.
   CascadeController(std::string name, const BacksteppingController& outer,
-                    const PressurePid& inner, const PressureLoopGainEstimator& gain,
-                    const PidNormalisation& normalisation, double adaptation_stroke);
+                    const AdaptivePressureLoop& inner);
 
   const std::string& name() const override { return name_; }
   void Reset() override;
@@ -27,8 +24,8 @@ class CascadeController : public Controller {
   // The pressure-loop estimates hold at their priors: with the valve bypassed the chambers'
   // pressures do not move, and what the estimator made of that would reach the outer loop
   // through L1's schedule.
-  void BypassInnerLoop() override { inner_loop_bypassed_ = true; }
-  const PressureLoopGainEstimator& gain_estimator() const { return gain_; }
+  void BypassInnerLoop() override { inner_.Bypass(); }
+  const PressureLoopGainEstimator& gain_estimator() const { return inner_.estimator(); }
 
  private:
   template <typename S>
@@ -36,12 +33,8 @@ class CascadeController : public Controller {
 
   std::string name_;
   BacksteppingController outer_;
-  PressurePid inner_;
-  PressureLoopGainEstimator gain_;
-  PidNormalisation normalisation_;
-  double adaptation_stroke_;
+  AdaptivePressureLoop inner_;
   ControllerState state_;
-  bool inner_loop_bypassed_ = false;
 };
 
 }  // namespace nhms

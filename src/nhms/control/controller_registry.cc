@@ -13,6 +13,15 @@
 namespace nhms {
 namespace {
 
+// casc's gain estimator and normalisation around `pid` (the cascades' own PIDs differ).
+AdaptivePressureLoop AdaptivePressureLoopOf(const ControllerConfig& config, const PressurePid& pid) {
+  return AdaptivePressureLoop(
+      pid,
+      PressureLoopGainEstimator(config.pressure_gain_estimator, config.hydraulics, config.spool,
+                                config.period),
+      config.pid_normalisation, config.estimate_bounds.adaptation_stroke);
+}
+
 std::unique_ptr<Controller> MakeCascade(const std::string& name,
                                         BacksteppingController::Friction friction,
                                         const ControllerConfig& config) {
@@ -20,10 +29,7 @@ std::unique_ptr<Controller> MakeCascade(const std::string& name,
       name,
       BacksteppingController(config.DesignModel(), config.backstepping, config.estimate_bounds,
                              friction, config.period),
-      PressurePid(config.pressure_pid, config.period),
-      PressureLoopGainEstimator(config.pressure_gain_estimator, config.hydraulics, config.spool,
-                                config.period),
-      config.pid_normalisation, config.estimate_bounds.adaptation_stroke);
+      AdaptivePressureLoopOf(config, PressurePid(config.pressure_pid, config.period)));
 }
 
 std::vector<ControllerSpec> BuiltIn() {
@@ -60,10 +66,8 @@ std::vector<ControllerSpec> BuiltIn() {
                                                 c.estimate_bounds,
                                                 BacksteppingController::Friction::kLuGre,
                                                 c.period),
-                         PressurePid(ff.pid, c.period), ValveFlowInverse(c.hydraulics),
-                         PressureLoopGainEstimator(c.pressure_gain_estimator, c.hydraulics,
-                                                   c.spool, c.period),
-                         c.pid_normalisation, c.estimate_bounds.adaptation_stroke);
+                         AdaptivePressureLoopOf(c, PressurePid(ff.pid, c.period)),
+                         ValveFlowInverse(c.hydraulics));
                    },
                    {}});
   return specs;

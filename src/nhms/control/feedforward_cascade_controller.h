@@ -8,10 +8,9 @@
 
 #include <string>
 
+#include "nhms/control/adaptive_pressure_loop.h"
 #include "nhms/control/backstepping_controller.h"
 #include "nhms/control/controller.h"
-#include "nhms/control/pressure_loop_gain_estimator.h"
-#include "nhms/control/pressure_pid.h"
 #include "nhms/control/valve_flow_inverse.h"
 
 namespace nhms {
@@ -19,21 +18,17 @@ namespace nhms {
 class FeedforwardCascadeController : public Controller {
  public:
   FeedforwardCascadeController(std::string name, const BacksteppingController& outer,
-                               const PressurePid& inner, const ValveFlowInverse& valve,
-                               const PressureLoopGainEstimator& gain,
-                               const PidNormalisation& normalisation, double adaptation_stroke);
+                               const AdaptivePressureLoop& inner, const ValveFlowInverse& valve);
 
-  const PressureLoopGainEstimator& gain_estimator() const { return gain_; }
+  const PressureLoopGainEstimator& gain_estimator() const { return inner_.estimator(); }
 
   const std::string& name() const override { return name_; }
   void Reset() override;
   ControlOutput Update(const SensorSample& sensor, const Reference& reference) override;
   ControlOutput CountedUpdate(const SensorSample& sensor, const Reference& reference) override;
   const ControllerState& state() const override { return state_; }
-  // The pressure-loop estimates hold at their priors: with the valve bypassed the chambers'
-  // pressures do not move, and what the estimator made of that would reach the outer loop
-  // through L1's schedule.
-  void BypassInnerLoop() override { inner_loop_bypassed_ = true; }
+  // As casc's: the pressure-loop estimates hold at their priors.
+  void BypassInnerLoop() override { inner_.Bypass(); }
 
  private:
   template <typename S>
@@ -41,13 +36,9 @@ class FeedforwardCascadeController : public Controller {
 
   std::string name_;
   BacksteppingController outer_;
-  PressurePid inner_;
+  AdaptivePressureLoop inner_;
   ValveFlowInverse valve_;
-  PressureLoopGainEstimator gain_;
-  PidNormalisation normalisation_;
-  double adaptation_stroke_;
   ControllerState state_;
-  bool inner_loop_bypassed_ = false;
 };
 
 }  // namespace nhms

@@ -1,0 +1,45 @@
+#include "nhms/control/adaptive_pressure_loop.h"
+
+#include <cmath>
+
+#include "nhms/control/op_count.h"
+
+namespace nhms {
+
+AdaptivePressureLoop::AdaptivePressureLoop(const PressurePid& pid,
+                                           const PressureLoopGainEstimator& estimator,
+                                           const PidNormalisation& normalisation,
+                                           double adaptation_stroke)
+    : pid_(pid),
+      estimator_(estimator),
+      normalisation_(normalisation),
+      adaptation_stroke_(adaptation_stroke) {}
+
+void AdaptivePressureLoop::Reset() {
+  pid_.Reset();
+  estimator_.Reset();
+}
+
+template <typename S>
+void AdaptivePressureLoop::Observe(const S& p_l, double y, bool adapt) {
+  estimator_.Observe<S>(p_l, S(y), adapt && !bypassed_ && std::fabs(y) <= adaptation_stroke_);
+}
+
+template <typename S>
+S AdaptivePressureLoop::Command(const S& p_l_desired, const S& p_l, const S& u_ff) {
+  // The PID over the loop's gain beta K_v, so every plant sees the nominal crossover, and lower
+  // for a spool that lags the model's.
+  const PidGainScale scale = normalisation_.For(estimator_.gain_ratio(), estimator_.lag());
+  const S u = pid_.UpdateScaled<S>(p_l_desired, p_l, u_ff, scale);
+  estimator_.Command<S>(u, p_l);
+  return u;
+}
+
+template void AdaptivePressureLoop::Observe<double>(const double&, double, bool);
+template void AdaptivePressureLoop::Observe<CountingScalar>(const CountingScalar&, double, bool);
+template double AdaptivePressureLoop::Command<double>(const double&, const double&, const double&);
+template CountingScalar AdaptivePressureLoop::Command<CountingScalar>(const CountingScalar&,
+                                                                      const CountingScalar&,
+                                                                      const CountingScalar&);
+
+}  // namespace nhms

@@ -1,0 +1,42 @@
+#pragma once
+// The inner loop both cascades run (docs/control.md "Inner loop: the gain it knows"): the
+// pressure PID, scaled by what the gain estimator has learnt of the loop (beta K_v, beta, the
+// spool's lag), and the estimator fed with what the loop measures and commands.
+
+#include "nhms/control/pressure_loop_gain_estimator.h"
+#include "nhms/control/pressure_pid.h"
+
+namespace nhms {
+
+class AdaptivePressureLoop {
+ public:
+  // `adaptation_stroke`: |y| (m) beyond which the estimate holds, as the outer loop's.
+  AdaptivePressureLoop(const PressurePid& pid, const PressureLoopGainEstimator& estimator,
+                       const PidNormalisation& normalisation, double adaptation_stroke);
+
+  void Reset();
+  // The valve bypassed (--ideal-inner-loop): the estimates hold at their priors for good.
+  void Bypass() { bypassed_ = true; }
+
+  // At t_k, before the command: the measured p_L (Pa) and y (m); `adapt` false while the
+  // last command saturated. The estimate also holds beyond the stroke and when bypassed.
+  template <typename S>
+  void Observe(const S& p_l, double y, bool adapt);
+  // The voltage (V) for p_Ld from the PID scaled by the estimates, plus `u_ff` (V); the
+  // estimator is told it.
+  template <typename S>
+  S Command(const S& p_l_desired, const S& p_l, const S& u_ff);
+
+  bool saturated() const { return pid_.saturated(); }  // the last command hit +-u_max
+  double velocity_feedforward() const { return pid_.velocity_feedforward(); }  // k_v, V s/m
+  const PressureLoopGainEstimator& estimator() const { return estimator_; }
+
+ private:
+  PressurePid pid_;
+  PressureLoopGainEstimator estimator_;
+  PidNormalisation normalisation_;
+  double adaptation_stroke_;  // m
+  bool bypassed_ = false;
+};
+
+}  // namespace nhms
