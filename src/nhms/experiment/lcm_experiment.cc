@@ -200,6 +200,8 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
                                                         : controller) + ")";
   ChildProcess sim(sim_name, sim_program, SimArguments(options), {}, ChildOutput::kCaptured);
   const auto relay_sim_output = [&] { std::fputs(sim.ReadAvailableOutput().c_str(), stderr); };
+  // Once the sim is stopped: what it said on its way out.
+  const auto relay_sim_last_words = [&] { std::fputs(sim.ReadOutputToEnd().c_str(), stderr); };
   try {
     RequireChannelsOfItsOwn(transport, channels, sim.pid());
   } catch (const InputError&) {
@@ -220,11 +222,13 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
     if (interrupted()) {
       sim.Stop(options.stop_grace);
       ctrl.Stop(options.stop_grace);
+      relay_sim_last_words();
       throw RuntimeFault("interrupted during the run of " + run_name + " over LCM; stopped " +
                          sim.name() + " and " + ctrl.name());
     }
     if (ctrl.Exited() && !ctrl.status()->ok()) {
       sim.Stop(options.stop_grace);
+      relay_sim_last_words();
       throw RuntimeFault(ctrl.name() + " died: " + ctrl.status()->Describe());
     }
   }
