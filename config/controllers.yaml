@@ -218,6 +218,9 @@ casc:
   #   worst M x4 9.2e-4; 4 of the 128 six-way corners unstable: casc-lugre at M x4, k x0.5,
   #   beta x0.5, K_v x0.7, spool x0.5, p_S 70 bar, and casc-lugre (k x0.5, x2) and casc (k x2)
   #   at M x0.5, beta x0.5, K_v x1.4, spool x1, p_S 140 bar.
+  # - With L1's schedule on theta_b (backstepping.l1_schedule, same day): none of the 128; all 16
+  #   cases, the sweeps above and 120 fresh draws (box_draws_2027.yaml, box_draws_777.yaml)
+  #   stable; beta x0.5 2.8e-4 (was 2.3e-4), leakage x10 2.0e-4 (was 1.4e-4); nominal unchanged.
   pressure_gain_estimator:
     filter_rate: 50           # 1/s, lambda of the filter on both sides of the chamber equation
     forgetting_time: 2        # s, RLS forgetting factor exp(-T / 2 s)
