@@ -1,6 +1,8 @@
 // Publish/subscribe over LCM's in-process memq:// provider: latest value, counts, drain, bytes
 // that do not decode, handlers, raw subscriptions and lifetimes.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/time.h>
 
 #include <chrono>
 #include <cstdint>
@@ -163,6 +165,33 @@ TEST_F(MemqTest, HandleForWaitsAtMostTheTimeout) {
   const auto waited = std::chrono::steady_clock::now() - start;
   EXPECT_GE(waited, milliseconds(25));
   EXPECT_LT(waited, milliseconds(1000));
+}
+
+// A signal whose handler returns (here SIGALRM every 2 ms, as libFuzzer's and profilers'
+// timers send) cuts LCM's select short with EINTR: HandleFor waits on, neither throwing nor
+// returning early, and still takes a message.
+TEST_F(MemqTest, HandleForWaitsOnThroughSignals) {
+  struct sigaction on_alarm {};
+  on_alarm.sa_handler = [](int) {};  // no SA_RESTART: select returns EINTR
+  struct sigaction before {};
+  ASSERT_EQ(sigaction(SIGALRM, &on_alarm, &before), 0);
+  itimerval every_2_ms{{0, 2000}, {0, 2000}};
+  ASSERT_EQ(setitimer(ITIMER_REAL, &every_2_ms, nullptr), 0);
+  Subscription<sensor_t> sensor(transport, "NHMS_SENSOR");
+  const auto start = std::chrono::steady_clock::now();
+  int handled = -1;
+  EXPECT_NO_THROW(handled = transport.HandleFor(milliseconds(50)));
+  const auto waited = std::chrono::steady_clock::now() - start;
+  transport.Publish("NHMS_SENSOR", Sensor(4));
+  int handled_after = -1;
+  EXPECT_NO_THROW(handled_after = transport.HandleFor(milliseconds(50)));
+  itimerval off{};
+  setitimer(ITIMER_REAL, &off, nullptr);
+  sigaction(SIGALRM, &before, nullptr);
+  EXPECT_EQ(handled, 0);
+  EXPECT_GE(waited, milliseconds(45)) << "returned early on a signal";
+  EXPECT_EQ(handled_after, 1);
+  EXPECT_EQ(sensor.latest().seq, 4);
 }
 
 TEST_F(MemqTest, HandleUntilStopsWhenDoneOrAtTheTimeout) {

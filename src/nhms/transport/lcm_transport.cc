@@ -4,6 +4,8 @@
 #include <sys/socket.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <iterator>
 #include <memory>
 #include <iostream>
@@ -133,16 +135,27 @@ void LcmTransport::PublishBytes(const std::string& channel, const void* data, in
 }
 
 int LcmTransport::HandleFor(std::chrono::milliseconds timeout) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point deadline = Clock::now() + std::max(timeout, std::chrono::milliseconds(0));
   int handled = 0;
-  int wait_ms = static_cast<int>(std::max<std::chrono::milliseconds::rep>(timeout.count(), 0));
   for (;;) {
-    const int result = lcm_->handleTimeout(wait_ms);
+    // Up to the deadline for the first message, then what is queued without waiting.
+    const long long wait_ms =
+        handled > 0 ? 0
+                    : std::max<long long>(
+                          std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now())
+                              .count(),
+                          0);
+    errno = 0;
+    const int result = lcm_->handleTimeout(static_cast<int>(wait_ms));
     if (result < 0) {
+      // A signal with a handler (our stop signals, a profiler's or libFuzzer's timer) cut
+      // LCM's select short: no failure, wait on for what is left.
+      if (errno == EINTR) continue;
       throw RuntimeFault("LCM url '" + url_.text + "': handling messages failed");
     }
     if (result == 0) break;
     ++handled;
-    wait_ms = 0;
   }
   stats_.handled += handled;
   RethrowHandlerError();
