@@ -63,8 +63,7 @@ struct Options {
 // given): control_period.
 nhms::RunPeriod PeriodOf(const nhms::ControllerConfig& config, const Options& options,
                          const std::string& controller) {
-  if (!options.controller_command.empty()) return {config.period, "control_period"};
-  return {config.PeriodOf(controller), config.PeriodKeyOf(controller)};
+  return nhms::RunPeriodOf(config, options.controller_command.empty() ? controller : "");
 }
 
 // A controller that drives the valve directly (pi, bs2) has no pressure loop to make ideal:

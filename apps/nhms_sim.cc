@@ -80,9 +80,9 @@ int RunCheck(const SimOptions& options) {
   const nhms::ControllerConfig config = LoadConfig(options);
   std::vector<nhms::RunPeriod> periods;
   for (const std::string& name : options.controllers) {
-    periods.push_back({config.PeriodOf(name), config.PeriodKeyOf(name)});
+    periods.push_back(nhms::RunPeriodOf(config, name));
   }
-  if (periods.empty()) periods.push_back({config.period, "control_period"});
+  if (periods.empty()) periods.push_back(nhms::RunPeriodOf(config, ""));  // an outside controller
   nhms::CheckRunsAgainstModel(config, periods, options.scenario, *plant);
   return nhms::kExitOk;
 }

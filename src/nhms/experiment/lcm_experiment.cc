@@ -33,6 +33,18 @@ constexpr auto kLongestDrain = std::chrono::seconds(1);
 constexpr auto kListenForALiveSim = std::chrono::milliseconds(100);
 constexpr char kSimName[] = "nhms-sim: ";  // how nhms-sim's one-line messages begin
 
+// What nhms-sim said, if it was a refusal of bad input: exit 2 and one line "nhms-sim: ...",
+// returned without the program's name and the newline, to become this run's own line.
+std::optional<std::string> OneLineRefusal(const ChildProcess& sim, const std::string& said) {
+  const ExitStatus& status = *sim.status();
+  const std::size_t prefix = std::strlen(kSimName);
+  if (status.signaled || status.code != kExitBadInput || said.rfind(kSimName, 0) != 0 ||
+      said.find('\n') + 1 != said.size()) {
+    return std::nullopt;
+  }
+  return said.substr(prefix, said.size() - prefix - 1);
+}
+
 std::string Program(const LcmExperimentOptions& options, const std::string& name) {
   if (options.program_dir.empty()) return ProgramBesideThisOne(name);
   return (std::filesystem::path(options.program_dir) / name).string();
@@ -129,13 +141,9 @@ void CheckRunsInTheSim(const std::vector<std::string>& controllers,
   for (const std::string& name : controllers) args.insert(args.end(), {"--controller", name});
   ChildProcess check("nhms-sim --check", Program(options, "nhms-sim"), args, {},
                      ChildOutput::kCaptured);
-  std::string said = check.ReadOutputToEnd();
+  const std::string said = check.ReadOutputToEnd();
   if (check.status()->ok()) return;
-  while (!said.empty() && said.back() == '\n') said.pop_back();
-  if (check.status()->code == kExitBadInput && !check.status()->signaled &&
-      said.rfind(kSimName, 0) == 0 && said.find('\n') == std::string::npos) {
-    throw InputError(said.substr(std::strlen(kSimName)));
-  }
+  if (const auto refusal = OneLineRefusal(check, said)) throw InputError(*refusal);
   throw RuntimeFault(check.name() + " failed (" + check.status()->Describe() + "): " + said);
 }
 
@@ -239,10 +247,8 @@ LcmRun RunLcmExperiment(const std::string& controller, const LcmExperimentOption
     ctrl.Stop(options.stop_grace);
     // Refused before its first period (e.g. another sim heard after this process listened): its
     // one line is this run's.
-    const bool one_line = said.rfind(kSimName, 0) == 0 && said.find('\n') + 1 == said.size();
-    if (sim.status()->code == kExitBadInput && !sim.status()->signaled && one_line &&
-        sensor_seqs.none()) {
-      throw InputError(said.substr(std::strlen(kSimName), said.size() - std::strlen(kSimName) - 1));
+    if (const auto refusal = OneLineRefusal(sim, said); refusal && sensor_seqs.none()) {
+      throw InputError(*refusal);
     }
     std::fputs(said.c_str(), stderr);
     throw RuntimeFault(sim.name() + " died: " + sim.status()->Describe() + ctrl_note);

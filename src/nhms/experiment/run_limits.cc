@@ -26,6 +26,11 @@ void RequireRunDuration(const std::string& flag, double duration_s, double perio
   RequirePeriodsIn(flag, duration_s, period_s, "control_period in " + period_source);
 }
 
+RunPeriod RunPeriodOf(const ControllerConfig& config, const std::string& controller) {
+  if (controller.empty()) return {config.period, "control_period"};
+  return {config.PeriodOf(controller), config.PeriodKeyOf(controller)};
+}
+
 void CheckRunsAgainstModel(const ControllerConfig& config, const std::vector<RunPeriod>& periods,
                            const std::string& scenario, const Plant& plant) {
   CheckValveRange(config, plant.parameters().u_max, plant.source());

@@ -26,6 +26,10 @@ struct RunPeriod {
   std::string key;
 };
 
+// The period `controller` runs at and its key (bs2's own section's, else control_period); an
+// empty name, a controller from outside the project, runs at control_period.
+RunPeriod RunPeriodOf(const ControllerConfig& config, const std::string& controller);
+
 // What the runs need of the model, checked before any starts, by whoever has the model loaded
 // (nhms-run in process, nhms-sim --check over LCM): the config's u_max is the model's, each
 // period a whole number of the model's timesteps, and for the setpoint scenario the config's

@@ -39,7 +39,6 @@ class ChannelStatistics {
   // Every channel heard so far, by name, with rate and jitter over (now - window, now].
   std::vector<ChannelSnapshot> Snapshot(std::int64_t now_utime) const;
 
-
  private:
   struct Channel {
     std::string type;

@@ -167,28 +167,34 @@ ChildProcess::~ChildProcess() {
   if (output_fd_ >= 0) close(output_fd_);
 }
 
-std::string ChildProcess::ReadAvailableOutput() {
-  std::string text;
+namespace {
+
+// Reads the captured output into `text` while `more` says there may be some, up to its end (the
+// child closed its side) or an error.
+template <typename More>
+void ReadOutput(int fd, std::string* text, const More& more) {
   char buffer[4096];
-  pollfd ready{output_fd_, POLLIN, 0};
-  while (output_fd_ >= 0 && poll(&ready, 1, 0) > 0 && (ready.revents & POLLIN) != 0) {
-    const ssize_t got = read(output_fd_, buffer, sizeof buffer);
+  while (fd >= 0 && more()) {
+    const ssize_t got = read(fd, buffer, sizeof buffer);
     if (got < 0 && errno == EINTR) continue;
     if (got <= 0) break;
-    text.append(buffer, static_cast<std::size_t>(got));
+    text->append(buffer, static_cast<std::size_t>(got));
   }
+}
+
+}  // namespace
+
+std::string ChildProcess::ReadAvailableOutput() {
+  std::string text;
+  pollfd ready{output_fd_, POLLIN, 0};
+  ReadOutput(output_fd_, &text,
+             [&] { return poll(&ready, 1, 0) > 0 && (ready.revents & POLLIN) != 0; });
   return text;
 }
 
 std::string ChildProcess::ReadOutputToEnd() {
   std::string text;
-  char buffer[4096];
-  while (output_fd_ >= 0) {
-    const ssize_t got = read(output_fd_, buffer, sizeof buffer);
-    if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) break;
-    text.append(buffer, static_cast<std::size_t>(got));
-  }
+  ReadOutput(output_fd_, &text, [] { return true; });
   while (!WaitFor(std::chrono::milliseconds(1000))) {
   }
   return text;

@@ -135,19 +135,18 @@ void LcmTransport::PublishBytes(const std::string& channel, const void* data, in
 }
 
 int LcmTransport::HandleFor(std::chrono::milliseconds timeout) {
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point deadline = Clock::now() + std::max(timeout, std::chrono::milliseconds(0));
+  using std::chrono::milliseconds;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
   int handled = 0;
   for (;;) {
     // Up to the deadline for the first message, then what is queued without waiting.
-    const long long wait_ms =
-        handled > 0 ? 0
-                    : std::max<long long>(
-                          std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now())
-                              .count(),
-                          0);
-    errno = 0;
-    const int result = lcm_->handleTimeout(static_cast<int>(wait_ms));
+    const milliseconds left =
+        handled > 0 ? milliseconds(0)
+                    : std::max(std::chrono::ceil<milliseconds>(
+                                   deadline - std::chrono::steady_clock::now()),
+                               milliseconds(0));
+    errno = 0;  // LCM returns -1 for other failures too: only select's EINTR is waited through
+    const int result = lcm_->handleTimeout(static_cast<int>(left.count()));
     if (result < 0) {
       // A signal with a handler (our stop signals, a profiler's or libFuzzer's timer) cut
       // LCM's select short: no failure, wait on for what is left.
