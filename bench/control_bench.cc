@@ -14,6 +14,7 @@
 #include "nhms/nodes/control_node.h"
 #include "nhms/control/controller_config.h"
 #include "nhms/control/controller_registry.h"
+#include "nhms/control/reference_source.h"
 #include "nhms/control/scenario.h"
 #include "nhms/control/trajectory.h"
 #include "nhms/experiment/closed_loop.h"
@@ -27,17 +28,35 @@ const nhms::ControllerConfig& Config() {
   return config;
 }
 
-// The samples of `controller`'s run of the paper scenario, in process.
-std::vector<nhms::TraceSample> RecordedRun(const std::string& controller) {
+// One update's inputs: the sensor sample and the whole reference (every derivative the
+// trajectory gives; the trace's controller state keeps only y, dy and ddy, which casc-ff's
+// feed-forward would see as a reference without its third derivative).
+struct UpdateInputs {
+  nhms::SensorSample sensor;
+  nhms::Reference reference;
+};
+
+// The inputs of `controller`'s run of the paper scenario, in process: its sensor samples, and the
+// references the node gave it, regenerated as ControlNode does (current, then advance).
+std::vector<UpdateInputs> RecordedRun(const std::string& controller) {
   const auto plant = nhms::Plant::FromFile(std::string(NHMS_SOURCE_DIR) + "/models/nhms.xml");
-  const auto node = nhms::MakeControlNode(controller, "paper", Config());
+  const auto node = nhms::MakeControlNode(controller, nhms::kPaperScenario, Config());
   nhms::ClosedLoopOptions options;
   options.duration_s = node->scenario().duration();
-  return nhms::RunClosedLoop(*plant, *node, options).samples;
+  const nhms::RunTrace trace = nhms::RunClosedLoop(*plant, *node, options);
+  nhms::ReferenceSource references(
+      nhms::MakeScenario(nhms::kPaperScenario, nhms::ScenarioLimitsOf(Config())), node->period(),
+      Config().bessel_cutoff);
+  std::vector<UpdateInputs> run;
+  for (const nhms::TraceSample& sample : trace.samples) {
+    run.push_back({sample.sensor, references.current()});
+    references.Advance(sample.sensor.t);
+  }
+  return run;
 }
 
 void ControllerUpdate(benchmark::State& state, const std::string& name) {
-  const std::vector<nhms::TraceSample> run = RecordedRun(name);
+  const std::vector<UpdateInputs> run = RecordedRun(name);
   const auto controller = nhms::MakeController(name, Config());
   std::size_t k = 0;
   for (auto _ : state) {
@@ -45,8 +64,8 @@ void ControllerUpdate(benchmark::State& state, const std::string& name) {
       k = 0;
       controller->Reset();
     }
-    const nhms::TraceSample& sample = run[k++];
-    benchmark::DoNotOptimize(controller->Update(sample.sensor, sample.controller.reference));
+    const UpdateInputs& inputs = run[k++];
+    benchmark::DoNotOptimize(controller->Update(inputs.sensor, inputs.reference));
   }
 }
 
