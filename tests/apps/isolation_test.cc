@@ -16,6 +16,7 @@
 #include "run_figures.h"
 #include "support/background_program.h"
 #include "support/loopback_route.h"
+#include "support/rig_priority.h"
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/lcm_transport.h"
 #include "nhms/transport/messages.h"
@@ -25,6 +26,7 @@
 namespace nhms {
 namespace {
 
+using test::AtRigPriority;
 using test::BackgroundProgram;
 using test::BinPath;
 using test::CountLines;
@@ -82,9 +84,10 @@ TEST_F(IsolationTest, ARigHoldingASetpointIsLeftAloneByARunBesideIt) {
   const std::string url = UdpmUrl(7781);
   constexpr double kSetpoint = 5e-3;  // m
   RigMonitor rig(url);
-  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--lcm-url", url});
-  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--controller", "casc-lugre", "--scenario",
-                                                "setpoint", "--lcm-url", url});
+  BackgroundProgram sim(BinPath("nhms-sim"), AtRigPriority({"--mode", "realtime", "--lcm-url", url}));
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), AtRigPriority({"--controller", "casc-lugre",
+                                                              "--scenario", "setpoint",
+                                                              "--lcm-url", url}));
   ASSERT_TRUE(rig.Until([&] { return rig.Paired(); }, 10s)) << "the rig's pair never formed";
   ASSERT_TRUE(RunToEnd(BinPath("nhms-setpoint"), {"5", "--lcm-url", url}).status.ok());
   // Settled: 100 plant states in a row within 0.05 mm.

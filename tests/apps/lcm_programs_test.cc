@@ -22,6 +22,8 @@
 #include "run_figures.h"
 #include "support/background_program.h"
 #include "support/loopback_route.h"
+#include "support/rig_priority.h"
+#include "support/shell_setpoints.h"
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/lcm_transport.h"
 #include "nhms/transport/messages.h"
@@ -30,6 +32,7 @@
 namespace nhms {
 namespace {
 
+using test::AtRigPriority;
 using test::BackgroundProgram;
 using test::BinPath;
 using test::ChildrenOf;
@@ -40,6 +43,7 @@ using test::ProcessAlive;
 using test::ProgramResult;
 using test::RunJson;
 using test::RunToEnd;
+using test::ShellSetpoints;
 using test::UdpmUrl;
 using namespace std::chrono_literals;
 
@@ -258,8 +262,8 @@ TEST_F(LcmProgramsTest, SimAndCtrlInLockstepBothExitZero) {
 TEST_F(LcmProgramsTest, CtrlAndSimStopCleanlyOnSigterm) {
   const std::string url = UdpmUrl(7629);
   Listener listener(url, kDefaultChannelPrefix);
-  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--lcm-url", url});
-  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--lcm-url", url});
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), AtRigPriority({"--lcm-url", url}));
+  BackgroundProgram sim(BinPath("nhms-sim"), AtRigPriority({"--mode", "realtime", "--lcm-url", url}));
   const auto start = std::chrono::steady_clock::now();
   listener.transport().HandleUntil(
       [&] { return std::chrono::steady_clock::now() - start > 1s; }, 2s);
@@ -300,49 +304,53 @@ TEST_F(LcmProgramsTest, ALoadFollowsASetpointFromTheShell) {
   const std::string url = UdpmUrl(7631);
   Listener listener(url, kDefaultChannelPrefix);
   Subscription<plant_state_t> plant(listener.transport(), ChannelNames().plant_state);
-  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--scenario", "setpoint", "--lcm-url", url});
-  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--realtime-factor", "4",
-                                              "--duration", "3", "--lcm-url", url});
-  bool sent = false;
-  const ProgramResult s = listener.ListenUntilExit(sim, 10s, [&] {
-    if (!sent && plant.has_message() && plant.latest().t > 0.5) {
-      EXPECT_TRUE(RunToEnd(BinPath("nhms-setpoint"), {"5", "--lcm-url", url}).status.ok());
-      sent = true;
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"),
+                         AtRigPriority({"--scenario", "setpoint", "--lcm-url", url}));
+  BackgroundProgram sim(BinPath("nhms-sim"),
+                        AtRigPriority({"--mode", "realtime", "--realtime-factor", "4",
+                                       "--duration", "60", "--lcm-url", url}));
+  ShellSetpoints shell(url, {{{"5"}, 2.5}}, 0.5);
+  const ProgramResult s = listener.ListenUntilExit(sim, 20s, [&] {
+    if (plant.has_message() &&
+        shell.Advance(plant.latest().t, listener.setpoints().received_count()) && !sim.Exited()) {
+      sim.Signal(SIGTERM);
     }
   });
   EXPECT_TRUE(s.status.ok()) << Describe(s);
-  ASSERT_TRUE(sent);
-  EXPECT_GT(plant.latest().t, 2.9);
+  ASSERT_EQ(shell.steps_seen(), 1u);
+  EXPECT_GE(plant.latest().t, shell.seen_at(0) + 2.5);
   EXPECT_NEAR(plant.latest().y, 5e-3, 0.2e-3) << "the load went to 5 mm";
   EXPECT_TRUE(ctrl.Wait(5s).status.ok());
 }
 
-// Issue 9's rig sequence on the wall clock, as a user types it: 5, 45, then 5 mm again. Before
-// the projection casc-lugre oscillated by +-16 mm after it and never settled.
+// Issue 9's rig sequence on the wall clock, as a user types it: 5, 45, then 5 mm again, 2 s
+// apart. Before the projection casc-lugre oscillated by +-16 mm after it and never settled.
 TEST_F(LcmProgramsTest, TheRigSequenceSettlesWithCascLugre) {
   const std::string url = UdpmUrl(7637);
   Listener listener(url, kDefaultChannelPrefix);
   Subscription<plant_state_t> plant(listener.transport(), ChannelNames().plant_state);
-  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--controller", "casc-lugre", "--scenario",
-                                                "setpoint", "--lcm-url", url});
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), AtRigPriority({"--controller", "casc-lugre",
+                                                              "--scenario", "setpoint",
+                                                              "--lcm-url", url}));
   BackgroundProgram sim(BinPath("nhms-sim"),
-                        {"--mode", "realtime", "--duration", "7", "--lcm-url", url});
-  constexpr std::pair<double, const char*> kSequence[] = {{0.5, "5"}, {2.5, "45"}, {4.5, "5"}};
-  std::size_t sent = 0;
+                        AtRigPriority({"--mode", "realtime", "--duration", "60", "--lcm-url", url}));
+  ShellSetpoints shell(url, {{{"5"}, 2.0}, {{"45"}, 2.0}, {{"5"}, 2.5}}, 0.5);
   double worst_last_second = 0;  // m, max |y - 5 mm| over the last second
-  const ProgramResult s = listener.ListenUntilExit(sim, 15s, [&] {
-    if (!plant.has_message()) return;
+  int watched = 0;                // plant states in it
+  const ProgramResult s = listener.ListenUntilExit(sim, 30s, [&] {
+    if (!plant.has_message() || sim.Exited()) return;
     const plant_state_t& p = plant.latest();
-    if (sent < std::size(kSequence) && p.t > kSequence[sent].first) {
-      EXPECT_TRUE(
-          RunToEnd(BinPath("nhms-setpoint"), {kSequence[sent].second, "--lcm-url", url}).status.ok());
-      ++sent;
+    if (shell.Advance(p.t, listener.setpoints().received_count())) {
+      sim.Signal(SIGTERM);
+    } else if (shell.steps_seen() == 3 && p.t >= shell.seen_at(2) + 1.5) {
+      worst_last_second = std::max(worst_last_second, std::fabs(p.y - 5e-3));
+      ++watched;
     }
-    if (p.t >= 6.0) worst_last_second = std::max(worst_last_second, std::fabs(p.y - 5e-3));
   });
   EXPECT_TRUE(s.status.ok()) << Describe(s);
-  ASSERT_EQ(sent, std::size(kSequence));
-  EXPECT_GT(plant.latest().t, 6.9);
+  ASSERT_EQ(shell.steps_seen(), 3u);
+  EXPECT_GE(plant.latest().t, shell.seen_at(2) + 2.5);
+  EXPECT_GE(watched, 50) << "the last second was watched (the test handles every 10 ms)";
   EXPECT_LE(worst_last_second, 0.1e-3) << "settled at 5 mm within 0.1 mm";
   EXPECT_TRUE(ctrl.Wait(5s).status.ok());
 }

@@ -1,7 +1,8 @@
 // nhms-sim --mode realtime with the real nhms-ctrl over udpm: the sensor rate over 10 s of wall
 // time, the watchdog centring the valve when the controller is killed and letting a new one take
 // over, and commands that must never reach the valve (not finite, out of range, undecodable, a
-// flood of stale ones at 20 times the rate) counted while the loop keeps its 200 Hz.
+// flood of stale ones at 20 times the rate) counted while the loop keeps its 200 Hz. The rig runs
+// as a rig should, under SCHED_FIFO where the machine grants it (support/rig_priority.h).
 #include <gtest/gtest.h>
 #include <sched.h>
 #include <signal.h>
@@ -17,6 +18,7 @@
 
 #include "support/background_program.h"
 #include "support/loopback_route.h"
+#include "support/rig_priority.h"
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/lcm_transport.h"
 #include "nhms/transport/messages.h"
@@ -25,6 +27,7 @@
 namespace nhms {
 namespace {
 
+using test::AtRigPriority;
 using test::BackgroundProgram;
 using test::BinPath;
 using test::ProgramResult;
@@ -130,10 +133,12 @@ TEST_F(RealtimeLoopTest, HoldsTwoHundredHertzAndTheWatchdogCentresTheValveWhenTh
   // too) does not stall the controller past it while it is alive.
   constexpr int kWatchdogMs = 100;
   LoopObserver loop(url);
-  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--lcm-url", url,
-                                              "--watchdog-ms", std::to_string(kWatchdogMs)});
+  const test::ObserverAtRigPriority observer_priority;
+  BackgroundProgram sim(BinPath("nhms-sim"),
+                        AtRigPriority({"--mode", "realtime", "--lcm-url", url, "--watchdog-ms",
+                                       std::to_string(kWatchdogMs)}));
   auto ctrl = std::make_unique<BackgroundProgram>(
-      BinPath("nhms-ctrl"), std::vector<std::string>{"--controller", "casc-lugre", "--lcm-url", url});
+      BinPath("nhms-ctrl"), AtRigPriority({"--controller", "casc-lugre", "--lcm-url", url}));
   ASSERT_TRUE(loop.Until([&] { return loop.has_status() && !loop.status().watchdog_active; }, 5s))
       << "the controller never took over";
 
@@ -178,7 +183,7 @@ TEST_F(RealtimeLoopTest, HoldsTwoHundredHertzAndTheWatchdogCentresTheValveWhenTh
   // A new controller takes over again.
   const std::int64_t applied_before = loop.status().commands_applied;
   ctrl = std::make_unique<BackgroundProgram>(
-      BinPath("nhms-ctrl"), std::vector<std::string>{"--controller", "pi", "--lcm-url", url});
+      BinPath("nhms-ctrl"), AtRigPriority({"--controller", "pi", "--lcm-url", url}));
   ASSERT_TRUE(loop.Until([&] { return !loop.status().watchdog_active; }, 5s));
   const sim_status_t at_recovery = loop.status();
   EXPECT_GT(at_recovery.commands_applied, applied_before);
@@ -259,7 +264,8 @@ command_t Command(const sensor_t& sensor, std::int64_t seq, double u, double p_l
 TEST_F(RealtimeLoopTest, BadCommandsAndAFloodNeverReachTheValve) {
   const std::string url = UdpmUrl(7641);
   LoopObserver loop(url);
-  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--lcm-url", url});
+  const test::ObserverAtRigPriority observer_priority;
+  BackgroundProgram sim(BinPath("nhms-sim"), AtRigPriority({"--mode", "realtime", "--lcm-url", url}));
   ASSERT_TRUE(loop.Until([&] { return loop.sensors().has_message() && loop.has_status(); }, 5s));
 
   // No controller yet: commands for the newest sensor message, each one unfit for the valve.
@@ -296,7 +302,7 @@ TEST_F(RealtimeLoopTest, BadCommandsAndAFloodNeverReachTheValve) {
   }
 
   // A controller, then a flood of stale commands at 20 times the rate for 3 s.
-  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--controller", "pi", "--lcm-url", url});
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), AtRigPriority({"--controller", "pi", "--lcm-url", url}));
   ASSERT_TRUE(loop.Until([&] { return !loop.status().watchdog_active; }, 5s));
   loop.For(200ms);
   const sim_status_t before = loop.status();

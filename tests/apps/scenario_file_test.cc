@@ -3,10 +3,12 @@
 // files and windows refused with exit 2, setpoints beyond the stroke refused by nhms-ctrl, and a
 // controller gone non-finite stopping the run with exit 3.
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -20,6 +22,8 @@
 #include "support/model_text.h"
 #include "support/one_line_error.h"
 #include "support/read_file.h"
+#include "support/rig_priority.h"
+#include "support/shell_setpoints.h"
 #include "support/temp_dir.h"
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/lcm_transport.h"
@@ -29,11 +33,13 @@
 namespace nhms {
 namespace {
 
+using test::AtRigPriority;
 using test::BackgroundProgram;
 using test::BinPath;
 using test::ExpectOneLineError;
 using test::ProgramResult;
 using test::RunToEnd;
+using test::ShellSetpoints;
 using test::TempDir;
 using test::UdpmUrl;
 
@@ -213,28 +219,27 @@ TEST_F(ScenarioFileTest, SetpointsBeyondTheStrokeAreRefusedByTheController) {
   LcmTransport transport(url);
   Subscription<plant_state_t> plant(transport, channels.plant_state);
   Subscription<controller_state_t> state(transport, channels.controller_state);
-  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--scenario", "setpoint", "--lcm-url", url});
-  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--realtime-factor", "4",
-                                              "--duration", "3", "--lcm-url", url});
-  int sent = 0;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  const Subscription<setpoint_t> setpoints(transport, channels.setpoint);
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"),
+                         AtRigPriority({"--scenario", "setpoint", "--lcm-url", url}));
+  BackgroundProgram sim(BinPath("nhms-sim"),
+                        AtRigPriority({"--mode", "realtime", "--realtime-factor", "4",
+                                       "--duration", "60", "--lcm-url", url}));
+  ShellSetpoints shell(url, {{{"5"}, 1.0}, {{"80", "1e300"}, 1.5}}, 0.5);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (!sim.Exited() && std::chrono::steady_clock::now() < deadline) {
     transport.HandleFor(std::chrono::milliseconds(10));
-    const double t = plant.has_message() ? plant.latest().t : 0.0;
-    if ((sent == 0 && t > 0.5) || (sent == 1 && t > 1.5)) {
-      for (const std::string& mm : sent == 0 ? std::vector<std::string>{"5"}
-                                            : std::vector<std::string>{"80", "1e300"}) {
-        EXPECT_TRUE(RunToEnd(BinPath("nhms-setpoint"), {mm, "--lcm-url", url}).status.ok()) << mm;
-      }
-      ++sent;
+    if (plant.has_message() && shell.Advance(plant.latest().t, setpoints.received_count())) {
+      sim.Signal(SIGTERM);
+      break;
     }
   }
+  EXPECT_TRUE(sim.Wait(std::chrono::seconds(5)).status.ok());
   transport.HandleFor(std::chrono::milliseconds(100));
-  EXPECT_TRUE(sim.Wait(std::chrono::seconds(1)).status.ok());
-  ASSERT_EQ(sent, 2);
+  ASSERT_EQ(shell.steps_seen(), 2u);
   ASSERT_TRUE(state.has_message());
   EXPECT_EQ(state.latest().setpoints_refused, 2);
-  EXPECT_GT(plant.latest().t, 2.9);
+  EXPECT_GE(plant.latest().t, shell.seen_at(1) + 1.5);
   EXPECT_NEAR(plant.latest().y, 5e-3, 0.2e-3) << "the load stayed at the last valid target";
   const ProgramResult c = ctrl.Wait(std::chrono::seconds(5));
   EXPECT_TRUE(c.status.ok()) << c.err;

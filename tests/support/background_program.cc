@@ -1,6 +1,7 @@
 #include "support/background_program.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -65,8 +66,17 @@ BackgroundProgram::BackgroundProgram(const std::string& program,
                                    0);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path_.c_str(), O_WRONLY | O_TRUNC,
                                    0);
+  // An ordinary process, whatever this test's own priority (ObserverAtRigPriority): its own
+  // flags decide whether it runs in real time.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  const sched_param ordinary{};
+  posix_spawnattr_setschedpolicy(&attributes, SCHED_OTHER);
+  posix_spawnattr_setschedparam(&attributes, &ordinary);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSCHEDULER);
   const int error =
-      posix_spawnp(&pid_, program.c_str(), &actions, nullptr, argv.data(), envp.data());
+      posix_spawnp(&pid_, program.c_str(), &actions, &attributes, argv.data(), envp.data());
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   if (error != 0) {
     throw std::runtime_error("cannot start " + program + ": " + std::strerror(error));
