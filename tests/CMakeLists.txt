@@ -12,12 +12,15 @@ foreach(tool IN ITEMS lcm-gen lcm-logger lcm-logplayer lcm-spy)
 endforeach()
 set(NHMS_TEST_PATH "${NHMS_FOREIGN_LCM_TOOLS}:$ENV{PATH}")
 
-# nhms_add_test(NAME [ALL_CORES] SOURCES... LIBS...): one gtest executable, its tests registered
-# with ctest. ALL_CORES: its tests keep every core busy (sweeps on all threads), so ctest -jN
-# runs them alone, away from the tests that time real processes.
+# nhms_add_test(NAME [ALL_CORES] [WALL_CLOCK FILTER] SOURCES... LIBS...): one gtest executable,
+# its tests registered with ctest. ALL_CORES: its tests keep every core busy (sweeps on all
+# threads), so ctest -jN runs them alone, away from the tests that time real processes.
+# WALL_CLOCK: the tests FILTER (a gtest filter) selects hold only if the machine gives real
+# processes their CPU on time (a realtime rig's periods, the stock logger keeping up); labelled
+# wall_clock, and scripts/test gives each of them up to three attempts (README, Tests).
 cmake_host_system_information(RESULT NHMS_CORES QUERY NUMBER_OF_LOGICAL_CORES)
 function(nhms_add_test name)
-  cmake_parse_arguments(ARG "ALL_CORES" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "ALL_CORES" "WALL_CLOCK" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -26,8 +29,15 @@ function(nhms_add_test name)
   if(ARG_ALL_CORES)
     set(processors ${NHMS_CORES})
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 300 PROCESSORS ${processors} ENVIRONMENT "PATH=${NHMS_TEST_PATH}")
+  set(properties TIMEOUT 300 PROCESSORS ${processors} ENVIRONMENT "PATH=${NHMS_TEST_PATH}")
+  if(ARG_WALL_CLOCK)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${ARG_WALL_CLOCK}"
+      PROPERTIES ${properties})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${ARG_WALL_CLOCK}"
+      PROPERTIES ${properties} LABELS wall_clock)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
+  endif()
 endfunction()
 
 add_subdirectory(support)

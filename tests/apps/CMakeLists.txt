@@ -5,16 +5,20 @@
 set(NHMS_PROGRAMS nhms-sim nhms-ctrl nhms-setpoint nhms-run)
 
 nhms_add_test(lcm_programs_test SOURCES lcm_programs_test.cc default_url_test.cc process_table.cc
-  run_figures.cc LIBS nhms_experiment nhms_test_support)
+  run_figures.cc LIBS nhms_experiment nhms_test_support
+  WALL_CLOCK "LcmProgramsTest.SimInRealtime*:LcmProgramsTest.CtrlAndSimStop*:LcmProgramsTest.ALoadFollows*:LcmProgramsTest.TheRigSequence*")
 add_dependencies(lcm_programs_test ${NHMS_PROGRAMS})
 nhms_add_test(lcm_realtime_test SOURCES lcm_realtime_test.cc
-  LIBS nhms_experiment nhms_test_support)
+  LIBS nhms_experiment nhms_test_support
+  WALL_CLOCK "RealtimeLoopTest.Holds*:RealtimeLoopTest.BadCommands*")
 add_dependencies(lcm_realtime_test ${NHMS_PROGRAMS})
-nhms_add_test(scenario_file_test SOURCES scenario_file_test.cc LIBS nhms_experiment nhms_test_support)
+nhms_add_test(scenario_file_test SOURCES scenario_file_test.cc LIBS nhms_experiment nhms_test_support
+  WALL_CLOCK "ScenarioFileTest.SetpointsBeyondTheStroke*")
 add_dependencies(scenario_file_test ${NHMS_PROGRAMS})
 # Isolation of experiments on one URL (docs/interfaces.md): ports 7781-7783 (lcm_realtime_test has 7784).
 nhms_add_test(isolation_test SOURCES isolation_test.cc run_figures.cc
-  LIBS nhms_experiment nhms_test_support)
+  LIBS nhms_experiment nhms_test_support
+  WALL_CLOCK "IsolationTest.ARigHolding*:IsolationTest.ASecondController*")
 add_dependencies(isolation_test ${NHMS_PROGRAMS})
 
 # nhms-run --controller-command: an outside controller, the Python PI among them (ports 7801-7806).

@@ -16,7 +16,7 @@ add_dependencies(monitor_spy_test nhms-spy)
 
 # Two-process runs over udpm (ports 7661-7663) with the stock lcm-logger and lcm-logplayer.
 nhms_add_test(monitor_lcm_test SOURCES lcm_test.cc
-  LIBS nhms_transport nhms_test_support nlohmann_json::nlohmann_json)
+  LIBS nhms_transport nhms_test_support nlohmann_json::nlohmann_json WALL_CLOCK "LcmMonitorTest.*")
 # The stock tools of the LCM the build uses (cmake/LCM.cmake), never the first on PATH.
 target_compile_definitions(monitor_lcm_test PRIVATE
   LCM_LOGGER_PROGRAM="${LCM_LOGGER}" LCM_LOGPLAYER_PROGRAM="${LCM_LOGPLAYER}")
