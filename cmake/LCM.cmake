@@ -56,6 +56,12 @@ function(nhms_lcm_gen_cpp)
     $<BUILD_INTERFACE:${out_dir}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   set_target_properties(${ARG_TARGET} PROPERTIES NHMS_GENERATED_DIR ${out_dir})
   target_link_libraries(${ARG_TARGET} INTERFACE lcm::lcm)
+  # LCM 1.3.1's lcm_coretypes.h decodes a double by writing it through an int64_t pointer: under
+  # strict aliasing, GCC 12 -O3 may read a decoded double as the value it had before the decode
+  # (a zero-initialised plant_state_t decoded inline came out all zeros, seq and utime right).
+  # Every user of the headers, inside the build and outside it, compiles without that assumption.
+  target_compile_options(${ARG_TARGET} INTERFACE
+    $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>>:-fno-strict-aliasing>)
 endfunction()
 
 # nhms_lcm_gen_java(TARGET <name> PACKAGE <pkg> JAR <path.jar> TYPES <file.lcm>...): a target in

@@ -2,6 +2,7 @@
 // controller's structs carry every field exactly.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -13,6 +14,7 @@
 #include "nhms/control/trajectory.h"
 #include "nhms/plant/plant.h"
 #include "support/encode.h"
+#include "nhms/transport/decode_exactly.h"
 #include "nhms/transport/messages.h"
 
 namespace nhms {
@@ -122,6 +124,27 @@ TEST(MessagesTest, PlantStateRoundTripIsExact) {
   EXPECT_SAME_DOUBLE(d.z, m.z);
   EXPECT_SAME_DOUBLE(d.p_b, m.p_b);
   EXPECT_SAME_DOUBLE(d.f_hydraulic, m.f_hydraulic);
+}
+
+// A handler that decodes into a fresh message and reads its doubles straight away, with the
+// whole decode inlined into it (as GCC inlines it at -O3, here and in any handler): LCM
+// 1.3.1 writes each decoded double through an int64_t pointer, and under strict aliasing GCC 12
+// -O3 reads the doubles back as the zeros they were initialised to (utime and seq right).
+// nhms_lcm_types compiles its users with -fno-strict-aliasing (cmake/LCM.cmake).
+std::array<double, 2> TimeAndPositionOf(const std::uint8_t* data, int size) {
+  plant_state_t state{};
+  if (!DecodeExactly(state, data, size)) return {-1, -1};
+  return {state.t, state.y};
+}
+
+TEST(MessagesTest, DoublesDecodedIntoAFreshMessageAreTheEncodedOnes) {
+  plant_state_t m{};
+  m.seq = 1;
+  m.t = 0.005;
+  m.y = kThird;
+  const std::vector<std::uint8_t> bytes = Encode(m);
+  EXPECT_EQ(TimeAndPositionOf(bytes.data(), static_cast<int>(bytes.size())),
+            (std::array<double, 2>{0.005, kThird}));
 }
 
 TEST(MessagesTest, SimStatusRoundTripIsExact) {
