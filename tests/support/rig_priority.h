@@ -2,7 +2,8 @@
 // The realtime rig as the tests run it: as a rig is meant to run (README, Speed), nhms-sim and
 // nhms-ctrl under SCHED_FIFO wherever the machine grants it. An ordinary rig's periods wait
 // behind whatever else the machine runs: on a busy CI machine 14 % of them went without their
-// command (5 % is the tests' bound), where the same load leaves a SCHED_FIFO rig a few in 10^4.
+// command (5 % is the tests' bound); beside two busy loops on the project's VM a SCHED_FIFO rig
+// misses a few in 10^4.
 
 #include <string>
 #include <vector>
