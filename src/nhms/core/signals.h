@@ -45,7 +45,7 @@ struct Reference {
 };
 
 // What a controller exposes for telemetry (the NHMS_CONTROLLER_STATE message). Fields a
-// controller does not have stay 0.
+// controller does not have stay 0. Its estimates are listed once, in controller_state_fields.h.
 struct ControllerState {
   double t = 0;
   Reference reference;           // y_r, dy_r/dt, d2y_r/dt2

@@ -1,8 +1,11 @@
 #include "nhms/monitor/message_fields.h"
 
 #include <cinttypes>
+#include <cstddef>
+#include <string>
 #include <string_view>
 
+#include "nhms/core/controller_state_fields.h"
 #include "nhms/core/message_text.h"
 #include "nhms/transport/decode_exactly.h"
 #include "nhms/transport/messages.h"
@@ -28,9 +31,24 @@ class FieldList {
     fields_.push_back({name, value ? "true" : "false"});
     return *this;
   }
+  // The controller's estimates, by the one list of them (core/controller_state_fields.h).
+  FieldList& AddEstimates(const controller_state_t& m) {
+    ForEachControllerEstimate(
+        [this](const char* name, const char* /*unit*/, const auto& value) { AddValue(name, value); },
+        m);
+    return *this;
+  }
   std::vector<MessageField> Take() { return std::move(fields_); }
 
  private:
+  void AddValue(const char* name, double value) { Add(name, value); }
+  template <std::size_t N>
+  void AddValue(const char* name, const double (&values)[N]) {
+    for (std::size_t i = 0; i < N; ++i) {
+      Add((std::string(name) + "[" + std::to_string(i) + "]").c_str(), values[i]);
+    }
+  }
+
   std::vector<MessageField> fields_;
 };
 
@@ -53,11 +71,8 @@ std::vector<MessageField> Fields(const command_t& m) {
 std::vector<MessageField> Fields(const controller_state_t& m) {
   return FieldList()
       .Add("utime", m.utime).Add("seq", m.seq).Add("t", m.t).Add("controller", m.controller)
-      .Add("y_r", m.y_r).Add("dy_r", m.dy_r).Add("ddy_r", m.ddy_r).Add("z1", m.z1).Add("z2", m.z2)
-      .Add("theta_hat[0]", m.theta_hat[0]).Add("theta_hat[1]", m.theta_hat[1])
-      .Add("rho_hat", m.rho_hat).Add("beta0_hat", m.beta0_hat).Add("beta1_hat", m.beta1_hat)
-      .Add("zf0_hat", m.zf0_hat).Add("zf1_hat", m.zf1_hat).Add("p_l_desired", m.p_l_desired)
-      .Add("u", m.u).Add("setpoints_refused", m.setpoints_refused)
+      .Add("y_r", m.y_r).Add("dy_r", m.dy_r).Add("ddy_r", m.ddy_r).AddEstimates(m)
+      .Add("p_l_desired", m.p_l_desired).Add("u", m.u).Add("setpoints_refused", m.setpoints_refused)
       .Add("controller_session", m.controller_session)
       .Add("sim_session", m.sim_session).Add("sensors_other_sim", m.sensors_other_sim)
       .Take();

@@ -1,34 +1,55 @@
 #include "nhms/nodes/control_node.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <ostream>
 #include <sstream>
 
 #include "nhms/control/controller_registry.h"
+#include "nhms/core/controller_state_fields.h"
 #include "nhms/core/errors.h"
 
 namespace nhms {
 namespace {
 
+bool IsFinite(double x) { return std::isfinite(x); }
+template <std::size_t N>
+bool IsFinite(const std::array<double, N>& xs) {
+  return std::all_of(xs.begin(), xs.end(), [](double x) { return std::isfinite(x); });
+}
+
 bool IsFinite(const ControllerState& s) {
-  const double values[] = {s.reference.y, s.reference.dy, s.reference.ddy, s.z1, s.z2,
-                           s.theta_hat[0], s.theta_hat[1], s.rho_hat, s.beta0_hat, s.beta1_hat,
-                           s.zf0_hat, s.zf1_hat, s.p_l_desired, s.u};
-  for (const double x : values) {
-    if (!std::isfinite(x)) return false;
-  }
-  return true;
+  bool finite = IsFinite(s.reference.y) && IsFinite(s.reference.dy) &&
+                IsFinite(s.reference.ddy) && IsFinite(s.p_l_desired) && IsFinite(s.u);
+  ForEachControllerEstimate(
+      [&](const char* /*name*/, const char* /*unit*/, const auto& value) {
+        finite = finite && IsFinite(value);
+      },
+      s);
+  return finite;
+}
+
+void Print(std::ostream& out, double x, const char* unit) { out << x << " " << unit; }
+template <std::size_t N>
+void Print(std::ostream& out, const std::array<double, N>& xs, const char* unit) {
+  out << "[";
+  for (std::size_t i = 0; i < N; ++i) out << (i == 0 ? "" : ", ") << xs[i];
+  out << "] (" << unit << ")";
 }
 
 // One line: what a person needs to see why the state ran away.
 std::string Describe(const ControllerState& s) {
   std::ostringstream out;
   out.precision(6);
-  out << "t = " << s.t << " s: y_r = " << s.reference.y << " m, z1 = " << s.z1
-      << " m, z2 = " << s.z2 << " m/s, theta_hat = [" << s.theta_hat[0] << ", " << s.theta_hat[1]
-      << "], rho_hat = " << s.rho_hat << " kg/m^2, beta0_hat = " << s.beta0_hat
-      << ", beta1_hat = " << s.beta1_hat << ", zf0_hat = " << s.zf0_hat
-      << " m, zf1_hat = " << s.zf1_hat << " m, p_l_desired = " << s.p_l_desired
-      << " Pa, u = " << s.u << " V";
+  out << "t = " << s.t << " s: y_r = " << s.reference.y << " m";
+  ForEachControllerEstimate(
+      [&](const char* name, const char* unit, const auto& value) {
+        out << ", " << name << " = ";
+        Print(out, value, unit);
+      },
+      s);
+  out << ", p_l_desired = " << s.p_l_desired << " Pa, u = " << s.u << " V";
   return out.str();
 }
 

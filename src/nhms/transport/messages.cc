@@ -1,11 +1,31 @@
 #include "nhms/transport/messages.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
 #include <utility>
 
+#include "nhms/core/controller_state_fields.h"
+
 namespace nhms {
+namespace {
+
+// One estimate's value(s), between ControllerState's std::array and the message's C array.
+void CopyValue(double& to, double from) { to = from; }
+template <std::size_t N>
+void CopyValue(double (&to)[N], const std::array<double, N>& from) {
+  std::copy(from.begin(), from.end(), to);
+}
+template <std::size_t N>
+void CopyValue(std::array<double, N>& to, const double (&from)[N]) {
+  std::copy(from, from + N, to.begin());
+}
+
+const auto kCopyEstimate = [](const char* /*name*/, const char* /*unit*/, auto& to,
+                              const auto& from) { CopyValue(to, from); };
+
+}  // namespace
 
 std::int64_t ToUtime(double t_s) { return std::llround(t_s * 1e6); }
 
@@ -61,15 +81,7 @@ controller_state_t ToControllerStateMessage(const ControllerState& state, std::i
   message.y_r = state.reference.y;
   message.dy_r = state.reference.dy;
   message.ddy_r = state.reference.ddy;
-  message.z1 = state.z1;
-  message.z2 = state.z2;
-  message.theta_hat[0] = state.theta_hat[0];
-  message.theta_hat[1] = state.theta_hat[1];
-  message.rho_hat = state.rho_hat;
-  message.beta0_hat = state.beta0_hat;
-  message.beta1_hat = state.beta1_hat;
-  message.zf0_hat = state.zf0_hat;
-  message.zf1_hat = state.zf1_hat;
+  ForEachControllerEstimate(kCopyEstimate, message, state);
   message.p_l_desired = state.p_l_desired;
   message.u = state.u;
   message.setpoints_refused = state.setpoints_refused;
@@ -82,14 +94,7 @@ ControllerState ToControllerState(const controller_state_t& message) {
   state.reference.y = message.y_r;
   state.reference.dy = message.dy_r;
   state.reference.ddy = message.ddy_r;
-  state.z1 = message.z1;
-  state.z2 = message.z2;
-  state.theta_hat = {message.theta_hat[0], message.theta_hat[1]};
-  state.rho_hat = message.rho_hat;
-  state.beta0_hat = message.beta0_hat;
-  state.beta1_hat = message.beta1_hat;
-  state.zf0_hat = message.zf0_hat;
-  state.zf1_hat = message.zf1_hat;
+  ForEachControllerEstimate(kCopyEstimate, state, message);
   state.p_l_desired = message.p_l_desired;
   state.u = message.u;
   state.setpoints_refused = static_cast<long>(message.setpoints_refused);

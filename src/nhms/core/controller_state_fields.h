@@ -1,0 +1,27 @@
+#pragma once
+// The controller state's telemetry fields, each named once: the estimates and errors a
+// controller exposes, in the order the NHMS_CONTROLLER_STATE message, the trace CSV and the
+// fault description show them. ControllerState (signals.h) and the LCM type controller_state_t
+// hold them by the same names, so one list serves every copy, check and print of them.
+//
+// Adding such a field: its member in ControllerState, its line in lcm_types/
+// controller_state_t.lcm, and its line here. The reference (y_r, dy_r, ddy_r: ControllerState's
+// `reference`), p_l_desired, u and setpoints_refused have places of their own in each format.
+
+namespace nhms {
+
+// Calls visit(name, unit, member...) for each field, with that member of each of `objects`:
+// a double, or std::array / C array of doubles for theta_hat.
+template <class Visit, class... Objects>
+void ForEachControllerEstimate(Visit&& visit, Objects&... objects) {
+  visit("z1", "m", objects.z1...);
+  visit("z2", "m/s", objects.z2...);
+  visit("theta_hat", "1/s^2, 1/s", objects.theta_hat...);
+  visit("rho_hat", "kg/m^2", objects.rho_hat...);
+  visit("beta0_hat", "1/s^2", objects.beta0_hat...);
+  visit("beta1_hat", "1/s", objects.beta1_hat...);
+  visit("zf0_hat", "m", objects.zf0_hat...);
+  visit("zf1_hat", "m", objects.zf1_hat...);
+}
+
+}  // namespace nhms
