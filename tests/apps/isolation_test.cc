@@ -84,7 +84,8 @@ TEST_F(IsolationTest, ARigHoldingASetpointIsLeftAloneByARunBesideIt) {
   const std::string url = UdpmUrl(7781);
   constexpr double kSetpoint = 5e-3;  // m
   RigMonitor rig(url);
-  BackgroundProgram sim(BinPath("nhms-sim"), AtRigPriority({"--mode", "realtime", "--lcm-url", url}));
+  BackgroundProgram sim(BinPath("nhms-sim"),
+                        AtRigPriority({"--mode", "realtime", "--lcm-url", url}));
   BackgroundProgram ctrl(BinPath("nhms-ctrl"), AtRigPriority({"--controller", "casc-lugre",
                                                               "--scenario", "setpoint",
                                                               "--lcm-url", url}));

@@ -263,7 +263,8 @@ TEST_F(LcmProgramsTest, CtrlAndSimStopCleanlyOnSigterm) {
   const std::string url = UdpmUrl(7629);
   Listener listener(url, kDefaultChannelPrefix);
   BackgroundProgram ctrl(BinPath("nhms-ctrl"), AtRigPriority({"--lcm-url", url}));
-  BackgroundProgram sim(BinPath("nhms-sim"), AtRigPriority({"--mode", "realtime", "--lcm-url", url}));
+  BackgroundProgram sim(BinPath("nhms-sim"),
+                        AtRigPriority({"--mode", "realtime", "--lcm-url", url}));
   const auto start = std::chrono::steady_clock::now();
   listener.transport().HandleUntil(
       [&] { return std::chrono::steady_clock::now() - start > 1s; }, 2s);
@@ -333,7 +334,8 @@ TEST_F(LcmProgramsTest, TheRigSequenceSettlesWithCascLugre) {
                                                               "--scenario", "setpoint",
                                                               "--lcm-url", url}));
   BackgroundProgram sim(BinPath("nhms-sim"),
-                        AtRigPriority({"--mode", "realtime", "--duration", "60", "--lcm-url", url}));
+                        AtRigPriority({"--mode", "realtime", "--duration", "60", "--lcm-url",
+                                       url}));
   ShellSetpoints shell(url, {{{"5"}, 2.0}, {{"45"}, 2.0}, {{"5"}, 2.5}}, 0.5);
   double worst_last_second = 0;  // m, max |y - 5 mm| over the last second
   int watched = 0;                // plant states in it

@@ -268,7 +268,8 @@ TEST_F(RealtimeLoopTest, BadCommandsAndAFloodNeverReachTheValve) {
   const std::string url = UdpmUrl(7641);
   LoopObserver loop(url);
   const test::ObserverAtRigPriority observer_priority;
-  BackgroundProgram sim(BinPath("nhms-sim"), AtRigPriority({"--mode", "realtime", "--lcm-url", url}));
+  BackgroundProgram sim(BinPath("nhms-sim"),
+                        AtRigPriority({"--mode", "realtime", "--lcm-url", url}));
   ASSERT_TRUE(loop.Until([&] { return loop.sensors().has_message() && loop.has_status(); }, 5s));
 
   // No controller yet: commands for the newest sensor message, each one unfit for the valve.
@@ -305,7 +306,8 @@ TEST_F(RealtimeLoopTest, BadCommandsAndAFloodNeverReachTheValve) {
   }
 
   // A controller, then a flood of stale commands at 20 times the rate for 3 s.
-  BackgroundProgram ctrl(BinPath("nhms-ctrl"), AtRigPriority({"--controller", "pi", "--lcm-url", url}));
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"),
+                         AtRigPriority({"--controller", "pi", "--lcm-url", url}));
   ASSERT_TRUE(loop.Until([&] { return !loop.status().watchdog_active; }, 5s));
   loop.For(200ms);
   const sim_status_t before = loop.status();

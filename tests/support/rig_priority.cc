@@ -25,7 +25,8 @@ bool SchedFifoGranted(int priority) {
 
 bool MemoryLockGranted() {
   rlimit limit{};
-  return geteuid() == 0 || (getrlimit(RLIMIT_MEMLOCK, &limit) == 0 && limit.rlim_cur == RLIM_INFINITY);
+  return geteuid() == 0 ||
+         (getrlimit(RLIMIT_MEMLOCK, &limit) == 0 && limit.rlim_cur == RLIM_INFINITY);
 }
 
 void SetEveryThread(int policy, int priority) {

@@ -49,7 +49,9 @@ void WriteTraceCsv(const std::string& path, const std::vector<RunTrace>& runs) {
     for (const TraceSample& s : run.samples) {
       const SensorSample& m = s.sensor;
       const ControllerState& c = s.controller;
-      std::fprintf(f, "%s,%s,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g",
+      std::fprintf(f,
+                   "%s,%s,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
+                   "%.17g",
                    run.controller.c_str(), run.transport.c_str(), run.ideal_inner_loop ? 1 : 0, m.t,
                    c.reference.y, c.reference.dy, c.reference.ddy, m.y, m.v, m.p_a, m.p_b,
                    m.load_pressure(), c.p_l_desired, c.u, s.tracking_error());

@@ -34,7 +34,9 @@ class FieldList {
   // The controller's estimates, by the one list of them (core/controller_state_fields.h).
   FieldList& AddEstimates(const controller_state_t& m) {
     ForEachControllerEstimate(
-        [this](const char* name, const char* /*unit*/, const auto& value) { AddValue(name, value); },
+        [this](const char* name, const char* /*unit*/, const auto& value) {
+          AddValue(name, value);
+        },
         m);
     return *this;
   }
