@@ -4,6 +4,8 @@
 
 #include "nhms/nodes/control_node.h"
 #include "nhms/experiment/closed_loop.h"
+#include "nhms/transport/decode_exactly.h"
+#include "nhms/transport/messages.h"
 
 namespace nhms {
 namespace {
@@ -16,19 +18,22 @@ const char* const kPointNames[4] = {"rest", "sine peak v", "peak velocity", "pea
 
 std::vector<PaperSample> PaperOperatingSamples(Plant& plant, const ControllerConfig& config) {
   const auto node = MakeControlNode("casc-lugre", kPaperScenario, config);
+  std::vector<PaperSample> picked(4);
   ClosedLoopOptions options;
   options.duration_s = kPaperDurationS;
-  const RunTrace trace = RunClosedLoop(plant, *node, options);
-  // The run's samples are the plant's truth at t_k: the nominal model's sensors are ideal.
-  std::vector<PaperSample> picked(4);
-  for (const TraceSample& sample : trace.samples) {
-    const SensorSample& m = sample.sensor;
-    const PaperSample s{m.t, m.y, m.v, m.load_pressure()};
-    if (&sample == &trace.samples.front()) picked[0] = s;
+  options.on_message = [&](const RawMessage& message, double) {
+    plant_state_t plant{};
+    if (message.channel != options.channels.plant_state ||
+        !DecodeExactly(plant, message.data, message.size)) {
+      return;
+    }
+    const PaperSample s{plant.t, plant.y, plant.v, plant.p_a - plant.p_b};
+    if (plant.seq == 0) picked[0] = s;
     if (s.t < kSineEndS && std::abs(s.v) > std::abs(picked[1].v)) picked[1] = s;
     if (std::abs(s.v) > std::abs(picked[2].v)) picked[2] = s;
     if (std::abs(s.p_l) > std::abs(picked[3].p_l)) picked[3] = s;
-  }
+  };
+  RunClosedLoop(plant, *node, options);
   return picked;
 }
 
