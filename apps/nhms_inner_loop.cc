@@ -5,13 +5,13 @@
 // --retune the PID gains that keep a margin on all of them; --bode-csv writes the frequency
 // responses on the nominal plant (scripts/inner_loop_analysis.py plots them).
 
-#include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "nhms/analysis/discrete_pid_model.h"
 #include "nhms/analysis/loop_margins.h"
@@ -22,15 +22,16 @@
 #include "nhms/analysis/valve_inverse_feedforward.h"
 #include "nhms/control/controller_config.h"
 #include "nhms/core/errors.h"
+#include "nhms/core/output_file.h"
 #include "nhms/core/program.h"
 #include "nhms/core/project_files.h"
 #include "nhms/plant/plant.h"
 
 namespace {
 
-constexpr double kOmegaMin = 1.0;       // rad/s, the low end of the margins' search and the plot
+constexpr double kOmegaMin = 1.0;  // rad/s, the low end of the margins' search and the plot
 constexpr double kSineOmega = 2 * M_PI * 5;  // rad/s, the paper's 5 Hz sine
-constexpr double kStepPa = 1e4;         // the linear step response's size (linear: any)
+constexpr double kStepPa = 1e4;              // the linear step response's size (linear: any)
 constexpr int kStepSamples = 40;
 
 struct Options {
@@ -107,31 +108,37 @@ double LagSamples(const nhms::PressureLoopModel& loop) {
   return -std::arg(loop.ClosedLoop(kSineOmega)) / (kSineOmega * loop.period());
 }
 
-void PrintPoints(const std::vector<nhms::PaperSample>& samples, const std::vector<PointLoops>& nominal,
-                 double u_max) {
-  std::printf("| point | t [s] | y [mm] | v [m/s] | p_L [bar] | x_v (steady) | u [V] | Jacobian rel. error |\n");
+void PrintPoints(const std::vector<nhms::PaperSample>& samples,
+                 const std::vector<PointLoops>& nominal, double u_max) {
+  std::printf(
+      "| point | t [s] | y [mm] | v [m/s] | p_L [bar] | x_v (steady) | u [V] | Jacobian rel. error "
+      "|\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (std::size_t i = 0; i < nominal.size(); ++i) {
     const auto& p = nominal[i].point;
     std::printf("| %s | %s | %s | %s | %s | %s%s | %s | %.1e |\n", p.name.c_str(),
-                Fixed(samples[i].t, 3).c_str(), Fixed(p.y * 1e3, 2).c_str(),
-                Fixed(p.v, 3).c_str(), Fixed(p.p_l / 1e5, 2).c_str(), Fixed(p.x_v, 4).c_str(),
+                Fixed(samples[i].t, 3).c_str(), Fixed(p.y * 1e3, 2).c_str(), Fixed(p.v, 3).c_str(),
+                Fixed(p.p_l / 1e5, 2).c_str(), Fixed(p.x_v, 4).c_str(),
                 p.steady ? "" : " (overlap edge)", Fixed(p.x_v * u_max, 3).c_str(),
                 nominal[i].jacobian_error);
   }
   std::printf("\n");
 }
 
-void PrintMargins(const std::vector<PlantCase>& cases, const std::vector<std::vector<PointLoops>>& all) {
-  std::printf("| plant | point | w_c [rad/s] | PM [deg] | w_180 [rad/s] | GM [x] | max\\|pole\\| | rise [ms] | overshoot [%%] | lag at 5 Hz [samples] | casc-ff PM [deg] | casc-ff GM [x] | casc-ff lag at 5 Hz [samples] |\n");
+void PrintMargins(const std::vector<PlantCase>& cases,
+                  const std::vector<std::vector<PointLoops>>& all) {
+  std::printf(
+      "| plant | point | w_c [rad/s] | PM [deg] | w_180 [rad/s] | GM [x] | max\\|pole\\| | rise "
+      "[ms] | overshoot [%%] | lag at 5 Hz [samples] | casc-ff PM [deg] | casc-ff GM [x] | casc-ff "
+      "lag at 5 Hz [samples] |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (std::size_t c = 0; c < cases.size(); ++c) {
     for (const PointLoops& l : all[c]) {
       const nhms::LoopMargins pid = Margins(l.pid), ff = Margins(l.ff);
-      const nhms::StepFigures step = nhms::StepFiguresOf(l.pid.StepResponse(kStepPa, kStepSamples),
-                                                         kStepPa, l.pid.period());
-      std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", cases[c].name,
-                  l.point.name.c_str(), Fixed(pid.gain_crossover, 0).c_str(),
+      const nhms::StepFigures step =
+          nhms::StepFiguresOf(l.pid.StepResponse(kStepPa, kStepSamples), kStepPa, l.pid.period());
+      std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n",
+                  cases[c].name, l.point.name.c_str(), Fixed(pid.gain_crossover, 0).c_str(),
                   Fixed(pid.phase_margin_deg, 1).c_str(), Fixed(pid.phase_crossover, 0).c_str(),
                   Fixed(pid.gain_margin, 2).c_str(), Fixed(l.pid.SpectralRadius(), 3).c_str(),
                   Fixed(step.rise_time_s * 1e3, 1).c_str(), Fixed(step.overshoot * 100, 0).c_str(),
@@ -143,8 +150,7 @@ void PrintMargins(const std::vector<PlantCase>& cases, const std::vector<std::ve
 }
 
 void WriteBode(const std::string& path, const std::vector<PointLoops>& nominal) {
-  std::ofstream out(path);
-  if (!out) throw nhms::InputError(path + ": cannot write");
+  std::ostringstream out;
   out << "point,loop,omega,open_re,open_im,closed_re,closed_im\n";
   out.precision(10);
   for (const PointLoops& l : nominal) {
@@ -158,14 +164,18 @@ void WriteBode(const std::string& path, const std::vector<PointLoops>& nominal) 
       }
     }
   }
-  if (!out) throw nhms::RuntimeFault(path + ": write failed");
+  nhms::OutputFile file(path);
+  std::fputs(out.str().c_str(), file.stream());
+  file.Commit();
 }
 
 // K_P and K_I scaled on a grid: the scaling whose worst margins over every case and point are
 // largest (GM in dB against PM / 5 deg, equal weight: 6 dB and 30 deg count alike).
 void Retune(const Options& options, const nhms::ControllerConfig& config,
             const std::vector<PlantCase>& cases, const std::vector<nhms::PaperSample>& samples) {
-  std::printf("| K_P [V/Pa] | K_I [V/(Pa s)] | worst PM [deg] | worst GM [x] | nominal w_c at peak velocity [rad/s] |\n");
+  std::printf(
+      "| K_P [V/Pa] | K_I [V/(Pa s)] | worst PM [deg] | worst GM [x] | nominal w_c at peak "
+      "velocity [rad/s] |\n");
   std::printf("|---:|---:|---:|---:|---:|\n");
   const double p_scales[] = {0.4, 0.5, 0.6, 0.7, 0.8, 1.0};
   const double i_scales[] = {0.25, 0.5, 1.0};
@@ -179,13 +189,15 @@ void Retune(const Options& options, const nhms::ControllerConfig& config,
           const nhms::LoopMargins m = Margins(l.pid);
           worst_pm = std::min(worst_pm, std::isnan(m.phase_margin_deg) ? -180 : m.phase_margin_deg);
           worst_gm = std::min(worst_gm, m.gain_margin);
-          if (&c == &cases[0] && l.point.name == "peak velocity") nominal_crossover = m.gain_crossover;
+          if (&c == &cases[0] && l.point.name == "peak velocity")
+            nominal_crossover = m.gain_crossover;
         }
       }
       char row[256];
-      std::snprintf(row, sizeof row, "| %.3g | %.3g | %s | %s | %s |\n", sp * config.pressure_pid.kp,
-                    si * config.pressure_pid.ki, Fixed(worst_pm, 1).c_str(),
-                    Fixed(worst_gm, 2).c_str(), Fixed(nominal_crossover, 0).c_str());
+      std::snprintf(row, sizeof row, "| %.3g | %.3g | %s | %s | %s |\n",
+                    sp * config.pressure_pid.kp, si * config.pressure_pid.ki,
+                    Fixed(worst_pm, 1).c_str(), Fixed(worst_gm, 2).c_str(),
+                    Fixed(nominal_crossover, 0).c_str());
       std::printf("%s", row);
       const double score = std::min(20 * std::log10(worst_gm) / 6, worst_pm / 30);
       if (score > best_score) {
@@ -198,10 +210,15 @@ void Retune(const Options& options, const nhms::ControllerConfig& config,
 }
 
 int Work(const Options& options) {
+  if (!options.bode_csv.empty()) {
+    nhms::CheckOutputPath({"--bode-csv", options.bode_csv},
+                          {{"--model", options.model_path}, {"--config", options.config_path}});
+  }
   const nhms::ControllerConfig config = nhms::LoadControllerConfig(options.config_path);
   const auto nominal_plant = nhms::Plant::FromFile(options.model_path);
   nhms::CheckValveRange(config, nominal_plant->parameters().u_max, options.model_path);
-  const std::vector<nhms::PaperSample> samples = nhms::PaperOperatingSamples(*nominal_plant, config);
+  const std::vector<nhms::PaperSample> samples =
+      nhms::PaperOperatingSamples(*nominal_plant, config);
   const std::vector<PlantCase> cases = Cases();
   std::vector<std::vector<PointLoops>> all;
   for (const PlantCase& c : cases) all.push_back(LoopsOf(c, options, config, samples, 1, 1));
@@ -218,11 +235,14 @@ int main(int argc, char** argv) {
   return nhms::RunProgram("nhms-inner-loop", [&] {
     Options options;
     options.model_path = nhms::ProjectFile("models/nhms.xml");
-    CLI::App app{"The pressure loop linearised about the paper run's operating points: margins, "
-                 "step figures, frequency responses (PID and casc-ff)"};
+    CLI::App app{
+        "The pressure loop linearised about the paper run's operating points: margins, "
+        "step figures, frequency responses (PID and casc-ff)"};
     app.add_option("--model", options.model_path, "MJCF model")->capture_default_str();
-    app.add_option("--config", options.config_path, "controller YAML (default config/controllers.yaml)");
-    app.add_option("--bode-csv", options.bode_csv, "write the nominal plant's frequency responses here");
+    app.add_option("--config", options.config_path,
+                   "controller YAML (default config/controllers.yaml)");
+    app.add_option("--bode-csv", options.bode_csv,
+                   "write the nominal plant's frequency responses here");
     app.add_flag("--retune", options.retune, "also search K_P, K_I for margins on every case");
     nhms::ParseCommandLine(app, argc, argv);
     if (options.config_path.empty()) options.config_path = nhms::DefaultControllerConfigPath();

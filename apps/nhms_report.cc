@@ -1,23 +1,25 @@
 // nhms-report: the figures of merit, trace CSV and figures of the closed-loop runs in an LCM
 // event log, written by nhms-run --log or by the stock lcm-logger (docs/interfaces.md).
 
-#include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "nhms/control/scenario.h"
 #include "nhms/core/errors.h"
+#include "nhms/core/message_text.h"
 #include "nhms/core/program.h"
 #include "nhms/figures/output_paths.h"
 #include "nhms/figures/run_report.h"
 #include "nhms/figures/run_summary.h"
-#include "nhms/transport/event_log_reader.h"
 #include "nhms/monitor/log_traces.h"
 #include "nhms/transport/channel_names.h"
+#include "nhms/transport/event_log_reader.h"
 
 namespace {
 
@@ -25,21 +27,23 @@ struct Options {
   std::string log_path;
   std::string prefix = nhms::kDefaultChannelPrefix;
   std::string scenario = nhms::kPaperScenario;
-  std::string windows = "0-9,9-11";
+  std::optional<std::string> windows;  // none: WindowsOf chooses
   bool json = false;
   std::string csv_path;
   std::string plot_dir;
 };
 
-// A run's JSON as ToJson has it, plus whether the log holds it to its end. In a run the log cut
-// short, a window without samples (the log stopped before it) is null, never zeros.
-void MarkCompleteness(nlohmann::ordered_json& run, const nhms::RunSummary& summary,
-                      bool complete) {
-  run["complete"] = complete;
-  if (complete) return;
-  for (const auto& [window, metrics] : summary.windows) {
-    if (metrics.samples == 0) run["windows"][window.label] = nullptr;
-  }
+// A run's JSON as ToJson has it, plus whether the log holds it to its end.
+void MarkCompleteness(nlohmann::ordered_json& run, bool complete) { run["complete"] = complete; }
+
+// --windows as given, else the scenario's own (paper's) where the run covers them, else the whole
+// span the log covers (docs/interfaces.md, nhms-report).
+std::vector<nhms::TimeWindow> WindowsOf(const Options& options, const nhms::TimeSpan& covered) {
+  if (options.windows) return nhms::ParseTimeWindows(*options.windows, "--windows");
+  const std::vector<nhms::TimeWindow> own = options.scenario == nhms::kPaperScenario
+                                                ? nhms::PaperWindows()
+                                                : std::vector<nhms::TimeWindow>{};
+  return nhms::DefaultWindows(own, covered);
 }
 
 // The prefixes of the experiments in the log: those of its channels that end in SENSOR.
@@ -68,7 +72,7 @@ std::string ChooseChannelPrefix(const Options& options, bool prefix_given) {
 }
 
 int Run(const Options& options, bool prefix_given) {
-  if (!options.plot_dir.empty()) nhms::PrepareOutputDirectory("--plot", options.plot_dir);
+  nhms::CheckTraceOutputs(options.csv_path, options.plot_dir, {{"LOG", options.log_path}});
   const nhms::ChannelNames channels(ChooseChannelPrefix(options, prefix_given));
   const nhms::LogTraces log = nhms::ReadLogTraces(options.log_path, channels);
   if (log.lost_bytes > 0) {
@@ -78,7 +82,14 @@ int Run(const Options& options, bool prefix_given) {
                  options.log_path.c_str(), static_cast<long long>(log.lost_bytes),
                  static_cast<long long>(log.intact_bytes), static_cast<long long>(log.events));
   }
-  const std::vector<nhms::TimeWindow> windows = nhms::ParseTimeWindows(options.windows, "--windows");
+  if (log.undecodable > 0) {
+    std::fprintf(stderr,
+                 "nhms-report: warning: %s: skipped %lld event(s) that do not decode as their "
+                 "channel's type, as the live programs did; the first: %s\n",
+                 options.log_path.c_str(), static_cast<long long>(log.undecodable),
+                 nhms::Printable(log.first_undecodable).c_str());
+  }
+  if (options.windows) nhms::ParseTimeWindows(*options.windows, "--windows");  // before any run
 
   std::vector<nhms::RunSummary> summaries;
   for (std::size_t i = 0; i < log.traces.size(); ++i) {
@@ -86,44 +97,59 @@ int Run(const Options& options, bool prefix_given) {
     // The valve's limit the run had, from its sim's status: saturation judged as the run did.
     if (trace.u_max <= 0) {
       throw nhms::InputError(options.log_path + ": run " + std::to_string(i + 1) + " (" +
-                             trace.controller + ") has no sim status in the log, so its valve "
+                             trace.controller +
+                             ") has no sim status in the log, so its valve "
                              "range u_max is unknown");
     }
-    summaries.push_back(nhms::Summarize(trace, trace.u_max, windows));
+    const nhms::TimeSpan covered = *nhms::RunSpan(trace);  // a trace has samples
+    summaries.push_back(nhms::Summarize(trace, trace.u_max, WindowsOf(options, covered)));
+    const std::string run = "run " + std::to_string(i + 1) + " (" + trace.controller + ")";
     if (!log.complete[i]) {
       std::fprintf(stderr,
-                   "nhms-report: warning: %s: run %zu (%s) is incomplete: the log ends at t = %.3f "
-                   "s, before its sim's final status; windows after that have no samples (null "
-                   "in --json)\n",
-                   options.log_path.c_str(), i + 1, trace.controller.c_str(),
-                   trace.samples.back().sensor.t);
+                   "nhms-report: warning: %s: %s is incomplete: the log covers t = %s s of it and "
+                   "ends before its sim's final status\n",
+                   options.log_path.c_str(), run.c_str(), nhms::SpanLabel(covered).c_str());
+    }
+    for (const auto& [window, metrics] : summaries.back().windows) {
+      if (metrics.computed) continue;
+      std::fprintf(stderr,
+                   "nhms-report: warning: %s: %s: window %s not computed: the log covers %s of "
+                   "it (the run: t = %s s)\n",
+                   options.log_path.c_str(), run.c_str(), window.label.c_str(),
+                   metrics.covered ? (nhms::SpanLabel(*metrics.covered) + " s").c_str() : "none",
+                   nhms::SpanLabel(covered).c_str());
     }
     if (log.missing_periods[i] > 0) {
       std::fprintf(stderr,
-                   "nhms-report: warning: %s: run %zu (%s) misses %lld of its %lld periods: the "
+                   "nhms-report: warning: %s: %s misses %lld of its %lld periods: the "
                    "recorder lost messages; its figures are over the periods it has\n",
-                   options.log_path.c_str(), i + 1, trace.controller.c_str(),
+                   options.log_path.c_str(), run.c_str(),
                    static_cast<long long>(log.missing_periods[i]),
-                   static_cast<long long>(log.missing_periods[i] +
-                                          static_cast<std::int64_t>(trace.samples.size())));
+                   static_cast<long long>(log.missing_periods[i]) +
+                       static_cast<long long>(trace.samples.size()));
     }
   }
   nhms::WriteTraceOutputs(log.traces, options.csv_path, options.plot_dir);
   if (options.json) {
     nlohmann::ordered_json json = nhms::ToJson(options.scenario, summaries);
     for (std::size_t i = 0; i < summaries.size(); ++i) {
-      MarkCompleteness(json["runs"][i], summaries[i], log.complete[i]);
+      MarkCompleteness(json["runs"][i], log.complete[i]);
     }
     std::cout << json.dump() << "\n";
     return nhms::kExitOk;
   }
-  std::printf("%s: %lld events, %zu run(s); %lld sensor and %lld controller-state messages "
-              "(%lld repeats), %lld unpaired\n",
-              options.log_path.c_str(), static_cast<long long>(log.events), log.traces.size(),
-              static_cast<long long>(log.assembled.sensors),
-              static_cast<long long>(log.assembled.controller_states),
-              static_cast<long long>(log.assembled.duplicates),
-              static_cast<long long>(log.unpaired));
+  std::printf(
+      "%s: %lld events, %zu run(s); %lld sensor and %lld controller-state messages "
+      "(%lld repeats), %lld unpaired\n",
+      options.log_path.c_str(), static_cast<long long>(log.events), log.traces.size(),
+      static_cast<long long>(log.assembled.sensors),
+      static_cast<long long>(log.assembled.controller_states),
+      static_cast<long long>(log.assembled.duplicates), static_cast<long long>(log.unpaired));
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    std::printf("run %zu (%s): t = %s s%s\n", i + 1, summaries[i].controller.c_str(),
+                nhms::SpanLabel(*summaries[i].span).c_str(),
+                log.complete[i] ? "" : ", incomplete (no final sim status)");
+  }
   std::fputs(nhms::FormatSummaryTable(summaries).c_str(), stdout);
   return nhms::kExitOk;
 }
@@ -139,12 +165,13 @@ int main(int argc, char** argv) {
     app.add_option("--channel-prefix", options.prefix,
                    "channels of the experiment (default: the log's one experiment, else NHMS_)")
         ->capture_default_str();
-    app.add_option("--scenario", options.scenario, "scenario label of the JSON summary")
+    app.add_option("--scenario", options.scenario,
+                   "the scenario the log ran: the JSON summary's label; paper: its "
+                   "windows")
         ->capture_default_str();
     app.add_option("--windows", options.windows,
-                   "figure-of-merit windows A-B in s, comma-separated (a log does not say its "
-                   "scenario: give the whole run's, e.g. 0-10, for a CSV scenario)")
-        ->capture_default_str();
+                   "figure-of-merit windows A-B in s, comma-separated (default: with --scenario "
+                   "paper its 0-9,9-11 where the log covers them, else the whole span it covers)");
     app.add_flag("--json", options.json, "print the JSON summary on stdout, nothing else");
     app.add_option("--csv", options.csv_path, "write the traces as CSV");
     app.add_option("--plot", options.plot_dir, "write PNG figures into this folder");

@@ -2,22 +2,22 @@
 // (docs/interfaces.md). Lists every channel heard with its type, count, undecodable messages, rate,
 // period and jitter, and the latest decoded fields of the selected channel.
 
-#include <CLI/CLI.hpp>
-#include <sys/time.h>
-#include <termios.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+#include <sys/time.h>
+#include <termios.h>
+#include <unistd.h>
+
 #include "nhms/core/errors.h"
 #include "nhms/core/program.h"
+#include "nhms/core/stop_signal.h"
 #include "nhms/monitor/channel_statistics.h"
 #include "nhms/monitor/spy_table.h"
-#include "nhms/core/stop_signal.h"
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/lcm_transport.h"
 #include "nhms/transport/lcm_url.h"
@@ -124,8 +124,8 @@ int Run(const Options& options) {
   const std::string regex =
       options.prefix.empty() ? ".*" : nhms::ChannelNames(options.prefix).prefix + ".*";
   nhms::ChannelStatistics statistics(
-      options.window_s, nhms::ChannelNames(options.prefix.empty() ? nhms::kDefaultChannelPrefix
-                                                                  : options.prefix));
+      options.window_s,
+      nhms::ChannelNames(options.prefix.empty() ? nhms::kDefaultChannelPrefix : options.prefix));
   nhms::LcmTransport transport(options.url);
   nhms::RawSubscription all(transport, regex, [&](const nhms::RawMessage& m) {
     if (m.channel != kLcmSelfTest) statistics.Add(m.channel, m.data, m.size, m.receive_utime);
@@ -138,12 +138,13 @@ int Run(const Options& options) {
   view.selected = options.channel;
 
   const Clock::time_point start = Clock::now();
-  const auto elapsed_s = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  const auto elapsed_s = [&] {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  };
 
   if (options.duration_s > 0) {  // one snapshot, for scripts and tests
-    const Clock::time_point end =
-        start + std::chrono::duration_cast<Clock::duration>(
-                    std::chrono::duration<double>(options.duration_s));
+    const Clock::time_point end = start + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(options.duration_s));
     while (!nhms::StopRequested() && Clock::now() < end) {
       transport.HandleFor(std::chrono::ceil<std::chrono::milliseconds>(
           std::min<Clock::duration>(end - Clock::now(), kRefreshPeriod)));
@@ -154,8 +155,9 @@ int Run(const Options& options) {
   }
 
   if (isatty(STDOUT_FILENO) != 1) {
-    throw nhms::InputError("the live view needs a terminal on stdout; give --duration S for one "
-                           "snapshot");
+    throw nhms::InputError(
+        "the live view needs a terminal on stdout; give --duration S for one "
+        "snapshot");
   }
   LiveTerminal terminal;
   Clock::time_point next_refresh = start;
@@ -204,7 +206,9 @@ int main(int argc, char** argv) {
     app.add_option("--window", options.window_s, "s: sliding window of rate and jitter")
         ->capture_default_str();
     nhms::ParseCommandLine(app, argc, argv);
-    nhms::RequireFlagValue("--duration", options.duration_s, options.duration_s >= 0, ">= 0 s");
+    nhms::RequireFlagRange("--duration", options.duration_s, 0, nhms::kMaxFlagDurationS,
+                           "s (0: live view)");
+    nhms::RequireFlagRange("--window", options.window_s, 0.01, 3600, "s");
     return Run(options);
   });
 }

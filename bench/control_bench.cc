@@ -5,19 +5,19 @@
 //   ControllerUpdate/<name>  Controller::Update, one control period (the controller's own)
 //   BesselStep               BesselTrajectory::Step and output(): 12th-order filter, one period
 
-#include <benchmark/benchmark.h>
-
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "nhms/nodes/control_node.h"
+#include <benchmark/benchmark.h>
+
 #include "nhms/control/controller_config.h"
 #include "nhms/control/controller_registry.h"
 #include "nhms/control/reference_source.h"
 #include "nhms/control/scenario.h"
 #include "nhms/control/trajectory.h"
 #include "nhms/experiment/closed_loop.h"
+#include "nhms/nodes/control_node.h"
 #include "nhms/plant/plant.h"
 
 namespace {
@@ -90,11 +90,14 @@ void BesselStep(benchmark::State& state) {
 
 }  // namespace
 
+// The names are tokens: formatted, "casc-lugre" would become the benchmark "casc - lugre".
+// clang-format off
 BENCHMARK_CAPTURE(ControllerUpdate, casc-lugre, std::string("casc-lugre"));
 BENCHMARK_CAPTURE(ControllerUpdate, casc, std::string("casc"));
 BENCHMARK_CAPTURE(ControllerUpdate, pi, std::string("pi"));
 BENCHMARK_CAPTURE(ControllerUpdate, bs2, std::string("bs2"));
 BENCHMARK_CAPTURE(ControllerUpdate, casc-ff, std::string("casc-ff"));
+// clang-format on
 BENCHMARK(BesselStep);
 
 BENCHMARK_MAIN();

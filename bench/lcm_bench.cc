@@ -1,7 +1,8 @@
 // nhms-bench-lcm: what the LCM loop costs and how well it keeps time (a timing program, not a
 // test; issue 4). Two measurements in one run:
 //   1. real-time factor of the paper scenario in lockstep over LCM (nhms-run --transport lcm's
-//      path: two child processes) beside the in-process closed loop, per controller;
+//      path: two child processes) beside the in-process closed loop, per controller, and the
+//      same over LCM with --insecure (no MAC);
 //   2. nhms-sim --mode realtime with nhms-ctrl for --seconds: the period jitter of the sensor
 //      messages and the command latency (sensor message -> its command), both as a third
 //      process on the same URL receives them (LCM's receive timestamps), and the share of periods
@@ -12,8 +13,6 @@
 //      (scripts/realtime-bench runs it with and without priority and load).
 // Runs nhms-sim and nhms-ctrl from its own directory (build/bin).
 
-#include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -23,17 +22,19 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "nhms/control/controller_config.h"
 #include "nhms/control/controller_registry.h"
 #include "nhms/core/errors.h"
 #include "nhms/core/program.h"
 #include "nhms/core/project_files.h"
-#include "nhms/process/child_process.h"
+#include "nhms/core/stop_signal.h"
 #include "nhms/experiment/closed_loop.h"
 #include "nhms/experiment/lcm_experiment.h"
 #include "nhms/nodes/realtime_priority.h"
-#include "nhms/core/stop_signal.h"
 #include "nhms/plant/plant.h"
+#include "nhms/process/child_process.h"
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/lcm_transport.h"
 #include "nhms/transport/subscription.h"
@@ -84,10 +85,10 @@ void LockstepBesideInProcess(const Options& options) {
   std::printf("load average %s\n", LoadAverage().c_str());
   std::printf("real-time factor, paper scenario (%.0f s simulated), median of %d runs\n", kDuration,
               options.repeats);
-  std::printf("  %-11s %12s %12s %14s %14s\n", "controller", "inproc", "lcm loop", "lcm process",
-              "lcm/inproc");
+  std::printf("  %-11s %12s %12s %14s %14s %14s\n", "controller", "inproc", "lcm loop",
+              "lcm process", "lcm/inproc", "insecure loop");
   for (const std::string& name : options.controllers) {
-    std::vector<double> inproc, lcm_loop, lcm_total;
+    std::vector<double> inproc, lcm_loop, lcm_total, insecure_loop;
     for (int r = 0; r < options.repeats; ++r) {
       const auto node = nhms::MakeControlNode(name, "paper", config);
       nhms::ClosedLoopOptions loop;
@@ -104,12 +105,17 @@ void LockstepBesideInProcess(const Options& options) {
       const nhms::LcmRun run = nhms::RunLcmExperiment(name, lcm);
       lcm_total.push_back(kDuration / Seconds(Clock::now() - start));
       lcm_loop.push_back(kDuration / run.trace.wall_time_s);
+      lcm.insecure = true;  // the same run unsigned: what the MACs cost a whole run
+      insecure_loop.push_back(kDuration / nhms::RunLcmExperiment(name, lcm).trace.wall_time_s);
     }
-    std::printf("  %-11s %11.1fx %11.1fx %13.1fx %13.2f\n", name.c_str(), Median(inproc),
-                Median(lcm_loop), Median(lcm_total), Median(lcm_loop) / Median(inproc));
+    std::printf("  %-11s %11.1fx %11.1fx %13.1fx %13.2f %13.1fx\n", name.c_str(), Median(inproc),
+                Median(lcm_loop), Median(lcm_total), Median(lcm_loop) / Median(inproc),
+                Median(insecure_loop));
   }
-  std::printf("  (lcm loop: first sensor to last controller state as received; lcm process: also\n"
-              "   starting and stopping nhms-sim and nhms-ctrl)\n\n");
+  std::printf(
+      "  (lcm loop: first sensor to last controller state as received; lcm process: also\n"
+      "   starting and stopping nhms-sim and nhms-ctrl; insecure loop: the lcm loop with\n"
+      "   --insecure, no message signed or checked)\n\n");
 }
 
 void RealtimeJitterAndLatency(const Options& options) {
@@ -121,28 +127,30 @@ void RealtimeJitterAndLatency(const Options& options) {
   std::map<std::int64_t, std::int64_t> sensor_utime;  // seq -> receive time, us
   std::vector<double> periods_ms, latencies_ms;
   std::int64_t previous = 0;
-  nhms::Subscription<nhms::sensor_t> sensors(transport, channels.sensor, [&](const nhms::sensor_t& m) {
-    const std::int64_t now = sensors.latest_receive_utime();
-    if (previous != 0) periods_ms.push_back((now - previous) * 1e-3);
-    previous = now;
-    sensor_utime[m.seq] = now;
-  });
-  nhms::Subscription<nhms::command_t> commands(transport, channels.command, [&](const nhms::command_t& m) {
-    const auto sent = sensor_utime.find(m.seq);
-    if (sent != sensor_utime.end()) {
-      latencies_ms.push_back((commands.latest_receive_utime() - sent->second) * 1e-3);
-      sensor_utime.erase(sensor_utime.begin(), std::next(sent));
-    }
-  });
+  nhms::Subscription<nhms::sensor_t> sensors(
+      transport, channels.sensor, [&](const nhms::sensor_t& m) {
+        const std::int64_t now = sensors.latest_receive_utime();
+        if (previous != 0) periods_ms.push_back((now - previous) * 1e-3);
+        previous = now;
+        sensor_utime[m.seq] = now;
+      });
+  nhms::Subscription<nhms::command_t> commands(
+      transport, channels.command, [&](const nhms::command_t& m) {
+        const auto sent = sensor_utime.find(m.seq);
+        if (sent != sensor_utime.end()) {
+          latencies_ms.push_back((commands.latest_receive_utime() - sent->second) * 1e-3);
+          sensor_utime.erase(sensor_utime.begin(), std::next(sent));
+        }
+      });
 
   std::optional<nhms::sim_status_t> first_status, last_status;
   bool measuring = false;
   nhms::Subscription<nhms::sim_status_t> status(transport, channels.sim_status,
                                                 [&](const nhms::sim_status_t& m) {
-    if (!measuring) return;
-    if (!first_status) first_status = m;
-    last_status = m;
-  });
+                                                  if (!measuring) return;
+                                                  if (!first_status) first_status = m;
+                                                  last_status = m;
+                                                });
 
   const std::vector<std::string> priority = {"--realtime-priority",
                                              std::to_string(options.realtime_priority)};
@@ -170,10 +178,11 @@ void RealtimeJitterAndLatency(const Options& options) {
   double total_ms = 0;
   for (double p : periods_ms) total_ms += p;
   const double mean_period = periods_ms.empty() ? 0.0 : total_ms / periods_ms.size();
-  std::printf("realtime mode, 200 Hz, %.0f s, priority %d: %zu periods, rate %.3f Hz (load "
-              "average %s)\n",
-              options.seconds, options.realtime_priority, periods_ms.size(),
-              mean_period > 0 ? 1e3 / mean_period : 0.0, LoadAverage().c_str());
+  std::printf(
+      "realtime mode, 200 Hz, %.0f s, priority %d: %zu periods, rate %.3f Hz (load "
+      "average %s)\n",
+      options.seconds, options.realtime_priority, periods_ms.size(),
+      mean_period > 0 ? 1e3 / mean_period : 0.0, LoadAverage().c_str());
   if (first_status && last_status) {
     const auto steps = last_status->steps - first_status->steps;
     const auto missing = last_status->commands_missing - first_status->commands_missing;
@@ -185,9 +194,11 @@ void RealtimeJitterAndLatency(const Options& options) {
   std::printf("  period jitter |T_k - 5 ms|   median %7.3f ms   p99 %7.3f ms   max %7.3f ms\n",
               Median(jitter_ms), Quantile(jitter_ms, 0.99),
               jitter_ms.empty() ? 0.0 : *std::max_element(jitter_ms.begin(), jitter_ms.end()));
-  std::printf("  command latency (sensor k -> command k, %zu)   median %7.3f ms   p99 %7.3f ms   max %7.3f ms\n",
-              latencies_ms.size(), Median(latencies_ms), Quantile(latencies_ms, 0.99),
-              latencies_ms.empty() ? 0.0 : *std::max_element(latencies_ms.begin(), latencies_ms.end()));
+  std::printf(
+      "  command latency (sensor k -> command k, %zu)   median %7.3f ms   p99 %7.3f ms   max %7.3f "
+      "ms\n",
+      latencies_ms.size(), Median(latencies_ms), Quantile(latencies_ms, 0.99),
+      latencies_ms.empty() ? 0.0 : *std::max_element(latencies_ms.begin(), latencies_ms.end()));
 }
 
 }  // namespace
@@ -195,8 +206,9 @@ void RealtimeJitterAndLatency(const Options& options) {
 int main(int argc, char** argv) {
   return nhms::RunProgram("nhms-bench-lcm", [&] {
     Options options;
-    CLI::App app{"nhms-bench-lcm: lockstep real-time factor over LCM vs in process; realtime "
-                 "jitter and command latency"};
+    CLI::App app{
+        "nhms-bench-lcm: lockstep real-time factor over LCM vs in process; realtime "
+        "jitter and command latency"};
     app.add_option("--controller", options.controllers, "controllers of the lockstep part")
         ->capture_default_str();
     app.add_option("--repeats", options.repeats, "lockstep runs per controller")
@@ -205,7 +217,8 @@ int main(int argc, char** argv) {
     app.add_option("--seconds", options.seconds, "wall time of the realtime part, s")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
-    app.add_option("--lcm-url", options.lcm_url, "LCM URL (udpm on loopback)")->capture_default_str();
+    app.add_option("--lcm-url", options.lcm_url, "LCM URL (udpm on loopback)")
+        ->capture_default_str();
     app.add_flag("--realtime-only", options.realtime_only, "skip the lockstep part");
     app.add_option("--realtime-priority", options.realtime_priority,
                    "realtime part: nhms-sim and nhms-ctrl under SCHED_FIFO at this priority "

@@ -2,15 +2,13 @@
 // LuGre plugins, beside bare mj_step on the same MJCF with the plugins removed, in one run:
 //   BareStep          models/nhms.xml without its <actuator> section: the load alone, same options
 //   UnroutedActuators the full model loaded by plain mj_loadXML: the state actuators'
-//                     transmission and the larger RK4 state, but no plugin registered for that model
+//                     transmission and the larger RK4 state, but no plugin registered for that
+//                     model
 //   PluginStep        mj_step on a Plant's registered model: the plugins compute every stage
 //   PlantAdvance      Plant::AdvanceVoltage, one 5 ms control period per call, with its
 //                     finite-state checks
 // All drive the valve with 2 V at 5 Hz, the voltage changed every 5 ms as a 200 Hz controller
 // would, and restart every simulated second so the load stays inside its stroke.
-
-#include <benchmark/benchmark.h>
-#include <mujoco/mujoco.h>
 
 #include <cmath>
 #include <cstdio>
@@ -20,6 +18,9 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
 
 #include "nhms/plant/plant.h"
 
@@ -77,9 +78,8 @@ void RunSteps(benchmark::State& state, const mjModel* m, mjData* d, int valve,
     ++step;
   }
   benchmark::DoNotOptimize(d->qpos[0]);
-  state.counters["ns_per_step"] =
-      benchmark::Counter(static_cast<double>(step) * 1e-9, benchmark::Counter::kIsRate |
-                                                             benchmark::Counter::kInvert);
+  state.counters["ns_per_step"] = benchmark::Counter(
+      static_cast<double>(step) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BareStep(benchmark::State& state) {
@@ -121,9 +121,8 @@ void PlantAdvance(benchmark::State& state) {
     step += per_period;
   }
   benchmark::DoNotOptimize(plant->Truth().y);
-  state.counters["ns_per_step"] =
-      benchmark::Counter(static_cast<double>(step) * 1e-9, benchmark::Counter::kIsRate |
-                                                             benchmark::Counter::kInvert);
+  state.counters["ns_per_step"] = benchmark::Counter(
+      static_cast<double>(step) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 }  // namespace

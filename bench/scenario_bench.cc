@@ -5,16 +5,16 @@
 // Wall time per run; realtime_factor = simulated s per wall-clock s. The two give the same
 // figures bit for bit (tests/apps/lcm_programs_test.cc): the difference is the transport.
 
-#include <benchmark/benchmark.h>
-
 #include <exception>
 #include <memory>
 #include <string>
 
-#include "nhms/nodes/control_node.h"
+#include <benchmark/benchmark.h>
+
 #include "nhms/control/controller_config.h"
 #include "nhms/experiment/closed_loop.h"
 #include "nhms/experiment/lcm_experiment.h"
+#include "nhms/nodes/control_node.h"
 #include "nhms/plant/plant.h"
 
 namespace {
@@ -43,8 +43,8 @@ void InProcess(benchmark::State& state) {
 }
 
 void OverLcm(benchmark::State& state) {
-  const auto node = nhms::MakeControlNode(kController, "paper",
-                                          nhms::LoadControllerConfig(kConfigPath));
+  const auto node =
+      nhms::MakeControlNode(kController, "paper", nhms::LoadControllerConfig(kConfigPath));
   nhms::LcmExperimentOptions options;
   options.lcm_url = kBenchUrl;
   options.duration_s = node->scenario().duration();

@@ -4,11 +4,11 @@
 //   SweepThroughput/one_job    --jobs 1
 //   SweepThroughput/all_cores  --jobs <hardware threads>
 
-#include <benchmark/benchmark.h>
-
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "nhms/control/controller_config.h"
 #include "nhms/sweep/local_engine.h"

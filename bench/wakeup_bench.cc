@@ -4,15 +4,15 @@
 // machine's CPUs (/proc/stat). scripts/realtime-bench runs it beside each rig: a rig period can
 // go without its command only when a wake-up somewhere in the loop comes this late.
 
-#include <CLI/CLI.hpp>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
+#include <unistd.h>
 
 #include "nhms/core/errors.h"
 #include "nhms/core/program.h"
@@ -45,9 +45,11 @@ int main(int argc, char** argv) {
   return nhms::RunProgram("nhms-bench-wakeup", [&] {
     double seconds = 60;
     int priority = 0;
-    CLI::App app{"nhms-bench-wakeup: wake-up lateness of a 200 Hz SCHED_FIFO sleeper, and steal "
-                 "time"};
-    app.add_option("--seconds", seconds, "wall time, s")->check(CLI::PositiveNumber)
+    CLI::App app{
+        "nhms-bench-wakeup: wake-up lateness of a 200 Hz SCHED_FIFO sleeper, and steal "
+        "time"};
+    app.add_option("--seconds", seconds, "wall time, s")
+        ->check(CLI::PositiveNumber)
         ->capture_default_str();
     app.add_option("--realtime-priority", priority, "SCHED_FIFO priority (0: an ordinary thread)")
         ->capture_default_str();
@@ -70,10 +72,11 @@ int main(int argc, char** argv) {
     const auto over = [&](double ms) {
       return late_ms.end() - std::upper_bound(late_ms.begin(), late_ms.end(), ms);
     };
-    std::printf("  wake-up lateness, bare SCHED_FIFO %d sleeper (%zu periods)   median %7.3f ms   "
-                "p99 %7.3f ms   max %7.3f ms   > 1 ms: %td   > 4.5 ms: %td   steal time %.2f s\n",
-                priority, late_ms.size(), QuantileMs(late_ms, 0.5), QuantileMs(late_ms, 0.99),
-                late_ms.empty() ? 0.0 : late_ms.back(), over(1.0), over(4.5), steal_s);
+    std::printf(
+        "  wake-up lateness, bare SCHED_FIFO %d sleeper (%zu periods)   median %7.3f ms   "
+        "p99 %7.3f ms   max %7.3f ms   > 1 ms: %td   > 4.5 ms: %td   steal time %.2f s\n",
+        priority, late_ms.size(), QuantileMs(late_ms, 0.5), QuantileMs(late_ms, 0.99),
+        late_ms.empty() ? 0.0 : late_ms.back(), over(1.0), over(4.5), steal_s);
     return nhms::kExitOk;
   });
 }

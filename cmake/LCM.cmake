@@ -100,26 +100,34 @@ function(nhms_lcm_gen_java)
   add_custom_target(${ARG_TARGET} ALL DEPENDS ${ARG_JAR})
 endfunction()
 
-# nhms_lcm_gen_python(TARGET <name> PACKAGE <pkg> DIR <dir> TYPES <file.lcm>...): a target in ALL
-# that writes the lcm-gen Python classes into DIR/<pkg>/ (with its __init__.py), for controllers in
-# Python: PYTHONPATH=DIR, then `from <pkg> import sensor_t`.
+# nhms_lcm_gen_python(TARGET <name> PACKAGE <pkg> DIR <dir> [INIT <file>] TYPES <file.lcm>...): a
+# target in ALL that writes the lcm-gen Python classes into DIR/<pkg>/ (with its __init__.py), for
+# controllers in Python: PYTHONPATH=DIR, then `from <pkg> import sensor_t`. INIT: the package's own
+# __init__.py, which lcm-gen appends its imports to (the Python package nhms, python/).
 function(nhms_lcm_gen_python)
-  cmake_parse_arguments(ARG "" "TARGET;PACKAGE;DIR" "TYPES" ${ARGN})
+  cmake_parse_arguments(ARG "" "TARGET;PACKAGE;DIR;INIT" "TYPES" ${ARGN})
   set(types "")
-  set(sources ${ARG_DIR}/${ARG_PACKAGE}/__init__.py)
+  set(init ${ARG_DIR}/${ARG_PACKAGE}/__init__.py)
+  set(sources ${init})
   foreach(type_file IN LISTS ARG_TYPES)
     get_filename_component(type_file ${type_file} ABSOLUTE)
     get_filename_component(type_name ${type_file} NAME_WE)
     list(APPEND types ${type_file})
     list(APPEND sources ${ARG_DIR}/${ARG_PACKAGE}/${type_name}.py)
   endforeach()
-  # A fresh package each time: lcm-gen adds to an existing __init__.py, never removes from it.
+  set(start_init "")
+  if(ARG_INIT)
+    set(start_init COMMAND ${CMAKE_COMMAND} -E copy ${ARG_INIT} ${init})
+  endif()
+  # A fresh __init__.py each time: lcm-gen adds to an existing one, never removes from it. The
+  # rest of the folder stays (the Python package's other files live there too).
   add_custom_command(
     OUTPUT ${sources}
-    COMMAND ${CMAKE_COMMAND} -E rm -rf ${ARG_DIR}/${ARG_PACKAGE}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${ARG_DIR}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${ARG_DIR}/${ARG_PACKAGE}
+    COMMAND ${CMAKE_COMMAND} -E rm -f ${sources}
+    ${start_init}
     COMMAND ${LCM_GEN} --python --ppath ${ARG_DIR} ${types}
-    DEPENDS ${types}
+    DEPENDS ${types} ${ARG_INIT}
     COMMENT "lcm-gen --python: ${ARG_TARGET}"
     VERBATIM)
   add_custom_target(${ARG_TARGET} ALL DEPENDS ${sources})

@@ -27,3 +27,8 @@ if(NOT TARGET lcm::lcm)
   target_include_directories(lcm::lcm INTERFACE ${LCM_INCLUDE_DIR})
   target_link_libraries(lcm::lcm INTERFACE ${LCM_LIBRARY} PkgConfig::GLIB)
 endif()
+
+if(NOT TARGET OpenSSL::Crypto)
+  # HMAC-SHA-256 of the messages (transport/message_authenticator.h): Debian's libssl-dev.
+  find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
+endif()

@@ -23,6 +23,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/config
   DESTINATION ${NHMS_INSTALL_DATADIR})
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_run.py ${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py
                  ${PROJECT_SOURCE_DIR}/scripts/sweep_dask.py
+                 ${PROJECT_SOURCE_DIR}/scripts/plot_tune.py
   DESTINATION ${NHMS_INSTALL_DATADIR}/scripts)
 if(TARGET nhms_lcm_types_java)
   install(FILES ${NHMS_LCM_TYPES_JAR} DESTINATION ${CMAKE_INSTALL_DATADIR}/java)

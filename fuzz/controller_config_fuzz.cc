@@ -9,9 +9,10 @@
 #include <string>
 
 #include "nhms/control/controller_config.h"
-#include "nhms/nodes/control_node.h"
 #include "nhms/control/controller_registry.h"
 #include "nhms/core/errors.h"
+#include "nhms/nodes/control_node.h"
+
 #include "fuzz_check.h"
 
 constexpr double kPi = 3.14159265358979323846;
@@ -29,8 +30,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   NHMS_FUZZ_CHECK(c.bessel_cutoff > 0 && c.bessel_cutoff <= kPi / c.period, "bessel_cutoff");
   const double u_max = c.hydraulics.u_max;
   NHMS_FUZZ_CHECK(std::isfinite(u_max) && u_max > 0, "u_max");
-  NHMS_FUZZ_CHECK((c.pressure_pid.u_max == u_max || c.sections.count("casc") == 0) &&
-                      c.pi.u_max == u_max, "u_max copies");
+  NHMS_FUZZ_CHECK(
+      (c.pressure_pid.u_max == u_max || c.sections.count("casc") == 0) && c.pi.u_max == u_max,
+      "u_max copies");
   NHMS_FUZZ_CHECK(std::isfinite(c.pressure_pid.velocity_feedforward), "k_v");
   // A config the reader accepted that has every controller's section builds every controller,
   // Bessel filter included, with no exception at all; one that lacks a section a controller is

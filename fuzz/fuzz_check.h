@@ -5,13 +5,13 @@
 #include <cstdlib>
 #include <string>
 
-#define NHMS_FUZZ_CHECK(condition, detail)                                                  \
-  do {                                                                                      \
-    if (!(condition)) {                                                                     \
-      std::fprintf(stderr, "%s:%d: fuzz check failed: %s: %s\n", __FILE__, __LINE__,       \
-                   #condition, std::string(detail).c_str());                                \
-      std::abort();                                                                         \
-    }                                                                                       \
+#define NHMS_FUZZ_CHECK(condition, detail)                                                       \
+  do {                                                                                           \
+    if (!(condition)) {                                                                          \
+      std::fprintf(stderr, "%s:%d: fuzz check failed: %s: %s\n", __FILE__, __LINE__, #condition, \
+                   std::string(detail).c_str());                                                 \
+      std::abort();                                                                              \
+    }                                                                                            \
   } while (false)
 
 namespace nhms::fuzz {

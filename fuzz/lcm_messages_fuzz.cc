@@ -14,11 +14,12 @@
 #include <string_view>
 #include <vector>
 
-#include "fuzz_check.h"
 #include "nhms/monitor/message_fields.h"
 #include "nhms/transport/lcm_transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/subscription.h"
+
+#include "fuzz_check.h"
 
 namespace {
 

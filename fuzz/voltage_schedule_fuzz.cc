@@ -11,6 +11,7 @@
 
 #include "nhms/core/errors.h"
 #include "nhms/experiment/voltage_schedule.h"
+
 #include "fuzz_check.h"
 
 namespace {

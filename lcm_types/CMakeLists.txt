@@ -7,6 +7,7 @@ set(NHMS_LCM_TYPE_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/plant_state_t.lcm
   ${CMAKE_CURRENT_SOURCE_DIR}/sim_status_t.lcm
   ${CMAKE_CURRENT_SOURCE_DIR}/setpoint_t.lcm
+  ${CMAKE_CURRENT_SOURCE_DIR}/setpoint_answer_t.lcm
   ${CMAKE_CURRENT_SOURCE_DIR}/reference_t.lcm)
 
 # lcm-gen 1.5 copies each comment into a /** ... */ doc comment of the generated code: a "*/" or
@@ -16,6 +17,13 @@ foreach(type_file IN LISTS NHMS_LCM_TYPE_FILES)
   if(text MATCHES "\\*/|/\\*")
     message(FATAL_ERROR "${type_file}: '*/' or '/*' in a comment breaks lcm-gen 1.5's headers; "
                         "write e.g. 'M* / A*'")
+  endif()
+  # Every nhms type is signed (src/nhms/transport/message_authenticator.h): its last field is the
+  # mac; a type without one would travel unsigned and be taken unchecked.
+  string(REGEX REPLACE "//[^\n]*" "" code "${text}")
+  if(NOT code MATCHES "byte[ \t]+mac\\[32\\][ \t]*;[ \t\r\n]*}[ \t\r\n]*$")
+    message(FATAL_ERROR "${type_file}: an nhms type ends in 'byte mac[32];' (docs/interfaces.md, "
+                        "authentication)")
   endif()
 endforeach()
 
@@ -33,6 +41,11 @@ else()
 endif()
 
 # The Python package lands in <build>/python/nhms/: PYTHONPATH=<build>/python makes `import nhms`.
+# With NHMS_BUILD_PYTHON the types join the package of the bindings (python/nhms/).
 set(NHMS_LCM_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "")
+set(_nhms_python_init "")
+if(NHMS_BUILD_PYTHON)
+  set(_nhms_python_init INIT ${PROJECT_SOURCE_DIR}/python/nhms/__init__.py)
+endif()
 nhms_lcm_gen_python(TARGET nhms_lcm_types_python PACKAGE nhms DIR ${NHMS_LCM_PYTHON_DIR}
-                    TYPES ${NHMS_LCM_TYPE_FILES})
+                    ${_nhms_python_init} TYPES ${NHMS_LCM_TYPE_FILES})

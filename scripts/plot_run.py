@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Figures in the manner of the seed's Figs. 3-7 from an nhms trace CSV.
 
-Usage: plot_run.py TRACE.csv OUT_DIR
+Usage: plot_run.py TRACE.csv OUT_DIR [--colour=NAME=COLOUR ...]
 
 Writes position.png (y against y_r), tracking_error.png, valve_voltage.png (runs on the real
 inner loop only) and load_pressure.png (p_L against the desired p_Ld). One line per run; a run is a controller on one inner loop.
@@ -15,8 +15,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-# The seed's colours: black reference, blue without and red with friction compensation.
-COLOURS = {"casc-lugre": "tab:red", "casc": "tab:blue", "pi": "tab:green"}
+# Each controller's colour, given by nhms-run and nhms-report from the controller registry
+# (ControllerColour, src/nhms/control/controller_registry.h): the same in every plot. The reference
+# is black.
+COLOURS = {}
 
 
 def read_runs(path):
@@ -44,16 +46,28 @@ def style(key):
     return {"color": COLOURS.get(controller, None), "linestyle": "--" if ideal else "-", "linewidth": 1.0}
 
 
+def save_complete(fig, path, **options):
+    """The figure under a temporary name, renamed onto path when written: never a half PNG."""
+    temporary = os.path.join(os.path.dirname(path) or ".", "." + os.path.basename(path) + ".tmp")
+    fig.savefig(temporary, format="png", **options)
+    os.replace(temporary, path)
+
+
 def save(fig, out_dir, name):
     fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, name), dpi=120)
+    save_complete(fig, os.path.join(out_dir, name), dpi=120)
     plt.close(fig)
 
 
 def main():
-    if len(sys.argv) != 3:
+    args = [a for a in sys.argv[1:] if not a.startswith("--colour=")]
+    for a in sys.argv[1:]:
+        if a.startswith("--colour="):
+            name, _, colour = a[len("--colour="):].rpartition("=")
+            COLOURS[name] = colour
+    if len(args) != 2:
         sys.exit(__doc__)
-    path, out_dir = sys.argv[1], sys.argv[2]
+    path, out_dir = args
     os.makedirs(out_dir, exist_ok=True)
     runs = read_runs(path)
     first = next(iter(runs.values()))

@@ -39,12 +39,11 @@ class PdFeedforward : public nhms::Controller {
   const nhms::ControllerState& state() const override { return state_; }
 
  private:
-  static constexpr double kP = 300;                     // V/m
-  static constexpr double kD = 2;                       // V s/m
+  static constexpr double kP = 300;  // V/m
+  static constexpr double kD = 2;    // V s/m
 
   template <typename S>
-  nhms::ControlOutput UpdateOn(const nhms::SensorSample& sensor,
-                               const nhms::Reference& reference) {
+  nhms::ControlOutput UpdateOn(const nhms::SensorSample& sensor, const nhms::Reference& reference) {
     const S e = S(reference.y) - S(sensor.y);
     const S de = S(reference.dy) - S(sensor.v);
     const S u = velocity_feedforward_ * S(reference.dy) + kP * e + kD * de;
@@ -66,7 +65,9 @@ class PdFeedforward : public nhms::Controller {
 int main(int argc, char** argv) {
   return nhms::RunProgram("pd_feedforward", [&] {
     // Drives the valve itself (no desired pressure) and reads no section of its own.
-    nhms::RegisterController({"pd-ff", "", false,
+    nhms::RegisterController({"pd-ff",
+                              "",
+                              false,
                               [](const nhms::ControllerConfig& config) {
                                 return std::make_unique<PdFeedforward>(
                                     config.pressure_pid.velocity_feedforward,
@@ -82,8 +83,9 @@ int main(int argc, char** argv) {
     nhms::ClosedLoopOptions loop;
     loop.duration_s = scenario->duration();
     const nhms::RunTrace trace = nhms::RunClosedLoop(*plant, *node, loop);
-    const nhms::RunSummary summary = nhms::Summarize(trace, plant->parameters().u_max,
-                                                     scenario->windows(loop.duration_s));
+    const nhms::RunSummary summary =
+        nhms::Summarize(trace, plant->parameters().u_max,
+                        nhms::DefaultWindows(scenario->own_windows(), {0.0, loop.duration_s}));
     std::cout << nhms::ToJson("paper", {summary}).dump() << "\n";
     return 0;
   });

@@ -1,10 +1,10 @@
 #include "nhms/analysis/discrete_pid_model.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "nhms/control/pressure_pid.h"
 

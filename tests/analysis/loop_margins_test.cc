@@ -1,8 +1,8 @@
 #include "nhms/analysis/loop_margins.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 namespace nhms::test {
 namespace {

@@ -2,12 +2,12 @@
 // PID in the loop, the load made 1e5 times heavier so that it keeps its velocity (the held load of
 // the analysis), about a trimmed operating point.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "nhms/analysis/discrete_pid_model.h"
 #include "nhms/analysis/loop_margins.h"
@@ -20,9 +20,9 @@
 namespace nhms::test {
 namespace {
 
-constexpr double kHeavy = 1e5;      // x the load's mass
-constexpr double kStepPa = 2e4;     // 0.2 bar: small against the 7 bar of the point
-constexpr int kStepSamples = 30;    // 150 ms; the load travels 15 mm at 0.1 m/s
+constexpr double kHeavy = 1e5;    // x the load's mass
+constexpr double kStepPa = 2e4;   // 0.2 bar: small against the 7 bar of the point
+constexpr int kStepSamples = 30;  // 150 ms; the load travels 15 mm at 0.1 m/s
 
 struct Fixture {
   std::unique_ptr<Plant> plant;

@@ -1,9 +1,9 @@
 #include "nhms/analysis/pressure_plant_linearisation.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "nhms/plant/hydraulic_actuator.h"
 
@@ -36,15 +36,20 @@ TEST(PressurePlantLinearisation, JacobianOfThePlantsRatesMatchesTheirDerivatives
   EXPECT_NEAR(linear.a(1, 0), -w * w, tol * w * w);
   EXPECT_NEAR(linear.a(1, 1), -2 * p.spool_zeta * w, tol * w);
   EXPECT_NEAR(linear.b(1), w * w / p.u_max, tol * w * w);
-  const double flow_gain_a = p.bulk_modulus / v_a * p.flow_gain * OrificeRoot(drop_a, p.transition_pressure);
-  const double flow_gain_b = -p.bulk_modulus / v_b * p.flow_gain * OrificeRoot(drop_b, p.transition_pressure);
+  const double flow_gain_a =
+      p.bulk_modulus / v_a * p.flow_gain * OrificeRoot(drop_a, p.transition_pressure);
+  const double flow_gain_b =
+      -p.bulk_modulus / v_b * p.flow_gain * OrificeRoot(drop_b, p.transition_pressure);
   EXPECT_NEAR(linear.a(2, 0), flow_gain_a, tol * std::abs(flow_gain_a));
   EXPECT_NEAR(linear.a(3, 0), flow_gain_b, tol * std::abs(flow_gain_b));
-  const double a_pa = -p.bulk_modulus / v_a * (p.flow_gain * opening * root_slope(drop_a) + p.leakage);
-  const double b_pb = -p.bulk_modulus / v_b * (p.flow_gain * opening * root_slope(drop_b) + p.leakage);
+  const double a_pa =
+      -p.bulk_modulus / v_a * (p.flow_gain * opening * root_slope(drop_a) + p.leakage);
+  const double b_pb =
+      -p.bulk_modulus / v_b * (p.flow_gain * opening * root_slope(drop_b) + p.leakage);
   EXPECT_NEAR(linear.a(2, 2), a_pa, tol * std::abs(a_pa));
   EXPECT_NEAR(linear.a(3, 3), b_pb, tol * std::abs(b_pb));
-  EXPECT_NEAR(linear.a(2, 3), p.bulk_modulus / v_a * p.leakage, 1e-4 * p.bulk_modulus / v_a * p.leakage);
+  EXPECT_NEAR(linear.a(2, 3), p.bulk_modulus / v_a * p.leakage,
+              1e-4 * p.bulk_modulus / v_a * p.leakage);
 }
 
 TEST(PressurePlantLinearisation, TrimmedPointKeepsTheChambersSteady) {

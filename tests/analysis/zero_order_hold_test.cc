@@ -1,8 +1,8 @@
 #include "nhms/analysis/zero_order_hold.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 namespace nhms::test {
 namespace {
@@ -45,7 +45,8 @@ TEST(ZeroOrderHold, LightlyDampedSecondOrderMatchesFineIntegration) {
   const double h = period / steps;
   const auto f = [&](const Eigen::Vector2d& s) -> Eigen::Vector2d { return a * s + b * u; };
   for (int i = 0; i < steps; ++i) {
-    const Eigen::Vector2d k1 = f(x), k2 = f(x + h / 2 * k1), k3 = f(x + h / 2 * k2), k4 = f(x + h * k3);
+    const Eigen::Vector2d k1 = f(x), k2 = f(x + h / 2 * k1), k3 = f(x + h / 2 * k2),
+                          k4 = f(x + h * k3);
     x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
   EXPECT_NEAR(exact(0), x(0), 1e-12);

@@ -1,10 +1,10 @@
 // Every program with --lcm-url takes $LCM_DEFAULT_URL when the flag is not given, as LCM's own
-// tools do (docs/interfaces.md). A URL with ttl=1 is refused by name before any traffic, so a program
-// that names it has read it; nhms-spy listening on the variable's port shows it positively.
-#include <gtest/gtest.h>
-
+// tools do (docs/interfaces.md). A URL with ttl=1 is refused by name before any traffic, so a
+// program that names it has read it; nhms-spy listening on the variable's port shows it positively.
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "support/background_program.h"
 #include "support/loopback_route.h"
@@ -44,9 +44,8 @@ TEST(DefaultLcmUrl, EveryProgramTakesTheVariableWhenNoFlagIsGiven) {
 TEST(DefaultLcmUrl, TheFlagWinsOverTheVariable) {
   ASSERT_TRUE(test::MulticastRoutedThroughLoopback());
   const std::string url = test::UdpmUrl(7692);
-  const ProgramResult run =
-      RunToEnd(BinPath("nhms-spy"), {"--duration", "0.1", "--lcm-url", url},
-               {std::string("LCM_DEFAULT_URL=") + kRefusedUrl});
+  const ProgramResult run = RunToEnd(BinPath("nhms-spy"), {"--duration", "0.1", "--lcm-url", url},
+                                     {std::string("LCM_DEFAULT_URL=") + kRefusedUrl});
   EXPECT_EQ(run.exit_code(), 0) << run.err;
   EXPECT_NE(run.out.find(url), std::string::npos) << run.out;
 }

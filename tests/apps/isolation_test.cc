@@ -3,25 +3,27 @@
 // the in-process figures, and on a live pair's channels a second controller, sim or nhms-run is
 // refused (exit 2, naming the other party) while foreign commands are counted, named and never
 // applied.
-#include <gtest/gtest.h>
-#include <signal.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "run_figures.h"
-#include "support/background_program.h"
-#include "support/loopback_route.h"
-#include "support/rig_priority.h"
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/lcm_transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/session_id.h"
 #include "nhms/transport/subscription.h"
+
+#include "run_figures.h"
+#include "support/background_program.h"
+#include "support/loopback_route.h"
+#include "support/rig_key.h"
+#include "support/rig_priority.h"
 
 namespace nhms {
 namespace {
@@ -49,6 +51,7 @@ class RigMonitor {
           u_applied_max_ = std::max(u_applied_max_, std::fabs(s.u_applied));
         }) {
     transport_.SetDropFilter({});
+    test::SignAsTheRig(transport_);  // what it sends is a party's of the rig, never a forger's
   }
   bool Until(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
     return transport_.HandleUntil(done, timeout);
@@ -86,17 +89,17 @@ TEST_F(IsolationTest, ARigHoldingASetpointIsLeftAloneByARunBesideIt) {
   RigMonitor rig(url);
   BackgroundProgram sim(BinPath("nhms-sim"),
                         AtRigPriority({"--mode", "realtime", "--lcm-url", url}));
-  BackgroundProgram ctrl(BinPath("nhms-ctrl"), AtRigPriority({"--controller", "casc-lugre",
-                                                              "--scenario", "setpoint",
-                                                              "--lcm-url", url}));
+  BackgroundProgram ctrl(
+      BinPath("nhms-ctrl"),
+      AtRigPriority({"--controller", "casc-lugre", "--scenario", "setpoint", "--lcm-url", url}));
   ASSERT_TRUE(rig.Until([&] { return rig.Paired(); }, 10s)) << "the rig's pair never formed";
   ASSERT_TRUE(RunToEnd(BinPath("nhms-setpoint"), {"5", "--lcm-url", url}).status.ok());
   // Settled: 100 plant states in a row within 0.05 mm.
   int settled = 0;
-  const Subscription<plant_state_t> settle(rig.transport(), rig.channels().plant_state,
-                                           [&](const plant_state_t& p) {
-    settled = std::fabs(p.y - kSetpoint) < 0.05e-3 ? settled + 1 : 0;
-  });
+  const Subscription<plant_state_t> settle(
+      rig.transport(), rig.channels().plant_state, [&](const plant_state_t& p) {
+        settled = std::fabs(p.y - kSetpoint) < 0.05e-3 ? settled + 1 : 0;
+      });
   ASSERT_TRUE(rig.Until([&] { return settled >= 100; }, 20s)) << rig.plant().latest().y;
   const sim_status_t before = rig.status().latest();
 
@@ -104,9 +107,9 @@ TEST_F(IsolationTest, ARigHoldingASetpointIsLeftAloneByARunBesideIt) {
   std::int64_t plant_states = 0;
   const Subscription<plant_state_t> watch(rig.transport(), rig.channels().plant_state,
                                           [&](const plant_state_t& p) {
-    worst = std::max(worst, std::fabs(p.y - kSetpoint));
-    ++plant_states;
-  });
+                                            worst = std::max(worst, std::fabs(p.y - kSetpoint));
+                                            ++plant_states;
+                                          });
   BackgroundProgram run(BinPath("nhms-run"), {"--transport", "lcm", "--controller", "pi",
                                               "--duration", "2", "--json", "--lcm-url", url});
   rig.Until([&] { return run.Exited(); }, 120s);
@@ -116,7 +119,7 @@ TEST_F(IsolationTest, ARigHoldingASetpointIsLeftAloneByARunBesideIt) {
   ASSERT_EQ(CountLines(r.out), 1) << r.out;
 
   EXPECT_LT(worst, 0.2e-3) << "the rig's load moved while the run went (watchdog trips "
-                            << rig.status().latest().watchdog_trips - before.watchdog_trips << ")";
+                           << rig.status().latest().watchdog_trips - before.watchdog_trips << ")";
   EXPECT_GE(plant_states, 100) << "the rig kept publishing: at least the 0.5 s after the run";
   ASSERT_FALSE(sim.Exited()) << sim.Wait().err;
   ASSERT_FALSE(ctrl.Exited()) << ctrl.Wait().err;
@@ -126,10 +129,9 @@ TEST_F(IsolationTest, ARigHoldingASetpointIsLeftAloneByARunBesideIt) {
   EXPECT_EQ(after.commands_for_other_sim, 0);
   EXPECT_EQ(after.sensors_other_sim, 0);
 
-  test::ExpectSameFigures(nlohmann::json::parse(r.out),
-                          RunJson({"--transport", "inproc", "--controller", "pi", "--duration",
-                                   "2", "--json"}),
-                          1);
+  test::ExpectSameFigures(
+      nlohmann::json::parse(r.out),
+      RunJson({"--transport", "inproc", "--controller", "pi", "--duration", "2", "--json"}), 1);
   sim.Signal(SIGTERM);
   EXPECT_TRUE(sim.Wait(5s).status.ok());
   EXPECT_TRUE(ctrl.Wait(5s).status.ok()) << "it left on its own sim's final status";
@@ -137,8 +139,8 @@ TEST_F(IsolationTest, ARigHoldingASetpointIsLeftAloneByARunBesideIt) {
 
 TEST_F(IsolationTest, TwoRunsAtOnceOnOneUrlBothGiveTheInProcessFigures) {
   const std::string url = UdpmUrl(7782);
-  const std::vector<std::string> args = {"--transport", "lcm", "--controller", "pi", "--duration",
-                                         "2", "--json", "--lcm-url", url};
+  const std::vector<std::string> args = {
+      "--transport", "lcm", "--controller", "pi", "--duration", "2", "--json", "--lcm-url", url};
   BackgroundProgram first(BinPath("nhms-run"), args);
   BackgroundProgram second(BinPath("nhms-run"), args);
   const ProgramResult a = first.Wait(120s), b = second.Wait(120s);
@@ -155,8 +157,8 @@ TEST_F(IsolationTest, ASecondControllerSimOrRunIsRefusedAndForeignCommandsAreNev
   RigMonitor rig(url);
   // A watchdog far above the default 50 ms: on a busy machine a stall of the controller must not
   // let the rogue below take over, as it rightly would after that long a silence.
-  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--lcm-url", url,
-                                              "--watchdog-ms", "1000"});
+  BackgroundProgram sim(BinPath("nhms-sim"),
+                        {"--mode", "realtime", "--lcm-url", url, "--watchdog-ms", "1000"});
   BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--controller", "pi", "--lcm-url", url});
   ASSERT_TRUE(rig.Until([&] { return rig.Paired(); }, 10s)) << "the pair never formed";
   const std::string sim_party = "pid " + std::to_string(sim.pid()) + ", session";
@@ -175,19 +177,20 @@ TEST_F(IsolationTest, ASecondControllerSimOrRunIsRefusedAndForeignCommandsAreNev
       RunToEnd(BinPath("nhms-sim"), {"--mode", "realtime", "--lcm-url", url}, {}, 10s);
   EXPECT_EQ(second_sim.exit_code(), 2) << Describe(second_sim);
   EXPECT_EQ(CountLines(second_sim.err), 1) << second_sim.err;
-  EXPECT_EQ(second_sim.err.rfind("nhms-sim: NHMS_SENSOR: another sim publishes there (" +
-                                     sim_party, 0),
-            0u)
+  EXPECT_EQ(
+      second_sim.err.rfind("nhms-sim: NHMS_SENSOR: another sim publishes there (" + sim_party, 0),
+      0u)
       << second_sim.err;
 
   const ProgramResult run_on_its_channels =
-      RunToEnd(BinPath("nhms-run"), {"--transport", "lcm", "--controller", "pi", "--duration",
-                                     "1", "--json", "--lcm-url", url, "--channel-prefix",
-                                     kDefaultChannelPrefix}, {}, 10s);
+      RunToEnd(BinPath("nhms-run"),
+               {"--transport", "lcm", "--controller", "pi", "--duration", "1", "--json",
+                "--lcm-url", url, "--channel-prefix", kDefaultChannelPrefix},
+               {}, 10s);
   EXPECT_EQ(run_on_its_channels.exit_code(), 2) << Describe(run_on_its_channels);
   EXPECT_EQ(CountLines(run_on_its_channels.err), 1) << run_on_its_channels.err;
   EXPECT_EQ(run_on_its_channels.err.rfind(
-                "nhms-run: NHMS_SENSOR: a sim publishes there already (" + sim_party, 0),
+                "nhms-run: NHMS_SENSOR: another sim publishes there (" + sim_party, 0),
             0u)
       << run_on_its_channels.err;
   EXPECT_TRUE(run_on_its_channels.out.empty()) << run_on_its_channels.out;
@@ -200,16 +203,16 @@ TEST_F(IsolationTest, ASecondControllerSimOrRunIsRefusedAndForeignCommandsAreNev
   {
     const Subscription<sensor_t> rogue(rig.transport(), rig.channels().sensor,
                                        [&](const sensor_t& s) {
-      command_t c{};
-      c.utime = s.utime;
-      c.seq = s.seq;
-      c.u = kRogueU;
-      c.controller = "rogue";
-      c.controller_session = rogue_session;
-      c.sim_session = s.sim_session;
-      rig.transport().Publish(rig.channels().command, c);
-      ++rogue_sent;
-    });
+                                         command_t c{};
+                                         c.utime = s.utime;
+                                         c.seq = s.seq;
+                                         c.u = kRogueU;
+                                         c.controller = "rogue";
+                                         c.controller_session = rogue_session;
+                                         c.sim_session = s.sim_session;
+                                         rig.transport().Publish(rig.channels().command, c);
+                                         ++rogue_sent;
+                                       });
     rig.For(1s);
   }
   const std::int64_t unpaired_expected = before.commands_unpaired + rogue_sent;
@@ -218,16 +221,15 @@ TEST_F(IsolationTest, ASecondControllerSimOrRunIsRefusedAndForeignCommandsAreNev
 
   EXPECT_GE(rogue_sent, 150) << "1 s at 200 Hz";
   EXPECT_EQ(after.commands_unpaired, unpaired_expected) << "every foreign command counted";
-  EXPECT_EQ(after.unpaired_controller,
-            "rogue (" + DescribeSession(rogue_session) + ")");
+  EXPECT_EQ(after.unpaired_controller, "rogue (" + DescribeSession(rogue_session) + ")");
   EXPECT_EQ(after.controller_session, before.controller_session) << "the pair carried on";
   EXPECT_FALSE(after.watchdog_active);
   EXPECT_GE(after.commands_applied - before.commands_applied, (after.steps - before.steps) * 8 / 10)
       << "its controller's commands still reached the valve";
   EXPECT_LT(rig.u_applied_max(), kRogueU) << "a foreign command reached the valve";
   EXPECT_NE(sim.Stderr().find("nhms-sim: NHMS_COMMAND: refusing the commands of controller "
-                              "rogue (" + DescribeSession(rogue_session) + "): this sim obeys " +
-                              ctrl_party),
+                              "rogue (" +
+                              DescribeSession(rogue_session) + "): this sim obeys " + ctrl_party),
             std::string::npos)
       << sim.Stderr();
 

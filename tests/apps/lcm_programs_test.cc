@@ -1,11 +1,6 @@
 // The real programs over udpm on this machine: nhms-run --transport lcm against the in-process
 // run bit for bit (also with lost packets), nhms-sim giving up on a silent controller, nhms-run
 // reporting a dead child and leaving no orphans, each program's smoke run and bad flags.
-#include <gtest/gtest.h>
-#include <signal.h>
-
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,10 +8,20 @@
 #include <functional>
 #include <optional>
 #include <ostream>
+#include <sstream>
 #include <string>
-#include <utility>
 #include <thread>
+#include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <signal.h>
+
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/subscription.h"
 
 #include "process_table.h"
 #include "run_figures.h"
@@ -24,10 +29,6 @@
 #include "support/loopback_route.h"
 #include "support/rig_priority.h"
 #include "support/shell_setpoints.h"
-#include "nhms/transport/channel_names.h"
-#include "nhms/transport/lcm_transport.h"
-#include "nhms/transport/messages.h"
-#include "nhms/transport/subscription.h"
 
 namespace nhms {
 namespace {
@@ -65,7 +66,8 @@ TEST_F(LcmProgramsTest, TwoProcessesInLockstepGiveTheInProcessFiguresBitForBit) 
 
 TEST_F(LcmProgramsTest, IdealInnerLoopOverLcmGivesTheInProcessFiguresBitForBit) {
   const std::string url = UdpmUrl(7621);
-  const std::vector<std::string> run = {"--controller", "casc-lugre", "--ideal-inner-loop", "--json"};
+  const std::vector<std::string> run = {"--controller", "casc-lugre", "--ideal-inner-loop",
+                                        "--json"};
   std::vector<std::string> lcm_args = run;
   lcm_args.insert(lcm_args.end(), {"--transport", "lcm", "--lcm-url", url});
   std::vector<std::string> inproc_args = run;
@@ -75,11 +77,39 @@ TEST_F(LcmProgramsTest, IdealInnerLoopOverLcmGivesTheInProcessFiguresBitForBit) 
   EXPECT_EQ(lcm["runs"][0]["ideal_inner_loop"], true);
 }
 
+// --set changes the one key for the run, in process and in both children over LCM alike, and
+// the JSON says what was set; setting a key to the file's own value changes nothing.
+TEST_F(LcmProgramsTest, SetChangesOneKeyEverywhereAndTheJsonSaysSo) {
+  const std::vector<std::string> run = {"--controller", "pi",  "--duration", "1",
+                                        "--windows",    "0-1", "--json"};
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = run;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return RunJson(args);
+  };
+  const nlohmann::json file = with({});
+  const nlohmann::json same = with({"--set", "pi.kp=400"});  // config/controllers.yaml's kp
+  const nlohmann::json off = with({"--set", "pi.kp=0", "--set", "pi.ki=0"});
+  EXPECT_EQ(file["set"], nlohmann::json::array());
+  EXPECT_EQ(same["set"], nlohmann::json({"pi.kp=400"}));
+  EXPECT_EQ(off["set"], nlohmann::json({"pi.kp=0", "pi.ki=0"}));
+  ExpectSameFigures(same, file, 1, "inproc", "inproc");
+  // No gains, no voltage: the load stays where it started while the reference moves.
+  EXPECT_GT(file["runs"][0]["u_max_abs"].get<double>(), 1.0);
+  EXPECT_EQ(off["runs"][0]["u_max_abs"].get<double>(), 0.0);
+  EXPECT_GT(off["runs"][0]["windows"]["0-1"]["max"].get<double>(), 9e-3) << "r reaches 10 mm";
+  const nlohmann::json lcm = with(
+      {"--set", "pi.kp=0", "--set", "pi.ki=0", "--transport", "lcm", "--lcm-url", UdpmUrl(7872)});
+  ExpectSameFigures(lcm, off, 1);
+  EXPECT_EQ(lcm["set"], off["set"]);
+}
+
 // Listens on a URL in the test's own thread while a program runs in the background.
 class Listener {
  public:
   Listener(const std::string& url, const std::string& prefix)
-      : transport_(url), channels_(prefix),
+      : transport_(url),
+        channels_(prefix),
         status_(transport_, channels_.sim_status,
                 [this](const sim_status_t& s) {
                   if (s.finished) final_status_ = s;
@@ -117,9 +147,9 @@ TEST_F(LcmProgramsTest, LockstepRecoversLostPacketsInBothDirections) {
   const std::string url = UdpmUrl(7622);
   const std::string prefix = "LOSS_";
   Listener listener(url, prefix);
-  const std::vector<std::string> drop = {"NHMS_TEST_DROP_RATE=0.1", "NHMS_TEST_DROP_SEED=11",
-                                         "NHMS_TEST_DROP_CHANNELS=" + prefix + "SENSOR," + prefix +
-                                             "COMMAND"};
+  const std::vector<std::string> drop = {
+      "NHMS_TEST_DROP_RATE=0.1", "NHMS_TEST_DROP_SEED=11",
+      "NHMS_TEST_DROP_CHANNELS=" + prefix + "SENSOR," + prefix + "COMMAND"};
   BackgroundProgram lossy(BinPath("nhms-run"),
                           {"--transport", "lcm", "--controller", "casc-lugre", "--duration", "4",
                            "--json", "--lcm-url", url, "--channel-prefix", prefix},
@@ -136,16 +166,15 @@ TEST_F(LcmProgramsTest, LockstepRecoversLostPacketsInBothDirections) {
   EXPECT_EQ(status.commands_applied, 800);
 
   const nlohmann::json lcm = nlohmann::json::parse(r.out, nullptr, false);
-  const nlohmann::json inproc = RunJson({"--transport", "inproc", "--controller", "casc-lugre",
-                                         "--duration", "4", "--json"});
+  const nlohmann::json inproc =
+      RunJson({"--transport", "inproc", "--controller", "casc-lugre", "--duration", "4", "--json"});
   ExpectSameFigures(lcm, inproc, 1);
 }
 
 TEST_F(LcmProgramsTest, LockstepSimGivesUpOnASilentController) {
-  const ProgramResult r =
-      RunToEnd(BinPath("nhms-sim"), {"--mode", "lockstep", "--duration", "1", "--lcm-url",
-                                     UdpmUrl(7623), "--lockstep-timeout-ms", "5",
-                                     "--lockstep-retries", "20"});
+  const ProgramResult r = RunToEnd(
+      BinPath("nhms-sim"), {"--mode", "lockstep", "--duration", "1", "--lcm-url", UdpmUrl(7623),
+                            "--lockstep-timeout-ms", "5", "--lockstep-retries", "20"});
   EXPECT_EQ(r.status.code, 3) << Describe(r);
   EXPECT_FALSE(r.status.signaled);
   EXPECT_EQ(r.err, "nhms-sim: lockstep: no command for seq 0 at t=0 s after 20 repeats\n");
@@ -185,8 +214,8 @@ bool AllGone(const std::vector<pid_t>& pids, std::chrono::milliseconds within) {
 // A run long enough to act on while it goes (lockstep: 600 s of simulation take about 25 s).
 BackgroundProgram LongLcmRun(int port) {
   return BackgroundProgram(BinPath("nhms-run"),
-                           {"--transport", "lcm", "--controller", "casc-lugre", "--duration",
-                            "600", "--json", "--lcm-url", UdpmUrl(port)});
+                           {"--transport", "lcm", "--controller", "casc-lugre", "--duration", "600",
+                            "--json", "--lcm-url", UdpmUrl(port)});
 }
 
 TEST_F(LcmProgramsTest, RunReportsAChildThatDiedAndStopsTheOther) {
@@ -234,8 +263,8 @@ TEST_F(LcmProgramsTest, RunKilledOutrightLeavesNoOrphans) {
 TEST_F(LcmProgramsTest, SimInRealtimeAloneRunsItsDurationAndExitsZero) {
   const std::string url = UdpmUrl(7627);
   Listener listener(url, kDefaultChannelPrefix);
-  BackgroundProgram sim(BinPath("nhms-sim"), {"--mode", "realtime", "--duration", "1",
-                                              "--lcm-url", url});
+  BackgroundProgram sim(BinPath("nhms-sim"),
+                        {"--mode", "realtime", "--duration", "1", "--lcm-url", url});
   const ProgramResult r = listener.ListenUntilExit(sim, 10s);
   EXPECT_TRUE(r.status.ok()) << Describe(r);
   EXPECT_GE(r.wall_s, 1.0);
@@ -251,8 +280,8 @@ TEST_F(LcmProgramsTest, SimInRealtimeAloneRunsItsDurationAndExitsZero) {
 TEST_F(LcmProgramsTest, SimAndCtrlInLockstepBothExitZero) {
   const std::string url = UdpmUrl(7628);
   BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--controller", "pi", "--lcm-url", url});
-  const ProgramResult sim = RunToEnd(BinPath("nhms-sim"),
-                                     {"--mode", "lockstep", "--duration", "1", "--lcm-url", url});
+  const ProgramResult sim =
+      RunToEnd(BinPath("nhms-sim"), {"--mode", "lockstep", "--duration", "1", "--lcm-url", url});
   EXPECT_TRUE(sim.status.ok()) << Describe(sim);
   const ProgramResult c = ctrl.Wait(5s);  // leaves on the sim's final status
   EXPECT_TRUE(c.status.ok()) << Describe(c);
@@ -266,8 +295,8 @@ TEST_F(LcmProgramsTest, CtrlAndSimStopCleanlyOnSigterm) {
   BackgroundProgram sim(BinPath("nhms-sim"),
                         AtRigPriority({"--mode", "realtime", "--lcm-url", url}));
   const auto start = std::chrono::steady_clock::now();
-  listener.transport().HandleUntil(
-      [&] { return std::chrono::steady_clock::now() - start > 1s; }, 2s);
+  listener.transport().HandleUntil([&] { return std::chrono::steady_clock::now() - start > 1s; },
+                                   2s);
   sim.Signal(SIGTERM);
   const ProgramResult s = listener.ListenUntilExit(sim, 5s);
   EXPECT_TRUE(s.status.ok()) << Describe(s);
@@ -284,20 +313,114 @@ TEST_F(LcmProgramsTest, CtrlAndSimStopCleanlyOnSigterm) {
   EXPECT_TRUE(idle.status.ok()) << Describe(idle);
 }
 
-TEST_F(LcmProgramsTest, SetpointPublishesOnePositionInMetres) {
+// With nothing following setpoints: the setpoint goes out in metres, and nhms-setpoint, having
+// waited its second for an answer, exits 3 saying so.
+TEST_F(LcmProgramsTest, SetpointPublishesOnePositionInMetresAndSaysWhenNoOneAnswers) {
   const std::string url = UdpmUrl(7630);
   Listener listener(url, "SP_");
-  const ProgramResult r = RunToEnd(BinPath("nhms-setpoint"),
-                                   {"12.5", "--lcm-url", url, "--channel-prefix", "SP_"});
-  EXPECT_TRUE(r.status.ok()) << Describe(r);
+  const auto start = std::chrono::steady_clock::now();
+  const ProgramResult r =
+      RunToEnd(BinPath("nhms-setpoint"), {"12.5", "--lcm-url", url, "--channel-prefix", "SP_"});
+  const double took_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.status.code, 3) << Describe(r);
+  EXPECT_EQ(r.err,
+            "nhms-setpoint: no answer to 12.5 mm (0.0125 m; a bare number is millimetres) "
+            "on SP_SETPOINT_ANSWER within 1 s: nothing follows setpoints on " +
+                url +
+                " with prefix SP_ (start nhms-ctrl --scenario setpoint, or nhms-sim "
+                "--scenario setpoint, on the same --lcm-url and --channel-prefix, with the "
+                "same key)\n");
+  EXPECT_GE(took_s, 1.0);
+  EXPECT_LT(took_s, 3.0) << "about a second, and a program start";
   listener.transport().HandleUntil([&] { return listener.setpoints().has_message(); }, 2s);
   ASSERT_EQ(listener.setpoints().received_count(), 1);
   EXPECT_EQ(listener.setpoints().latest().position, 12.5e-3);
   EXPECT_GT(listener.setpoints().latest().utime, 1'600'000'000'000'000);  // wall clock, us
-  EXPECT_TRUE(RunToEnd(BinPath("nhms-setpoint"), {"-3.25", "--lcm-url", url, "--channel-prefix",
-                                                  "SP_"}).status.ok());
+  // Units as typed: mm or m; --wait bounds the wait.
+  EXPECT_EQ(RunToEnd(BinPath("nhms-setpoint"),
+                     {"-3.25mm", "--lcm-url", url, "--channel-prefix", "SP_", "--wait", "0.1"})
+                .status.code,
+            3);
   listener.transport().HandleUntil([&] { return listener.setpoints().received_count() == 2; }, 2s);
   EXPECT_EQ(listener.setpoints().latest().position, -3.25e-3);
+  EXPECT_EQ(RunToEnd(BinPath("nhms-setpoint"),
+                     {"0.007m", "--lcm-url", url, "--channel-prefix", "SP_", "--wait", "0.1"})
+                .status.code,
+            3);
+  listener.transport().HandleUntil([&] { return listener.setpoints().received_count() == 3; }, 2s);
+  EXPECT_EQ(listener.setpoints().latest().position, 0.007);
+}
+
+// The lines in `text` (stdout of a program), in order.
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+bool StartsWith(const std::string& text, const std::string& start) {
+  return text.rfind(start, 0) == 0;
+}
+
+// A person at a terminal sees what each program is and does: a start line, that it waits for
+// its peer (again after 3 s), the pair made and lost; --quiet says nothing.
+TEST_F(LcmProgramsTest, SimAndCtrlSayWhatTheyAreAndWhenThePairIsMadeAndLost) {
+  const std::string url = UdpmUrl(7871);
+  BackgroundProgram quiet(BinPath("nhms-ctrl"), {"--lcm-url", url, "--quiet"});
+  BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--controller", "pi", "--lcm-url", url});
+  std::this_thread::sleep_for(3500ms);  // one reminder
+  quiet.Signal(SIGTERM);
+  const ProgramResult q = quiet.Wait(5s);
+  EXPECT_TRUE(q.status.ok()) << Describe(q);
+  EXPECT_EQ(q.out, "");
+  BackgroundProgram sim(BinPath("nhms-sim"),
+                        {"--mode", "realtime", "--duration", "60", "--lcm-url", url});
+  std::this_thread::sleep_for(1500ms);  // paired
+  ctrl.Signal(SIGTERM);
+  const ProgramResult c = ctrl.Wait(5s);
+  std::this_thread::sleep_for(500ms);  // the sim's watchdog lets it go
+  sim.Signal(SIGTERM);
+  const ProgramResult s = sim.Wait(5s);
+  EXPECT_TRUE(c.status.ok()) << Describe(c);
+  EXPECT_TRUE(s.status.ok()) << Describe(s);
+
+  // What a loaded machine may add: another reminder before the sim came, a pair lost and made
+  // again when the realtime sim missed its watchdog.
+  const std::vector<std::string> ctrl_lines = Lines(c.out);
+  ASSERT_GE(ctrl_lines.size(), 4u) << c.out;
+  EXPECT_TRUE(StartsWith(ctrl_lines[0], "nhms-ctrl: pi on " + url +
+                                            ", channels NHMS_*, scenario "
+                                            "paper, period 0.005 s (200 Hz), config "))
+      << ctrl_lines[0];
+  EXPECT_NE(ctrl_lines[0].find(", pid " + std::to_string(ctrl.pid()) + ", session "),
+            std::string::npos)
+      << ctrl_lines[0];
+  EXPECT_EQ(ctrl_lines[1], "nhms-ctrl: waiting for a sim on NHMS_SENSOR (" + url + ")");
+  EXPECT_EQ(ctrl_lines[2], "nhms-ctrl: still waiting for a sim on NHMS_SENSOR (" + url + ") (3 s)");
+  EXPECT_TRUE(StartsWith(ctrl_lines.back(), "nhms-ctrl: paired with the sim (pid " +
+                                                std::to_string(sim.pid()) + ", session "))
+      << c.out;
+
+  const std::vector<std::string> sim_lines = Lines(s.out);
+  ASSERT_GE(sim_lines.size(), 5u) << s.out;
+  EXPECT_TRUE(StartsWith(sim_lines[0], "nhms-sim: realtime on " + url +
+                                           ", channels NHMS_*, "
+                                           "model "))
+      << sim_lines[0];
+  EXPECT_NE(sim_lines[0].find("models/nhms.xml, period 0.005 s (200 Hz), 60 s simulated, pid " +
+                              std::to_string(sim.pid())),
+            std::string::npos)
+      << sim_lines[0];
+  EXPECT_EQ(sim_lines[1], "nhms-sim: waiting for a controller on NHMS_COMMAND (" + url + ")");
+  const std::string ctrl_session = "(pid " + std::to_string(ctrl.pid()) + ", session ";
+  EXPECT_TRUE(StartsWith(sim_lines[2], "nhms-sim: paired with the controller " + ctrl_session))
+      << sim_lines[2];
+  EXPECT_TRUE(
+      StartsWith(sim_lines[sim_lines.size() - 2], "nhms-sim: lost the controller " + ctrl_session))
+      << s.out;
+  EXPECT_EQ(sim_lines.back(), "nhms-sim: waiting for a controller on NHMS_COMMAND (" + url + ")");
 }
 
 // A user moving the load from a shell: realtime sim, setpoint controller, nhms-setpoint.
@@ -308,8 +431,8 @@ TEST_F(LcmProgramsTest, ALoadFollowsASetpointFromTheShell) {
   BackgroundProgram ctrl(BinPath("nhms-ctrl"),
                          AtRigPriority({"--scenario", "setpoint", "--lcm-url", url}));
   BackgroundProgram sim(BinPath("nhms-sim"),
-                        AtRigPriority({"--mode", "realtime", "--realtime-factor", "4",
-                                       "--duration", "60", "--lcm-url", url}));
+                        AtRigPriority({"--mode", "realtime", "--realtime-factor", "4", "--duration",
+                                       "60", "--lcm-url", url}));
   ShellSetpoints shell(url, {{{"5"}, 2.5}}, 0.5);
   const ProgramResult s = listener.ListenUntilExit(sim, 20s, [&] {
     if (plant.has_message() &&
@@ -330,15 +453,14 @@ TEST_F(LcmProgramsTest, TheRigSequenceSettlesWithCascLugre) {
   const std::string url = UdpmUrl(7637);
   Listener listener(url, kDefaultChannelPrefix);
   Subscription<plant_state_t> plant(listener.transport(), ChannelNames().plant_state);
-  BackgroundProgram ctrl(BinPath("nhms-ctrl"), AtRigPriority({"--controller", "casc-lugre",
-                                                              "--scenario", "setpoint",
-                                                              "--lcm-url", url}));
-  BackgroundProgram sim(BinPath("nhms-sim"),
-                        AtRigPriority({"--mode", "realtime", "--duration", "60", "--lcm-url",
-                                       url}));
+  BackgroundProgram ctrl(
+      BinPath("nhms-ctrl"),
+      AtRigPriority({"--controller", "casc-lugre", "--scenario", "setpoint", "--lcm-url", url}));
+  BackgroundProgram sim(BinPath("nhms-sim"), AtRigPriority({"--mode", "realtime", "--duration",
+                                                            "60", "--lcm-url", url}));
   ShellSetpoints shell(url, {{{"5"}, 2.0}, {{"45"}, 2.0}, {{"5"}, 2.5}}, 0.5);
   double worst_last_second = 0;  // m, max |y - 5 mm| over the last second
-  int watched = 0;                // plant states in it
+  int watched = 0;               // plant states in it
   const ProgramResult s = listener.ListenUntilExit(sim, 30s, [&] {
     if (!plant.has_message() || sim.Exited()) return;
     const plant_state_t& p = plant.latest();
@@ -360,10 +482,9 @@ TEST_F(LcmProgramsTest, TheRigSequenceSettlesWithCascLugre) {
 TEST_F(LcmProgramsTest, CtrlRefusesASimAtAnotherRate) {
   const std::string url = UdpmUrl(7636);
   BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--lcm-url", url});
-  const ProgramResult sim = RunToEnd(BinPath("nhms-sim"),
-                                     {"--mode", "lockstep", "--rate", "100", "--duration", "1",
-                                      "--lcm-url", url, "--lockstep-timeout-ms", "5",
-                                      "--lockstep-retries", "100"});
+  const ProgramResult sim = RunToEnd(
+      BinPath("nhms-sim"), {"--mode", "lockstep", "--rate", "100", "--duration", "1", "--lcm-url",
+                            url, "--lockstep-timeout-ms", "5", "--lockstep-retries", "100"});
   const ProgramResult c = ctrl.Wait(5s);
   EXPECT_EQ(c.status.code, 2) << Describe(c);
   EXPECT_EQ(c.err,
@@ -387,8 +508,7 @@ void PrintTo(const BadInvocation& bad, std::ostream* out) {
   for (const std::string& arg : bad.args) *out << " " << arg;
 }
 
-class BadInputTest : public LcmProgramsTest,
-                     public ::testing::WithParamInterface<BadInvocation> {};
+class BadInputTest : public LcmProgramsTest, public ::testing::WithParamInterface<BadInvocation> {};
 
 TEST_P(BadInputTest, ExitsTwoWithOneLine) {
   const BadInvocation& bad = GetParam();
@@ -404,47 +524,88 @@ INSTANTIATE_TEST_SUITE_P(
     Programs, BadInputTest,
     ::testing::Values(
         BadInvocation{"nhms-sim", {"--no-such-flag"}, "no-such-flag"},
-        BadInvocation{"nhms-sim", {"--mode", "lockstep", "--lockstep-timeout-ms", "0"},
+        BadInvocation{"nhms-sim",
+                      {"--mode", "lockstep", "--lockstep-timeout-ms", "0"},
                       "--lockstep-timeout-ms"},
         BadInvocation{"nhms-sim", {"--mode", "realtime", "--watchdog-ms", "0"}, "--watchdog-ms"},
-        BadInvocation{"nhms-sim", {"--mode", "lockstep", "--rate", "300", "--lcm-url",
-                                   "udpm://239.255.76.67:7632?ttl=0"},
-                      "not a whole number of the model's MuJoCo timesteps"},
-        BadInvocation{"nhms-sim", {"--mode", "lockstep", "--lcm-url", "udpm://239.255.76.67:7633?ttl=1"},
+        BadInvocation{
+            "nhms-sim",
+            {"--mode", "lockstep", "--rate", "300", "--lcm-url", "udpm://239.255.76.67:7632?ttl=0"},
+            "not a whole number of the model's MuJoCo timesteps"},
+        BadInvocation{"nhms-sim",
+                      {"--mode", "lockstep", "--lcm-url", "udpm://239.255.76.67:7633?ttl=1"},
                       "ttl=1"},
         BadInvocation{"nhms-sim", {"--period", "0.005", "--rate", "200"}, "--period"},
         BadInvocation{"nhms-sim", {"--period", "-0.005"}, "--period"},
-        BadInvocation{"nhms-sim", {"--mode", "lockstep", "--period", "0.00333", "--lcm-url",
-                                   "udpm://239.255.76.67:7634?ttl=0"},
+        BadInvocation{"nhms-sim",
+                      {"--mode", "lockstep", "--period", "0.00333", "--lcm-url",
+                       "udpm://239.255.76.67:7634?ttl=0"},
                       "not a whole number of the model's MuJoCo timesteps"},
         BadInvocation{"nhms-ctrl", {"--no-such-flag"}, "no-such-flag"},
         BadInvocation{"nhms-ctrl", {"--controller", "fuzzy"}, "fuzzy"},
         BadInvocation{"nhms-ctrl", {"--scenario", "moon"}, "moon"},
-        BadInvocation{"nhms-ctrl", {"--config", "/nonexistent/controllers.yaml"},
+        BadInvocation{"nhms-ctrl",
+                      {"--config", "/nonexistent/controllers.yaml"},
                       "/nonexistent/controllers.yaml"},
         BadInvocation{"nhms-ctrl", {"--channel-prefix", "no-dashes"}, "no-dashes"},
-        BadInvocation{"nhms-setpoint", {}, "POSITION_MM"},
+        BadInvocation{"nhms-setpoint", {}, "POSITION"},
         BadInvocation{"nhms-setpoint", {"nan"}, "not finite"},
         BadInvocation{"nhms-setpoint", {"inf"}, "not finite"},
-        BadInvocation{"nhms-setpoint", {"5mm"}, "not a number"},
-        BadInvocation{"nhms-setpoint", {"5", "--lcm-url", "udpm://10.1.2.3:7634?ttl=0"},
+        BadInvocation{"nhms-setpoint",
+                      {"5cm"},
+                      "not a number with a unit (e.g. 5mm, 0.005m; a "
+                      "bare number is millimetres)"},
+        BadInvocation{"nhms-setpoint", {"mm"}, "not a number with a unit"},
+        BadInvocation{"nhms-setpoint", {"5", "--wait", "0"}, "--wait"},
+        BadInvocation{"nhms-ctrl",
+                      {"--set", "pi.k_p=500"},
+                      "--set pi.k_p=500: key 'pi.k_p' is "
+                      "not a key of"},
+        BadInvocation{"nhms-ctrl", {"--set", "pi.kp=fast"}, "key 'pi.kp' must be a number"},
+        BadInvocation{"nhms-run",
+                      {"--controller", "pi", "--set", "pi.k_p=500"},
+                      "--set pi.k_p=500: key 'pi.k_p' is not a key of"},
+        BadInvocation{"nhms-run",
+                      {"--transport", "lcm", "--set", "control_period=abc"},
+                      "key 'control_period' must be a number (got 'abc')"},
+        BadInvocation{"nhms-sim",
+                      {"--mode", "lockstep", "--set", "pi.k_p=500"},
+                      "--set pi.k_p=500: key 'pi.k_p'"},
+        BadInvocation{"nhms-setpoint",
+                      {"5", "--lcm-url", "udpm://10.1.2.3:7634?ttl=0"},
                       "not a multicast group"},
-        BadInvocation{"nhms-run", {"--transport", "lcm", "--lcm-url",
-                                   "udpm://239.255.76.67:7635?ttl=1"},
+        BadInvocation{"nhms-run",
+                      {"--transport", "lcm", "--lcm-url", "udpm://239.255.76.67:7635?ttl=1"},
                       "ttl=1"},
         BadInvocation{"nhms-run", {"--transport", "lcm", "--channel-prefix", "a.b"}, "a.b"},
         BadInvocation{"nhms-run", {"--transport", "carrier-pigeon"}, "carrier-pigeon"}),
-    [](const auto& info) { return std::to_string(info.index) + "_" + [&] {
-      std::string name = info.param.program;
-      for (char& c : name) c = c == '-' ? '_' : c;
-      return name;
-    }(); });
+    [](const auto& info) {
+      return std::to_string(info.index) + "_" + [&] {
+        std::string name = info.param.program;
+        for (char& c : name) c = c == '-' ? '_' : c;
+        return name;
+      }();
+    });
 
 }  // namespace
 }  // namespace nhms
 
 namespace nhms {
 namespace {
+
+TEST(NhmsRunCountOps, PrintsTheCountsInTheTextOutputToo) {
+  // Issue 19, item 7: without --json the counts were nowhere.
+  const ProgramResult run =
+      RunToEnd(BinPath("nhms-run"), {"--controller", "pi", "--duration", "1", "--count-ops"});
+  ASSERT_EQ(run.exit_code(), 0) << Describe(run);
+  const std::size_t at = run.out.find("pi          ops per update: ");
+  ASSERT_NE(at, std::string::npos) << run.out;
+  EXPECT_NE(run.out.find(" mul/div, ", at), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find(" functions\n", at), std::string::npos) << run.out;
+  const ProgramResult plain =
+      RunToEnd(BinPath("nhms-run"), {"--controller", "pi", "--duration", "1"});
+  EXPECT_EQ(plain.out.find("ops per update"), std::string::npos) << plain.out;
+}
 
 TEST(NhmsRunCountOps, PutsTheAveragedCountsInTheJsonAndLeavesTheFiguresAlone) {
   const nlohmann::json counted =

@@ -3,10 +3,6 @@
 // over, and commands that must never reach the valve (not finite, out of range, undecodable, a
 // flood of stale ones at 20 times the rate) counted while the loop keeps its 200 Hz. The rig runs
 // as a rig should, under SCHED_FIFO where the machine grants it (support/rig_priority.h).
-#include <gtest/gtest.h>
-#include <sched.h>
-#include <signal.h>
-
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -16,13 +12,19 @@
 #include <thread>
 #include <vector>
 
-#include "support/background_program.h"
-#include "support/loopback_route.h"
-#include "support/rig_priority.h"
+#include <gtest/gtest.h>
+#include <sched.h>
+#include <signal.h>
+
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/lcm_transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/subscription.h"
+
+#include "support/background_program.h"
+#include "support/loopback_route.h"
+#include "support/rig_key.h"
+#include "support/rig_priority.h"
 
 namespace nhms {
 namespace {
@@ -48,11 +50,11 @@ class LoopObserver {
         sensors_(transport_, channels_.sensor, [this](const sensor_t&) { ++sensor_count_; }),
         commands_(transport_, channels_.command),
         plant_(transport_, channels_.plant_state),
-        status_(transport_, channels_.sim_status,
-                [this](const sim_status_t& s) {
-                  statuses_.push_back({s, status_.latest_receive_utime()});
-                }) {
+        status_(transport_, channels_.sim_status, [this](const sim_status_t& s) {
+          statuses_.push_back({s, status_.latest_receive_utime()});
+        }) {
     transport_.SetDropFilter({});
+    test::SignAsTheRig(transport_);  // what it sends is a party's of the rig, never a forger's
   }
 
   // Handles messages until `done` holds; false after `timeout`.
@@ -227,9 +229,8 @@ TEST_F(RealtimeLoopTest, RealtimePriorityReachesEveryThreadOfSimAndCtrl) {
                                               "--realtime-priority", std::to_string(kPriority)});
   BackgroundProgram ctrl(BinPath("nhms-ctrl"), {"--controller", "pi", "--lcm-url", url,
                                                 "--realtime-priority", std::to_string(kPriority)});
-  const bool paired =
-      loop.Until([&] { return sim.Exited() || (loop.has_status() && !loop.status().watchdog_active); },
-                 10s);
+  const bool paired = loop.Until(
+      [&] { return sim.Exited() || (loop.has_status() && !loop.status().watchdog_active); }, 10s);
   if (sim.Exited()) {
     const ProgramResult r = sim.Wait(1s);
     if (r.err.find("SCHED_FIFO refused") != std::string::npos) GTEST_SKIP() << r.err;
@@ -241,7 +242,8 @@ TEST_F(RealtimeLoopTest, RealtimePriorityReachesEveryThreadOfSimAndCtrl) {
     EXPECT_GE(threads.size(), 2u) << "main and LCM's receive thread at least";
     for (const pid_t tid : threads) {
       sched_param param{};
-      EXPECT_EQ(sched_getscheduler(tid), SCHED_FIFO) << "thread " << tid << " of " << program->pid();
+      EXPECT_EQ(sched_getscheduler(tid), SCHED_FIFO)
+          << "thread " << tid << " of " << program->pid();
       ASSERT_EQ(sched_getparam(tid, &param), 0);
       EXPECT_EQ(param.sched_priority, kPriority) << "thread " << tid;
     }
@@ -321,8 +323,8 @@ TEST_F(RealtimeLoopTest, BadCommandsAndAFloodNeverReachTheValve) {
     // name of the sim's partner, so that only their age refuses them.
     const sensor_t& sensor = loop.sensors().latest();
     const std::int64_t seq = newest() - 2 - (flooded % 2);
-    loop.transport().Publish(channel, Command(sensor, seq, kFloodU, 0, "flood",
-                                              sensor.controller_session));
+    loop.transport().Publish(channel,
+                             Command(sensor, seq, kFloodU, 0, "flood", sensor.controller_session));
     ++flooded;
     std::this_thread::sleep_until(next + interval);
     loop.transport().Drain();

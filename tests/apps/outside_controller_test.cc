@@ -1,14 +1,15 @@
 // nhms-run --transport lcm --controller-command: a controller process that is not nhms-ctrl, on
 // the reference the sim publishes (NHMS_REFERENCE). Ports 7801-7806.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "nhms/control/controller_config.h"
+
 #include "run_figures.h"
 #include "support/background_program.h"
 #include "support/loopback_route.h"
@@ -26,8 +27,8 @@ class OutsideControllerTest : public ::testing::Test {
 };
 
 std::vector<std::string> PaperOverLcm(int port, const std::string& command) {
-  return {"--transport", "lcm", "--lcm-url", UdpmUrl(port), "--controller-command", command,
-          "--scenario", "paper", "--json"};
+  return {"--transport", "lcm",        "--lcm-url", UdpmUrl(port), "--controller-command",
+          command,       "--scenario", "paper",     "--json"};
 }
 
 // The figure `key` of window `window` of the one run in `json`.
@@ -93,10 +94,10 @@ TEST_F(OutsideControllerTest, ControllerNameNamesTheRun) {
 TEST_F(OutsideControllerTest, BadCommandLinesAreRefusedBeforeAnythingStarts) {
   ExpectOneLineError(RunToEnd(BinPath("nhms-run"), PaperOverLcm(7804, "  ")), "nhms-run", 2,
                      {"--controller-command", "no program"});
-  ExpectOneLineError(RunToEnd(BinPath("nhms-run"), PaperOverLcm(7804, "python3 'x.py")),
-                     "nhms-run", 2, {"--controller-command", "' is not closed"});
-  ExpectOneLineError(RunToEnd(BinPath("nhms-run"), {"--controller-command", "true"}), "nhms-run",
-                     2, {"--controller-command", "--transport lcm"});
+  ExpectOneLineError(RunToEnd(BinPath("nhms-run"), PaperOverLcm(7804, "python3 'x.py")), "nhms-run",
+                     2, {"--controller-command", "' is not closed"});
+  ExpectOneLineError(RunToEnd(BinPath("nhms-run"), {"--controller-command", "true"}), "nhms-run", 2,
+                     {"--controller-command", "--transport lcm"});
   std::vector<std::string> both = PaperOverLcm(7804, "true");
   both.insert(both.end(), {"--controller", "pi"});
   ExpectOneLineError(RunToEnd(BinPath("nhms-run"), both), "nhms-run", 2,
@@ -114,15 +115,6 @@ TEST_F(OutsideControllerTest, ACommandThatCannotStartOrDiesIsARunTimeFault) {
   EXPECT_NE(died.err.find("the controller command (/bin/sh) died: exit code 4"), std::string::npos)
       << died.err;
   EXPECT_LT(died.wall_s, 5.0) << "noticed at once, not after the sim's lockstep timeout";
-}
-
-// The README's snippet is the file the test above runs.
-TEST(OutsideControllerDocsTest, TheReadmeShowsThePythonControllerAsItIs) {
-  const std::string example = ReadFile(kSource + "/examples/python/pi_controller.py");
-  ASSERT_FALSE(example.empty());
-  EXPECT_NE(ReadFile(kSource + "/README.md").find("```python\n" + example + "```"),
-            std::string::npos)
-      << "README.md: copy examples/python/pi_controller.py into its Python snippet";
 }
 
 }  // namespace

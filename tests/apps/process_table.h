@@ -1,9 +1,9 @@
 #pragma once
 // The process table as /proc shows it, to check that no child of a program outlives it.
 
-#include <sys/types.h>
-
 #include <vector>
+
+#include <sys/types.h>
 
 namespace nhms::test {
 

@@ -10,12 +10,9 @@ int CountLines(const std::string& text) {
   return lines + (!text.empty() && text.back() != '\n');
 }
 
-std::string Describe(const ProgramResult& r) {
-  return r.status.Describe() + ", stderr: " + r.err;
-}
+std::string Describe(const ProgramResult& r) { return r.status.Describe() + ", stderr: " + r.err; }
 
-nlohmann::json RunJson(const std::vector<std::string>& args,
-                       const std::vector<std::string>& env) {
+nlohmann::json RunJson(const std::vector<std::string>& args, const std::vector<std::string>& env) {
   const ProgramResult r = RunToEnd(BinPath("nhms-run"), args, env);
   EXPECT_TRUE(r.status.ok()) << Describe(r);
   EXPECT_EQ(CountLines(r.out), 1) << "--json prints the summary, nothing else: " << r.out;
@@ -42,7 +39,8 @@ void ExpectSameFigures(const nlohmann::json& lcm, const nlohmann::json& inproc, 
     EXPECT_EQ(a["stable"], b["stable"]) << name;
     EXPECT_EQ(a["sim_time_s"].get<double>(), b["sim_time_s"].get<double>()) << name;
     ASSERT_FALSE(a["windows"].empty()) << name;
-    EXPECT_GT(a["windows"].begin().value()["mpa"].get<double>(), 0.0) << name << ": a run that tracked";
+    EXPECT_GT(a["windows"].begin().value()["mpa"].get<double>(), 0.0)
+        << name << ": a run that tracked";
   }
 }
 

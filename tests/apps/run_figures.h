@@ -2,11 +2,11 @@
 // nhms-run's JSON summary as the program tests read it: run it, and compare two runs' figures of
 // merit bit for bit.
 
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "support/background_program.h"
 

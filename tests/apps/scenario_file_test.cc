@@ -2,33 +2,33 @@
 // over LCM in lockstep giving the in-process run bit for bit and settling every step, malformed
 // files and windows refused with exit 2, setpoints beyond the stroke refused by nhms-ctrl, and a
 // controller gone non-finite stopping the run with exit 3.
-#include <gtest/gtest.h>
-#include <signal.h>
-
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <signal.h>
+
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/subscription.h"
+
 #include "support/background_program.h"
-#include "support/steps_scenario.h"
 #include "support/loopback_route.h"
 #include "support/model_text.h"
 #include "support/one_line_error.h"
 #include "support/read_file.h"
 #include "support/rig_priority.h"
 #include "support/shell_setpoints.h"
+#include "support/steps_scenario.h"
 #include "support/temp_dir.h"
-#include "nhms/transport/channel_names.h"
-#include "nhms/transport/lcm_transport.h"
-#include "nhms/transport/messages.h"
-#include "nhms/transport/subscription.h"
 
 namespace nhms {
 namespace {
@@ -119,28 +119,41 @@ TEST_F(ScenarioFileTest, StepsOverLcmGiveTheInProcessRunAndSettleEveryStep) {
         }
         worst = std::max(worst, std::fabs(over_lcm.y[k] - kStepTargets[i]));
       }
-      EXPECT_LE(worst, test::SettledWithin(controller)) << controller << ": max |y - r| over [" << kStepTimes[i] + 1 << ", "
-                                       << kStepTimes[i + 1] << ") s";
+      EXPECT_LE(worst, test::SettledWithin(controller))
+          << controller << ": max |y - r| over [" << kStepTimes[i] + 1 << ", " << kStepTimes[i + 1]
+          << ") s";
     }
   }
 }
 
-TEST_F(ScenarioFileTest, WindowsAreTakenAsGivenAndAnEmptyOneIsNull) {
-  const ProgramResult r = RunNhmsRun({"--controller", "pi", "--duration", "2", "--windows",
-                               "0-1,1-2,9-11", "--json"});
+TEST_F(ScenarioFileTest, WindowsAreTakenAsGivenWithinTheRunAndOneBeyondItIsRefused) {
+  const ProgramResult r =
+      RunNhmsRun({"--controller", "pi", "--duration", "2", "--windows", "0-1,1-2", "--json"});
   ASSERT_TRUE(r.status.ok()) << r.err;
-  const nlohmann::json windows = nlohmann::json::parse(r.out)["runs"][0]["windows"];
-  EXPECT_GT(windows["0-1"]["mpa"].get<double>(), 0.0);
-  EXPECT_GT(windows["1-2"]["mpa"].get<double>(), 0.0);
-  EXPECT_TRUE(windows["9-11"].is_null()) << windows;
-  // The paper's windows by default; its 9-11 s has no samples in a 2 s run.
-  const ProgramResult table = RunNhmsRun({"--controller", "pi", "--duration", "2"});
+  const nlohmann::json run = nlohmann::json::parse(r.out)["runs"][0];
+  EXPECT_GT(run["windows"]["0-1"]["mpa"].get<double>(), 0.0);
+  EXPECT_GT(run["windows"]["1-2"]["mpa"].get<double>(), 0.0);
+  EXPECT_EQ(run["span_s"], nlohmann::json::array({0.0, 2.0}));
+  EXPECT_EQ(run["covered_s"]["1-2"], nlohmann::json::array({1.0, 2.0}));
+  // Known before the run: a window beyond its end is refused, naming what the run covers.
+  ExpectOneLineError(RunNhmsRun({"--controller", "pi", "--duration", "2", "--windows", "0-1,9-11"}),
+                     "nhms-run", 2,
+                     {"--windows: window '9-11' reaches beyond the run, which covers 0-2 s"});
+  ExpectOneLineError(RunNhmsRun({"--controller", "pi", "--windows", "0-20"}), "nhms-run", 2,
+                     {"--windows: window '0-20' reaches beyond the run, which covers 0-12 s"});
+}
+
+TEST_F(ScenarioFileTest, ARunShorterThanThePapersWindowsIsTakenOverItsWholeSpan) {
+  // --duration 1 on paper: 0-9 and 9-11 lie beyond it, so the one window is 0-1, labelled so.
+  const ProgramResult r = RunNhmsRun({"--controller", "pi", "--duration", "1", "--json"});
+  ASSERT_TRUE(r.status.ok()) << r.err;
+  const nlohmann::json run = nlohmann::json::parse(r.out)["runs"][0];
+  ASSERT_EQ(run["windows"].size(), 1u) << run.dump();
+  EXPECT_GT(run["windows"]["0-1"]["mpa"].get<double>(), 0.0) << run.dump();
+  const ProgramResult table = RunNhmsRun({"--controller", "pi", "--duration", "1"});
   ASSERT_TRUE(table.status.ok()) << table.err;
-  const std::size_t row = table.out.find(" 9-11 ");
-  ASSERT_NE(row, std::string::npos) << table.out;
-  const std::string line = table.out.substr(row, table.out.find('\n', row) - row);
-  EXPECT_NE(line.find("         -          -          -          -"), std::string::npos) << line;
-  EXPECT_EQ(line.find("e+00"), std::string::npos) << line;
+  EXPECT_EQ(table.out.find("0-9"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find(" 0-1       0-1 "), std::string::npos) << table.out;
 }
 
 TEST_F(ScenarioFileTest, TheReportTakesWindowsToo) {
@@ -154,13 +167,14 @@ TEST_F(ScenarioFileTest, TheReportTakesWindowsToo) {
   const nlohmann::json windows = nlohmann::json::parse(report.out)["runs"][0]["windows"];
   EXPECT_GT(windows["0-3"]["mpa"].get<double>(), 0.0) << windows;
   EXPECT_TRUE(windows["5-6"].is_null()) << windows;
-  ExpectOneLineError(RunToEnd(BinPath("nhms-report"), {dir.Path("steps.lcmlog"), "--windows", "2-1"}),
-                     "nhms-report", 2, {"--windows"});
+  ExpectOneLineError(
+      RunToEnd(BinPath("nhms-report"), {dir.Path("steps.lcmlog"), "--windows", "2-1"}),
+      "nhms-report", 2, {"--windows"});
 }
 
 TEST_F(ScenarioFileTest, MalformedWindowsAreRefused) {
-  for (const std::string bad : {"", "0-9,", "9", "a-b", "9-0", "0-9,0-9", "-1-2", "0-inf",
-                                "0-nan"}) {
+  for (const std::string bad :
+       {"", "0-9,", "9", "a-b", "9-0", "0-9,0-9", "-1-2", "0-inf", "0-nan"}) {
     SCOPED_TRACE(bad);
     ExpectOneLineError(RunNhmsRun({"--controller", "pi", "--windows", bad}), "nhms-run", 2,
                        {"--windows"});
@@ -206,13 +220,14 @@ TEST_F(ScenarioFileTest, MalformedScenarioFilesAreRefusedNamingFileAndLine) {
   // One control period after the row before is enough: the last row ends the run there.
   const ProgramResult shortest =
       RunNhmsRun({"--controller", "pi", "--json", "--scenario",
-           dir.Write("shortest.csv", "t,r\r\n0,0\r\n0.995,0.001\r\n1,0\r\n")});
+                  dir.Write("shortest.csv", "t,r\r\n0,0\r\n0.995,0.001\r\n1,0\r\n")});
   ASSERT_TRUE(shortest.status.ok()) << shortest.err;
   EXPECT_EQ(nlohmann::json::parse(shortest.out)["runs"][0]["sim_time_s"].get<double>(), 1.0);
 }
 
-// From a shell: 5 mm, then 80 mm (beyond the 48 mm the stroke allows) and 1e300 mm (finite, so
+// From a shell: 5 mm, then 100 mm (beyond the 48 mm the stroke allows) and 1e300 mm (finite, so
 // nhms-setpoint sends it): nhms-ctrl refuses both, counts them, and the load stays at 5 mm.
+// nhms-setpoint says so: exit 0 for the one taken, 2 with the reason and the range for the rest.
 TEST_F(ScenarioFileTest, SetpointsBeyondTheStrokeAreRefusedByTheController) {
   const std::string url = UdpmUrl(7652);
   const ChannelNames channels;
@@ -223,9 +238,9 @@ TEST_F(ScenarioFileTest, SetpointsBeyondTheStrokeAreRefusedByTheController) {
   BackgroundProgram ctrl(BinPath("nhms-ctrl"),
                          AtRigPriority({"--scenario", "setpoint", "--lcm-url", url}));
   BackgroundProgram sim(BinPath("nhms-sim"),
-                        AtRigPriority({"--mode", "realtime", "--realtime-factor", "4",
-                                       "--duration", "60", "--lcm-url", url}));
-  ShellSetpoints shell(url, {{{"5"}, 1.0}, {{"80", "1e300"}, 1.5}}, 0.5);
+                        AtRigPriority({"--mode", "realtime", "--realtime-factor", "4", "--duration",
+                                       "60", "--lcm-url", url}));
+  ShellSetpoints shell(url, {{{"5"}, 1.0}, {{"100", "1e300"}, 1.5, 2}}, 0.5);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (!sim.Exited() && std::chrono::steady_clock::now() < deadline) {
     transport.HandleFor(std::chrono::milliseconds(10));
@@ -241,14 +256,31 @@ TEST_F(ScenarioFileTest, SetpointsBeyondTheStrokeAreRefusedByTheController) {
   EXPECT_EQ(state.latest().setpoints_refused, 2);
   EXPECT_GE(plant.latest().t, shell.seen_at(1) + 1.5);
   EXPECT_NEAR(plant.latest().y, 5e-3, 0.2e-3) << "the load stayed at the last valid target";
+  ASSERT_EQ(shell.said().size(), 3u);
+  EXPECT_EQ(shell.said()[0],
+            "nhms-setpoint: 5 mm (0.005 m; a bare number is millimetres) taken "
+            "by nhms-ctrl casc-lugre\n");
+  EXPECT_EQ(shell.said()[1],
+            "nhms-setpoint: 100 mm (0.1 m; a bare number is millimetres) "
+            "refused by nhms-ctrl casc-lugre: beyond the stroke less its margin; "
+            "it takes -48 mm to 48 mm (|position| <= 0.048 m)\n");
+  EXPECT_NE(shell.said()[2].find("refused by nhms-ctrl casc-lugre: beyond the stroke"),
+            std::string::npos)
+      << shell.said()[2];
   const ProgramResult c = ctrl.Wait(std::chrono::seconds(5));
   EXPECT_TRUE(c.status.ok()) << c.err;
+  // On exit it says what it refused, and why.
+  EXPECT_NE(c.err.find("nhms-ctrl: refused 2 setpoint(s) beyond the stroke less its margin "
+                       "(|position| <= 0.048 m), 0 not finite and 0 that did not decode"),
+            std::string::npos)
+      << c.err;
 }
 
 TEST_F(ScenarioFileTest, NhmsRunRefusesASetpointStrokeBeyondTheModels) {
   const TempDir dir;
   const std::string model = dir.Write(
-      "short.xml", test::Replace(test::DefaultModelText(), "range=\"-0.05 0.05\"", "range=\"-0.03 0.03\""));
+      "short.xml",
+      test::Replace(test::DefaultModelText(), "range=\"-0.05 0.05\"", "range=\"-0.03 0.03\""));
   ExpectOneLineError(RunNhmsRun({"--scenario", "setpoint", "--duration", "1", "--controller", "pi",
                                  "--model", model}),
                      "nhms-run", 2, {"setpoint.stroke", "short.xml"});

@@ -1,10 +1,10 @@
 #include "nhms/control/backstepping_controller.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <utility>
+
+#include <gtest/gtest.h>
 
 #include "nhms/control/trajectory.h"
 
@@ -65,7 +65,8 @@ class LoadWithLuGre {
     return {a[0] + h * b[0], a[1] + h * b[1], a[2] + h * b[2]};
   }
   State Rate(const State& x, double p_l) const {
-    const double g = m_.f_coulomb + (m_.f_static - m_.f_coulomb) * std::exp(-std::fabs(x[1]) / m_.v_stribeck);
+    const double g =
+        m_.f_coulomb + (m_.f_static - m_.f_coulomb) * std::exp(-std::fabs(x[1]) / m_.v_stribeck);
     const double dz = x[1] - m_.sigma0 * std::fabs(x[1]) * x[2] / g;
     const double friction = m_.sigma0 * x[2] + m_.sigma1 * dz + m_.sigma2 * x[1];
     const double dv =
@@ -120,7 +121,7 @@ struct LyapunovRun {
   double growth = 0;      // sum of the increases of V over all periods
   double max_rise = 0;    // largest single increase
   double v_end = 0;
-  double z1_max_last = 0; // max |z1| over the last second
+  double z1_max_last = 0;  // max |z1| over the last second
   double z1_max = 0;
   // Where each estimate went: theta_hat[0], theta_hat[1], rho_hat, beta0_hat, beta1_hat, bias.
   std::array<double, 6> lowest, highest;
@@ -175,10 +176,10 @@ LyapunovRun Closed(const LoadModel& plant, const LoadModel& design, double perio
     }
     last = v;
     run.z1_max = std::max(run.z1_max, std::fabs(state.z1));
-    const Interval box[] = {bounds.theta[0], bounds.theta[1], bounds.rho, bounds.beta0,
-                            bounds.beta1, bounds.bias};
+    const Interval box[] = {bounds.theta[0], bounds.theta[1], bounds.rho,
+                            bounds.beta0,    bounds.beta1,    bounds.bias};
     const double estimate[] = {state.theta_hat[0], state.theta_hat[1], state.rho_hat,
-                               state.beta0_hat, state.beta1_hat, bias_hat};
+                               state.beta0_hat,    state.beta1_hat,    bias_hat};
     bool on_bound = false;
     for (int i = 0; i < 6; ++i) {
       run.lowest[i] = k == 0 ? estimate[i] : std::min(run.lowest[i], estimate[i]);
@@ -327,7 +328,7 @@ TEST(BacksteppingController, AdaptationHoldsWhilePausedAndNearTheEndStop) {
   EXPECT_EQ(state.rho_hat, prior.rho);
   EXPECT_EQ(state.theta_hat, prior.theta);
   EXPECT_NE(state.zf0_hat, 0.0);  // the bristle observers still run
-  s.y = 0.049;  // inside the end-stop margin
+  s.y = 0.049;                    // inside the end-stop margin
   law.Update(s, r, true, &state);
   law.Update(s, r, true, &state);
   EXPECT_EQ(state.rho_hat, prior.rho);
@@ -359,7 +360,8 @@ TEST(BacksteppingController, TheBiasHoldsInsideItsDeadZone) {
 
 TEST(BacksteppingController, InitialEstimatesComeFromTheDesignModel) {
   const LoadModel d = ModelErrorFactors{0.9, 1.1, 0.8, 0.8, 0.8, 1.2, 0.9}.Apply(Nominal());
-  BacksteppingController law(d, SeedGains(), EstimateBounds{}, BacksteppingController::Friction::kLuGre, 0.005);
+  BacksteppingController law(d, SeedGains(), EstimateBounds{},
+                             BacksteppingController::Friction::kLuGre, 0.005);
   ControllerState s;
   law.Update(SensorSample{}, Reference{}, true, &s);
   EXPECT_DOUBLE_EQ(s.theta_hat[0], -0.8 * 65000 / (0.9 * 41));
@@ -422,8 +424,8 @@ TEST(BacksteppingController, ThePositionGainFollowsItsScheduleOnTheEstimatedBeta
   };
   BacksteppingGains gains = SeedGains();
   gains.l1_schedule = PositionGainSchedule{30, 0.6, 0.9};
-  for (const auto& [bulk_ratio, l1] : {std::pair{0.3, 30.0}, {0.6, 30.0}, {0.75, 50.0},
-                                       {0.9, 70.0}, {1.5, 70.0}}) {
+  for (const auto& [bulk_ratio, l1] :
+       {std::pair{0.3, 30.0}, {0.6, 30.0}, {0.75, 50.0}, {0.9, 70.0}, {1.5, 70.0}}) {
     BacksteppingController law(m, gains, EstimateBounds{},
                                BacksteppingController::Friction::kViscousOnly, 0.005);
     law.ScheduleOn(bulk_ratio);
@@ -442,9 +444,10 @@ TEST(BacksteppingController, ThePositionGainFollowsItsScheduleOnTheEstimatedBeta
 
 TEST(BacksteppingController, CascWithoutFrictionCompensationKeepsNoFrictionEstimates) {
   const LoadModel m = Nominal();
-  BacksteppingController lugre(m, SeedGains(), EstimateBounds{}, BacksteppingController::Friction::kLuGre, 0.005);
-  BacksteppingController viscous(m, SeedGains(), EstimateBounds{}, BacksteppingController::Friction::kViscousOnly,
-                                 0.005);
+  BacksteppingController lugre(m, SeedGains(), EstimateBounds{},
+                               BacksteppingController::Friction::kLuGre, 0.005);
+  BacksteppingController viscous(m, SeedGains(), EstimateBounds{},
+                                 BacksteppingController::Friction::kViscousOnly, 0.005);
   SensorSample s;
   s.y = 0.001;
   s.v = 0.05;
@@ -474,15 +477,16 @@ TEST(BacksteppingController, BristleObserversUseTheExactStepAndStayStableWhenFas
   BacksteppingGains g = SeedGains();
   g.gamma_theta = {0, 0};
   g.gamma_rho = g.gamma_beta0 = g.gamma_beta1 = 0;
-  BacksteppingController law(m, g, EstimateBounds{}, BacksteppingController::Friction::kLuGre, 0.005);
+  BacksteppingController law(m, g, EstimateBounds{}, BacksteppingController::Friction::kLuGre,
+                             0.005);
   SensorSample s;
   s.v = 10.0;
   Reference r;
   r.dy = 10.0;  // z2 = x2 - dy_r + L1 z1 = 0 at y = y_r
   ControllerState state;
   for (int k = 0; k < 50; ++k) law.Update(s, r, true, &state);
-  const double gv = (m.f_coulomb + (m.f_static - m.f_coulomb) * std::exp(-10.0 / m.v_stribeck)) /
-                    m.sigma0;
+  const double gv =
+      (m.f_coulomb + (m.f_static - m.f_coulomb) * std::exp(-10.0 / m.v_stribeck)) / m.sigma0;
   const double r_g = 10.0 / gv;
   ASSERT_GT(r_g * 0.005, 2.0);
   EXPECT_NEAR(state.zf0_hat, 10.0 / r_g, 1e-12);

@@ -4,11 +4,11 @@
 
 #include "nhms/control/backstepping_law.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace nhms {
 namespace {
@@ -67,9 +67,8 @@ OuterLoopEstimates AdaptedAt(double t) {
 // t = 0, in steps of at most 1e-4 s that end exactly at t.
 std::array<double, 2> ObserversAt(const LoadModel& m, const Motion& motion, double t) {
   const auto rate = [&](double s, const std::array<double, 2>& zf) {
-    const OuterLawTerms<double> law =
-        EvaluateOuterLaw<double>(m, kL1, kL2, true, motion.x1(s), motion.x2(s), ReferenceAt(s),
-                                 AdaptedAt(s));
+    const OuterLawTerms<double> law = EvaluateOuterLaw<double>(
+        m, kL1, kL2, true, motion.x1(s), motion.x2(s), ReferenceAt(s), AdaptedAt(s));
     const double x2 = motion.x2(s);
     return std::array<double, 2>{x2 - law.r_g * zf[0] - law.z2,
                                  x2 - law.r_g * zf[1] + law.r_g * law.z2};
@@ -110,8 +109,8 @@ double AnalyticRate(const LoadModel& m, const Motion& motion, bool lugre, double
   const Reference ref = ReferenceAt(t);
   const OuterLawTerms<double> law =
       EvaluateOuterLaw<double>(m, kL1, kL2, lugre, motion.x1(t), motion.x2(t), ref, e);
-  return DesiredPressureRate<double>(m, kL1, kL2, lugre, motion.x1(t), motion.x2(t),
-                                     motion.a(t), ref, e, kRates, law);
+  return DesiredPressureRate<double>(m, kL1, kL2, lugre, motion.x1(t), motion.x2(t), motion.a(t),
+                                     ref, e, kRates, law);
 }
 
 // |central difference - analytic| at steps h, h/10, h/100, at five instants of two motions.
@@ -125,7 +124,8 @@ void ExpectSecondOrderConvergence(bool lugre) {
       std::vector<double> errors;
       for (const double h : {1e-2, 1e-3, 1e-4}) {
         const double difference = (DesiredPressureAt(m, motion, lugre, t + h) -
-                                   DesiredPressureAt(m, motion, lugre, t - h)) / (2 * h);
+                                   DesiredPressureAt(m, motion, lugre, t - h)) /
+                                  (2 * h);
         errors.push_back(std::fabs(difference - analytic));
       }
       const std::string where = "t " + std::to_string(t) + " s, x2 " +

@@ -1,15 +1,16 @@
 #include "nhms/control/controller_config.h"
 
-#include <gtest/gtest.h>
-
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <regex>
+#include <set>
 #include <string>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "nhms/control/controller_registry.h"
 #include "nhms/core/errors.h"
+
 #include "support/read_file.h"
 
 namespace nhms {
@@ -96,6 +97,18 @@ TEST(ControllerConfig, ShippedConfigHasTheSeedValues) {
   EXPECT_DOUBLE_EQ(c.estimate_bounds.adaptation_stroke, 0.05 - 0.002);
 }
 
+// setpoint.margin is the one margin: the setpoints' range and where casc and bs2 stop adapting.
+TEST(ControllerConfig, OneMarginKeepsSetpointsAndAdaptationOffTheEndStops) {
+  const ControllerConfig c =
+      ParseControllerConfig(Edited(R"(margin: 0\.002)", "margin: 0.005"), "cfg.yaml");
+  EXPECT_DOUBLE_EQ(c.setpoint.limit(), 0.045);
+  EXPECT_DOUBLE_EQ(c.estimate_bounds.adaptation_stroke, 0.045);
+  EXPECT_DOUBLE_EQ(c.bs2.adaptation_stroke, 0.045);
+  // The key of its own that casc's adaptation had is refused: an old config says so.
+  EXPECT_CONTAINS(ErrorOf(Edited(R"((\n    bias_dead_zone: \S+))", "$1\n    end_stop_margin: 0")),
+                  "end_stop_margin");
+}
+
 TEST(ControllerConfig, DefaultPathFindsTheShippedConfig) {
   const ControllerConfig c = LoadControllerConfig(DefaultControllerConfigPath());
   EXPECT_EQ(c.period, 0.005);
@@ -139,16 +152,17 @@ TEST(ControllerConfig, TheVelocityFeedforwardFollowsTheNominalValve) {
   const double exact = h.area * h.u_max / (h.flow_gain * std::sqrt(h.supply_pressure / 2));
   EXPECT_NEAR(exact, 11.88, 0.005);
   EXPECT_EQ(c.pressure_pid.velocity_feedforward, 11.9);
-  const ControllerConfig double_flow = ParseControllerConfig(
-      Edited(R"(\n  flow_gain: [^\n]*)", "\n  flow_gain: 7.12e-7"), "<test>");
+  const ControllerConfig double_flow =
+      ParseControllerConfig(Edited(R"(\n  flow_gain: [^\n]*)", "\n  flow_gain: 7.12e-7"), "<test>");
   EXPECT_EQ(double_flow.pressure_pid.velocity_feedforward, 5.94);  // 5.942 to three figures
   const ControllerConfig quarter_supply = ParseControllerConfig(
       Edited(R"(\n  supply_pressure: [^\n]*)", "\n  supply_pressure: 25e5"), "<test>");
   EXPECT_EQ(quarter_supply.pressure_pid.velocity_feedforward, 23.8);  // 23.77
   EXPECT_EQ(c.casc_ff.pid.velocity_feedforward, 0.0);  // u_ff carries casc-ff's load flow
-  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    derivative_filter: 0.0025  [^\n]*)",
-                                 "\n    derivative_filter: 0.0025\n    velocity_feedforward: 11.9")),
-                  "key 'casc.pid.velocity_feedforward' is not a known key");
+  EXPECT_CONTAINS(
+      ErrorOf(Edited(R"(\n    derivative_filter: 0.0025  [^\n]*)",
+                     "\n    derivative_filter: 0.0025\n    velocity_feedforward: 11.9")),
+      "key 'casc.pid.velocity_feedforward' is not a known key");
 }
 
 // casc's pressure-gain estimator (pressure_loop_gain_estimator.h) and how its PID follows it.
@@ -243,8 +257,9 @@ TEST(ControllerConfig, WrongTypesAreRefused) {
                   "key 'casc.adaptation.gains.theta' must be a list of 2 numbers");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(theta: \[[^\]]*\])", "theta: [50, x]")),
                   "key 'casc.adaptation.gains.theta[1]' must be a number (got 'x')");
-  EXPECT_CONTAINS(ErrorOf(Edited(R"(rho: \[[^\]]*\])", "rho: [1.5, 2]")),
-                  "key 'casc.adaptation.bounds.rho' must be [lower, upper] with lower <= 1 <= upper");
+  EXPECT_CONTAINS(
+      ErrorOf(Edited(R"(rho: \[[^\]]*\])", "rho: [1.5, 2]")),
+      "key 'casc.adaptation.bounds.rho' must be [lower, upper] with lower <= 1 <= upper");
   EXPECT_CONTAINS(ErrorOf(Edited(R"(\nmodel_error:)", "\nmodel_error: 3\nunused:")),
                   "key 'model_error' must be a mapping");
   EXPECT_CONTAINS(ErrorOf("- 1\n- 2\n"), "the top level must be a mapping");
@@ -288,8 +303,9 @@ TEST(ControllerConfig, SetpointRangeIsTheStrokeLessItsMargin) {
     CheckSetpointStroke(shipped, 0.03, "short.xml");
     FAIL() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_CONTAINS(std::string(e.what()), "key 'setpoint.stroke' (0.05 m) must not exceed the "
-                                           "stroke of short.xml (0.03 m)");
+    EXPECT_CONTAINS(std::string(e.what()),
+                    "key 'setpoint.stroke' (0.05 m) must not exceed the "
+                    "stroke of short.xml (0.03 m)");
   }
 }
 
@@ -306,12 +322,12 @@ TEST(ControllerConfig, MalformedAndTruncatedYamlGiveTheLine) {
   EXPECT_CONTAINS(e, "cfg.yaml:4:");
   // Cut after a key: the key without its value is named.
   const std::string text = ReadFile(kShippedConfig);
-  const std::string cut = text.substr(0, text.find("end_stop_margin:") + 16);
-  EXPECT_CONTAINS(ErrorOf(cut), "key 'casc.adaptation.end_stop_margin' must be a number");
+  const std::string cut = text.substr(0, text.find("bias_dead_zone:") + 15);
+  EXPECT_CONTAINS(ErrorOf(cut), "key 'casc.adaptation.bias_dead_zone' must be a number");
   // Cut in the middle of a key: YAML reads the stub as part of the line before it, and the
   // key is missing.
-  EXPECT_CONTAINS(ErrorOf(text.substr(0, text.find("end_stop_margin:") + 5)),
-                  "key 'casc.adaptation.end_stop_margin' is missing");
+  EXPECT_CONTAINS(ErrorOf(text.substr(0, text.find("bias_dead_zone:") + 5)),
+                  "key 'casc.adaptation.bias_dead_zone' is missing");
   EXPECT_CONTAINS(ErrorOf(""), "cfg.yaml: empty controller config");
   EXPECT_CONTAINS(ErrorOf("# only a comment\n"), "cfg.yaml: empty controller config");
 }
@@ -321,7 +337,7 @@ TEST(ControllerConfig, UnreadableFileIsNamed) {
     LoadControllerConfig("/nonexistent/controllers.yaml");
     FAIL() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_CONTAINS(e.what(), "/nonexistent/controllers.yaml: cannot open controller config");
+    EXPECT_CONTAINS(e.what(), "/nonexistent/controllers.yaml: cannot open the controller config");
   }
 }
 
@@ -335,14 +351,25 @@ TEST(MakeController, BuildsEachNamedController) {
             (std::vector<std::string>{"casc-lugre", "casc", "pi", "bs2", "casc-ff"}));
 }
 
+TEST(ControllerColour, EveryControllerHasAColourOfItsOwn) {
+  // Issue 19, item 7: with --plot and every controller, casc and bs2 were both blue.
+  std::set<std::string> colours;
+  for (const std::string& name : ControllerNames()) {
+    EXPECT_TRUE(colours.insert(ControllerColour(name)).second)
+        << name << ": " << ControllerColour(name);
+  }
+  EXPECT_EQ(ControllerColour("casc-lugre"), "tab:red");  // the seed's: with friction compensation
+  EXPECT_EQ(ControllerColour("casc"), "tab:blue");       // and without
+  EXPECT_THROW(ControllerColour("nope"), InputError);
+}
+
 TEST(MakeController, UnknownNameIsNamedWithTheValidOnes) {
   const ControllerConfig c = LoadControllerConfig(kShippedConfig);
   try {
     MakeController("bs3", c);
     FAIL() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "unknown controller 'bs3' (valid: casc-lugre, casc, pi, bs2, casc-ff)");
+    EXPECT_STREQ(e.what(), "unknown controller 'bs3' (valid: casc-lugre, casc, pi, bs2, casc-ff)");
   }
 }
 

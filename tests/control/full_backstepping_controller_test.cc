@@ -1,10 +1,10 @@
 #include "nhms/control/full_backstepping_controller.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "nhms/control/controller_config.h"
 #include "nhms/control/full_backstepping_law.h"
@@ -25,13 +25,10 @@ FullBacksteppingSettings Shipped(double period) {
 // The design model of docs/bs2.md with theta = k/M as its one uncertain parameter,
 // p(x) the controller's constants: x' = f(x, u).
 using State = std::array<double, 5>;
-State DesignModelRate(const FullBacksteppingParameters& p, double theta, const State& x,
-                      double u) {
-  const double q =
-      p.k_v * x[3] * std::sqrt((p.p_s - std::tanh(x[3] / p.eps) * x[2]) / 2);
-  return {x[1], -theta * x[0] - p.a * x[1] + p.b * x[2],
-          p.h * (q - p.area * x[1] - p.c_l * x[2]), x[4],
-          p.omega * p.omega * (u / p.u_max - x[3]) - 2 * p.zeta * p.omega * x[4]};
+State DesignModelRate(const FullBacksteppingParameters& p, double theta, const State& x, double u) {
+  const double q = p.k_v * x[3] * std::sqrt((p.p_s - std::tanh(x[3] / p.eps) * x[2]) / 2);
+  return {x[1], -theta * x[0] - p.a * x[1] + p.b * x[2], p.h * (q - p.area * x[1] - p.c_l * x[2]),
+          x[4], p.omega * p.omega * (u / p.u_max - x[3]) - 2 * p.zeta * p.omega * x[4]};
 }
 
 // A state and reference away from every special point (x_v != 0, theta_hat off the prior).
@@ -44,9 +41,8 @@ struct Point {
 TEST(FullBacksteppingController, DerivativeTermsMatchFiniteDifferences) {
   const FullBacksteppingParameters p = Shipped(1e-3).law;
   const Point at;
-  const FullBacksteppingDerivativeTerms<double> d =
-      FullBacksteppingDerivatives<double>(p, at.x, *reinterpret_cast<const double(*)[6]>(at.r),
-                                          at.theta);
+  const FullBacksteppingDerivativeTerms<double> d = FullBacksteppingDerivatives<double>(
+      p, at.x, *reinterpret_cast<const double(*)[6]>(at.r), at.theta);
   const State x0{at.x[0], at.x[1], at.x[2], at.x[3], at.x[4]};
   const State f = DesignModelRate(p, at.theta, x0, 0.0);  // x5' does not enter alpha_1..4
   // alpha_k along the model (theta_hat held) and along theta_hat, central differences.

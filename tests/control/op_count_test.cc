@@ -1,8 +1,8 @@
 #include "nhms/control/op_count.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 namespace nhms {
 namespace {
@@ -20,13 +20,17 @@ S SmallExpression(const S& x, const S& y, double k) {
 TEST(OpCount, CountsAHandCountedExpression) {
   // By hand: mul/div k*x, *y, y*y, /, sqrt(..)*folded, exp(..)*0.5 = 6; add/sub 1 + y*y,
   // x - y, and the two + = 4; functions sqrt, fabs, exp = 3; -x is free.
+  // Read at run time, so that neither side is folded by the compiler: its exp is correctly
+  // rounded, the library's (chosen for the CPU at load time) need not be.
+  volatile double at_run_time[] = {0.3, -1.2};
+  const double x = at_run_time[0], y = at_run_time[1];
   const OpCount before = op_count_tally;
-  const CountingScalar r = SmallExpression<CountingScalar>(0.3, -1.2, 5.0);
+  const CountingScalar r = SmallExpression<CountingScalar>(x, y, 5.0);
   const OpCount after = op_count_tally;
   EXPECT_EQ(after.mul_div - before.mul_div, 6);
   EXPECT_EQ(after.add_sub - before.add_sub, 4);
   EXPECT_EQ(after.functions - before.functions, 3);
-  EXPECT_EQ(r.value(), SmallExpression<double>(0.3, -1.2, 5.0));  // bit for bit
+  EXPECT_EQ(r.value(), SmallExpression<double>(x, y, 5.0));  // bit for bit
 }
 
 TEST(OpCount, ComparisonsAndNegationAreFree) {

@@ -1,10 +1,10 @@
 #include "nhms/control/trajectory.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace nhms {
 namespace {
@@ -12,9 +12,9 @@ namespace {
 TEST(BesselTrajectory, AnalogMagnitudeMatchesPhaseNormalisedBessel) {
   // |H(j w)| of scipy bessel(12, 150, analog=True, norm='phase') (issue 3).
   const BesselTrajectory filter(150.0, 0.005);
-  const std::vector<std::pair<double, double>> expected = {
-      {1, 0.999920}, {10, 0.992054}, {50, 0.817649}, {100, 0.435201}, {150, 0.132693},
-      {300, 2.08677e-4}};
+  const std::vector<std::pair<double, double>> expected = {{1, 0.999920},   {10, 0.992054},
+                                                           {50, 0.817649},  {100, 0.435201},
+                                                           {150, 0.132693}, {300, 2.08677e-4}};
   for (const auto& [omega, magnitude] : expected) {
     EXPECT_NEAR(filter.AnalogMagnitude(omega), magnitude, 1e-5 * magnitude) << "w = " << omega;
   }

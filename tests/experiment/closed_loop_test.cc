@@ -1,18 +1,22 @@
 // The closed loop on the real plant, in process: the paper scenario's figures of merit as a
 // regression against the bounds of issue 3, determinism, and `stable` telling a limit cycle.
 
-#include <gtest/gtest.h>
+#include "nhms/experiment/closed_loop.h"
 
+#include <cstdint>
 #include <cstring>
 #include <map>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "nhms/control/cascade_controller.h"
+#include "nhms/control/config_overrides.h"
 #include "nhms/control/controller_config.h"
 #include "nhms/control/controller_registry.h"
-#include "nhms/experiment/closed_loop.h"
 #include "nhms/figures/run_summary.h"
 #include "nhms/plant/plant.h"
+
 #include "support/model_text.h"
 #include "support/temp_dir.h"
 
@@ -38,8 +42,9 @@ const RunSummary& Paper(const std::string& controller, bool ideal_inner_loop) {
   auto it = cache.find(key);
   if (it == cache.end()) {
     const auto plant = Plant::FromFile(kModel);
-    it = cache.emplace(key, Summarize(RunPaper(controller, ideal_inner_loop),
-                                      plant->parameters().u_max, PaperWindows()))
+    it = cache
+             .emplace(key, Summarize(RunPaper(controller, ideal_inner_loop),
+                                     plant->parameters().u_max, PaperWindows()))
              .first;
   }
   return it->second;
@@ -54,24 +59,24 @@ const WindowMetrics& Window(const RunSummary& run, const std::string& label) {
   return none;
 }
 
-// The README's table (scripts/run-paper), each figure within 10 % either way: a change that
-// makes any controller better or worse by more than that must update the README too.
-struct ReadmeFigures {
+// docs/results.md's table (scripts/run-paper --results), each figure within 10 % either way: a
+// change that makes any controller better or worse by more than that must regenerate it.
+struct ResultsFigures {
   const char* controller;
   bool ideal_inner_loop;
   double mpa_0_9, apa_0_9, mpa_9_11, apa_9_11;  // m
 };
-constexpr ReadmeFigures kReadme[] = {
-    {"casc-lugre", false, 1.662e-04, 2.867e-07, 2.596e-05, 6.367e-06},
-    {"casc", false, 1.795e-04, 9.792e-07, 3.083e-05, 1.550e-05},
+constexpr ResultsFigures kResults[] = {
+    {"casc-lugre", false, 1.664e-04, 5.750e-07, 2.126e-05, 3.148e-06},
+    {"casc", false, 1.781e-04, 4.450e-06, 2.380e-05, 1.250e-05},
     {"pi", false, 1.470e-03, 6.836e-06, 1.148e-04, 2.810e-06},
-    {"casc-ff", false, 9.787e-05, 2.670e-07, 1.782e-05, 1.286e-06},
-    {"casc-lugre", true, 9.205e-05, 2.909e-06, 6.806e-06, 6.475e-06},
-    {"casc", true, 1.484e-04, 9.647e-07, 1.947e-05, 1.329e-06},
+    {"casc-ff", false, 9.827e-05, 1.957e-06, 1.706e-05, 3.740e-06},
+    {"casc-lugre", true, 9.438e-05, 2.563e-06, 1.023e-05, 9.869e-06},
+    {"casc", true, 1.491e-04, 3.768e-06, 1.398e-05, 1.306e-05},
 };
 
-TEST(PaperScenario, EveryControllerMatchesTheReadmeWithin10Percent) {
-  for (const ReadmeFigures& f : kReadme) {
+TEST(PaperScenario, EveryControllerMatchesTheResultsWithin10Percent) {
+  for (const ResultsFigures& f : kResults) {
     const RunSummary& run = Paper(f.controller, f.ideal_inner_loop);
     const std::string which =
         std::string(f.controller) + (f.ideal_inner_loop ? " (ideal inner loop)" : "");
@@ -79,8 +84,8 @@ TEST(PaperScenario, EveryControllerMatchesTheReadmeWithin10Percent) {
                                                 {Window(run, "0-9").apa, f.apa_0_9},
                                                 {Window(run, "9-11").mpa, f.mpa_9_11},
                                                 {Window(run, "9-11").apa, f.apa_9_11}};
-    for (const auto& [measured, readme] : checks) {
-      EXPECT_NEAR(measured, readme, 0.1 * readme) << which;
+    for (const auto& [measured, published] : checks) {
+      EXPECT_NEAR(measured, published, 0.1 * published) << which;
     }
     EXPECT_EQ(Window(run, "0-9").samples, 1800) << which;
     EXPECT_EQ(Window(run, "9-11").samples, 400) << which;
@@ -105,18 +110,45 @@ TEST(PaperScenario, CascFfMeetsTheAccuracyOfIssue13) {
   EXPECT_EQ(ff.saturated_share, 0.0);
 }
 
-// The seed's claim, as issue 9 bounds it. With the bias estimate in both variants both means
-// are near zero (casc-lugre 2.2e-8 m, casc 9.7e-7 m) and their ratio (0.022) is noise-level:
-// neighbouring tunings give 0.6 to 2.5 (docs/control.md "The bias").
-TEST(PaperScenario, FrictionCompensationHalvesTheBias) {
-  EXPECT_LE(Window(Paper("casc-lugre", false), "0-9").apa,
-            0.6 * Window(Paper("casc", false), "0-9").apa);
+// The seed's claim for friction compensation is a smaller bias. With the bias estimate in both
+// variants both means are near zero and their ratio is noise (docs/control.md "The bias"; the
+// casc/casc-lugre APA ratio the tuning history records met its bound by chance), so what is
+// asserted is each controller's APA 0-9 against its own MPA, with a margin on either side: the
+// shipped config measures casc-lugre 0.35 % (5.75e-7 of 1.664e-4 m) and casc 2.5 % (4.45e-6 of
+// 1.781e-4 m), 3x and 2x inside their bounds; with the bias estimate off
+// (--set casc.adaptation.gains.bias=0) they read 34 % and 53 %, 30x and 10x beyond them.
+struct BiasBound {
+  const char* controller;
+  double apa_share;  // of MPA 0-9
+};
+constexpr BiasBound kBiasBounds[] = {{"casc-lugre", 0.01}, {"casc", 0.05}};
+
+double ApaShare(const RunSummary& run) { return Window(run, "0-9").apa / Window(run, "0-9").mpa; }
+
+TEST(PaperScenario, BothCascadesTrackWithoutBias) {
+  for (const BiasBound& b : kBiasBounds) {
+    EXPECT_LE(ApaShare(Paper(b.controller, false)), b.apa_share) << b.controller;
+  }
+}
+
+// The bounds can fail: the same cascades without their bias estimate end far beyond them.
+TEST(PaperScenario, WithoutTheBiasEstimateBothCascadesBreakTheirBiasBound) {
+  const auto config = LoadControllerConfig(kConfig, {"casc.adaptation.gains.bias=0"});
+  for (const BiasBound& b : kBiasBounds) {
+    const auto plant = Plant::FromFile(kModel);
+    const auto node = MakeControlNode(b.controller, "paper", config);
+    ClosedLoopOptions options;
+    options.duration_s = 12.0;
+    const RunSummary run =
+        Summarize(RunClosedLoop(*plant, *node, options), plant->parameters().u_max, PaperWindows());
+    EXPECT_GE(ApaShare(run), 5 * b.apa_share) << b.controller;
+  }
 }
 
 TEST(PaperScenario, EveryControllerStaysStable) {
   for (const std::string& name : ControllerNames()) {
     const RunSummary& run = Paper(name, false);
-    EXPECT_TRUE(run.stable) << name;
+    EXPECT_EQ(run.stable, true) << name;
     EXPECT_LE(run.saturated_share, 0.01) << name;
     EXPECT_GT(run.u_max_abs, 0.5) << name << " never drove the valve";
     EXPECT_DOUBLE_EQ(run.sim_time_s, 12.0) << name;
@@ -125,7 +157,7 @@ TEST(PaperScenario, EveryControllerStaysStable) {
 
 TEST(PaperScenario, IdealInnerLoopGivesTheOuterLoopAlone) {
   const RunSummary& ideal = Paper("casc-lugre", true);
-  EXPECT_TRUE(ideal.stable);
+  EXPECT_EQ(ideal.stable, true);
   // The real inner loop can only add error to what the outer loop leaves.
   EXPECT_LE(Window(ideal, "0-9").mpa, Window(Paper("casc-lugre", false), "0-9").mpa);
 }
@@ -142,7 +174,7 @@ TEST(PaperScenario, CascEstimatesAHigherPressureLoopGainAndStaysStable) {
   options.duration_s = 12.0;
   const RunSummary run =
       Summarize(RunClosedLoop(*plant, *node, options), plant->parameters().u_max, PaperWindows());
-  EXPECT_TRUE(run.stable);
+  EXPECT_EQ(run.stable, true);
   EXPECT_EQ(run.saturated_share, 0.0);
   const auto& casc = dynamic_cast<const CascadeController&>(node->controller());
   // 2.03 and 1.45 as built: within 10 % of beta K_v x2.1 and beta x1.5.
@@ -154,16 +186,23 @@ TEST(PaperScenario, CascEstimatesAHigherPressureLoopGainAndStaysStable) {
 // valve: a run that is not stable, though its |u| stays below u_max.
 TEST(PaperScenario, PiOnTwiceTheMassLimitCyclesAndIsNotStable) {
   const test::TempDir dir;
-  const auto heavy = Plant::FromFile(
-      dir.Write("heavy.xml", test::Replace(test::DefaultModelText(), "mass=\"41\"", "mass=\"82\"")));
+  const auto heavy = Plant::FromFile(dir.Write(
+      "heavy.xml", test::Replace(test::DefaultModelText(), "mass=\"41\"", "mass=\"82\"")));
   const auto node = MakeControlNode("pi", "paper", LoadControllerConfig(kConfig));
   ClosedLoopOptions options;
   options.duration_s = 12.0;
   const RunSummary run =
       Summarize(RunClosedLoop(*heavy, *node, options), heavy->parameters().u_max, PaperWindows());
-  EXPECT_FALSE(run.stable) << "|u| max " << run.u_max_abs << " V, saturated "
-                           << run.saturated_share;
-  EXPECT_TRUE(Paper("pi", false).stable);
+  EXPECT_EQ(run.stable, false) << "|u| max " << run.u_max_abs << " V, saturated "
+                               << run.saturated_share;
+  EXPECT_EQ(Paper("pi", false).stable, true);
+}
+
+// A double's bits: -0 and 0 differ, NaN equals itself.
+std::uint64_t Bits(double x) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &x, sizeof bits);
+  return bits;
 }
 
 TEST(PaperScenario, TheSameRunTwiceIsBitIdentical) {
@@ -174,7 +213,10 @@ TEST(PaperScenario, TheSameRunTwiceIsBitIdentical) {
   for (std::size_t k = 0; k < a.samples.size(); ++k) {
     const TraceSample& x = a.samples[k];
     const TraceSample& y = b.samples[k];
-    ASSERT_EQ(std::memcmp(&x.sensor, &y.sensor, sizeof x.sensor), 0) << "sample " << k;
+    for (const auto field : {&SensorSample::t, &SensorSample::y, &SensorSample::v,
+                             &SensorSample::p_a, &SensorSample::p_b}) {
+      ASSERT_EQ(Bits(x.sensor.*field), Bits(y.sensor.*field)) << "sample " << k;
+    }
     ASSERT_EQ(x.controller.u, y.controller.u) << "sample " << k;
     ASSERT_EQ(x.controller.p_l_desired, y.controller.p_l_desired) << "sample " << k;
   }

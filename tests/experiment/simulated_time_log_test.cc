@@ -2,18 +2,20 @@
 // the order nhms-sim and nhms-ctrl publish it, on a clock of simulation time that runs on from one
 // run to the next; read back, it gives the runs' traces.
 
-#include <gtest/gtest.h>
+#include "nhms/experiment/simulated_time_log.h"
 
 #include <map>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "nhms/control/controller_config.h"
 #include "nhms/experiment/closed_loop.h"
-#include "nhms/experiment/simulated_time_log.h"
 #include "nhms/monitor/log_traces.h"
 #include "nhms/nodes/sim_node.h"
 #include "nhms/transport/event_log_reader.h"
+
 #include "support/temp_dir.h"
 
 namespace nhms {
@@ -39,6 +41,7 @@ TEST(SimulatedTimeLogTest, LogsEachPeriodAsTheTwoProcessesPublishIt) {
       traces.push_back(RunClosedLoop(*plant, *node, options));
       log.EndRun();
     }
+    writer.Close();
   }
   std::map<std::string, int> per_channel;
   std::vector<std::string> first_period;

@@ -2,12 +2,12 @@
 // lockstep repeats, several runs per log and a controller taking over a running sim.
 #include "nhms/experiment/trace_assembler.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace nhms {
 namespace {
@@ -107,12 +107,31 @@ TEST(TraceAssemblerTest, AnyInterleavingGivesTheSameTrace) {
   std::vector<Event> states_first = states;
   states_first.insert(states_first.end(), sensors.begin(), sensors.end());
 
+  const std::vector<RunTrace> expected = in_order.Traces();
+  ASSERT_EQ(expected.size(), 1u);
+  ExpectSamplesInSeqOrder(expected[0], 0, 200);
   for (const std::vector<Event>* events : {&shuffled, &states_first}) {
     TraceAssembler assembler("log");
     Feed(assembler, *events);
     const std::vector<RunTrace> runs = assembler.Traces();
     ASSERT_EQ(runs.size(), 1u);
     ExpectSamplesInSeqOrder(runs[0], 0, 200);
+    // The in-order trace, field by field of what the messages carry.
+    EXPECT_EQ(runs[0].controller, expected[0].controller);
+    ASSERT_EQ(runs[0].samples.size(), expected[0].samples.size());
+    for (std::size_t k = 0; k < runs[0].samples.size(); ++k) {
+      const TraceSample& got = runs[0].samples[k];
+      const TraceSample& want = expected[0].samples[k];
+      EXPECT_EQ(got.sensor.t, want.sensor.t) << "sample " << k;
+      EXPECT_EQ(got.sensor.y, want.sensor.y) << "sample " << k;
+      EXPECT_EQ(got.sensor.v, want.sensor.v) << "sample " << k;
+      EXPECT_EQ(got.sensor.p_a, want.sensor.p_a) << "sample " << k;
+      EXPECT_EQ(got.sensor.p_b, want.sensor.p_b) << "sample " << k;
+      EXPECT_EQ(got.controller.t, want.controller.t) << "sample " << k;
+      EXPECT_EQ(got.controller.u, want.controller.u) << "sample " << k;
+      EXPECT_EQ(got.controller.p_l_desired, want.controller.p_l_desired) << "sample " << k;
+      EXPECT_EQ(got.controller.reference.y, want.controller.reference.y) << "sample " << k;
+    }
   }
 }
 
@@ -129,7 +148,7 @@ TEST(TraceAssemblerTest, LockstepRepeatsAreKeptOnce) {
   const std::vector<RunTrace> runs = assembler.Traces();
   ASSERT_EQ(runs.size(), 1u);
   ExpectSamplesInSeqOrder(runs[0], 0, 50);
-  EXPECT_EQ(assembler.stats().sensors, 50 + 2 * 8);        // k = 0, 7, ..., 49: 8 seqs x 2 more
+  EXPECT_EQ(assembler.stats().sensors, 50 + 2 * 8);         // k = 0, 7, ..., 49: 8 seqs x 2 more
   EXPECT_EQ(assembler.stats().controller_states, 50 + 10);  // k = 0, 5, ..., 45
   EXPECT_EQ(assembler.stats().duplicates, 2 * 8 + 10);
 }
@@ -188,7 +207,7 @@ TEST(TraceAssemblerTest, ControllerTakingOverSplitsTheRun) {
 
 TEST(TraceAssemblerTest, UnansweredSensorsAreCountedNotSampled) {
   std::vector<Event> events = LockstepRun(10, "casc");
-  events.push_back({true, 10, "", 0});  // the run ended before the answer came
+  events.push_back({true, 10, "", 0});       // the run ended before the answer came
   events.push_back({false, 11, "casc", 0});  // an answer to a sensor never seen
   TraceAssembler assembler("lcm");
   Feed(assembler, events);

@@ -10,8 +10,10 @@ nhms_add_test(monitor_report_test
   LIBS nhms_experiment nhms_monitor nhms_test_support nlohmann_json::nlohmann_json)
 add_dependencies(monitor_report_test nhms-run nhms-report)
 
-# nhms-spy over udpm (port 7660), fed by the test.
-nhms_add_test(monitor_spy_test SOURCES spy_test.cc LIBS nhms_transport nhms_test_support)
+# nhms-spy over udpm (port 7660), fed by the test; the snapshot's rates hold only when the
+# feeding thread gets its CPU on time.
+nhms_add_test(monitor_spy_test SOURCES spy_test.cc LIBS nhms_transport nhms_test_support
+  WALL_CLOCK "SpyTest.TheSnapshotListsEveryChannelWithItsRateTypeAndBadMessages")
 add_dependencies(monitor_spy_test nhms-spy)
 
 # Two-process runs over udpm (ports 7661-7663) with the stock lcm-logger and lcm-logplayer.

@@ -2,14 +2,15 @@
 // and every kind of bad message counted, never fatal.
 #include "nhms/monitor/channel_statistics.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "nhms/core/errors.h"
-#include "support/encode.h"
 #include "nhms/transport/messages.h"
+
+#include "support/encode.h"
 
 namespace nhms {
 namespace {
@@ -89,9 +90,9 @@ TEST(ChannelStatisticsTest, BadMessagesAreCountedAndShownNeverFatal) {
   std::int64_t t = kStart;
   stats.Add("NHMS_SENSOR", sensor.data(), static_cast<int>(sensor.size()), t += 5000);
   stats.Add("NHMS_SENSOR", sensor.data(), static_cast<int>(sensor.size()) - 3, t += 5000);  // cut
-  stats.Add("NHMS_SENSOR", command.data(), static_cast<int>(command.size()), t += 5000);   // type
+  stats.Add("NHMS_SENSOR", command.data(), static_cast<int>(command.size()), t += 5000);    // type
   stats.Add("NHMS_SENSOR", garbage.data(), static_cast<int>(garbage.size()), t += 5000);
-  stats.Add("NHMS_SENSOR", garbage.data(), 0, t += 5000);                                  // empty
+  stats.Add("NHMS_SENSOR", garbage.data(), 0, t += 5000);  // empty
   stats.Add("OTHER", garbage.data(), static_cast<int>(garbage.size()), t);
   stats.Add("OTHER_COMMAND", command.data(), static_cast<int>(command.size()), t);
   const auto channels = stats.Snapshot(t);

@@ -1,17 +1,17 @@
 // LCM event logs: what EventLogWriter writes, LCM's reader reads back event for event; a file that
 // is not one whole log is refused with its name and the byte offset.
-#include <gtest/gtest.h>
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include "nhms/core/errors.h"
-#include "nhms/transport/event_log_writer.h"
-#include "nhms/transport/event_log_reader.h"
 #include "nhms/monitor/log_traces.h"
+#include "nhms/transport/event_log_reader.h"
+#include "nhms/transport/event_log_writer.h"
 #include "nhms/transport/messages.h"
 
 namespace nhms {
@@ -65,6 +65,7 @@ class EventLogTest : public ::testing::Test {
     log.Write("NHMS_COMMAND", 1500, ToCommandMessage({0.5, 1e5}, sensor_t{}, "pi"));
     log.Write("NHMS_SENSOR", 6000, ToSensorMessage(SensorSample{0.005}, 1));
     EXPECT_EQ(log.events(), 3);
+    log.Close();
   }
 
   std::string path_;
@@ -170,6 +171,7 @@ TEST_F(EventLogTest, PeriodsTheRecorderLostAreCounted) {
       if (k != 4 && k != 5) log.Write("NHMS_SENSOR", k, ToSensorMessage(sensor, k));
       if (k != 7) log.Write("NHMS_CONTROLLER_STATE", k, ToControllerStateMessage(state, k, "pi"));
     }
+    log.Close();
   }
   const LogTraces log = ReadLogTraces(path_, ChannelNames());
   ASSERT_EQ(log.traces.size(), 1u);
@@ -184,24 +186,27 @@ TEST_F(EventLogTest, ALogWithoutAClosedLoopRunIsRefused) {
     log.Write("NHMS_SETPOINT", 1, setpoint_t{});
     log.Write("OTHER", 2, ToSensorMessage(SensorSample{}, 0));
     log.Write("NHMS_SENSOR", 3, ToSensorMessage(SensorSample{}, 0));  // no controller answered
+    log.Close();
   }
   try {
     ReadLogTraces(path_, ChannelNames());
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path_ + ": no nhms closed-loop run in this LCM log (1 "
-                                         "messages on NHMS_SENSOR, 0 on NHMS_CONTROLLER_STATE, 3 "
-                                         "events in all)"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find(path_ + ": no nhms closed-loop run in this LCM log (1 "
+                                           "messages on NHMS_SENSOR, 0 on NHMS_CONTROLLER_STATE, 3 "
+                                           "events in all)"),
+        std::string::npos)
         << e.what();
   }
 }
 
-TEST_F(EventLogTest, AMessageThatDoesNotDecodeOnAnExperimentChannelIsRefusedWithItsPlace) {
+TEST_F(EventLogTest, AMessageThatDoesNotDecodeOnAnExperimentChannelIsSkippedAndNamed) {
   {
     EventLogWriter log(path_);
     log.Write("NHMS_SENSOR", 1, ToSensorMessage(SensorSample{}, 0));
     log.Write("NHMS_CONTROLLER_STATE", 2, ToSensorMessage(SensorSample{}, 0));  // wrong type
+    log.Close();
   }
   const std::int64_t second = static_cast<std::int64_t>(ReadAll()[1].offset);
   try {

@@ -2,13 +2,6 @@
 // run recorded by the stock lcm-logger gives nhms-report the run's own figures; the stock
 // lcm-logplayer replays nhms-run's log into lcm-logger without loss; nhms-spy reports the rates a
 // realtime nhms-sim and nhms-ctrl really publish.
-#include <gtest/gtest.h>
-#include <sched.h>
-#include <signal.h>
-#include <unistd.h>
-
-#include <nlohmann/json.hpp>
-
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -18,15 +11,22 @@
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sched.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+#include "nhms/transport/subscription.h"
+
 #include "spy_output.h"
 #include "support/background_program.h"
 #include "support/loopback_route.h"
 #include "support/read_file.h"
 #include "support/temp_dir.h"
-#include "nhms/transport/channel_names.h"
-#include "nhms/transport/lcm_transport.h"
-#include "nhms/transport/messages.h"
-#include "nhms/transport/subscription.h"
 
 namespace nhms {
 namespace {
@@ -69,7 +69,8 @@ std::vector<int> AllowedCpus() {
 class StockLogger {
  public:
   StockLogger(const std::string& url, const std::string& path)
-      : path_(path), cpus_(AllowedCpus()),
+      : path_(path),
+        cpus_(AllowedCpus()),
         logger_(geteuid() == 0 ? "/usr/bin/chrt" : LCM_LOGGER_PROGRAM, LoggerArgs(url, path)),
         probe_(url) {
     probe_.SetDropFilter({});
@@ -162,8 +163,9 @@ void ExpectSameFigures(const nlohmann::json& run, const nlohmann::json& report) 
     EXPECT_EQ(report["runs"][i]["transport"], "log");
     for (const char* key : {"controller", "ideal_inner_loop", "windows", "u_max_abs",
                             "saturated_share", "stable", "sim_time_s"}) {
-      EXPECT_EQ(run["runs"][i][key], report["runs"][i][key])
-          << key << ":\n" << run.dump() << "\n" << report.dump();
+      EXPECT_EQ(run["runs"][i][key], report["runs"][i][key]) << key << ":\n"
+                                                             << run.dump() << "\n"
+                                                             << report.dump();
     }
   }
 }
@@ -193,9 +195,9 @@ TEST_F(LcmMonitorTest, ALockstepRunRecordedByTheStockLoggerGivesTheRunsOwnFigure
 }
 
 TEST_F(LcmMonitorTest, TheStockLogplayerReplaysNhmsRunsLogIntoTheStockLoggerWithoutLoss) {
-  const ProgramResult run = RunToEnd(
-      BinPath("nhms-run"), {"--controller", "casc", "--duration", "1", "--json", "--log",
-                            Path("inproc.lcm")});
+  const ProgramResult run =
+      RunToEnd(BinPath("nhms-run"),
+               {"--controller", "casc", "--duration", "1", "--json", "--log", Path("inproc.lcm")});
   ASSERT_EQ(run.exit_code(), 0) << run.err;
   const std::string url = UdpmUrl(7663);
   StockLogger logger(url, Path("replayed.lcm"));
@@ -220,8 +222,7 @@ TEST_F(LcmMonitorTest, TheStockLogplayerReplaysNhmsRunsLogIntoTheStockLoggerWith
                               "repeats), 0 unpaired"),
             std::string::npos)
       << replayed.out;
-  const ProgramResult figures =
-      RunToEnd(BinPath("nhms-report"), {Path("replayed.lcm"), "--json"});
+  const ProgramResult figures = RunToEnd(BinPath("nhms-report"), {Path("replayed.lcm"), "--json"});
   ExpectSameFigures(nlohmann::json::parse(run.out), nlohmann::json::parse(figures.out));
 }
 
@@ -256,8 +257,8 @@ TEST_F(LcmMonitorTest, TheSpyReportsTheRatesARealtimeRunPublishes) {
     setpoint.position = (k / 10) % 2 == 0 ? 0.0 : 0.01;  // m, a square wave of 2 s
     transport.Publish(channels.setpoint, setpoint);
     if (!spy && Clock::now() - start > std::chrono::milliseconds(800)) {
-      const std::vector<std::string> args = {"--lcm-url", url, "--duration", "2", "--channel",
-                                             "NHMS_SENSOR"};
+      const std::vector<std::string> args = {"--lcm-url", url,         "--duration",
+                                             "2",         "--channel", "NHMS_SENSOR"};
       spy = std::make_unique<BackgroundProgram>(BinPath("nhms-spy"), args);
     }
     spying = spy && !spy->Exited();
@@ -287,9 +288,9 @@ TEST_F(LcmMonitorTest, TheSpyReportsTheRatesARealtimeRunPublishes) {
   const std::string& out = spied.out;
   const auto rows = test::ParseSpyTable(out);
   const std::map<std::string, double> expected = {
-      {channels.sensor, sim_rates.sensor_hz},       {channels.plant_state, sim_rates.sensor_hz},
-      {channels.command, sim_rates.sensor_hz},      {channels.controller_state, sim_rates.sensor_hz},
-      {channels.sim_status, sim_rates.status_hz},   {channels.setpoint, kSetpointHz},
+      {channels.sensor, sim_rates.sensor_hz},     {channels.plant_state, sim_rates.sensor_hz},
+      {channels.command, sim_rates.sensor_hz},    {channels.controller_state, sim_rates.sensor_hz},
+      {channels.sim_status, sim_rates.status_hz}, {channels.setpoint, kSetpointHz},
       {channels.reference, sim_rates.sensor_hz}};  // nhms-ctrl owns the scenario, one per answer
   EXPECT_EQ(rows.size(), expected.size()) << out;
   for (const auto& [channel, hz] : expected) {

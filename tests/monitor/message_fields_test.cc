@@ -1,14 +1,18 @@
 // The decoded fields nhms-spy shows, and the spy's table around them.
 #include "nhms/monitor/message_fields.h"
 
-#include <gtest/gtest.h>
-
+#include <cstdint>
 #include <map>
+#include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "nhms/monitor/spy_table.h"
-#include "support/encode.h"
 #include "nhms/transport/messages.h"
+
+#include "support/encode.h"
+#include "support/lcm_fields.h"
 
 namespace nhms {
 namespace {
@@ -61,6 +65,38 @@ TEST(MessageFieldsTest, ArraysStringsAndBooleans) {
   ASSERT_TRUE(status_fields);
   EXPECT_EQ(AsMap(*status_fields).at("watchdog_active"), "true");
   EXPECT_EQ(AsMap(*status_fields).at("finished"), "false");
+}
+
+// What nhms-spy shows of a message of each type is every field of its .lcm, in order, arrays by
+// element: a field the .lcm has and the spy's list lacks fails here.
+TEST(MessageFieldsTest, EveryTypeShowsEveryFieldOfItsLcmFileInOrder) {
+  const std::map<std::string, std::vector<std::uint8_t>> messages = {
+      {"command_t", Encode(command_t{})},
+      {"controller_state_t", Encode(controller_state_t{})},
+      {"plant_state_t", Encode(plant_state_t{})},
+      {"reference_t", Encode(reference_t{})},
+      {"sensor_t", Encode(sensor_t{})},
+      {"setpoint_answer_t", Encode(setpoint_answer_t{})},
+      {"setpoint_t", Encode(setpoint_t{})},
+      {"sim_status_t", Encode(sim_status_t{})},
+  };
+  std::vector<std::string> types;
+  for (const auto& [type, bytes] : messages) {
+    types.push_back(type);
+    std::vector<std::string> lcm;
+    for (const test::LcmField& field : test::LcmFields(type)) {
+      if (field.length == 0) lcm.push_back(field.name);
+      for (int i = 0; i < field.length; ++i) {
+        lcm.push_back(field.name + "[" + std::to_string(i) + "]");
+      }
+    }
+    const auto fields = DecodeMessageFields(bytes.data(), static_cast<int>(bytes.size()));
+    ASSERT_TRUE(fields) << type;
+    std::vector<std::string> shown;
+    for (const MessageField& f : *fields) shown.push_back(f.name);
+    EXPECT_EQ(shown, lcm) << type << ": nhms-spy's fields and lcm_types/" << type << ".lcm differ";
+  }
+  EXPECT_EQ(types, test::LcmTypes());  // every type is shown
 }
 
 TEST(MessageFieldsTest, NothingForBytesThatAreNotWhatTheirFingerprintSays) {

@@ -1,6 +1,11 @@
 // The progress line: drawn in place on a terminal (a pseudo-terminal here), never into a pipe or
 // file, and nhms-run shows it for each controller unless --json asks for a clean stdout.
-#include "nhms/monitor/progress_line.h"
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -8,11 +13,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
-#include <cstdio>
-#include <string>
-#include <thread>
-#include <vector>
+#include "nhms/monitor/count_progress.h"
+#include "nhms/monitor/progress_line.h"
 
 #include "support/background_program.h"
 
@@ -101,17 +103,17 @@ std::string RunOnTerminal(const std::vector<std::string>& args) {
 }
 
 TEST(ProgressLineTest, NhmsRunShowsEachControllerOnATerminalButNotWithJson) {
-  const std::string shown = RunOnTerminal({kBin + "/nhms-run", "--controller", "casc-lugre",
-                                           "--controller", "pi", "--duration", "2"});
+  const std::string shown = RunOnTerminal(
+      {kBin + "/nhms-run", "--controller", "casc-lugre", "--controller", "pi", "--duration", "2"});
   EXPECT_NE(shown.find("\r\033[Kcasc-lugre 1/2 ["), std::string::npos) << shown;
-  EXPECT_NE(shown.find("\r\033[Kpi 2/2 [==============================] 100%"),
-            std::string::npos)
+  EXPECT_NE(shown.find("\r\033[Kpi 2/2 [==============================] 100%"), std::string::npos)
       << shown;
   EXPECT_NE(shown.find("100%\r\033[Kcontroller  loop"), std::string::npos)
-      << "the line is cleared before the table:\n" << shown;
+      << "the line is cleared before the table:\n"
+      << shown;
 
-  const std::string json = RunOnTerminal({kBin + "/nhms-run", "--controller", "pi", "--duration",
-                                          "2", "--json"});
+  const std::string json =
+      RunOnTerminal({kBin + "/nhms-run", "--controller", "pi", "--duration", "2", "--json"});
   EXPECT_EQ(json.find('\033'), std::string::npos) << json;
   EXPECT_EQ(json.rfind("{\"scenario\":\"paper\"", 0), 0u) << json;
 
@@ -119,6 +121,42 @@ TEST(ProgressLineTest, NhmsRunShowsEachControllerOnATerminalButNotWithJson) {
       test::RunToEnd(kBin + "/nhms-run", {"--controller", "pi", "--duration", "2"});
   EXPECT_EQ(piped.exit_code(), 0);
   EXPECT_EQ(piped.err, "") << "no progress into a file";
+}
+
+// nhms-sweep's count: the rate once one run is done, the time left at it, the total at the end;
+// forced onto a file, a line of its own at most once a second and at the end.
+TEST(CountProgress, SaysCountRateAndTimeLeft) {
+  std::FILE* out = std::tmpfile();
+  ASSERT_NE(out, nullptr);
+  {
+    CountProgress progress(out, "nhms-sweep", "runs", 4, /*force=*/true);
+    ASSERT_TRUE(progress.shown());
+    EXPECT_EQ(progress.Line(0, std::chrono::seconds(0)), "nhms-sweep: 0/4 runs");
+    EXPECT_EQ(progress.Line(1, std::chrono::seconds(2)),
+              "nhms-sweep: 1/4 runs, 0.5 runs/s, 6 s left");
+    EXPECT_EQ(progress.Line(3, std::chrono::milliseconds(1500)),
+              "nhms-sweep: 3/4 runs, 2 runs/s, 1 s left");
+    EXPECT_EQ(progress.Line(4, std::chrono::seconds(8)),
+              "nhms-sweep: 4/4 runs, 0.5 runs/s, done in 8 s");
+    const auto t = CountProgress::Clock::now();
+    progress.Done(t + std::chrono::seconds(1));
+    progress.Done(t + std::chrono::milliseconds(1500));  // within the second: not written
+    progress.Done(t + std::chrono::seconds(3));
+    progress.Done(t + std::chrono::milliseconds(3100));  // the last: always
+  }
+  std::fflush(out);
+  std::rewind(out);
+  std::string text;
+  for (int c = std::fgetc(out); c != EOF; c = std::fgetc(out)) text += static_cast<char>(c);
+  std::fclose(out);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3) << text;
+  EXPECT_NE(text.find("nhms-sweep: 1/4 runs, "), std::string::npos) << text;
+  EXPECT_EQ(text.find("nhms-sweep: 2/4 runs"), std::string::npos) << text;
+  EXPECT_NE(text.find("nhms-sweep: 4/4 runs, "), std::string::npos) << text;
+
+  std::FILE* quiet = std::tmpfile();
+  EXPECT_FALSE(CountProgress(quiet, "nhms-sweep", "runs", 4, false).shown()) << "no terminal";
+  std::fclose(quiet);
 }
 
 }  // namespace

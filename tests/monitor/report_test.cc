@@ -1,11 +1,6 @@
 // nhms-run --log and nhms-report, the real programs: the log of an in-process run gives back the
 // run's own figures, bit for bit, and its trace CSV; a file that is no such log exits with 2 and
 // one line naming it.
-#include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <nlohmann/json.hpp>
-
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -13,12 +8,18 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
 #include "nhms/control/controller.h"
-#include "nhms/transport/event_log_writer.h"
+#include "nhms/core/message_text.h"
 #include "nhms/transport/event_log_reader.h"
+#include "nhms/transport/event_log_writer.h"
+#include "nhms/transport/messages.h"
+
 #include "support/background_program.h"
 #include "support/read_file.h"
-#include "nhms/transport/messages.h"
 
 namespace nhms {
 namespace {
@@ -73,9 +74,9 @@ class ReportTest : public ::testing::Test {
   // process, by the tests that need it.
   static const ProgramResult& PaperRun() {
     static const ProgramResult run =
-        RunToEnd(BinPath("nhms-run"), {"--controller", "casc-lugre", "--controller", "pi",
-                                       "--json", "--log", Path("run.lcm"), "--csv",
-                                       Path("run.csv"), "--plot", Path("run_figures")});
+        RunToEnd(BinPath("nhms-run"),
+                 {"--controller", "casc-lugre", "--controller", "pi", "--json", "--log",
+                  Path("run.lcm"), "--csv", Path("run.csv"), "--plot", Path("run_figures")});
     return run;
   }
 
@@ -103,11 +104,19 @@ class ReportTest : public ::testing::Test {
     fs::resize_file(Path(name), static_cast<std::uintmax_t>(cut));
     return Path(name);
   }
-  // One incomplete casc-lugre run that ends before 9 s: 0-9 has figures, 9-11 is null.
+  // One incomplete casc-lugre run that ends before 9 s, reported with --windows 0-9,9-11:
+  // neither window has figures (0-9 is covered only in part), and stderr says what the log covers.
   static void ExpectIncompleteRun(const ProgramResult& report, const std::string& log) {
     ASSERT_EQ(report.exit_code(), 0) << report.err;
-    EXPECT_NE(report.err.find("nhms-report: warning: " + log + ": run 1 (casc-lugre) is "
-                              "incomplete: the log ends at t = "),
+    EXPECT_NE(report.err.find("nhms-report: warning: " + log +
+                              ": run 1 (casc-lugre) is "
+                              "incomplete: the log covers t = 0-"),
+              std::string::npos)
+        << report.err;
+    EXPECT_NE(report.err.find("run 1 (casc-lugre): window 0-9 not computed: the log covers 0-"),
+              std::string::npos)
+        << report.err;
+    EXPECT_NE(report.err.find("run 1 (casc-lugre): window 9-11 not computed: the log covers none"),
               std::string::npos)
         << report.err;
     const nlohmann::json json = nlohmann::json::parse(report.out);
@@ -115,8 +124,26 @@ class ReportTest : public ::testing::Test {
     const nlohmann::json& run = json["runs"][0];
     EXPECT_EQ(run["complete"], false);
     EXPECT_TRUE(run["windows"]["9-11"].is_null()) << run.dump();
-    EXPECT_TRUE(run["windows"]["0-9"].is_object()) << run.dump();
-    EXPECT_GT(run["windows"]["0-9"]["mpa"].get<double>(), 0);
+    EXPECT_TRUE(run["windows"]["0-9"].is_null()) << run.dump();
+    const double end = run["span_s"][1].get<double>();
+    EXPECT_GT(end, 5.0) << run.dump();
+    EXPECT_LT(end, 9.0) << run.dump();
+    EXPECT_EQ(run["covered_s"]["0-9"], nlohmann::json::array({0.0, end})) << run.dump();
+    EXPECT_TRUE(run["covered_s"]["9-11"].is_null()) << run.dump();
+  }
+  // The same log with the default windows: the paper's lie beyond it, so the whole span it covers.
+  static void ExpectWholeCoveredSpan(const ProgramResult& report) {
+    ASSERT_EQ(report.exit_code(), 0) << report.err;
+    const nlohmann::json run = nlohmann::json::parse(report.out)["runs"][0];
+    const double end = run["span_s"][1].get<double>();
+    ASSERT_EQ(run["windows"].size(), 1u) << run.dump();
+    // Not a structured binding of *items().begin(): that proxy dies at the end of its line.
+    const auto only = run["windows"].begin();
+    const std::string label = only.key();
+    const nlohmann::json figures = only.value();
+    EXPECT_EQ(label, "0-" + nhms::FormatNumber(end, 6)) << run.dump();
+    EXPECT_GT(figures["mpa"].get<double>(), 0) << run.dump();
+    EXPECT_EQ(report.err.find("not computed"), std::string::npos) << report.err;
   }
 
   static fs::path dir_;
@@ -127,8 +154,8 @@ fs::path ReportTest::dir_;
 TEST_F(ReportTest, TheLogOfAnInProcessRunGivesItsFiguresBitForBit) {
   const ProgramResult& paper = PaperRun();
   ASSERT_EQ(paper.exit_code(), 0) << paper.err;
-  const ProgramResult report = Report({Path("run.lcm"), "--json", "--csv", Path("report.csv"),
-                                       "--plot", Path("report_figures")});
+  const ProgramResult report = Report(
+      {Path("run.lcm"), "--json", "--csv", Path("report.csv"), "--plot", Path("report_figures")});
   ASSERT_EQ(report.exit_code(), 0) << report.err;
   const nlohmann::json run = nlohmann::json::parse(paper.out);
   ExpectSameFigures(run, nlohmann::json::parse(report.out));
@@ -206,6 +233,7 @@ TEST_F(ReportTest, ARunWithLostPeriodsIsReportedWithAWarning) {
     sim_status_t final_status = SimStatusWithUMax(10);
     final_status.finished = true;
     log.Write("NHMS_SIM_STATUS", 400, final_status);
+    log.Close();
   }
   const ProgramResult report = Report({Path("lossy.lcm"), "--json"});
   EXPECT_EQ(report.exit_code(), 0) << report.err;
@@ -215,31 +243,83 @@ TEST_F(ReportTest, ARunWithLostPeriodsIsReportedWithAWarning) {
   EXPECT_EQ(nlohmann::json::parse(report.out)["runs"][0]["controller"], "casc");
 }
 
+TEST_F(ReportTest, ARigLogIsReportedOverTheSpanItCoversWithItsRealtimeFactor) {
+  // A realtime rig that lcm-logger recorded from t = 36.5 s to 40.5 s, stopped before the sim.
+  {
+    EventLogWriter log(Path("rig.lcm"));
+    sim_status_t status = SimStatusWithUMax(10);
+    status.mode = "realtime";
+    for (long k = 7300; k < 8100; ++k) {
+      SensorSample sensor;
+      sensor.t = 0.005 * k;
+      sensor.y = 0.001 * (k % 2);  // |e| = 0.5 mm about y_r = 0.5 mm
+      ControllerState state;
+      state.t = sensor.t;
+      state.reference.y = 0.0005;
+      const auto wall_us = static_cast<std::int64_t>(1.7e15 + 5000 * k);
+      if (k % 20 == 0) log.Write("NHMS_SIM_STATUS", wall_us, status);
+      log.Write("NHMS_SENSOR", wall_us, ToSensorMessage(sensor, k));
+      log.Write("NHMS_CONTROLLER_STATE", wall_us, ToControllerStateMessage(state, k, "casc"));
+    }
+    log.Close();
+  }
+  const ProgramResult report = Report({Path("rig.lcm"), "--json"});
+  ASSERT_EQ(report.exit_code(), 0) << report.err;
+  EXPECT_EQ(report.err, "nhms-report: warning: " + Path("rig.lcm") +
+                            ": run 1 (casc) is incomplete: the log covers t = 36.5-40.5 s of it "
+                            "and ends before its sim's final status\n");
+  const nlohmann::json run = nlohmann::json::parse(report.out)["runs"][0];
+  EXPECT_EQ(run["span_s"], nlohmann::json::array({36.5, 40.5}));
+  ASSERT_EQ(run["windows"].size(), 1u) << run.dump();
+  EXPECT_DOUBLE_EQ(run["windows"]["36.5-40.5"]["mpa"].get<double>(), 0.0005) << run.dump();
+  // 4 s simulated over 3.995 s between the first and the last event.
+  EXPECT_NEAR(run["realtime_factor"].get<double>(), 4.0 / 3.995, 1e-9) << run.dump();
+  const ProgramResult table = Report({Path("rig.lcm")});
+  EXPECT_NE(table.out.find("run 1 (casc): t = 36.5-40.5 s, incomplete"), std::string::npos)
+      << table.out;
+  EXPECT_NE(table.out.find(" 36.5-40.5 36.5-40.5    5.000e-04"), std::string::npos) << table.out;
+
+  // The paper's windows asked for: neither covered, neither computed, stderr says so.
+  const ProgramResult paper = Report({Path("rig.lcm"), "--json", "--windows", "0-9,9-11"});
+  ASSERT_EQ(paper.exit_code(), 0) << paper.err;
+  const nlohmann::json asked = nlohmann::json::parse(paper.out)["runs"][0];
+  EXPECT_TRUE(asked["windows"]["0-9"].is_null()) << asked.dump();
+  EXPECT_TRUE(asked["windows"]["9-11"].is_null()) << asked.dump();
+  EXPECT_NE(paper.err.find("run 1 (casc): window 0-9 not computed: the log covers none of it "
+                           "(the run: t = 36.5-40.5 s)"),
+            std::string::npos)
+      << paper.err;
+}
+
 TEST_F(ReportTest, EmptyGarbageAndMissingFilesExitWith2NamingThem) {
   std::ofstream(Path("empty.lcm")).close();
   ExpectRefused(Report({Path("empty.lcm")}), Path("empty.lcm"), "empty file, not an LCM log");
   std::ofstream(Path("garbage.lcm")) << "t,y\n0,0.1\n";
   ExpectRefused(Report({Path("garbage.lcm"), "--json"}), Path("garbage.lcm"),
                 "not an LCM log (no event at byte 0 of 10)");
-  ExpectRefused(Report({Path("missing.lcm")}), Path("missing.lcm"), "cannot read LCM log");
+  ExpectRefused(Report({Path("missing.lcm")}), Path("missing.lcm"),
+                "cannot read the LCM event log");
 }
 
 TEST_F(ReportTest, ALogCutInsideAnEventIsReadToTheEventBeforeAndSaysWhatWasLost) {
   const std::string log = CutPaperLog("cut_inside.lcm", 10);
   const auto cut = static_cast<std::int64_t>(fs::file_size(log));
-  const ProgramResult report = Report({log, "--json"});
-  EXPECT_NE(report.err.find("nhms-report: warning: " + log + ": truncated: the last 10 bytes, "
-                            "from byte " + std::to_string(cut - 10) + ", are an event cut off"),
+  const ProgramResult report = Report({log, "--json", "--windows", "0-9,9-11"});
+  EXPECT_NE(report.err.find("nhms-report: warning: " + log +
+                            ": truncated: the last 10 bytes, "
+                            "from byte " +
+                            std::to_string(cut - 10) + ", are an event cut off"),
             std::string::npos)
       << report.err;
   ExpectIncompleteRun(report, log);
 }
 
-TEST_F(ReportTest, ALogCutOnAnEventBoundaryIsMarkedIncompleteWithNullWindows) {
+TEST_F(ReportTest, ALogCutOnAnEventBoundaryIsIncompleteWithItsWindowsNotComputed) {
   const std::string log = CutPaperLog("cut_boundary.lcm", 0);
-  const ProgramResult report = Report({log, "--json"});
+  const ProgramResult report = Report({log, "--json", "--windows", "0-9,9-11"});
   EXPECT_EQ(report.err.find("truncated"), std::string::npos) << report.err;
   ExpectIncompleteRun(report, log);
+  ExpectWholeCoveredSpan(Report({log, "--json"}));
   const ProgramResult table = Report({log});
   EXPECT_EQ(table.exit_code(), 0) << table.err;
   EXPECT_NE(table.err.find("is incomplete"), std::string::npos) << table.err;
@@ -252,7 +332,12 @@ TEST_F(ReportTest, AWholeLogsRunsAreComplete) {
   EXPECT_EQ(report.err, "");
   const nlohmann::json json = nlohmann::json::parse(report.out);
   ASSERT_EQ(json["runs"].size(), 2u);
-  for (const auto& run : json["runs"]) EXPECT_EQ(run["complete"], true) << run.dump();
+  for (const auto& run : json["runs"]) {
+    EXPECT_EQ(run["complete"], true) << run.dump();
+    // Its events are stamped with simulation time: a realtime factor would mean nothing.
+    EXPECT_TRUE(run["realtime_factor"].is_null()) << run.dump();
+    EXPECT_EQ(run["span_s"], nlohmann::json::array({0.0, 12.0})) << run.dump();
+  }
 }
 
 TEST_F(ReportTest, ALogWithoutNhmsRunsExitsWith2SayingSo) {
@@ -260,6 +345,7 @@ TEST_F(ReportTest, ALogWithoutNhmsRunsExitsWith2SayingSo) {
     EventLogWriter log(Path("other.lcm"));
     log.Write("SOMEONE_ELSE", 1, ToSensorMessage(SensorSample{}, 0));
     log.Write("NHMS_SETPOINT", 2, setpoint_t{});
+    log.Close();
   }
   ExpectRefused(Report({Path("other.lcm")}), Path("other.lcm"),
                 "no nhms closed-loop run in this LCM log (0 messages on NHMS_SENSOR, 0 on "
@@ -269,6 +355,7 @@ TEST_F(ReportTest, ALogWithoutNhmsRunsExitsWith2SayingSo) {
     EventLogWriter log(Path("nhms.lcm"));
     log.Write("NHMS_SENSOR", 1, ToSensorMessage(SensorSample{}, 0));
     log.Write("NHMS_CONTROLLER_STATE", 2, controller_state_t{});
+    log.Close();
   }
   ExpectRefused(Report({Path("nhms.lcm"), "--channel-prefix", "RIG2_"}), Path("nhms.lcm"),
                 "0 messages on RIG2_SENSOR");
@@ -280,6 +367,7 @@ TEST_F(ReportTest, ALogWithoutNhmsRunsExitsWith2SayingSo) {
     log.Write("NHMS_SENSOR", 1, ToSensorMessage(SensorSample{}, 0));
     log.Write("NHMS_SIM_STATUS", 2, SimStatusWithUMax(10));
     log.Write("NHMS_CONTROLLER_STATE", 3, controller_state_t{});
+    log.Close();
   }
   const ProgramResult nhms = Report({Path("nhms.lcm"), "--json"});
   EXPECT_EQ(nhms.exit_code(), 0) << "the same log has a run on NHMS_: " << nhms.err;

@@ -1,9 +1,6 @@
 // nhms-spy, the real program over udpm on this test's own port: the snapshot of --duration lists
 // every channel with the rate it is published at, counts bad messages, and shows the fields of
 // the channel asked for. The publisher is this test, at rates it knows.
-#include <gtest/gtest.h>
-#include <signal.h>
-
 #include <atomic>
 #include <chrono>
 #include <map>
@@ -12,21 +9,25 @@
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include "nhms/transport/channel_names.h"
+#include "nhms/transport/lcm_transport.h"
+#include "nhms/transport/messages.h"
+
 #include "spy_output.h"
 #include "support/background_program.h"
 #include "support/loopback_route.h"
 #include "support/one_line_error.h"
-#include "nhms/transport/channel_names.h"
-#include "nhms/transport/lcm_transport.h"
-#include "nhms/transport/messages.h"
 
 namespace nhms {
 namespace {
 
 using test::BackgroundProgram;
 using test::BinPath;
-using test::ProgramResult;
 using test::ParseSpyTable;
+using test::ProgramResult;
 using test::SpyRow;
 
 constexpr char kUrl[] = "udpm://239.255.76.67:7660?ttl=0";  // this test's own port
@@ -54,7 +55,7 @@ void PublishSixChannels(const std::atomic<bool>& stop, std::atomic<long>& sensor
     transport.Publish(channels.controller_state, controller_state_t{});
     if (k % 10 == 0) transport.Publish(channels.sim_status, sim_status_t{});  // 20 Hz
     if (k % 40 == 0) transport.Publish(channels.setpoint, setpoint_t{});      // 5 Hz
-    if (k < 3) transport.PublishBytes(channels.command, junk.data(), 4);       // never decodes
+    if (k < 3) transport.PublishBytes(channels.command, junk.data(), 4);      // never decodes
     ++sensors_sent;
     std::this_thread::sleep_until(start + std::chrono::microseconds(5000 * (k + 1)));
   }
@@ -131,12 +132,12 @@ TEST_F(SpyTest, CtrlCEndsTheListeningWithTheSnapshotSoFar) {
 }
 
 TEST_F(SpyTest, BadFlagsExitWith2AndOneLine) {
-  for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"--duration", "-1"}, {"--window", "0", "--duration", "1"},
-        {"--channel-prefix", "NO SPACES"}, {"--lcm-url", "udpm://239.255.76.67:7660?ttl=1"}}) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"--duration", "-1"},
+                                               {"--window", "0", "--duration", "1"},
+                                               {"--channel-prefix", "NO SPACES"},
+                                               {"--lcm-url", "udpm://239.255.76.67:7660?ttl=1"}}) {
     SCOPED_TRACE(args[0]);
-    const ProgramResult r =
-        test::RunToEnd(BinPath("nhms-spy"), args, {}, std::chrono::seconds(10));
+    const ProgramResult r = test::RunToEnd(BinPath("nhms-spy"), args, {}, std::chrono::seconds(10));
     test::ExpectOneLineError(r, "nhms-spy", 2, {});
   }
 }

@@ -1,9 +1,9 @@
 #include "nhms/nodes/control_node.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
+
+#include <gtest/gtest.h>
 
 #include "nhms/control/controller_registry.h"
 #include "nhms/core/errors.h"
@@ -113,8 +113,8 @@ class RunawayController : public Controller {
   ControlOutput Update(const SensorSample& sensor, const Reference& reference) override {
     state_.t = sensor.t;
     state_.reference = reference;
-    state_.rho_hat = updates_ < finite_updates_ ? 1.0 + updates_
-                                                : std::numeric_limits<double>::infinity();
+    state_.rho_hat =
+        updates_ < finite_updates_ ? 1.0 + updates_ : std::numeric_limits<double>::infinity();
     state_.u = updates_ < finite_updates_ ? 0.5 : std::numeric_limits<double>::quiet_NaN();
     ++updates_;
     ControlOutput out;

@@ -5,18 +5,19 @@
 // that would leave a part inert refused by nhms-sim with exit 2 and one line naming the part; the
 // single-cylinder paths refuse a model of several.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "nhms/core/errors.h"
 #include "nhms/experiment/open_loop_experiment.h"
 #include "nhms/experiment/voltage_schedule.h"
 #include "nhms/plant/plant.h"
+
 #include "plant_test_support.h"
 #include "support/background_program.h"
 #include "support/model_text.h"
@@ -44,8 +45,8 @@ struct Differences {
     x_v = std::max(x_v, std::abs(a.x_v - b.x_v));
     w_v = std::max(w_v, std::abs(a.w_v - b.w_v));
     p = std::max({p, std::abs(a.p_a - b.p_a), std::abs(a.p_b - b.p_b)});
-    force = std::max({force, std::abs(a.f_friction - b.f_friction),
-                      std::abs(a.f_hydraulic - b.f_hydraulic)});
+    force = std::max(
+        {force, std::abs(a.f_friction - b.f_friction), std::abs(a.f_hydraulic - b.f_hydraulic)});
   }
 };
 
@@ -75,12 +76,12 @@ TEST(Cylinders, TwoOnIndependentLoadsGiveEachTheSingleCylinderTrace) {
   // count), so a few last bits differ there (measured: 2e-17 m, 5e-9 Pa). In free motion the
   // test below asks for every bit.
   for (const Differences& d : {a, b}) {
-    EXPECT_LT(d.y, 1e-12);    // m
-    EXPECT_LT(d.v, 1e-12);    // m/s
-    EXPECT_LT(d.z, 1e-12);    // m
-    EXPECT_LT(d.x_v, 1e-12);  // normalised
-    EXPECT_LT(d.w_v, 1e-9);   // 1/s
-    EXPECT_LT(d.p, 1e-6);     // Pa, of 5e6
+    EXPECT_LT(d.y, 1e-12);     // m
+    EXPECT_LT(d.v, 1e-12);     // m/s
+    EXPECT_LT(d.z, 1e-12);     // m
+    EXPECT_LT(d.x_v, 1e-12);   // normalised
+    EXPECT_LT(d.w_v, 1e-9);    // 1/s
+    EXPECT_LT(d.p, 1e-6);      // Pa, of 5e6
     EXPECT_LT(d.force, 1e-9);  // N
   }
   // Both moved, and differently: neither cylinder is inert, neither drives the other.
@@ -97,14 +98,17 @@ TEST(Cylinders, TwoOnIndependentLoadsInFreeMotionAreTheSingleCylinderBitForBit) 
   const auto alone_a = Plant::FromFile(std::string(NHMS_SOURCE_DIR) + "/models/nhms.xml");
   const auto alone_b = Plant::FromFile(std::string(NHMS_SOURCE_DIR) + "/models/nhms.xml");
   const auto voltage_a = [](double t) { return 0.6 * std::sin(2.0 * M_PI * 1.5 * t); };
-  const auto voltage_b = [](double t) { return t < 0.2 ? 0.0 : -0.5 * std::cos(2.0 * M_PI * 4 * t); };
+  const auto voltage_b = [](double t) {
+    return t < 0.2 ? 0.0 : -0.5 * std::cos(2.0 * M_PI * 4 * t);
+  };
   double moved_a = 0, moved_b = 0, nearest_stop = 1;
   for (int k = 0; k < 2 * kPeriods; ++k) {
     const double t = k * kPeriod;
     pair->AdvanceVoltages({voltage_a(t), voltage_b(t)}, kPeriod);
     alone_a->AdvanceVoltage(voltage_a(t), kPeriod);
     alone_b->AdvanceVoltage(voltage_b(t), kPeriod);
-    for (const auto& [alone, cylinder] : {std::pair{alone_a.get(), 0}, std::pair{alone_b.get(), 1}}) {
+    for (const auto& [alone, cylinder] :
+         {std::pair{alone_a.get(), 0}, std::pair{alone_b.get(), 1}}) {
       const PlantState want = alone->Truth(), got = pair->Truth(cylinder);
       ASSERT_EQ(got.y, want.y) << "cylinder " << cylinder << " at t = " << t;
       ASSERT_EQ(got.v, want.v);
@@ -118,8 +122,8 @@ TEST(Cylinders, TwoOnIndependentLoadsInFreeMotionAreTheSingleCylinderBitForBit) 
     }
     moved_a = std::max(moved_a, std::abs(pair->Truth(0).y));
     moved_b = std::max(moved_b, std::abs(pair->Truth(1).y));
-    nearest_stop = std::min({nearest_stop, 0.05 - std::abs(pair->Truth(0).y),
-                             0.05 - std::abs(pair->Truth(1).y)});
+    nearest_stop = std::min(
+        {nearest_stop, 0.05 - std::abs(pair->Truth(0).y), 0.05 - std::abs(pair->Truth(1).y)});
   }
   EXPECT_GT(moved_a, 1e-3);  // m: both moved through reversals...
   EXPECT_GT(moved_b, 1e-4);
@@ -173,7 +177,8 @@ TEST(Cylinders, OpenLoopHasOneVoltageColumnPerCylinderAndOneStateColumnEach) {
   EXPECT_EQ(VoltageColumns(*plant), (std::vector<std::string>{"a", "b"}));
   // Columns in any order; a missing, repeated or single-cylinder header is refused.
   std::istringstream swapped("t,b,a\n0,-1,2\n");
-  const VoltageSchedule schedule = VoltageSchedule::FromCsv(swapped, "in.csv", VoltageColumns(*plant));
+  const VoltageSchedule schedule =
+      VoltageSchedule::FromCsv(swapped, "in.csv", VoltageColumns(*plant));
   EXPECT_EQ(schedule.rows()[0].u, (std::vector<double>{2, -1}));
   for (const char* header : {"t,u", "t,a", "t,a,a", "t,a,b,c"}) {
     std::istringstream in(std::string(header) + "\n0,1,1\n");
@@ -189,8 +194,8 @@ TEST(Cylinders, OpenLoopHasOneVoltageColumnPerCylinderAndOneStateColumnEach) {
 
   std::istringstream in("t,a,b\n0,2,-2\n0.1,0,0\n");
   std::ostringstream out;
-  RunOpenLoopExperiment(*plant, VoltageSchedule::FromCsv(in, "in.csv", VoltageColumns(*plant)),
-                        {}, out);
+  RunOpenLoopExperiment(*plant, VoltageSchedule::FromCsv(in, "in.csv", VoltageColumns(*plant)), {},
+                        out);
   const std::string text = out.str();
   const std::string header = text.substr(0, text.find('\n'));
   EXPECT_EQ(header,
@@ -213,9 +218,9 @@ class CylinderInput : public ::testing::Test {
  protected:
   ProgramResult Sim(const std::string& model, const std::string& csv = "t,a,b\n0,1,1\n0.05,0,0\n") {
     model_path_ = dir_.Write("model.xml", model);
-    return RunToEnd(BinPath("nhms-sim"), {"--model", model_path_, "--open-loop",
-                                          dir_.Write("in.csv", csv), "--output",
-                                          dir_.Path("out.csv")});
+    return RunToEnd(BinPath("nhms-sim"),
+                    {"--model", model_path_, "--open-loop", dir_.Write("in.csv", csv), "--output",
+                     dir_.Path("out.csv")});
   }
   void ExpectRefused(const std::string& model, const std::vector<std::string>& fragments,
                      const std::string& csv = "t,a,b\n0,1,1\n0.05,0,0\n") {
@@ -256,10 +261,9 @@ TEST_F(CylinderInput, ACylinderSplitOverJointsIsRefused) {
 }
 
 TEST_F(CylinderInput, NumericsOfACylinderWithoutActuatorsAreRefused) {
-  ExpectRefused(Replace(DefaultModelText(), "<custom>",
-                        "<custom><numeric name=\"c/area\" data=\"946e-6\"/>"),
-                {"custom numeric 'c/area' is of cylinder 'c', which has no actuators"},
-                "t,u\n0,1\n");
+  ExpectRefused(
+      Replace(DefaultModelText(), "<custom>", "<custom><numeric name=\"c/area\" data=\"946e-6\"/>"),
+      {"custom numeric 'c/area' is of cylinder 'c', which has no actuators"}, "t,u\n0,1\n");
   ExpectRefused(Replace(TwoCylinderModelText(), "<custom>",
                         "<custom><numeric name=\"area\" data=\"946e-6\"/>"),
                 {"custom numeric 'area' names no cylinder", "'a', 'b'"});

@@ -2,15 +2,16 @@
 // carrying a vertical one. The vertical axis balances its load against gravity at the pressure
 // difference M g / A; each axis moves in the direction of its voltage while the other holds.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "nhms/plant/plant.h"
+
 #include "support/background_program.h"
 #include "support/read_file.h"
 #include "support/temp_dir.h"
@@ -18,7 +19,7 @@
 namespace nhms::test {
 namespace {
 
-constexpr double kRate = 200;     // rows per s
+constexpr double kRate = 200;      // rows per s
 constexpr double kGravity = 9.81;  // m/s^2, MuJoCo's default
 
 std::string GantryPath() { return std::string(NHMS_SOURCE_DIR) + "/models/gantry.xml"; }
@@ -48,9 +49,10 @@ class Gantry : public ::testing::Test {
     // 0-0.6 s: both valves at 0 V, the head settles under gravity; 0.6-0.9 s: z up at 1.5 V,
     // 0.9-1.2 s: z down at -1.5 V, x held at 0 V; 1.2-2.2 s: both at rest (the head settles
     // again); 2.2-2.6 s: x forward at 2 V, z held; 2.6-3.0 s: x back at -2 V; then rest.
-    const std::string in = dir_.Write(
-        "in.csv", "t,x_axis,z_axis\n0,0,0\n0.6,0,1.5\n0.9,0,-1.5\n1.2,0,0\n2.2,2,0\n2.6,-2,0\n"
-                  "3.0,0,0\n3.2,0,0\n");
+    const std::string in =
+        dir_.Write("in.csv",
+                   "t,x_axis,z_axis\n0,0,0\n0.6,0,1.5\n0.9,0,-1.5\n1.2,0,0\n2.2,2,0\n2.6,-2,0\n"
+                   "3.0,0,0\n3.2,0,0\n");
     const ProgramResult run = RunToEnd(BinPath("nhms-sim"), {"--model", GantryPath(), "--open-loop",
                                                              in, "--output", dir_.Path("out.csv")});
     ASSERT_EQ(run.exit_code(), 0) << run.err;

@@ -1,13 +1,15 @@
 // Servo valve and chambers inside the MuJoCo step: the orifice's laminar region, the pressure
 // build-up of a blocked piston, the flow balance of a free load, and the mirror symmetry.
 
-#include <gtest/gtest.h>
+#include "nhms/plant/hydraulic_actuator.h"
 
 #include <cmath>
 #include <limits>
 
-#include "nhms/plant/hydraulic_actuator.h"
+#include <gtest/gtest.h>
+
 #include "nhms/plant/plant.h"
+
 #include "plant_test_support.h"
 #include "support/model_text.h"
 #include "support/temp_dir.h"
@@ -22,6 +24,13 @@ using test::TempDir;
 constexpr double kPi = 3.14159265358979323846;
 
 std::string DefaultModelPath() { return std::string(NHMS_SOURCE_DIR) + "/models/nhms.xml"; }
+
+// The orifice's root r(dp) = dp / (dp^2 + p_tr^2)^(1/4) as docs/model.md "Orifice flow, with a
+// laminar region" writes it: the expected flows below are computed from it, independently of
+// the plugin's OrificeRoot.
+double ModelOrificeRoot(const PlantParameters& p, double dp) {
+  return dp / std::pow(dp * dp + p.transition_pressure * p.transition_pressure, 0.25);
+}
 
 int ActivationOf(const mjModel* m, const char* actuator) {
   return mj_name2id(m, mjOBJ_ACTUATOR, actuator) - (m->nu - m->na);
@@ -61,9 +70,6 @@ TEST(HydraulicActuator, BlockedPistonPressureRateFollowsTheOrificeFlow) {
   const PlantParameters& p = plant->parameters();
   const mjModel* m = plant->model();
   mjData* d = mj_makeData(m);
-  const auto r = [&](double dp) {
-    return dp / std::pow(dp * dp + p.transition_pressure * p.transition_pressure, 0.25);
-  };
   for (double x_v : {0.5, -0.3, 1.4}) {
     mj_resetData(m, d);
     const double p_a = 3e6, p_b = 6e6, y = 0.01;
@@ -77,10 +83,10 @@ TEST(HydraulicActuator, BlockedPistonPressureRateFollowsTheOrificeFlow) {
     const double x_c = std::min(std::max(x_v, -1.0), 1.0);
     const double x_e = (x_c > 0 ? 1 : -1) * std::max(std::abs(x_c) - p.overlap, 0.0);
     const double x_plus = std::max(x_e, 0.0), x_minus = std::max(-x_e, 0.0);
-    const double q_a = p.flow_gain * (x_plus * r(p.supply_pressure - p_a) -
-                                      x_minus * r(p_a - p.tank_pressure));
-    const double q_b = p.flow_gain * (x_minus * r(p.supply_pressure - p_b) -
-                                      x_plus * r(p_b - p.tank_pressure));
+    const double q_a = p.flow_gain * (x_plus * ModelOrificeRoot(p, p.supply_pressure - p_a) -
+                                      x_minus * ModelOrificeRoot(p, p_a - p.tank_pressure));
+    const double q_b = p.flow_gain * (x_minus * ModelOrificeRoot(p, p.supply_pressure - p_b) -
+                                      x_plus * ModelOrificeRoot(p, p_b - p.tank_pressure));
     const double q_l = p.leakage * (p_a - p_b);
     const double dp_a = p.bulk_modulus / (p.volume_a0 + p.area * y) * (q_a - q_l);
     const double dp_b = p.bulk_modulus / (p.volume_b0 - p.area * y) * (q_b + q_l);
@@ -115,8 +121,7 @@ TEST(HydraulicActuator, BlockedPistonFillsToSupplySmoothly) {
   const double h = plant->timestep();
   const double x_plus = 0.5 - p.overlap;
   const double p0 = 0.5 * p.supply_pressure;
-  const double rate = p.bulk_modulus / p.volume_a0 * p.flow_gain * x_plus *
-                      p0 / std::pow(p0 * p0 + p.transition_pressure * p.transition_pressure, 0.25);
+  const double rate = p.bulk_modulus / p.volume_a0 * p.flow_gain * x_plus * ModelOrificeRoot(p, p0);
   plant->AdvanceVoltage(u, h);
   // The rate falls as chamber A fills: over one 0.25 ms step the mean is 0.3 % below the first.
   EXPECT_NEAR((plant->Truth().p_a - p0) / h, rate, 5e-3 * rate);
@@ -132,12 +137,11 @@ TEST(HydraulicActuator, BlockedPistonFillsToSupplySmoothly) {
   }
   const PlantState end = plant->Truth();
   EXPECT_NEAR(std::abs(end.v), 0.0, 1e-9);
-  const auto r = [&](double dp) {
-    return dp / std::pow(dp * dp + p.transition_pressure * p.transition_pressure, 0.25);
-  };
   const double leak = p.leakage * (end.p_a - end.p_b);
-  EXPECT_NEAR(p.flow_gain * x_plus * r(p.supply_pressure - end.p_a), leak, 1e-6 * leak);
-  EXPECT_NEAR(p.flow_gain * x_plus * r(end.p_b - p.tank_pressure), leak, 1e-6 * leak);
+  EXPECT_NEAR(p.flow_gain * x_plus * ModelOrificeRoot(p, p.supply_pressure - end.p_a), leak,
+              1e-6 * leak);
+  EXPECT_NEAR(p.flow_gain * x_plus * ModelOrificeRoot(p, end.p_b - p.tank_pressure), leak,
+              1e-6 * leak);
   EXPECT_NEAR(p.supply_pressure - end.p_a, end.p_b - p.tank_pressure, 1e-6 * p.supply_pressure);
   EXPECT_GT(p.supply_pressure - end.p_a, 0.0);
   EXPECT_LT(p.supply_pressure - end.p_a, p.transition_pressure);
@@ -159,16 +163,14 @@ TEST(HydraulicActuator, OpenValveFreeLoadSettlesAtTheFlowBalanceVelocity) {
   const double u = 2.0;  // V: x_v -> 0.2, x_e = 0.18
 
   const double x_e = u / p.u_max - p.overlap;
-  const auto r = [&](double dp) {
-    return dp / std::pow(dp * dp + p.transition_pressure * p.transition_pressure, 0.25);
-  };
   const auto load_pressure = [&](double v) {
     const double g = p.f_coulomb + (p.f_static - p.f_coulomb) * std::exp(-v / p.v_stribeck);
     return ((p.damping + p.sigma2) * v + g) / p.area;
   };
   const auto balance = [&](double v) {
     const double p_l = load_pressure(v);
-    return p.flow_gain * x_e * r(0.5 * (p.supply_pressure - p.tank_pressure - p_l)) -
+    return p.flow_gain * x_e *
+               ModelOrificeRoot(p, 0.5 * (p.supply_pressure - p.tank_pressure - p_l)) -
            p.area * v - p.leakage * p_l;
   };
   double lo = 0, hi = 1;

@@ -1,11 +1,12 @@
 // LuGre friction (seed eqs. 1-3) inside the MuJoCo step: steady sliding and the bristle at rest.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdio>
 
+#include <gtest/gtest.h>
+
 #include "nhms/plant/plant.h"
+
 #include "plant_test_support.h"
 #include "support/model_text.h"
 #include "support/temp_dir.h"
@@ -85,7 +86,7 @@ TEST(LuGreFriction, SlowSlidingNeedsMoreForceThanFastSliding) {
     return plant->Truth().f_friction - plant->parameters().sigma2 * plant->Truth().v;
   };
   const double slow = steady_force(1e-4), fast = steady_force(1e-1);
-  EXPECT_NEAR(slow, 190.5, 0.1);  // F_c + (F_s - F_c) e^-0.1
+  EXPECT_NEAR(slow, 190.5, 0.1);   // F_c + (F_s - F_c) e^-0.1
   EXPECT_NEAR(fast, 100.0, 1e-6);  // F_c
 }
 

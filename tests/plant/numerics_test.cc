@@ -1,17 +1,18 @@
 // Accuracy and isolation of the stepping: RK4's order on the whole 7-state ODE, the default step
 // against a finer one, two plants side by side, repeatability, and the registry's neutral answers.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
 #include <thread>
 
+#include <gtest/gtest.h>
+
 #include "nhms/core/errors.h"
 #include "nhms/plant/callback_registry.h"
 #include "nhms/plant/plant.h"
+
 #include "plant_test_support.h"
 #include "support/model_text.h"
 #include "support/temp_dir.h"
@@ -104,8 +105,9 @@ TEST(Numerics, DefaultStepAgreesWithATenTimesSmallerOne) {
     y_max = std::max(y_max, std::abs(fine[k].y));
     p_max = std::max(p_max, std::abs(fine[k].p_a - fine[k].p_b));
   }
-  std::printf("default vs 1/10 step: max |dy| = %.3g m (of %.3g m), max |dp_L| = %.3g Pa (of %.3g Pa)\n",
-              dy, y_max, dp, p_max);
+  std::printf(
+      "default vs 1/10 step: max |dy| = %.3g m (of %.3g m), max |dp_L| = %.3g Pa (of %.3g Pa)\n",
+      dy, y_max, dp, p_max);
   EXPECT_GT(y_max, 3e-3);
   EXPECT_LT(dy, 1e-8);
   EXPECT_LT(dp, 20);
@@ -126,8 +128,8 @@ TEST(Numerics, TwoPlantsInOneProcessDoNotDisturbEachOther) {
   const auto voltage_b = [](double t) { return -1.0 + std::cos(2 * kPi * 3 * t); };
   const int periods = 100;
 
-  const auto alone_a = RunOpenLoop(*Plant::FromFile(DefaultModelPath()), kPeriod, periods,
-                                   PaperLikeVoltage);
+  const auto alone_a =
+      RunOpenLoop(*Plant::FromFile(DefaultModelPath()), kPeriod, periods, PaperLikeVoltage);
   const auto alone_b = RunOpenLoop(*PlantFromText(dir, heavy), kPeriod, periods, voltage_b);
 
   const auto plant_a = Plant::FromFile(DefaultModelPath());
@@ -144,8 +146,8 @@ TEST(Numerics, TwoPlantsInOneProcessDoNotDisturbEachOther) {
 
   std::vector<PlantState> threaded_a, threaded_b;
   std::thread thread_a([&] {
-    threaded_a = RunOpenLoop(*Plant::FromFile(DefaultModelPath()), kPeriod, periods,
-                             PaperLikeVoltage);
+    threaded_a =
+        RunOpenLoop(*Plant::FromFile(DefaultModelPath()), kPeriod, periods, PaperLikeVoltage);
   });
   std::thread thread_b([&] {
     threaded_b = RunOpenLoop(*Plant::FromFile(dir.Path("heavy.xml")), kPeriod, periods, voltage_b);
@@ -158,8 +160,8 @@ TEST(Numerics, TwoPlantsInOneProcessDoNotDisturbEachOther) {
 
 // The same run twice is bit-identical, in a fresh plant and after Reset of a used one.
 TEST(Numerics, SameRunTwiceIsBitIdentical) {
-  const auto first = RunOpenLoop(*Plant::FromFile(DefaultModelPath()), kPeriod, 200,
-                                 PaperLikeVoltage);
+  const auto first =
+      RunOpenLoop(*Plant::FromFile(DefaultModelPath()), kPeriod, 200, PaperLikeVoltage);
   const auto plant = Plant::FromFile(DefaultModelPath());
   ExpectIdentical(RunOpenLoop(*plant, kPeriod, 200, PaperLikeVoltage), first);
   plant->Reset();
@@ -213,8 +215,7 @@ TEST(Numerics, NonFiniteCommandsAreRefused) {
 // its last finite state (MuJoCo 2.2.2 would otherwise have reset it silently).
 TEST(Numerics, DivergenceIsAFaultThatKeepsTheLastFiniteState) {
   const TempDir dir;
-  const auto plant =
-      PlantFromText(dir, WithNumeric(DefaultModelText(), "bulk_modulus", "7e14"));
+  const auto plant = PlantFromText(dir, WithNumeric(DefaultModelText(), "bulk_modulus", "7e14"));
   try {
     plant->AdvanceVoltage(2.0, 0.5);
     FAIL() << "a bulk modulus 1e6 times too stiff for the step must diverge";
@@ -262,8 +263,8 @@ TEST(Numerics, SensorNoiseIsSeededAndQuantised) {
   }
   EXPECT_NE(a[0].y, c[0].y);
   const double n = static_cast<double>(a.size());
-  EXPECT_NEAR(sum / n, 0.0, 1e-7);                          // 4 sigma of the mean
-  EXPECT_NEAR(std::sqrt(sum_squares / n), 1e-6, 0.1e-6);    // 6 sigma of the deviation
+  EXPECT_NEAR(sum / n, 0.0, 1e-7);                        // 4 sigma of the mean
+  EXPECT_NEAR(std::sqrt(sum_squares / n), 1e-6, 0.1e-6);  // 6 sigma of the deviation
   noise.pressure_std = -1;
   EXPECT_THROW(plant->SetSensorNoise(noise), InputError);
 }

@@ -1,16 +1,17 @@
 // Plant-parameter overrides: by name, as a factor or a value, checked like the model file; none
 // leaves the plant exactly as loaded.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "nhms/core/errors.h"
 #include "nhms/plant/model_names.h"
 #include "nhms/plant/plant.h"
+
 #include "plant_test_support.h"
 
 namespace nhms::test {
@@ -73,9 +74,10 @@ TEST(PlantOverrides, FactorTwoOnMassGivesBodyMass82) {
 }
 
 TEST(PlantOverrides, AValueReplacesAndAFactorScales) {
-  const auto plant = Plant::FromFile(
-      ModelPath(), {{"supply_pressure", Kind::kValue, 70e5}, {"stiffness", Kind::kFactor, 0.5},
-                    {"damping", Kind::kValue, 250}, {"f_static", Kind::kFactor, 2}});
+  const auto plant = Plant::FromFile(ModelPath(), {{"supply_pressure", Kind::kValue, 70e5},
+                                                   {"stiffness", Kind::kFactor, 0.5},
+                                                   {"damping", Kind::kValue, 250},
+                                                   {"f_static", Kind::kFactor, 2}});
   EXPECT_EQ(plant->parameters().supply_pressure, 70e5);
   EXPECT_EQ(plant->parameters().stiffness, 32500.0);
   EXPECT_EQ(plant->parameters().damping, 250.0);
@@ -88,8 +90,8 @@ TEST(PlantOverrides, NoneLeavesTheTraceBitIdenticalAndBulkModulusChangesIt) {
   const auto plant = Plant::FromFile(ModelPath());
   EXPECT_TRUE(BitIdentical(nominal, RunOpenLoop(*plant, kPeriod, 120, Voltage)));
   // Overrides that change nothing recompute the same derived constants.
-  EXPECT_TRUE(BitIdentical(nominal, Trace({{"mass", Kind::kFactor, 1},
-                                           {"bulk_modulus", Kind::kFactor, 1}})));
+  EXPECT_TRUE(BitIdentical(
+      nominal, Trace({{"mass", Kind::kFactor, 1}, {"bulk_modulus", Kind::kFactor, 1}})));
   const auto stiffer = Trace({{"bulk_modulus", Kind::kFactor, 1.5}});
   EXPECT_FALSE(BitIdentical(nominal, stiffer));
   EXPECT_GT(std::abs(stiffer.back().p_a - nominal.back().p_a), 1.0);  // Pa

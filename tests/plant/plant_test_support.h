@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "nhms/plant/plant.h"
+
 #include "support/temp_dir.h"
 
 namespace nhms::test {

@@ -1,14 +1,15 @@
 // Sensor noise and quantisation as model parameters (custom numerics sensor_*): off by default,
 // validated with the other parameters, seeded, and sweepable like any other numeric.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "nhms/core/errors.h"
 #include "nhms/plant/plant.h"
+
 #include "plant_test_support.h"
 #include "support/model_text.h"
 #include "support/temp_dir.h"
@@ -54,9 +55,9 @@ TEST(SensorParameters, OffByDefault) {
 
 TEST(SensorParameters, AModelWithoutThemHasIdealSensors) {
   std::string text = test::DefaultModelText();
-  for (const char* name : {"sensor_position_std", "sensor_velocity_std", "sensor_pressure_std",
-                           "sensor_position_quantum", "sensor_velocity_quantum",
-                           "sensor_pressure_quantum"}) {
+  for (const char* name :
+       {"sensor_position_std", "sensor_velocity_std", "sensor_pressure_std",
+        "sensor_position_quantum", "sensor_velocity_quantum", "sensor_pressure_quantum"}) {
     text = test::Replace(text, std::string("<numeric name=\"") + name + "\" data=\"0\"/>", "");
   }
   text = test::Replace(text, "<numeric name=\"sensor_seed\" data=\"1\"/>", "");

@@ -1,10 +1,10 @@
 // nhms-sim on bad input: exit code 2 and one line naming the thing and where; a diverging plant:
 // exit code 3 with the time and the state. Runs the real program on files in a temp directory.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "plant_test_support.h"
 #include "support/background_program.h"
@@ -41,7 +41,8 @@ class SimInput : public ::testing::Test {
   ProgramResult Sim(const std::string& model, const std::string& csv = "t,u\n0,1\n0.05,0\n") {
     model_path_ = dir_.Write("model.xml", model);
     csv_path_ = dir_.Write("in.csv", csv);
-    return RunSim({"--model", model_path_, "--open-loop", csv_path_, "--output", dir_.Path("out.csv")});
+    return RunSim(
+        {"--model", model_path_, "--open-loop", csv_path_, "--output", dir_.Path("out.csv")});
   }
   ProgramResult SimCsv(const std::string& csv) { return Sim(DefaultModelText(), csv); }
 
@@ -103,17 +104,19 @@ TEST_F(SimInput, CylinderJoint) {
 }
 
 TEST_F(SimInput, MissingActuator) {
-  const std::string text = Replace(
-      DefaultModelText(),
-      "<general name=\"pressure_b\" joint=\"piston\" dyntype=\"user\" gainprm=\"0\" "
-      "ctrllimited=\"false\"/>",
-      "");
+  const std::string text =
+      Replace(DefaultModelText(),
+              "<general name=\"pressure_b\" joint=\"piston\" dyntype=\"user\" gainprm=\"0\" "
+              "ctrllimited=\"false\"/>",
+              "");
   ExpectOneLineError(Sim(text), 2, {model_path_, "missing actuator 'pressure_b'"});
 }
 
 TEST_F(SimInput, MisconfiguredActuator) {
-  const std::string text = Replace(DefaultModelText(), "<general name=\"spool_position\" joint=\"piston\" dyntype=\"user\" gainprm=\"0\"",
-                                   "<general name=\"spool_position\" joint=\"piston\" dyntype=\"user\" gainprm=\"1\"");
+  const std::string text =
+      Replace(DefaultModelText(),
+              "<general name=\"spool_position\" joint=\"piston\" dyntype=\"user\" gainprm=\"0\"",
+              "<general name=\"spool_position\" joint=\"piston\" dyntype=\"user\" gainprm=\"1\"");
   ExpectOneLineError(Sim(text), 2, {model_path_, "actuator 'spool_position' must have gaintype"});
 }
 
@@ -128,10 +131,10 @@ TEST_F(SimInput, ActuationAndPassiveFlags) {
 
 TEST_F(SimInput, MalformedModelFile) {
   ExpectOneLineError(Sim("<mujoco><worldbody><body></mujoco>"), 2, {model_path_});
-  ExpectOneLineError(RunSim({"--model", dir_.Path("absent.xml"), "--open-loop",
-                             dir_.Write("in.csv", "t,u\n0,1\n1,0\n"), "--output",
-                             dir_.Path("out.csv")}),
-                     2, {dir_.Path("absent.xml"), "cannot read the model file"});
+  ExpectOneLineError(
+      RunSim({"--model", dir_.Path("absent.xml"), "--open-loop",
+              dir_.Write("in.csv", "t,u\n0,1\n1,0\n"), "--output", dir_.Path("out.csv")}),
+      2, {dir_.Path("absent.xml"), "cannot read the model file"});
 }
 
 TEST_F(SimInput, MalformedCsvRows) {
@@ -171,8 +174,7 @@ TEST_F(SimInput, BadFlags) {
   ExpectOneLineError(RunSim({"--open-loop", csv, "--output", out, "--rate", "300"}), 2,
                      {"control rate 300 Hz", "not a whole number of the model's MuJoCo timesteps"});
   ExpectOneLineError(RunSim({"--open-loop", csv, "--output", out, "--rate", "0"}), 2, {"--rate"});
-  ExpectOneLineError(RunSim({"--open-loop", csv, "--output", out, "--rate", "abc"}), 2,
-                     {"--rate"});
+  ExpectOneLineError(RunSim({"--open-loop", csv, "--output", out, "--rate", "abc"}), 2, {"--rate"});
   ExpectOneLineError(RunSim({"--open-loop", csv}), 2, {"--output"});
   ExpectOneLineError(RunSim({"--open-loop", csv, "--output", out, "--bogus"}), 2, {"--bogus"});
   ExpectOneLineError(RunSim({"--open-loop", csv, "--output", dir_.Path("no/such/dir/out.csv")}), 2,
@@ -190,8 +192,9 @@ TEST_F(SimInput, BadFlags) {
 TEST_F(SimInput, DivergingStateStopsWithTimeAndState) {
   const ProgramResult run =
       Sim(WithNumeric(DefaultModelText(), "bulk_modulus", "7e14"), "t,u\n0,2\n0.5,2\n");
-  ExpectOneLineError(run, 3, {"t=", " s: ", "last finite state at t=", "y=", "v=", "z=", "x_v=",
-                              "w_v=", "p_a=", "p_b="});
+  ExpectOneLineError(
+      run, 3,
+      {"t=", " s: ", "last finite state at t=", "y=", "v=", "z=", "x_v=", "w_v=", "p_a=", "p_b="});
 }
 
 // The program's output: one row per control period with the docs/interfaces.md header, and the same

@@ -6,7 +6,7 @@
 //   MJCF parameter unknown             tests/plant/sim_input_test.cc   SimInput.UnknownParameter
 //   MJCF parameter missing             tests/plant/sim_input_test.cc   SimInput.MissingParameter
 //   MJCF parameter non-finite          tests/plant/sim_input_test.cc   SimInput.NonFiniteParameter
-//   MJCF parameter out of range        tests/plant/sim_input_test.cc   SimInput.NonPositiveParameters
+//   MJCF parameter out of range        tests/plant/sim_input_test.cc SimInput.NonPositiveParameters
 //   MJCF parameter duplicated          here                            DuplicatedParameter
 //   model without its joint            tests/plant/sim_input_test.cc   SimInput.MissingJoint
 //   model without one actuator         tests/plant/sim_input_test.cc   SimInput.MissingActuator
@@ -31,7 +31,8 @@
 //   diverging plant (nhms-sim)         tests/plant/sim_input_test.cc
 //                                        SimInput.DivergingStateStopsWithTimeAndState
 //   diverging plant (nhms-run)         divergence_test.cc (in process and over LCM)
-//   NaN, infinite, out-of-range u      tests/apps/lcm_realtime_test.cc (the real nhms-sim over udpm)
+//   NaN, infinite, out-of-range u      tests/apps/lcm_realtime_test.cc (the real nhms-sim over
+//   udpm)
 //     over LCM                           RealtimeLoopTest.BadCommandsAndAFloodNeverReachTheValve;
 //                                      lockstep: tests/apps/nodes_test.cc
 //                                        LoopOverMemq.LockstepNeverAppliesARefusedCommand
@@ -43,21 +44,37 @@
 //     length that cannot be one)       live_traffic_test.cc (the real nhms-sim and nhms-ctrl)
 //   commands at 20x the rate           tests/apps/lcm_realtime_test.cc
 //                                        RealtimeLoopTest.BadCommandsAndAFloodNeverReachTheValve
+//   message key file open to others,   here                            KeyFileOpenToOthers...
+//     not a key, in no directory
+//   forged messages (no key)           tests/apps/impersonation_test.cc
+//                                        ImpersonationTest.AForgerWithoutTheKey...
 //   a second controller, sim or        tests/apps/isolation_test.cc
 //     nhms-run on a live pair's          IsolationTest.ASecondControllerSimOrRunIsRefused...
 //     channels; a foreign controller's   (the real programs over udpm); lockstep:
 //     commands                           tests/apps/nodes_test.cc
 //                                        LoopOverMemq.AForeignControllerIsCountedAndNamed...
-
-#include <gtest/gtest.h>
+//   an output that is an input (any     outputs_and_limits_test.cc
+//     path), a device, a directory        OutputsNeverOverwriteInputs.*
+//   a failed write (stdout, a file)     outputs_and_limits_test.cc  WriteFailuresAreFaults.*
+//   a file that never ends, a           outputs_and_limits_test.cc  BoundedInputs.*
+//     directory, a grid, a timestep,
+//     sensor noise or r out of range
+//   a number flag out of its bounds     exit_code_contract_test.cc  EveryFloatFlagHasBothBounds
+//   a stray packet in a log, a status   outputs_and_limits_test.cc  SmallerItems.*
+//     without u_max, a long CSV line
 
 #include <regex>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "nhms/control/controller_config.h"
 #include "nhms/core/errors.h"
+
 #include "support/background_program.h"
 #include "support/model_text.h"
 #include "support/one_line_error.h"
@@ -112,10 +129,45 @@ TEST_F(BadInput, DuplicatedParameter) {
 
 // The bare load, as mujoco-simulate would load it: no plugin has anything to act on.
 TEST_F(BadInput, ModelWithoutActuators) {
-  const std::string bare = std::regex_replace(DefaultModelText(),
-                                              std::regex("<actuator>[^]*</actuator>"), "");
+  const std::string bare =
+      std::regex_replace(DefaultModelText(), std::regex("<actuator>[^]*</actuator>"), "");
   ASSERT_EQ(bare.find("<general"), std::string::npos);
   ExpectOneLineError(Sim(bare), "nhms-sim", 2, {model_path_, "missing actuator 'lugre_bristle'"});
+}
+
+// A message key that others may read, that is no key, whose directory is missing, or given with
+// --insecure: each rig program refuses it before it opens LCM (exit 2, naming the file), and
+// --insecure needs two processes.
+TEST_F(BadInput, KeyFileOpenToOthersNotAKeyOrNowhere) {
+  const std::string open_to_all = dir_.Write("open.key", std::string(64, 'a') + "\n");
+  chmod(open_to_all.c_str(), 0644);
+  const std::string not_a_key = dir_.Write("short.key", "secret\n");
+  chmod(not_a_key.c_str(), 0600);
+  const std::string nowhere = dir_.Path("no/such/dir/key");
+  const std::vector<std::pair<std::string, std::vector<std::string>>> programs = {
+      {"nhms-sim", {"--mode", "lockstep", "--duration", "0.01"}},
+      {"nhms-ctrl", {"--controller", "pi"}},
+      {"nhms-setpoint", {"5"}}};
+  for (const auto& entry : programs) {
+    const std::string& program = entry.first;
+    const std::vector<std::string>& args = entry.second;
+    const auto with = [&](const std::vector<std::string>& more) {
+      std::vector<std::string> all = args;
+      all.insert(all.end(), more.begin(), more.end());
+      return RunToEnd(BinPath(program), all);
+    };
+    ExpectOneLineError(with({"--key", open_to_all}), program, 2,
+                       {"key file " + open_to_all, "mode 0644", "chmod 600"});
+    const ProgramResult short_key = with({"--key", not_a_key});
+    ExpectOneLineError(short_key, program, 2,
+                       {"key file " + not_a_key, "does not hold a message key"});
+    EXPECT_EQ(short_key.err.find("secret"), std::string::npos) << "a key file is never echoed";
+    ExpectOneLineError(with({"--key", nowhere}), program, 2,
+                       {"key file " + nowhere, "does not exist"});
+    ExpectOneLineError(with({"--key", not_a_key, "--insecure"}), program, 2, {"--insecure"});
+  }
+  ExpectOneLineError(RunToEnd(BinPath("nhms-run"), {"--insecure", "--duration", "0.01"}),
+                     "nhms-run", 2, {"--insecure", "--transport lcm"});
 }
 
 // A schedule cut off after any byte either still is a schedule (it runs) or is refused with
@@ -165,7 +217,7 @@ TEST_F(BadInput, YamlCutAnywhere) {
     const std::size_t first = text.find_first_not_of(' ', start);
     const std::size_t colon = text.find(':', start);
     if (first >= end || text[first] == '#' || colon >= end) continue;  // no setting here
-    cuts.push_back(colon + 1 + (end - colon) / 2);  // in the middle of its value
+    cuts.push_back(colon + 1 + (end - colon) / 2);                     // in the middle of its value
     if (end + 1 < text.size()) cuts.push_back(end + 1);  // after the line (not the whole file)
   }
   ASSERT_GE(cuts.size(), 70u);

@@ -3,13 +3,13 @@
 // LCM, where nhms-sim says it and nhms-run names the child that died. nhms-sim alone:
 // tests/plant/sim_input_test.cc SimInput.DivergingStateStopsWithTimeAndState.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <regex>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "support/background_program.h"
 #include "support/loopback_route.h"
@@ -72,10 +72,9 @@ TEST(Divergence, HugeControllerGainStopsTheRunWithExit3) {
   config = std::regex_replace(config, std::regex(R"(\n    l2: \d+ )"), "\n    l2: 7e5 ");
   ASSERT_NE(config.find("l1: 7e5"), std::string::npos);
   ASSERT_NE(config.find("l2: 7e5"), std::string::npos);
-  ExpectFaultWithLastFiniteState(
-      RunToEnd(BinPath("nhms-run"), {"--config", dir.Write("huge_gain.yaml", config),
-                                     "--controller", "casc-lugre", "--ideal-inner-loop",
-                                     "--json"}));
+  ExpectFaultWithLastFiniteState(RunToEnd(
+      BinPath("nhms-run"), {"--config", dir.Write("huge_gain.yaml", config), "--controller",
+                            "casc-lugre", "--ideal-inner-loop", "--json"}));
 }
 
 std::string StiffModel(const TempDir& dir) {
@@ -95,10 +94,9 @@ TEST(Divergence, StiffPlantStopsTheRunWithExit3) {
 TEST(Divergence, StiffPlantOverLcmStopsTheSimAndTheRunWithExit3) {
   ASSERT_TRUE(test::MulticastRoutedThroughLoopback());
   const TempDir dir;
-  const ProgramResult run =
-      RunToEnd(BinPath("nhms-run"), {"--transport", "lcm", "--lcm-url", test::UdpmUrl(7681),
-                                     "--model", StiffModel(dir), "--controller", "casc-lugre",
-                                     "--json"});
+  const ProgramResult run = RunToEnd(
+      BinPath("nhms-run"), {"--transport", "lcm", "--lcm-url", test::UdpmUrl(7681), "--model",
+                            StiffModel(dir), "--controller", "casc-lugre", "--json"});
   EXPECT_EQ(run.exit_code(), 3) << run.err;
   EXPECT_EQ(run.out, "") << "a summary of a run that diverged";
   // Two lines: the sim's, then the run's.

@@ -9,9 +9,6 @@
 // RealtimeLoopTest.BadCommandsAndAFloodNeverReachTheValve (lockstep over memq:
 // tests/apps/nodes_test.cc LoopOverMemq.LockstepNeverAppliesARefusedCommand).
 
-#include <gtest/gtest.h>
-#include <signal.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -20,12 +17,16 @@
 #include <string>
 #include <vector>
 
-#include "support/background_program.h"
-#include "support/loopback_route.h"
+#include <gtest/gtest.h>
+#include <signal.h>
+
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/lcm_transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/subscription.h"
+
+#include "support/background_program.h"
+#include "support/loopback_route.h"
 
 namespace nhms {
 namespace {
@@ -41,8 +42,8 @@ constexpr char kProbe[] = "robustness-probe";
 template <class Msg>
 std::vector<std::uint8_t> WithStringLength(const Msg& message, std::int32_t length) {
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(message.getEncodedSize()));
-  bytes.resize(static_cast<std::size_t>(
-      message.encode(bytes.data(), 0, static_cast<int>(bytes.size()))));
+  bytes.resize(
+      static_cast<std::size_t>(message.encode(bytes.data(), 0, static_cast<int>(bytes.size()))));
   const std::size_t at = std::string(bytes.begin(), bytes.end()).find(kProbe);
   EXPECT_NE(at, std::string::npos);
   const auto u = static_cast<std::uint32_t>(length);
@@ -75,9 +76,11 @@ TEST(LiveTraffic, ImpossibleStringLengthsAreCountedAndSurvived) {
                                   std::numeric_limits<std::int32_t>::min() + 1, -1, 0};
   for (const std::int32_t length : lengths) {
     const std::vector<std::uint8_t> bad_command = WithStringLength(command, length);
-    transport.PublishBytes(channels.command, bad_command.data(), static_cast<int>(bad_command.size()));
+    transport.PublishBytes(channels.command, bad_command.data(),
+                           static_cast<int>(bad_command.size()));
     const std::vector<std::uint8_t> bad_status = WithStringLength(fake_status, length);
-    transport.PublishBytes(channels.sim_status, bad_status.data(), static_cast<int>(bad_status.size()));
+    transport.PublishBytes(channels.sim_status, bad_status.data(),
+                           static_cast<int>(bad_status.size()));
   }
 
   // 400 ms later: every bad command counted, none applied, and the loop still closed.

@@ -6,9 +6,8 @@
 // subscription, no fields for the monitors, and the latest good message kept.
 //
 // Truncated bytes, trailing bytes and another type's fingerprint:
-// tests/transport/subscription_test.cc MemqTest.CountsBytesThatDoNotDecodeAndKeepsTheLatestGoodMessage.
-
-#include <gtest/gtest.h>
+// tests/transport/subscription_test.cc
+// MemqTest.CountsBytesThatDoNotDecodeAndKeepsTheLatestGoodMessage.
 
 #include <cstdint>
 #include <cstring>
@@ -16,11 +15,14 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "nhms/monitor/message_fields.h"
-#include "support/encode.h"
 #include "nhms/transport/lcm_transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/subscription.h"
+
+#include "support/encode.h"
 
 namespace nhms {
 namespace {
@@ -36,7 +38,8 @@ std::vector<std::uint8_t> WithStringLength(std::vector<std::uint8_t> bytes, std:
   EXPECT_NE(at, std::string::npos);
   EXPECT_GE(at, 4u);
   const auto u = static_cast<std::uint32_t>(length);
-  const std::uint8_t field[4] = {static_cast<std::uint8_t>(u >> 24), static_cast<std::uint8_t>(u >> 16),
+  const std::uint8_t field[4] = {static_cast<std::uint8_t>(u >> 24),
+                                 static_cast<std::uint8_t>(u >> 16),
                                  static_cast<std::uint8_t>(u >> 8), static_cast<std::uint8_t>(u)};
   std::memcpy(bytes.data() + at - 4, field, 4);
   return bytes;

@@ -1,5 +1,11 @@
 #include "support/background_program.h"
 
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
 #include <fcntl.h>
 #include <sched.h>
 #include <signal.h>
@@ -7,13 +13,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
-#include <cstring>
-#include <filesystem>
-#include <stdexcept>
-#include <thread>
-
 #include "nhms/core/stop_signal.h"
+
 #include "support/read_file.h"
 
 extern char** environ;
@@ -45,7 +46,8 @@ std::string BinPath(const std::string& program) {
 BackgroundProgram::BackgroundProgram(const std::string& program,
                                      const std::vector<std::string>& args,
                                      const std::vector<std::string>& extra_env)
-    : out_path_(TempFile("stdout")), err_path_(TempFile("stderr")),
+    : out_path_(TempFile("stdout")),
+      err_path_(TempFile("stderr")),
       start_(std::chrono::steady_clock::now()) {
   std::vector<std::string> argv_strings{program};
   argv_strings.insert(argv_strings.end(), args.begin(), args.end());
@@ -120,8 +122,7 @@ ProgramResult BackgroundProgram::Wait(std::chrono::milliseconds timeout) {
   result.out = ReadFile(out_path_);
   result.err = ReadFile(err_path_);
   if (timed_out) result.err += "[test: killed after the timeout]\n";
-  result.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   return result;
 }
 

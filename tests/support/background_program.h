@@ -3,12 +3,12 @@
 // '/'), stdin from /dev/null, stdout and stderr captured in temporary files, and told to stop if
 // the test dies.
 
-#include <sys/types.h>
-
 #include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <sys/types.h>
 
 #include "nhms/process/child_process.h"
 

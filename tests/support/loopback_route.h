@@ -2,9 +2,9 @@
 // udpm stays on this machine: every udpm test first asserts multicast is routed through loopback,
 // and uses its own port with ttl=0.
 
-#include <gtest/gtest.h>
-
 #include <string>
+
+#include <gtest/gtest.h>
 
 namespace nhms::test {
 

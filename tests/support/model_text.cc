@@ -1,8 +1,8 @@
 #include "support/model_text.h"
 
-#include <gtest/gtest.h>
-
 #include <regex>
+
+#include <gtest/gtest.h>
 
 #include "support/read_file.h"
 

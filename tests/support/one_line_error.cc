@@ -1,8 +1,8 @@
 #include "support/one_line_error.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
+
+#include <gtest/gtest.h>
 
 namespace nhms::test {
 

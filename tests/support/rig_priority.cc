@@ -1,13 +1,13 @@
 #include "support/rig_priority.h"
 
+#include <filesystem>
+#include <string>
+#include <thread>
+
 #include <pthread.h>
 #include <sched.h>
 #include <sys/resource.h>
 #include <unistd.h>
-
-#include <filesystem>
-#include <string>
-#include <thread>
 
 namespace nhms::test {
 namespace {

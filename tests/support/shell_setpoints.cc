@@ -1,8 +1,8 @@
 #include "support/shell_setpoints.h"
 
-#include <gtest/gtest.h>
-
 #include <utility>
+
+#include <gtest/gtest.h>
 
 #include "support/background_program.h"
 
@@ -21,7 +21,8 @@ bool ShellSetpoints::Advance(double sim_t, std::int64_t setpoints_seen) {
   if (next_ == steps_.size()) return true;
   for (const std::string& mm : steps_[next_].millimetres) {
     const ProgramResult r = RunToEnd(BinPath("nhms-setpoint"), {mm, "--lcm-url", url_});
-    EXPECT_TRUE(r.status.ok()) << "nhms-setpoint " << mm << ": " << r.err;
+    EXPECT_EQ(r.status.code, steps_[next_].exit_code) << "nhms-setpoint " << mm << ": " << r.err;
+    said_.push_back(r.out + r.err);
     ++expected_seen_;
   }
   ++next_;

@@ -16,6 +16,7 @@ class ShellSetpoints {
   struct Step {
     std::vector<std::string> millimetres;  // one nhms-setpoint run each, in this order
     double hold_s;                         // simulated time before the next step (or the end)
+    int exit_code = 0;                     // what each of its runs exits with (2: refused)
   };
 
   // The first step once the sim's clock passes `first_after_s`.
@@ -28,15 +29,18 @@ class ShellSetpoints {
   // The plant time at which step `i`'s setpoints had all been seen.
   double seen_at(std::size_t i) const { return seen_at_.at(i); }
   std::size_t steps_seen() const { return seen_at_.size(); }
+  // What each nhms-setpoint run printed, in order: its answer on stdout, a refusal on stderr.
+  const std::vector<std::string>& said() const { return said_; }
 
  private:
   std::string url_;
   std::vector<Step> steps_;
-  std::size_t next_ = 0;           // the next step to send
+  std::size_t next_ = 0;            // the next step to send
   std::int64_t expected_seen_ = 0;  // setpoint messages sent so far
-  bool in_flight_ = false;         // the last step's setpoints not all seen yet
-  double due_s_;                   // when the next step (or the end) is due
+  bool in_flight_ = false;          // the last step's setpoints not all seen yet
+  double due_s_;                    // when the next step (or the end) is due
   std::vector<double> seen_at_;
+  std::vector<std::string> said_;
 };
 
 }  // namespace nhms::test

@@ -8,7 +8,7 @@ namespace nhms::test {
 
 inline constexpr double kStepTimes[] = {0, 2, 4, 6, 8, 10};  // s: each row's t, then the end
 inline constexpr double kStepTargets[] = {0, 0.045, 0.005, -0.040, 0};  // m
-inline constexpr double kSettlingTime = 1.0;                          // s after each step
+inline constexpr double kSettlingTime = 1.0;                            // s after each step
 
 // m, the largest |y - r| over [t_i + 1 s, t_i+1). 0.1 mm for the controllers that compensate
 // friction or integrate the position error: casc and casc-lugre through their bias estimate

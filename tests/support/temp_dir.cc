@@ -1,10 +1,10 @@
 #include "support/temp_dir.h"
 
-#include <gtest/gtest.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+
+#include <gtest/gtest.h>
 
 namespace nhms::test {
 

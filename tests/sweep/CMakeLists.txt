@@ -5,6 +5,7 @@ nhms_add_test(sweep_test ALL_CORES
     dask_engine_test.cc
     robustness_cases_test.cc
     sweep_cases_test.cc
+    sweep_outputs_test.cc
     sweep_program_test.cc
   LIBS nhms_sweep nhms_test_support)
 add_dependencies(sweep_test nhms-sweep)

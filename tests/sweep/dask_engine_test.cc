@@ -1,14 +1,15 @@
 // The Dask engine against the local one: the same small sweep on a LocalCluster of two worker
 // processes and on this process's threads gives the same rows, bit for bit.
 
+#include <string>
+
 #include <gtest/gtest.h>
 
-#include <string>
+#include "nhms/sweep/python_program.h"
 
 #include "support/background_program.h"
 #include "support/read_file.h"
 #include "support/temp_dir.h"
-#include "nhms/sweep/python_program.h"
 
 namespace nhms::test {
 namespace {
@@ -29,8 +30,13 @@ TEST(DaskEngine, RowsAreThoseOfTheLocalEngineBitForBit) {
   const TempDir dir;
   const std::string spec = dir.Write("spec.yaml", kSmallSweep);
   const auto sweep = [&](const std::string& name, std::vector<std::string> engine) {
-    std::vector<std::string> args = {spec, "--duration", "0.5", "--csv", dir.Path(name + ".csv"),
-                                     "--jsonl", dir.Path(name + ".jsonl")};
+    std::vector<std::string> args = {spec,
+                                     "--duration",
+                                     "0.5",
+                                     "--csv",
+                                     dir.Path(name + ".csv"),
+                                     "--jsonl",
+                                     dir.Path(name + ".jsonl")};
     args.insert(args.end(), engine.begin(), engine.end());
     const ProgramResult run = RunToEnd(BinPath("nhms-sweep"), args, {}, std::chrono::seconds(180));
     EXPECT_EQ(run.exit_code(), 0) << name << ": " << run.err;

@@ -1,12 +1,13 @@
 // The spec's plant cases: grid order (the last axis fastest), seeded random draws in the box,
 // named cases combined with the swept part, and conflicts refused.
 
-#include <gtest/gtest.h>
+#include "nhms/sweep/sweep_cases.h"
 
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "nhms/core/errors.h"
-#include "nhms/sweep/sweep_cases.h"
 #include "nhms/sweep/sweep_spec.h"
 
 namespace nhms {
@@ -30,7 +31,8 @@ TEST(SweepCases, AGridGivesEveryCombinationTheLastAxisFastest) {
 TEST(SweepCases, RandomDrawsAreSeededAndInTheBox) {
   const std::string text =
       "controllers: [pi]\n"
-      "random: {count: 50, seed: SEED, box: {mass: {factor: [0.5, 4]}, leakage: {factor: [1, 10]}}}\n";
+      "random: {count: 50, seed: SEED, box: {mass: {factor: [0.5, 4]}, leakage: {factor: [1, "
+      "10]}}}\n";
   const auto draws = [&](const char* seed) {
     std::string t = text;
     t.replace(t.find("SEED"), 4, seed);

@@ -1,10 +1,10 @@
 // The real nhms-sweep: a bad spec is one line naming the file and the key (exit 2); the rows come
 // out in case order whatever --jobs, bit for bit.
 
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "support/background_program.h"
 #include "support/one_line_error.h"
@@ -92,11 +92,54 @@ TEST(SweepProgram, RowsComeInCaseOrderWhateverTheJobs) {
     lines.push_back(csv.substr(at, end - at));
   }
   ASSERT_EQ(lines.size(), 5u) << csv;
-  EXPECT_EQ(lines[0].rfind("case,mass,bulk_modulus,controller,scenario,mpa_0-9,", 0), 0u);
-  EXPECT_EQ(lines[1].rfind("\"mass x1, bulk_modulus x0.5\",41,350000000,casc-lugre,paper,", 0), 0u);
+  // The paper's windows lie beyond a 0.5 s run: its figures are over 0-0.5 s, and say so.
+  EXPECT_EQ(lines[0].rfind("case,mass,bulk_modulus,controller,scenario,span_begin_s,span_end_s,"
+                           "mpa_0-0.5,apa_0-0.5,rms_0-0.5,max_0-0.5,u_max_abs,",
+                           0),
+            0u)
+      << lines[0];
+  EXPECT_EQ(
+      lines[1].rfind("\"mass x1, bulk_modulus x0.5\",41,350000000,casc-lugre,paper,0,0.5,", 0), 0u)
+      << lines[1];
   EXPECT_EQ(lines[2].rfind("\"mass x1, bulk_modulus x1.5\",41,1050000000,", 0), 0u);
   EXPECT_EQ(lines[3].rfind("\"mass x2, bulk_modulus x0.5\",82,350000000,", 0), 0u);
   EXPECT_EQ(lines[4].rfind("\"mass x2, bulk_modulus x1.5\",82,1050000000,", 0), 0u);
+}
+
+// --progress: the count, rate and time left on stderr though it is no terminal here, and the
+// last line the whole count; without it (no terminal) nothing. --set reaches every run: no gains,
+// no voltage.
+TEST(SweepProgram, ProgressSaysCountRateAndTimeLeftAndSetReachesEveryRun) {
+  const TempDir dir;
+  const std::string spec = dir.Write("spec.yaml",
+                                     "controllers: [pi]\ngrid:\n  mass: {factor: "
+                                     "[1, 2, 3]}\n");
+  const ProgramResult plain = Sweep({spec, "--duration", kDuration, "--jobs", "2"});
+  ASSERT_EQ(plain.exit_code(), 0) << plain.err;
+  EXPECT_EQ(plain.err, "");
+  const ProgramResult shown =
+      Sweep({spec, "--duration", kDuration, "--jobs", "2", "--progress", "--jsonl",
+             dir.Path("off.jsonl"), "--set", "pi.kp=0", "--set", "pi.ki=0"});
+  ASSERT_EQ(shown.exit_code(), 0) << shown.err;
+  std::vector<std::string> lines;
+  for (std::size_t at = 0, end; (end = shown.err.find('\n', at)) != std::string::npos;
+       at = end + 1) {
+    lines.push_back(shown.err.substr(at, end - at));
+  }
+  ASSERT_GE(lines.size(), 1u) << shown.err;
+  EXPECT_EQ(lines.back().rfind("nhms-sweep: 3/3 runs, ", 0), 0u) << shown.err;
+  EXPECT_NE(lines.back().find(" runs/s, done in "), std::string::npos) << shown.err;
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i) {
+    EXPECT_NE(lines[i].find(" s left"), std::string::npos) << lines[i];
+  }
+  const std::string rows = ReadFile(dir.Path("off.jsonl"));
+  std::size_t zero_voltage = 0;
+  for (std::size_t at = 0; (at = rows.find("\"u_max_abs\":0.0,", at)) != std::string::npos; ++at) {
+    ++zero_voltage;
+  }
+  EXPECT_EQ(zero_voltage, 3u) << rows;
+  ExpectOneLineError(Sweep({spec, "--set", "pi.k_p=500"}), "nhms-sweep", 2,
+                     {"--set pi.k_p=500: key 'pi.k_p' is not a key of"});
 }
 
 TEST(SweepProgram, ARunCaseThatIsNotARunIsRefused) {

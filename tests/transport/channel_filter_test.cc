@@ -1,19 +1,20 @@
 // The kernel channel filter on udpm (src/transport/channel_filter.h): a transport receives
 // exactly the channels it subscribes to, whatever their names' lengths, and a listener with a
 // regex subscription on the same group still receives everything the others filter away.
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "support/loopback_route.h"
+#include <gtest/gtest.h>
+
 #include "nhms/transport/lcm_transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/raw_subscription.h"
 #include "nhms/transport/subscription.h"
+
+#include "support/loopback_route.h"
 
 namespace nhms {
 namespace {
@@ -47,7 +48,8 @@ TEST(ChannelFilterTest, DeliversTheSubscribedChannelsOnlyAndEveryListenerKeepsTh
   for (const std::string& channel : unwanted) sender.PublishBytes(channel, &one_byte, 1);
   for (const std::string& channel : wanted) sender.PublishBytes(channel, &one_byte, 1);
   const auto total = static_cast<std::int64_t>(wanted.size() + unwanted.size());
-  ASSERT_TRUE(everything.HandleUntil([&] { return heard_by_all == total; }, std::chrono::seconds(2)))
+  ASSERT_TRUE(
+      everything.HandleUntil([&] { return heard_by_all == total; }, std::chrono::seconds(2)))
       << heard_by_all << " of " << total;
   ASSERT_TRUE(filtered.HandleUntil([&] { return heard() == once; }, std::chrono::seconds(2)));
   // What the kernel let through beyond the subscriptions reached LCM, which drops it: the

@@ -1,10 +1,11 @@
-#include <gtest/gtest.h>
+#include "nhms/transport/channel_names.h"
 
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "nhms/core/errors.h"
-#include "nhms/transport/channel_names.h"
 
 namespace nhms {
 namespace {
@@ -14,7 +15,7 @@ TEST(ChannelNamesTest, DefaultPrefixGivesTheChannelsOfInterfacesMd) {
   EXPECT_EQ(channels.all(),
             (std::vector<std::string>{"NHMS_SENSOR", "NHMS_COMMAND", "NHMS_CONTROLLER_STATE",
                                       "NHMS_PLANT_STATE", "NHMS_SIM_STATUS", "NHMS_SETPOINT",
-                                      "NHMS_REFERENCE"}));
+                                      "NHMS_SETPOINT_ANSWER", "NHMS_REFERENCE"}));
 }
 
 TEST(ChannelNamesTest, PrefixIsConfigurable) {

@@ -1,12 +1,13 @@
 // The packet-loss test hook: a seeded, deterministic share of publishes is dropped.
-#include <gtest/gtest.h>
+#include "nhms/transport/drop_filter.h"
 
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "nhms/core/errors.h"
-#include "nhms/transport/drop_filter.h"
 
 namespace nhms {
 namespace {

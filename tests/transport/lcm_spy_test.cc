@@ -1,10 +1,5 @@
 // The types jar works with the stock LCM Java tools: lcm-spy's type discovery finds a class for
 // every lcm_types/*.lcm with the C++ fingerprint, and scripts/lcm-spy starts headless under Xvfb.
-#include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +11,11 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/lcm_transport.h"
@@ -69,7 +69,8 @@ TEST(LcmTypesJarTest, LcmSpyTypeDiscoveryFindsEveryTypeWithTheCppFingerprint) {
   }
   for (const std::string& type : types) {
     EXPECT_EQ(found.count("nhms." + type), 1u)
-        << "lcm-spy's LCMTypeDatabase has no class for lcm_types/" << type << ".lcm\n" << output;
+        << "lcm-spy's LCMTypeDatabase has no class for lcm_types/" << type << ".lcm\n"
+        << output;
   }
   const std::map<std::string, long long> cpp = {
       {"nhms.sensor_t", sensor_t::getHash()},
@@ -78,6 +79,7 @@ TEST(LcmTypesJarTest, LcmSpyTypeDiscoveryFindsEveryTypeWithTheCppFingerprint) {
       {"nhms.plant_state_t", plant_state_t::getHash()},
       {"nhms.sim_status_t", sim_status_t::getHash()},
       {"nhms.setpoint_t", setpoint_t::getHash()},
+      {"nhms.setpoint_answer_t", setpoint_answer_t::getHash()},
       {"nhms.reference_t", reference_t::getHash()}};
   for (const auto& [type, hash] : cpp) {
     EXPECT_EQ(found[type], hash) << type << ": the jar is not built from the same .lcm as C++";
@@ -128,8 +130,8 @@ TEST(LcmSpyLauncherTest, StartsHeadlessAndDecodesTheTypesWithoutErrors) {
   LcmTransport transport(url);  // checks the loopback route before anything goes out
   transport.SetDropFilter({});
 
-  const std::string log = (fs::temp_directory_path() / ("nhms_lcm_spy_" +
-                           std::to_string(getpid()) + ".log")).string();
+  const std::string log =
+      (fs::temp_directory_path() / ("nhms_lcm_spy_" + std::to_string(getpid()) + ".log")).string();
   ProcessGroup spy("NHMS_TYPES_JAR=" + std::string(NHMS_TYPES_JAR) + " xvfb-run -a " + kSource +
                        "/scripts/lcm-spy --lcm-url '" + url + "'",
                    log);
@@ -160,7 +162,8 @@ TEST(LcmSpyLauncherTest, StartsHeadlessAndDecodesTheTypesWithoutErrors) {
     std::istringstream words(line);
     std::string found, lcm, types;
     int n = 0;
-    if (words >> found >> n >> lcm >> types && found == "Found" && lcm == "LCM" && types == "types") {
+    if (words >> found >> n >> lcm >> types && found == "Found" && lcm == "LCM" &&
+        types == "types") {
       discovered = n;
     }
   }

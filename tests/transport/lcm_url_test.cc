@@ -1,11 +1,12 @@
 // Which LCM URLs nhms accepts, and the loopback route rule with injected routes.
-#include <gtest/gtest.h>
+#include "nhms/transport/lcm_url.h"
 
 #include <cstdlib>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "nhms/core/errors.h"
-#include "nhms/transport/lcm_url.h"
 #include "nhms/transport/multicast_route.h"
 
 namespace nhms {

@@ -1,6 +1,6 @@
 // The nhms LCM types survive encode/decode bit for bit, and the conversions from the plant's and
 // controller's structs carry every field exactly.
-#include <gtest/gtest.h>
+#include "nhms/transport/messages.h"
 
 #include <array>
 #include <cmath>
@@ -10,12 +10,14 @@
 #include <string_view>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "nhms/control/controller.h"
 #include "nhms/control/trajectory.h"
 #include "nhms/plant/plant.h"
-#include "support/encode.h"
 #include "nhms/transport/decode_exactly.h"
-#include "nhms/transport/messages.h"
+
+#include "support/encode.h"
 
 namespace nhms {
 namespace {
@@ -31,7 +33,8 @@ std::uint64_t Bits(double x) {
   return bits;
 }
 
-#define EXPECT_SAME_DOUBLE(a, b) EXPECT_EQ(Bits(a), Bits(b)) << #a " = " << (a) << ", " #b " = " << (b)
+#define EXPECT_SAME_DOUBLE(a, b) \
+  EXPECT_EQ(Bits(a), Bits(b)) << #a " = " << (a) << ", " #b " = " << (b)
 
 using test::Encode;
 
@@ -87,11 +90,11 @@ TEST(MessagesTest, ControllerStateRoundTripIsExact) {
   m.seq = 1800;
   m.t = 9.0;
   m.controller = "pi";
-  const double values[] = {kThird, -kThird, kTiny, kNextAfterOne, 1e-300, -1e300, 0.1, 0.2,
-                           0.3,    0.4,     0.5,   0.6,           0.7};
-  double* fields[] = {&m.y_r,     &m.dy_r,      &m.ddy_r,     &m.z1,      &m.z2,
-                      &m.theta_hat[0], &m.theta_hat[1], &m.rho_hat, &m.beta0_hat, &m.beta1_hat,
-                      &m.zf0_hat, &m.zf1_hat,   &m.p_l_desired};
+  const double values[] = {kThird, -kThird, kTiny, kNextAfterOne, 1e-300, -1e300, 0.1,
+                           0.2,    0.3,     0.4,   0.5,           0.6,    0.7};
+  double* fields[] = {&m.y_r,          &m.dy_r,         &m.ddy_r,      &m.z1,        &m.z2,
+                      &m.theta_hat[0], &m.theta_hat[1], &m.rho_hat,    &m.beta0_hat, &m.beta1_hat,
+                      &m.zf0_hat,      &m.zf1_hat,      &m.p_l_desired};
   for (std::size_t i = 0; i < std::size(fields); ++i) *fields[i] = values[i];
   m.u = -10.0 * kThird;
   m.setpoints_refused = 7;
@@ -151,10 +154,19 @@ TEST(MessagesTest, SimStatusRoundTripIsExact) {
   sim_status_t m{};
   m.utime = 3000000;
   m.mode = "realtime";
-  std::int64_t* counts[] = {&m.steps, &m.sensors_sent, &m.sensor_repeats, &m.commands_received,
-                            &m.commands_applied, &m.commands_late, &m.commands_missing,
-                            &m.commands_stale, &m.commands_out_of_order, &m.commands_non_finite,
-                            &m.commands_out_of_range, &m.commands_undecodable, &m.watchdog_trips};
+  std::int64_t* counts[] = {&m.steps,
+                            &m.sensors_sent,
+                            &m.sensor_repeats,
+                            &m.commands_received,
+                            &m.commands_applied,
+                            &m.commands_late,
+                            &m.commands_missing,
+                            &m.commands_stale,
+                            &m.commands_out_of_order,
+                            &m.commands_non_finite,
+                            &m.commands_out_of_range,
+                            &m.commands_undecodable,
+                            &m.watchdog_trips};
   for (std::size_t i = 0; i < std::size(counts); ++i) {
     *counts[i] = static_cast<std::int64_t>(i + 1) * 1000003;
   }
@@ -326,9 +338,9 @@ TEST(MessagesTest, IdentifiesEachTypeByItsFingerprint) {
 }
 
 TEST(MessagesTest, TypesHaveDistinctFingerprints) {
-  const std::int64_t hashes[] = {sensor_t::getHash(), command_t::getHash(),
+  const std::int64_t hashes[] = {sensor_t::getHash(),           command_t::getHash(),
                                  controller_state_t::getHash(), plant_state_t::getHash(),
-                                 sim_status_t::getHash(), setpoint_t::getHash(),
+                                 sim_status_t::getHash(),       setpoint_t::getHash(),
                                  reference_t::getHash()};
   for (std::size_t i = 0; i < std::size(hashes); ++i) {
     for (std::size_t j = i + 1; j < std::size(hashes); ++j) EXPECT_NE(hashes[i], hashes[j]);

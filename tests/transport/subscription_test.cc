@@ -1,8 +1,6 @@
 // Publish/subscribe over LCM's in-process memq:// provider: latest value, counts, drain, bytes
 // that do not decode, handlers, raw subscriptions and lifetimes.
-#include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/time.h>
+#include "nhms/transport/subscription.h"
 
 #include <chrono>
 #include <cstdint>
@@ -10,12 +8,16 @@
 #include <memory>
 #include <vector>
 
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/time.h>
+
 #include "nhms/core/errors.h"
-#include "support/encode.h"
 #include "nhms/transport/lcm_transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/raw_subscription.h"
-#include "nhms/transport/subscription.h"
+
+#include "support/encode.h"
 
 namespace nhms {
 namespace {
@@ -211,8 +213,8 @@ TEST_F(MemqTest, RawSubscriptionSeesEveryMatchingChannelWithSizeAndType) {
   };
   std::vector<Seen> seen;
   RawSubscription monitor(transport, "NHMS_.*", [&](const RawMessage& m) {
-    seen.push_back({m.channel, m.size, std::string(IdentifyMessageType(m.data, m.size)),
-                    m.receive_utime});
+    seen.push_back(
+        {m.channel, m.size, std::string(IdentifyMessageType(m.data, m.size)), m.receive_utime});
   });
   const sensor_t sensor = Sensor(1);
   transport.Publish("NHMS_SENSOR", sensor);

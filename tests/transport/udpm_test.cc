@@ -1,16 +1,17 @@
 // LCM over UDP multicast on this machine only: the route check agrees with `ip route get`, and a
 // message makes the round trip between two LCM instances on this test's own port.
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <string>
 #include <thread>
 
-#include "support/loopback_route.h"
+#include <gtest/gtest.h>
+
 #include "nhms/transport/lcm_transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/multicast_route.h"
 #include "nhms/transport/subscription.h"
+
+#include "support/loopback_route.h"
 
 namespace nhms {
 namespace {

@@ -11,7 +11,7 @@ bessel_cutoff: 150      # rad/s, trajectory initialisation: 12th-order Bessel, p
 # the model's.
 setpoint:
   stroke: 0.05         # m, half-width of the piston's joint range (models/nhms.xml: -0.05 .. 0.05)
-  margin: 0.002        # m, kept clear of each end stop
+  margin: 0.002        # m, kept clear of each end stop; no adaptation (casc, bs2) beyond either
 
 # What the controller designer knows of the plant: the defaults of docs/model.md (models/nhms.xml).
 nominal_plant:
@@ -137,7 +137,6 @@ casc:
       beta0: [0.2, 3]
       beta1: [0.2, 3]
       bias: 1.5               # |F_bias| <= 1.5 F_s* (x F_s*/M*, symmetric about 0)
-    end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop (setpoint.stroke)
     bias_dead_zone: 6.0e-5    # m: the bias holds while |z1| <= 60 um (casc hunts below 3e-5)
   # Inner loop: u = k_v v + K_P e + K_I int e + K_D de/dt, e = p_Ld - p_L (Pa).
   # Method: grid search over K_P (2.5e-7 .. 6e-6), K_I (0 .. 1e-3), K_D (0 .. 2e-8) and the
@@ -244,7 +243,6 @@ bs2:
     velocity_scale: 0.1       # m/s
     theta: 0.5                # 1/s
     theta_bounds: [0.5, 2]    # x k*/M* (docs/bs2.md)
-    end_stop_margin: 0.002    # m: no adaptation within 2 mm of an end stop
 
 # casc-ff: casc-lugre with the model-based pressure feed-forward (docs/control.md "casc-ff"):
 # u = u_ff + PID(p_Ld - p_L), u_ff = (A v + (V0 / 2 beta) dp_Ld/dt + C_l p_L) / (flow per volt at

@@ -8,8 +8,9 @@
 //   D_k = (tau D_{k-1} + K_D (e_k - e_{k-1})) / (tau + T)     (backward Euler)
 //   u_k = K_P e_k + I_k + D_k
 
-#include <Eigen/Dense>
 #include <complex>
+
+#include <Eigen/Dense>
 
 #include "nhms/control/pressure_pid.h"
 

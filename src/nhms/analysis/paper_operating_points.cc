@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "nhms/nodes/control_node.h"
 #include "nhms/experiment/closed_loop.h"
+#include "nhms/nodes/control_node.h"
 #include "nhms/transport/decode_exactly.h"
 #include "nhms/transport/messages.h"
 
@@ -41,8 +41,8 @@ std::vector<PressureOperatingPoint> TrimAll(const PlantParameters& plant,
                                             const std::vector<PaperSample>& samples) {
   std::vector<PressureOperatingPoint> points;
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    points.push_back(TrimPressureLoop(plant, kPointNames[i], samples[i].y, samples[i].v,
-                                      samples[i].p_l));
+    points.push_back(
+        TrimPressureLoop(plant, kPointNames[i], samples[i].y, samples[i].v, samples[i].p_l));
   }
   return points;
 }

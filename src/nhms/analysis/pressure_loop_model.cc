@@ -27,7 +27,8 @@ double PressureLoopModel::nyquist() const { return M_PI / period_; }
 
 std::complex<double> PressureLoopModel::Plant(double omega) const {
   const std::complex<double> z = std::polar(1.0, omega * period_);
-  const Eigen::Matrix4cd resolvent = z * Eigen::Matrix4cd::Identity() - a_.cast<std::complex<double>>();
+  const Eigen::Matrix4cd resolvent =
+      z * Eigen::Matrix4cd::Identity() - a_.cast<std::complex<double>>();
   const Eigen::Vector4cd x = resolvent.partialPivLu().solve(b_.cast<std::complex<double>>());
   return (c_.cast<std::complex<double>>() * x)(0);
 }
@@ -58,7 +59,8 @@ double PressureLoopModel::SpectralRadius() const {
   // 1e6 Pa, the PID's voltages 1 V), so that "p_L does not see this mode" is a relative test.
   Eigen::VectorXd size(7);
   size << 1, 1e3, 1e6, 1e6, 1, 1, 1e6;
-  const Eigen::MatrixXd scaled = size.cwiseInverse().asDiagonal() * ClosedLoopMatrix() * size.asDiagonal();
+  const Eigen::MatrixXd scaled =
+      size.cwiseInverse().asDiagonal() * ClosedLoopMatrix() * size.asDiagonal();
   Eigen::RowVectorXd output = Eigen::RowVectorXd::Zero(7);
   output.head<4>() = c_.cwiseProduct(size.head<4>().transpose()) / 1e6;
   const Eigen::EigenSolver<Eigen::MatrixXd> modes(scaled);

@@ -8,9 +8,10 @@
 //   open loop (broken at the valve input):  L = P (C - pressure_gain)
 //   closed loop:  p_L / p_Ld = P (C + rate_gain j w) / (1 + L)
 
-#include <Eigen/Dense>
 #include <complex>
 #include <vector>
+
+#include <Eigen/Dense>
 
 #include "nhms/analysis/discrete_pid_model.h"
 #include "nhms/analysis/pressure_plant_linearisation.h"
@@ -25,10 +26,10 @@ class PressureLoopModel {
                     const ValveInverseFeedforward::Linear& feedforward = {});
 
   double period() const { return period_; }
-  double nyquist() const;  // pi / T, rad/s
-  std::complex<double> Plant(double omega) const;      // p_L / u, Pa/V
-  std::complex<double> OpenLoop(double omega) const;   // L, dimensionless
-  std::complex<double> ClosedLoop(double omega) const; // p_L / p_Ld
+  double nyquist() const;                               // pi / T, rad/s
+  std::complex<double> Plant(double omega) const;       // p_L / u, Pa/V
+  std::complex<double> OpenLoop(double omega) const;    // L, dimensionless
+  std::complex<double> ClosedLoop(double omega) const;  // p_L / p_Ld
   // The largest |pole| of the closed loop among the modes p_L sees (stable below 1).
   double SpectralRadius() const;
   // p_L - p_L0 at t_0 .. t_n for p_Ld stepped by `step` Pa at t_0 (dp_Ld/dt = 0 after it), Pa.

@@ -1,7 +1,8 @@
 #include "nhms/analysis/pressure_operating_point.h"
 
-#include <Eigen/Dense>
 #include <cmath>
+
+#include <Eigen/Dense>
 
 #include "nhms/core/errors.h"
 #include "nhms/core/message_text.h"

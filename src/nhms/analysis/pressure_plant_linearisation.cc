@@ -24,8 +24,8 @@ class Rates {
  public:
   Rates(const Plant& plant, const PressureOperatingPoint& op)
       : model_(plant.model()),
-        actuator_(HydraulicActuator::Create(model_, plant.parameters(), plant.parts(),
-                                            plant.source())),
+        actuator_(
+            HydraulicActuator::Create(model_, plant.parameters(), plant.parts(), plant.source())),
         data_(mj_makeData(model_)),
         act_dot_(model_->na, 0.0) {
     const int joint = plant.parts().joint;

@@ -13,9 +13,9 @@
 namespace nhms {
 
 struct LinearPressurePlant {
-  Eigen::Matrix4d a;         // 1/s etc., states x_v, w_v, p_A, p_B
-  Eigen::Vector4d b;         // per volt
-  Eigen::RowVector4d c;      // p_L = p_A - p_B
+  Eigen::Matrix4d a;     // 1/s etc., states x_v, w_v, p_A, p_B
+  Eigen::Vector4d b;     // per volt
+  Eigen::RowVector4d c;  // p_L = p_A - p_B
   // Estimated relative error of the Jacobian: for each column, |J_h - J_2h| / (3 |J_h|) (the
   // truncation error of a central difference at step h), the largest over the columns.
   double relative_error = 0;

@@ -24,7 +24,8 @@ StepFigures StepFiguresOf(const std::vector<double>& response, double step, doub
   std::vector<double> normalised;
   for (double r : response) normalised.push_back(r / step);
   StepFigures f;
-  f.rise_time_s = FirstCrossing(normalised, 0.9, period_s) - FirstCrossing(normalised, 0.1, period_s);
+  f.rise_time_s =
+      FirstCrossing(normalised, 0.9, period_s) - FirstCrossing(normalised, 0.1, period_s);
   f.overshoot = std::max(0.0, *std::max_element(normalised.begin(), normalised.end()) - 1);
   return f;
 }

@@ -11,8 +11,7 @@ double ValveInverseFeedforward::Voltage(double v, double p_l_desired_rate, doubl
   return inverse_.Voltage<double>(v, p_l_desired_rate, p_l);
 }
 
-ValveInverseFeedforward::Linear ValveInverseFeedforward::LinearAbout(double v,
-                                                                     double p_l) const {
+ValveInverseFeedforward::Linear ValveInverseFeedforward::LinearAbout(double v, double p_l) const {
   // The law is linear in dp_Ld/dt while the flow keeps its sign: a step of that sign is exact.
   const double base = Voltage(v, 0, p_l);
   const double rate_step = (area_ * v + leakage_ * p_l >= 0 ? 1.0 : -1.0) * 1e-3;  // Pa/s

@@ -5,6 +5,7 @@ add_library(nhms_control
   backstepping_controller.cc
   cascade_controller.cc
   config_section.cc
+  config_overrides.cc
   controller_config.cc
   controller_registry.cc
   csv_scenario.cc

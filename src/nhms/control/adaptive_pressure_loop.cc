@@ -26,10 +26,12 @@ void AdaptivePressureLoop::Observe(const S& p_l, double y, bool adapt) {
 }
 
 template <typename S>
-S AdaptivePressureLoop::Command(const S& p_l_desired, const S& p_l, const S& u_ff) {
+S AdaptivePressureLoop::Command(const S& p_l_desired, const S& p_l, const S& u_ff,
+                                const RestHold& hold) {
   // The PID over the loop's gain beta K_v, so every plant sees the nominal crossover, and lower
   // for a spool that lags the model's.
-  const PidGainScale scale = normalisation_.For(estimator_.gain_ratio(), estimator_.lag());
+  PidGainScale scale = normalisation_.For(estimator_.gain_ratio(), estimator_.lag());
+  scale.integral *= hold.integral_share();
   const S u = pid_.UpdateScaled<S>(p_l_desired, p_l, u_ff, scale);
   estimator_.Command<S>(u, p_l);
   return u;
@@ -37,9 +39,11 @@ S AdaptivePressureLoop::Command(const S& p_l_desired, const S& p_l, const S& u_f
 
 template void AdaptivePressureLoop::Observe<double>(const double&, double, bool);
 template void AdaptivePressureLoop::Observe<CountingScalar>(const CountingScalar&, double, bool);
-template double AdaptivePressureLoop::Command<double>(const double&, const double&, const double&);
+template double AdaptivePressureLoop::Command<double>(const double&, const double&, const double&,
+                                                      const RestHold&);
 template CountingScalar AdaptivePressureLoop::Command<CountingScalar>(const CountingScalar&,
                                                                       const CountingScalar&,
-                                                                      const CountingScalar&);
+                                                                      const CountingScalar&,
+                                                                      const RestHold&);
 
 }  // namespace nhms

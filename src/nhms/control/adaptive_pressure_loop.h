@@ -5,6 +5,7 @@
 
 #include "nhms/control/pressure_loop_gain_estimator.h"
 #include "nhms/control/pressure_pid.h"
+#include "nhms/control/rest_hold.h"
 
 namespace nhms {
 
@@ -22,10 +23,10 @@ class AdaptivePressureLoop {
   // last command saturated. The estimate also holds beyond the stroke and when bypassed.
   template <typename S>
   void Observe(const S& p_l, double y, bool adapt);
-  // The voltage (V) for p_Ld from the PID scaled by the estimates, plus `u_ff` (V); the
-  // estimator is told it.
+  // The voltage (V) for p_Ld from the PID scaled by the estimates, plus `u_ff` (V), K_I also by
+  // the share the outer loop's `hold` gives it at rest. The estimator is told it.
   template <typename S>
-  S Command(const S& p_l_desired, const S& p_l, const S& u_ff);
+  S Command(const S& p_l_desired, const S& p_l, const S& u_ff, const RestHold& hold);
 
   bool saturated() const { return pid_.saturated(); }  // the last command hit +-u_max
   double velocity_feedforward() const { return pid_.velocity_feedforward(); }  // k_v, V s/m

@@ -32,12 +32,18 @@ BacksteppingController::BacksteppingController(const LoadModel& model,
                                                const BacksteppingGains& gains,
                                                const EstimateBounds& bounds, Friction friction,
                                                double period_s)
-    : model_(model), gains_(gains), bounds_(bounds), friction_(friction), period_(period_s) {
+    : model_(model),
+      gains_(gains),
+      bounds_(bounds),
+      friction_(friction),
+      period_(period_s),
+      hold_(gains.rest_hold) {
   Reset();
 }
 
 void BacksteppingController::Reset() {
   l1_ = gains_.l1;
+  hold_.Reset();
   const BacksteppingEstimates prior = BacksteppingEstimates::Prior(model_);
   estimates_ = OuterLoopEstimates{};
   estimates_.theta = prior.theta;
@@ -74,8 +80,7 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
   OuterLoopEstimates& e = estimates_;
   const OuterLoopEstimates at_sample = e;
 
-  const OuterLawTerms<S> law =
-      EvaluateOuterLaw<S>(model_, l1_, gains_.l2, lugre, x1, x2, ref, e);
+  const OuterLawTerms<S> law = EvaluateOuterLaw<S>(model_, l1_, gains_.l2, lugre, x1, x2, ref, e);
   const S& r_g = law.r_g;
   const S& z2 = law.z2;
   const S& demand = law.demand;
@@ -95,16 +100,22 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
   // Update laws (seed eqs. 15-20, and the bias's: regressor 1), all right-hand sides at t_k,
   // each estimate projected.
   const double T = period_;
-  adapt = adapt && fabs(x1) <= bounds_.adaptation_stroke;
+  // At rest inside the hold's zone nothing integrates (rest_hold.h).
+  const bool holding = hold_.Update(ValueOf(law.z1), ref.dy);
+  adapt = adapt && !holding && fabs(x1) <= bounds_.adaptation_stroke;
   if (adapt) {
-    e.theta[0] = bounds_.theta[0].Project(ValueOf(e.theta[0] + T * gains_.gamma_theta[0] * x1 * z2));
-    e.theta[1] = bounds_.theta[1].Project(ValueOf(e.theta[1] + T * gains_.gamma_theta[1] * x2 * z2));
+    e.theta[0] =
+        bounds_.theta[0].Project(ValueOf(e.theta[0] + T * gains_.gamma_theta[0] * x1 * z2));
+    e.theta[1] =
+        bounds_.theta[1].Project(ValueOf(e.theta[1] + T * gains_.gamma_theta[1] * x2 * z2));
     e.rho = bounds_.rho.Project(ValueOf(e.rho - T * gains_.gamma_rho * demand * z2));
     if (fabs(law.z1) > bounds_.bias_dead_zone) {
       e.bias = bounds_.bias.Project(ValueOf(e.bias + T * gains_.gamma_bias * z2));
     }
   }
-  if (lugre) {
+  // Near a still target the observers hold too: with x2 ~ 0 their relaxation r_g vanishes and
+  // zf0 integrates -L1 z1 undamped, an integral action on a band the Stribeck drop makes hunt.
+  if (lugre && !hold_.near()) {
     if (adapt) {
       e.beta0 = bounds_.beta0.Project(ValueOf(e.beta0 - T * gains_.gamma_beta0 * S(e.zf0) * z2));
       e.beta1 =
@@ -114,7 +125,9 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
     e.zf1 = ValueOf(ExactRelaxationStep<S>(e.zf1, r_g, x2 + r_g * z2, T));
   }
 
-  if (rate) {
+  if (rate && holding) {
+    *rate = 0.0;
+  } else if (rate) {
     // The estimates' rates are their slopes over the coming period: the update law's, or 0
     // where the adaptation pauses or the projection holds an estimate on its face.
     EstimateRates rates;
@@ -134,20 +147,22 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
     const S y(ref.y), dy(ref.dy), ddy(ref.ddy);
     const OuterLawTerms<S> on_reference =
         EvaluateOuterLaw<S>(model_, l1_, gains_.l2, lugre, y, dy, ref, at_sample);
-    *rate = DesiredPressureRate<S>(model_, l1_, gains_.l2, lugre, y, dy, ddy, ref,
-                                   at_sample, rates, on_reference);
+    *rate = DesiredPressureRate<S>(model_, l1_, gains_.l2, lugre, y, dy, ddy, ref, at_sample, rates,
+                                   on_reference);
   }
   return law.p_l_desired;
 }
 
 template double BacksteppingController::Update(const SensorSample&, const Reference&, bool,
                                                ControllerState*);
-template CountingScalar BacksteppingController::Update(const SensorSample&, const Reference&,
-                                                       bool, ControllerState*);
+template CountingScalar BacksteppingController::Update(const SensorSample&, const Reference&, bool,
+                                                       ControllerState*);
 template std::array<double, 2> BacksteppingController::UpdateWithRate(const SensorSample&,
                                                                       const Reference&, bool,
                                                                       ControllerState*);
-template std::array<CountingScalar, 2> BacksteppingController::UpdateWithRate(
-    const SensorSample&, const Reference&, bool, ControllerState*);
+template std::array<CountingScalar, 2> BacksteppingController::UpdateWithRate(const SensorSample&,
+                                                                              const Reference&,
+                                                                              bool,
+                                                                              ControllerState*);
 
 }  // namespace nhms

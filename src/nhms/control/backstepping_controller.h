@@ -10,6 +10,7 @@
 #include "nhms/control/estimate_bounds.h"
 #include "nhms/control/load_model.h"
 #include "nhms/control/position_gain_schedule.h"
+#include "nhms/control/rest_hold.h"
 #include "nhms/control/trajectory.h"
 #include "nhms/core/signals.h"
 
@@ -20,12 +21,13 @@ namespace nhms {
 // regressors and errors divided by their scales) and says how they were chosen;
 // ReadControllerConfig turns them into these.
 struct BacksteppingGains {
-  double l1 = 70, l2 = 70;                    // error-system gains, 1/s
-  std::array<double, 2> gamma_theta{50, 50};  // Gamma = diag, 1/(m^2 s) and 1/m^2
-  double gamma_rho = 0;                       // gamma, adaptation of rho = M/A, kg s^2/m^4
-  double gamma_beta0 = 50, gamma_beta1 = 50;  // gamma_0 1/(m^2 s), gamma_1 1/m^2
-  double gamma_bias = 0;                      // gamma_b, adaptation of F_bias/M, 1/s
+  double l1 = 70, l2 = 70;                          // error-system gains, 1/s
+  std::array<double, 2> gamma_theta{50, 50};        // Gamma = diag, 1/(m^2 s) and 1/m^2
+  double gamma_rho = 0;                             // gamma, adaptation of rho = M/A, kg s^2/m^4
+  double gamma_beta0 = 50, gamma_beta1 = 50;        // gamma_0 1/(m^2 s), gamma_1 1/m^2
+  double gamma_bias = 0;                            // gamma_b, adaptation of F_bias/M, 1/s
   std::optional<PositionGainSchedule> l1_schedule;  // none: L1 = l1 throughout
+  RestHoldSettings rest_hold;                       // zone 0: never holds
 };
 
 // The initial estimates from the controller's model (docs/control.md): the priors that the
@@ -76,6 +78,8 @@ class BacksteppingController {
   // The estimates the next Update starts from (its law uses them; ControllerState reports all
   // but the bias).
   const OuterLoopEstimates& estimates() const { return estimates_; }
+  // Whether the last update held at rest (rest_hold.h), and the pressure PID's K_I factor.
+  const RestHold& rest_hold() const { return hold_; }
 
  private:
   LoadModel model_;
@@ -91,6 +95,7 @@ class BacksteppingController {
             ControllerState* state, S* rate);
 
   OuterLoopEstimates estimates_;
+  RestHold hold_;
 };
 
 }  // namespace nhms

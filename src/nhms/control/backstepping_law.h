@@ -33,11 +33,11 @@ struct EstimateRates {
 // The law's intermediate terms at one sample: what the update laws and the derivative reuse.
 template <typename S>
 struct OuterLawTerms {
-  S stribeck;  // exp(-|x2| / v_s)
-  S g;         // G(x2) / sigma_0, m (the seed's g)
-  S r_g;       // |x2| / g, 1/s: the bristle relaxation rate
-  S z1, z2;    // position and velocity errors, m, m/s
-  S demand;    // alpha2 + ddy_r, the desired acceleration, m/s^2
+  S stribeck;     // exp(-|x2| / v_s)
+  S g;            // G(x2) / sigma_0, m (the seed's g)
+  S r_g;          // |x2| / g, 1/s: the bristle relaxation rate
+  S z1, z2;       // position and velocity errors, m, m/s
+  S demand;       // alpha2 + ddy_r, the desired acceleration, m/s^2
   S p_l_desired;  // rho_hat demand, Pa
 };
 

@@ -41,9 +41,8 @@ ControlOutput CascadeController::UpdateOn(const SensorSample& sensor, const Refe
   const S v(sensor.v);
   inner_.Observe<S>(p_l, sensor.y, adapt);
   // k_v over K_v's ratio (theta_b / theta_q): the voltage the load flow A v needs.
-  const double k_v =
-      inner_.velocity_feedforward() * estimate.bulk_ratio() / estimate.gain_ratio();
-  const S u = inner_.Command<S>(p_l_desired, p_l, k_v * v);
+  const double k_v = inner_.velocity_feedforward() * estimate.bulk_ratio() / estimate.gain_ratio();
+  const S u = inner_.Command<S>(p_l_desired, p_l, k_v * v, outer_.rest_hold());
   state_.u = ValueOf(u);
   return {state_.u, ValueOf(p_l_desired)};
 }

@@ -68,7 +68,7 @@ std::array<double, 2> ConfigSection::Pair(const std::string& key, double lo, boo
 }
 
 std::array<double, 2> ConfigSection::IncreasingPair(const std::string& key, double lo,
-                                                   bool lo_inclusive) {
+                                                    bool lo_inclusive) {
   const std::array<double, 2> pair = Pair(key, lo, lo_inclusive);
   if (!(pair[0] < pair[1])) {
     Fail("key '" + Path(key) + "'", "must be [low, high] with low < high", node_[key]);
@@ -79,8 +79,7 @@ std::array<double, 2> ConfigSection::IncreasingPair(const std::string& key, doub
 std::array<double, 2> ConfigSection::FactorBox(const std::string& key) {
   const std::array<double, 2> f = Pair(key, 0, kExclusive);
   if (!(f[0] <= 1.0 && 1.0 <= f[1])) {
-    Fail("key '" + Path(key) + "'", "must be [lower, upper] with lower <= 1 <= upper",
-         node_[key]);
+    Fail("key '" + Path(key) + "'", "must be [lower, upper] with lower <= 1 <= upper", node_[key]);
   }
   return f;
 }

@@ -5,13 +5,13 @@
 // controllers' sections are read with it, and so is the section of a controller added from
 // outside (ControllerConfig::Section).
 
-#include <yaml-cpp/yaml.h>
-
 #include <array>
 #include <limits>
 #include <set>
 #include <string>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 namespace nhms {
 
@@ -47,8 +47,8 @@ class ConfigSection {
   std::string Path(const std::string& key) const;
   std::string Expected() const;
   YAML::Node Get(const std::string& key);
-  double CheckNumber(const YAML::Node& node, const std::string& path, double lo,
-                     bool lo_inclusive, double hi) const;
+  double CheckNumber(const YAML::Node& node, const std::string& path, double lo, bool lo_inclusive,
+                     double hi) const;
 
   YAML::Node node_;
   std::string path_;

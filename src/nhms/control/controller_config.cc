@@ -1,18 +1,18 @@
 #include "nhms/control/controller_config.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "nhms/control/controller_registry.h"
 #include "nhms/control/velocity_feedforward.h"
 #include "nhms/core/errors.h"
+#include "nhms/core/input_file.h"
 #include "nhms/core/message_text.h"
 #include "nhms/core/project_files.h"
 
@@ -92,7 +92,8 @@ struct AdaptationScales {
   double position = 0, velocity = 0, acceleration = 0, bristle = 0;  // m, m/s, m/s^2, m
 };
 
-// The adaptation section: gains normalised, boxes as factors of the prior, the end-stop margin.
+// The adaptation section: gains normalised, boxes as factors of the prior. `adaptation_stroke`:
+// |y| beyond which the estimates hold, the setpoint range's limit (one margin for both).
 // A normalised gain g (1/s) is the relative rate of change of an estimate while its regressor
 // and z2 are at their scales: d(theta / |theta_0|)/dt = g (phi / s_phi) (z2 / s_v), so the SI
 // gain of the update law is g |theta_0| / (s_phi s_v). casc's and bs2's adaptations both.
@@ -103,8 +104,8 @@ double SiAdaptationGain(double normalised, double prior, double regressor_scale,
 
 // The bias F_bias/M has no prior (it starts at 0): its scale is F_s*/M*, the static friction's
 // acceleration, and its gain and box are relative to that.
-void ReadAdaptation(MapReader map, const LoadModel& design, double stroke, BacksteppingGains* g,
-                    EstimateBounds* bounds) {
+void ReadAdaptation(MapReader map, const LoadModel& design, double adaptation_stroke,
+                    BacksteppingGains* g, EstimateBounds* bounds) {
   const BacksteppingEstimates prior = BacksteppingEstimates::Prior(design);
   const double bias_scale = design.f_static / design.mass;
   MapReader scales_map = map.Map("scales");
@@ -120,8 +121,10 @@ void ReadAdaptation(MapReader map, const LoadModel& design, double stroke, Backs
   const auto si = [&](double normalised, double estimate, double regressor_scale) {
     const double gain = SiAdaptationGain(normalised, estimate, regressor_scale, s.velocity);
     if (!std::isfinite(gain)) {
-      gains.Fail("key 'casc.adaptation.gains'", "with these scales gives an update-law gain "
-                 "that is not a finite number", map.Node());
+      gains.Fail("key 'casc.adaptation.gains'",
+                 "with these scales gives an update-law gain "
+                 "that is not a finite number",
+                 map.Node());
     }
     return gain;
   };
@@ -148,9 +151,21 @@ void ReadAdaptation(MapReader map, const LoadModel& design, double stroke, Backs
   bounds->bias = Interval{-bias_bound, bias_bound};
   box.Finish();
 
-  bounds->adaptation_stroke = stroke - map.Number("end_stop_margin", 0, kInclusive, stroke);
-  bounds->bias_dead_zone = map.Number("bias_dead_zone", 0, kInclusive, stroke);
+  bounds->adaptation_stroke = adaptation_stroke;
+  bounds->bias_dead_zone = map.Number("bias_dead_zone", 0, kInclusive, adaptation_stroke);
   map.Finish();
+}
+
+// The cascades' hold at rest (rest_hold.h).
+RestHoldSettings ReadRestHold(MapReader map, double stroke) {
+  RestHoldSettings h;
+  h.zone = map.Number("zone", 0, kInclusive, stroke);
+  h.release = map.Number("release", h.zone, kInclusive, stroke);
+  h.reference_rate = map.Number("reference_rate", 0, kInclusive);
+  h.approach = map.Number("approach", 0, kInclusive, stroke);
+  h.integral_share = map.Number("integral_share", 0, kInclusive, 1);
+  map.Finish();
+  return h;
 }
 
 // The PID's gains; the feed-forward it adds and its clamp are the caller's to set.
@@ -228,7 +243,7 @@ SetpointRange ReadSetpoint(MapReader map) {
 // config's nominal ones.
 FullBacksteppingSettings ReadFullBackstepping(MapReader map, const LoadModel& design,
                                               const HydraulicDesign& hydraulics,
-                                              const SpoolDesign& spool, double stroke) {
+                                              const SpoolDesign& spool, double adaptation_stroke) {
   FullBacksteppingSettings s;
   s.period = map.Number("control_period", kMinControlPeriodS, kInclusive, kMaxControlPeriodS);
   FullBacksteppingParameters& p = s.law;
@@ -250,12 +265,11 @@ FullBacksteppingSettings ReadFullBackstepping(MapReader map, const LoadModel& de
   s.theta_prior = design.stiffness / design.mass;
   const double position = adaptation.Number("position_scale", 0, kExclusive);
   const double velocity = adaptation.Number("velocity_scale", 0, kExclusive);
-  p.gamma =
-      SiAdaptationGain(adaptation.Number("theta", 0, kInclusive), s.theta_prior, position, velocity);
+  p.gamma = SiAdaptationGain(adaptation.Number("theta", 0, kInclusive), s.theta_prior, position,
+                             velocity);
   const std::array<double, 2> box = adaptation.FactorBox("theta_bounds");
   s.theta_box = Interval{box[0] * s.theta_prior, box[1] * s.theta_prior};
-  s.adaptation_stroke =
-      stroke - adaptation.Number("end_stop_margin", 0, kInclusive, stroke);
+  s.adaptation_stroke = adaptation_stroke;
   adaptation.Finish();
   map.Finish();
 
@@ -286,8 +300,7 @@ std::string ControllerConfig::PeriodKeyOf(const std::string& controller) const {
   return spec.period ? spec.config_section + ".control_period" : "control_period";
 }
 
-void ControllerConfig::RequireSection(const std::string& key,
-                                      const std::string& controller) const {
+void ControllerConfig::RequireSection(const std::string& key, const std::string& controller) const {
   if (sections.count(key)) return;
   throw InputError(source + ": key '" + key + "' is missing (controller " + controller +
                    " is built from it)");
@@ -299,7 +312,7 @@ ConfigSection ControllerConfig::Section(const std::string& key) const {
   return ConfigSection(it->second, key, source);
 }
 
-ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::string& source) {
+YAML::Node LoadControllerConfigYaml(const std::string& yaml_text, const std::string& source) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -310,7 +323,14 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
     throw InputError(Printable(what.str()));
   }
   if (root.IsNull()) throw InputError(source + ": empty controller config");
+  return root;
+}
 
+ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::string& source) {
+  return ReadControllerConfig(LoadControllerConfigYaml(yaml_text, source), source);
+}
+
+ControllerConfig ReadControllerConfig(const YAML::Node& root, const std::string& source) {
   ControllerConfig c;
   c.source = source;
   MapReader top(root, "", source);
@@ -330,8 +350,9 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
     if (key == "casc") {
       MapReader casc = top.Map("casc");
       ReadErrorGains(casc.Map("backstepping"), &c.backstepping);
-      ReadAdaptation(casc.Map("adaptation"), c.DesignModel(),
-                     c.setpoint.stroke, &c.backstepping, &c.estimate_bounds);
+      c.backstepping.rest_hold = ReadRestHold(casc.Map("rest_hold"), c.setpoint.stroke);
+      ReadAdaptation(casc.Map("adaptation"), c.DesignModel(), c.setpoint.limit(), &c.backstepping,
+                     &c.estimate_bounds);
       c.pressure_pid = ReadPressurePid(casc.Map("pid"), c.hydraulics.u_max);
       c.pressure_pid.velocity_feedforward = VelocityFeedforwardGain(c.hydraulics);
       c.pressure_gain_estimator =
@@ -341,7 +362,7 @@ ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::
       c.pi = ReadPi(top.Map("pi"));
     } else if (key == "bs2") {
       c.bs2 = ReadFullBackstepping(top.Map("bs2"), c.DesignModel(), c.hydraulics, c.spool,
-                                   c.setpoint.stroke);
+                                   c.setpoint.limit());
     } else if (key == "casc_ff") {
       c.casc_ff = ReadFeedforwardCascade(top.Map("casc_ff"), c.backstepping, c.hydraulics.u_max);
     }
@@ -364,17 +385,13 @@ void CheckValveRange(const ControllerConfig& config, double model_u_max_v,
                      const std::string& model_source) {
   if (config.hydraulics.u_max == model_u_max_v) return;
   throw InputError(config.source + ": key 'nominal_hydraulics.u_max' (" +
-                   FormatNumber(config.hydraulics.u_max) +
-                   " V) must be the valve's u_max of " + model_source + " (" +
-                   FormatNumber(model_u_max_v) + " V)");
+                   FormatNumber(config.hydraulics.u_max) + " V) must be the valve's u_max of " +
+                   model_source + " (" + FormatNumber(model_u_max_v) + " V)");
 }
 
 ControllerConfig LoadControllerConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open controller config");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseControllerConfig(text.str(), path);
+  return ParseControllerConfig(ReadBoundedFile(path, "controller config (YAML)", kMaxYamlBytes),
+                               path);
 }
 
 std::string DefaultControllerConfigPath() { return ProjectFile("config/controllers.yaml"); }

@@ -5,10 +5,10 @@
 // controller's own section (casc, pi, bs2, or one of a controller added from outside,
 // controller_registry.h) may be left out of a file that is not used to build that controller.
 
-#include <yaml-cpp/yaml.h>
-
 #include <map>
 #include <string>
+
+#include <yaml-cpp/yaml.h>
 
 #include "nhms/control/backstepping_controller.h"
 #include "nhms/control/config_section.h"
@@ -29,8 +29,8 @@ inline constexpr double kMaxControlPeriodS = 0.1;
 // is loaded too (nhms-run --scenario setpoint) the stroke must lie within the model's
 // (CheckSetpointStroke).
 struct SetpointRange {
-  double stroke = 0;  // m, half-width of the joint range
-  double margin = 0;  // m, kept clear of each end stop
+  double stroke = 0;                                // m, half-width of the joint range
+  double margin = 0;                                // m, kept clear of each end stop
   double limit() const { return stroke - margin; }  // m, largest |target| accepted
 };
 
@@ -42,10 +42,10 @@ struct FeedforwardCascadeSettings {
 };
 
 struct ControllerConfig {
-  std::string source;              // where it was read from, for messages
-  double period = 0;               // control period T, s
-  double bessel_cutoff = 0;        // trajectory initialisation, rad/s
-  LoadModel nominal;               // what the designer knows of the plant (docs/model.md defaults)
+  std::string source;        // where it was read from, for messages
+  double period = 0;         // control period T, s
+  double bessel_cutoff = 0;  // trajectory initialisation, rad/s
+  LoadModel nominal;         // what the designer knows of the plant (docs/model.md defaults)
   // ... and of its valve and chambers (nominal_hydraulics; area from nominal_plant): the one
   // owner of u_max, K_v, p_S, V0, beta, C_l for every controller.
   HydraulicDesign hydraulics;
@@ -56,9 +56,9 @@ struct ControllerConfig {
   PressurePidGains pressure_pid;   // u_max from hydraulics; k_v derived (velocity_feedforward.h)
   PressureGainEstimatorSettings pressure_gain_estimator;  // casc's, normalises its PID
   PidNormalisation pid_normalisation;                     // ... this way
-  PiGains pi;                      // u_max from hydraulics
+  PiGains pi;                                             // u_max from hydraulics
   SetpointRange setpoint;
-  FullBacksteppingSettings bs2;    // its own period; valve, chambers and spool from above
+  FullBacksteppingSettings bs2;  // its own period; valve, chambers and spool from above
   // Every controller section the file has, by its key; the built-in ones are also read into
   // the fields above.
   std::map<std::string, YAML::Node> sections;
@@ -79,6 +79,10 @@ struct ControllerConfig {
 
 // Parses YAML text; `source` names it in messages (a file path, or "<test>").
 ControllerConfig ParseControllerConfig(const std::string& yaml_text, const std::string& source);
+// The two halves: the YAML tree of the text (InputError naming the place when it is malformed or
+// empty), and the config read from a tree.
+YAML::Node LoadControllerConfigYaml(const std::string& yaml_text, const std::string& source);
+ControllerConfig ReadControllerConfig(const YAML::Node& root, const std::string& source);
 
 // InputError unless the config's setpoint stroke lies within the model's joint range
 // (model_stroke_m: its half-width; model_source names the model in the message).

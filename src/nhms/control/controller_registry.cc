@@ -14,7 +14,8 @@ namespace nhms {
 namespace {
 
 // casc's gain estimator and normalisation around `pid` (the cascades' own PIDs differ).
-AdaptivePressureLoop AdaptivePressureLoopOf(const ControllerConfig& config, const PressurePid& pid) {
+AdaptivePressureLoop AdaptivePressureLoopOf(const ControllerConfig& config,
+                                            const PressurePid& pid) {
   return AdaptivePressureLoop(
       pid,
       PressureLoopGainEstimator(config.pressure_gain_estimator, config.hydraulics, config.spool,
@@ -34,42 +35,52 @@ std::unique_ptr<Controller> MakeCascade(const std::string& name,
 
 std::vector<ControllerSpec> BuiltIn() {
   std::vector<ControllerSpec> specs;
-  specs.push_back({"casc-lugre", "casc", true,
+  specs.push_back({"casc-lugre",
+                   "casc",
+                   true,
                    [](const ControllerConfig& c) {
                      return MakeCascade("casc-lugre", BacksteppingController::Friction::kLuGre, c);
                    },
-                   {}});
-  specs.push_back({"casc", "casc", true,
+                   {},
+                   "tab:red"});
+  specs.push_back({"casc",
+                   "casc",
+                   true,
                    [](const ControllerConfig& c) {
                      return MakeCascade("casc", BacksteppingController::Friction::kViscousOnly, c);
                    },
-                   {}});
-  specs.push_back({"pi", "pi", false,
+                   {},
+                   "tab:blue"});
+  specs.push_back({"pi",
+                   "pi",
+                   false,
                    [](const ControllerConfig& c) {
                      return std::make_unique<PiPositionController>(c.pi, c.period);
                    },
-                   {}});
+                   {},
+                   "tab:green"});
   specs.push_back({"bs2", "bs2", false,
                    [](const ControllerConfig& c) {
                      return std::make_unique<FullBacksteppingController>(c.bs2);
                    },
-                   [](const ControllerConfig& c) { return c.bs2.period; }});
+                   [](const ControllerConfig& c) { return c.bs2.period; }, "tab:purple"});
   // casc-lugre's outer loop with its own error gains and the model-based pressure feed-forward;
   // it adapts as casc does, so it needs the casc section too.
-  specs.push_back({"casc-ff", "casc_ff", true,
+  specs.push_back({"casc-ff",
+                   "casc_ff",
+                   true,
                    [](const ControllerConfig& c) -> std::unique_ptr<Controller> {
                      c.RequireSection("casc", "casc-ff");
                      const FeedforwardCascadeSettings& ff = c.casc_ff;
                      return std::make_unique<FeedforwardCascadeController>(
                          "casc-ff",
-                         BacksteppingController(c.DesignModel(), ff.backstepping,
-                                                c.estimate_bounds,
-                                                BacksteppingController::Friction::kLuGre,
-                                                c.period),
+                         BacksteppingController(c.DesignModel(), ff.backstepping, c.estimate_bounds,
+                                                BacksteppingController::Friction::kLuGre, c.period),
                          AdaptivePressureLoopOf(c, PressurePid(ff.pid, c.period)),
                          ValveFlowInverse(c.hydraulics));
                    },
-                   {}});
+                   {},
+                   "tab:orange"});
   return specs;
 }
 
@@ -103,6 +114,22 @@ void RegisterController(ControllerSpec spec) {
     }
   }
   registry.specs.push_back(std::move(spec));
+}
+
+std::string ControllerColour(const std::string& name) {
+  // The seed's: red with friction compensation, blue without; then colours no built-in uses.
+  static const char* const kPalette[] = {"tab:brown", "tab:pink", "tab:olive", "tab:cyan",
+                                         "tab:gray"};
+  const ControllerSpec& spec = FindController(name);
+  if (!spec.colour.empty()) return spec.colour;
+  Registry& registry = TheRegistry();
+  const std::lock_guard<std::mutex> lock(registry.mutex);
+  std::size_t uncoloured = 0;
+  for (const ControllerSpec& s : registry.specs) {
+    if (s.name == name) break;
+    if (s.colour.empty()) ++uncoloured;
+  }
+  return kPalette[uncoloured % std::size(kPalette)];
 }
 
 std::vector<std::string> ControllerNames() {

@@ -43,11 +43,12 @@ ControlOutput FeedforwardCascadeController::UpdateOn(const SensorSample& sensor,
   const auto [p_l_desired, p_l_desired_rate] =
       outer_.UpdateWithRate<S>(sensor, reference, adapt, &state_);
   inner_.Observe<S>(p_l, sensor.y, adapt);
+  const S v(sensor.v);
   // The inverse on the estimated valve and chambers: the compressibility flow over beta's ratio,
   // the voltage per flow over K_v's (theta_q / theta_b).
   const double gain = estimate.gain_ratio(), bulk = estimate.bulk_ratio();
-  const S u_ff = (bulk / gain) * valve_.Voltage<S>(S(sensor.v), p_l_desired_rate / bulk, p_l);
-  const S u = inner_.Command<S>(p_l_desired, p_l, u_ff);
+  const S u_ff = (bulk / gain) * valve_.Voltage<S>(v, p_l_desired_rate / bulk, p_l);
+  const S u = inner_.Command<S>(p_l_desired, p_l, u_ff, outer_.rest_hold());
   state_.u = ValueOf(u);
   return {state_.u, ValueOf(p_l_desired)};
 }

@@ -1,8 +1,10 @@
 #include "nhms/control/figures_of_merit.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <set>
 
 #include "nhms/core/errors.h"
@@ -10,13 +12,12 @@
 
 namespace nhms {
 
-std::vector<TimeWindow> PaperWindows() { return {{"0-9", 0.0, 9.0}, {"9-11", 9.0, 11.0}}; }
-
-std::vector<TimeWindow> WholeRunWindow(double duration_s) {
-  return {{"0-" + FormatNumber(duration_s, 6), 0.0, duration_s}};
-}
-
 namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// Times to the microsecond, the resolution of utime: 9 s and 8.999999999 s are one time.
+double Microseconds(double t) { return std::round(t * 1e6); }
 
 // Whether `text` is exactly one finite number >= 0, written without a sign.
 bool ParseSeconds(const std::string& text, double* seconds) {
@@ -31,13 +32,57 @@ bool ParseSeconds(const std::string& text, double* seconds) {
 
 }  // namespace
 
+std::string SpanLabel(const TimeSpan& span) {
+  return FormatNumber(span.begin_s, 6) + "-" + FormatNumber(span.end_s, 6);
+}
+
+std::vector<TimeWindow> PaperWindows() { return {{"0-9", 0.0, 9.0}, {"9-11", 9.0, 11.0}}; }
+
+TimeWindow WholeSpanWindow(const TimeSpan& span) {
+  return {SpanLabel(span), span.begin_s, span.end_s};
+}
+
+bool Covers(const TimeSpan& span, const TimeWindow& window) {
+  return Microseconds(span.begin_s) <= Microseconds(window.begin_s) &&
+         Microseconds(window.end_s) <= Microseconds(span.end_s);
+}
+
+std::vector<TimeWindow> DefaultWindows(const std::vector<TimeWindow>& own, const TimeSpan& run) {
+  std::vector<TimeWindow> windows;
+  for (const TimeWindow& w : own) {
+    if (Covers(run, w)) windows.push_back(w);
+  }
+  if (windows.empty()) windows.push_back(WholeSpanWindow(run));
+  return windows;
+}
+
+void RequireWithinRun(const std::vector<TimeWindow>& windows, const TimeSpan& run,
+                      const std::string& flag) {
+  for (const TimeWindow& w : windows) {
+    if (Covers(run, w)) continue;
+    throw InputError(flag + ": window '" + w.label + "' reaches beyond the run, which covers " +
+                     SpanLabel(run) + " s");
+  }
+}
+
+std::vector<TimeWindow> WindowsOfRun(const std::vector<TimeWindow>& own,
+                                     const std::optional<std::string>& requested, double duration_s,
+                                     const std::string& flag) {
+  const TimeSpan run{0.0, duration_s};
+  if (!requested) return DefaultWindows(own, run);
+  std::vector<TimeWindow> windows = ParseTimeWindows(*requested, flag);
+  RequireWithinRun(windows, run, flag);
+  return windows;
+}
+
 std::vector<TimeWindow> ParseTimeWindows(const std::string& text, const std::string& flag) {
   std::vector<TimeWindow> windows;
   std::set<std::string> labels;
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = text.find(',', begin);
-    const std::string label = text.substr(begin, comma == std::string::npos ? comma : comma - begin);
+    const std::string label =
+        text.substr(begin, comma == std::string::npos ? comma : comma - begin);
     const auto fail = [&](const std::string& why) {
       throw InputError(flag + " '" + text + "': window '" + label + "' " + why);
     };
@@ -72,20 +117,33 @@ void FiguresOfMerit::Add(double t, double error) {
   }
 }
 
-std::vector<std::pair<TimeWindow, WindowMetrics>> FiguresOfMerit::Result() const {
-  std::vector<std::pair<TimeWindow, WindowMetrics>> result;
+WindowResults FiguresOfMerit::Result(const std::optional<TimeSpan>& run) const {
+  WindowResults result = NotComputed(windows_);
   for (std::size_t i = 0; i < windows_.size(); ++i) {
+    const TimeWindow& w = windows_[i];
     const Sums& s = sums_[i];
-    WindowMetrics m;
+    WindowMetrics& m = result[i].second;
     m.samples = s.n;
-    if (s.n > 0) {
-      const double n = static_cast<double>(s.n);
-      m.mpa = s.abs / n;
-      m.apa = std::fabs(s.sum / n);
-      m.rms = std::sqrt(s.sq / n);
-      m.max = s.max;
-    }
-    result.emplace_back(windows_[i], m);
+    if (!run) continue;
+    const TimeSpan covered{std::max(w.begin_s, run->begin_s), std::min(w.end_s, run->end_s)};
+    if (Microseconds(covered.begin_s) < Microseconds(covered.end_s)) m.covered = covered;
+    if (!Covers(*run, w) || s.n == 0) continue;
+    const double n = static_cast<double>(s.n);
+    m.computed = true;
+    m.mpa = s.abs / n;
+    m.apa = std::fabs(s.sum / n);
+    m.rms = std::sqrt(s.sq / n);
+    m.max = s.max;
+  }
+  return result;
+}
+
+WindowResults NotComputed(const std::vector<TimeWindow>& windows) {
+  WindowResults result;
+  for (const TimeWindow& w : windows) {
+    WindowMetrics m;
+    m.mpa = m.apa = m.rms = m.max = kNan;
+    result.emplace_back(w, m);
   }
   return result;
 }

@@ -1,9 +1,9 @@
 #include "nhms/control/full_backstepping_controller.h"
 
+#include <algorithm>
+
 #include <Eigen/Dense>
 #include <unsupported/Eigen/MatrixFunctions>
-
-#include <algorithm>
 
 #include "nhms/control/full_backstepping_law.h"
 #include "nhms/control/op_count.h"
@@ -58,8 +58,8 @@ ControlOutput FullBacksteppingController::UpdateOn(const SensorSample& sensor,
   // taken at that limit (the valve can give no flow there anyway).
   const double p_l_limit = 0.9 * p.p_s;
   const S x[5] = {sensor.y, sensor.v,
-                  std::clamp<S>(S(sensor.p_a) - S(sensor.p_b), -p_l_limit, p_l_limit),
-                  spool_[0], spool_[1]};
+                  std::clamp<S>(S(sensor.p_a) - S(sensor.p_b), -p_l_limit, p_l_limit), spool_[0],
+                  spool_[1]};
   const S r[6] = {ref.y, ref.dy, ref.ddy, ref.higher[0], ref.higher[1], ref.higher[2]};
   const FullBacksteppingTerms<S> law = FullBacksteppingLaw<S>(p, x, r, S(theta_hat_));
 

@@ -34,9 +34,9 @@ class FullBacksteppingController : public Controller {
   ControlOutput CountedUpdate(const SensorSample& sensor, const Reference& reference) override;
   const ControllerState& state() const override { return state_; }
 
-  double theta_hat() const { return theta_hat_; }        // k/M, 1/s^2
-  double spool_position() const { return spool_[0]; }    // x_v, normalised
-  double spool_rate() const { return spool_[1]; }        // w_v, 1/s
+  double theta_hat() const { return theta_hat_; }      // k/M, 1/s^2
+  double spool_position() const { return spool_[0]; }  // x_v, normalised
+  double spool_rate() const { return spool_[1]; }      // w_v, 1/s
   const FullBacksteppingSettings& settings() const { return settings_; }
 
  private:

@@ -7,11 +7,11 @@ namespace nhms {
 // Design model of docs/bs2.md, starred where the seed gives a model error, and the gains.
 struct FullBacksteppingParameters {
   double l1 = 0, l2 = 0, l3 = 0, l4 = 0, l5 = 0;  // error-system gains, 1/s
-  double a = 0;      // (d* + sigma_2*) / M*, 1/s
-  double b = 0;      // A* / M*, m^2/kg
-  double h = 0;      // 2 beta / V0, Pa/m^3
-  double area = 0;   // A*, m^2
-  double c_l = 0;    // internal leakage, m^3/(s Pa)
+  double a = 0;                                   // (d* + sigma_2*) / M*, 1/s
+  double b = 0;                                   // A* / M*, m^2/kg
+  double h = 0;                                   // 2 beta / V0, Pa/m^3
+  double area = 0;                                // A*, m^2
+  double c_l = 0;                                 // internal leakage, m^3/(s Pa)
   double k_v = 0;    // valve flow gain, m^3/(s sqrt(Pa)) at full opening
   double p_s = 0;    // supply pressure, Pa
   double omega = 0;  // spool natural frequency, rad/s

@@ -20,8 +20,7 @@ void PiPositionController::Reset() {
   state_ = ControllerState{};
 }
 
-ControlOutput PiPositionController::Update(const SensorSample& sensor,
-                                           const Reference& reference) {
+ControlOutput PiPositionController::Update(const SensorSample& sensor, const Reference& reference) {
   return UpdateOn<double>(sensor, reference);
 }
 

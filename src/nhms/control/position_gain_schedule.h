@@ -8,14 +8,14 @@
 namespace nhms {
 
 struct PositionGainSchedule {
-  double l1_low = 0;            // 1/s, L1 at theta_b <= bulk_ratio_low
-  double bulk_ratio_low = 0;    // theta_b up to which L1 is l1_low
-  double bulk_ratio_high = 0;   // theta_b from which L1 is the design's; linear in between
+  double l1_low = 0;           // 1/s, L1 at theta_b <= bulk_ratio_low
+  double bulk_ratio_low = 0;   // theta_b up to which L1 is l1_low
+  double bulk_ratio_high = 0;  // theta_b from which L1 is the design's; linear in between
 
   // L1 (1/s) at the estimate `bulk_ratio`, the design's `l1` at and above bulk_ratio_high.
   double L1(double l1, double bulk_ratio) const {
-    const double share = std::clamp(
-        (bulk_ratio - bulk_ratio_low) / (bulk_ratio_high - bulk_ratio_low), 0.0, 1.0);
+    const double share =
+        std::clamp((bulk_ratio - bulk_ratio_low) / (bulk_ratio_high - bulk_ratio_low), 0.0, 1.0);
     return l1_low + share * (l1 - l1_low);
   }
 };

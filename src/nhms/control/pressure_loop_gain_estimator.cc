@@ -1,11 +1,11 @@
 #include "nhms/control/pressure_loop_gain_estimator.h"
 
-#include <Eigen/Dense>
-#include <unsupported/Eigen/MatrixFunctions>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
 
 namespace nhms {
 
@@ -28,8 +28,7 @@ PressureLoopGainEstimator::PressureLoopGainEstimator(const PressureGainEstimator
                     settings.lag_box.upper * settings.box.upper / period_s},
            settings.box} {
   const double stiffness = 2 * design.bulk_modulus / design.volume;  // Pa/m^3
-  pressure_scale_ =
-      stiffness * design.flow_gain * std::sqrt(design.supply_pressure / 2) * period_s;
+  pressure_scale_ = stiffness * design.flow_gain * std::sqrt(design.supply_pressure / 2) * period_s;
   rate_scale_ = stiffness * period_s / pressure_scale_;
   // exp(M T) of the spool with its position's integral and the held input appended:
   // state [x_v, w, X, u], dX/dt = x_v.
@@ -138,8 +137,8 @@ void PressureLoopGainEstimator::Command(const S& u, const S& p_l) {
   spool_[1] = ValueOf(w);
   // What the lands pass of it: nothing within the overlap.
   const double overlap = design_.overlap;
-  const S open = opening > overlap ? opening - overlap
-                                   : (opening < -overlap ? opening + overlap : S(0.0));
+  const S open =
+      opening > overlap ? opening - overlap : (opening < -overlap ? opening + overlap : S(0.0));
   // Flow into chamber A (opening > 0) drops p_S - p_L across the lands, out of it p_S + p_L;
   // in units of the drop at p_L = 0.
   const S drop = opening >= 0.0 ? design_.supply_pressure - p_l : design_.supply_pressure + p_l;

@@ -69,28 +69,28 @@ class PressureLoopGainEstimator {
   PressureGainEstimatorSettings settings_;
   HydraulicDesign design_;
   double period_;
-  double c_;                // exp(-lambda T)
-  double forgetting_;       // exp(-T / forgetting_time)
-  double pressure_scale_;   // Pa: 2 beta* K_v* sqrt(p_S/2) T / V0, p_L's rise in a period at
-                            // full opening; the regressors are in this unit
-  double rate_scale_;       // 2 beta* / V0 T / pressure_scale, per m^3/s
-  double min_drop_;         // Pa, as ValveFlowInverse
+  double c_;               // exp(-lambda T)
+  double forgetting_;      // exp(-T / forgetting_time)
+  double pressure_scale_;  // Pa: 2 beta* K_v* sqrt(p_S/2) T / V0, p_L's rise in a period at
+                           // full opening; the regressors are in this unit
+  double rate_scale_;      // 2 beta* / V0 T / pressure_scale, per m^3/s
+  double min_drop_;        // Pa, as ValveFlowInverse
   // The spool over one period, exact for u held: [x_v, w, int x_v dt]_k+1 = a [x_v, w] + b u.
   double spool_a_[3][2];
   double spool_b_[3];
 
   Interval box_[kParameters];
 
-  Vector theta_;                            // [theta_q, theta_l, theta_b]
-  Matrix p_;                                // covariance
-  double spool_[2] = {0, 0};                // x_v, w (1/s) of the nominal spool
-  Vector phi_{};                            // Phi_k-1, in pressure_scale
-  Vector psi_{};                            // filtered Phi
-  double last_flow_ = 0;                    // the flow regressor of the period before
-  double p_l_mean_ = 0;                     // filtered p_L, Pa
-  double last_p_l_ = 0;                     // p_L,k-1, Pa
-  double last_y_ = 0;                       // y_k-1, m
-  double opening_ = 0;                      // filtered |x_v| over the period
+  Vector theta_;              // [theta_q, theta_l, theta_b]
+  Matrix p_;                  // covariance
+  double spool_[2] = {0, 0};  // x_v, w (1/s) of the nominal spool
+  Vector phi_{};              // Phi_k-1, in pressure_scale
+  Vector psi_{};              // filtered Phi
+  double last_flow_ = 0;      // the flow regressor of the period before
+  double p_l_mean_ = 0;       // filtered p_L, Pa
+  double last_p_l_ = 0;       // p_L,k-1, Pa
+  double last_y_ = 0;         // y_k-1, m
+  double opening_ = 0;        // filtered |x_v| over the period
   bool first_ = true;
 };
 

@@ -13,8 +13,7 @@ PidGainScale PidNormalisation::For(double gain_ratio, double lag_s) const {
   // below the hydraulic resonance (which falls with sqrt(beta)) the loop's gain is the load's,
   // not beta's, and a full raise there makes beta x0.5 (K_I) or M x0.5 with beta x0.5 (K_P)
   // oscillate.
-  const double proportional =
-      gain_ratio >= 1 ? gain_ratio : std::pow(gain_ratio, raise_exponent);
+  const double proportional = gain_ratio >= 1 ? gain_ratio : std::pow(gain_ratio, raise_exponent);
   const double lag = std::max(lag_s, 0.0);
   return {1 / (proportional * (1 + lag_proportional * lag)),
           1 / (std::max(gain_ratio, 1.0) * (1 + lag_integral * lag))};
@@ -43,13 +42,15 @@ S PressurePid::UpdateScaled(const S& p_l_desired, const S& p_l, const S& u_ff,
   first_ = false;
   // K_D s / (tau s + 1), backward Euler: stable for every tau >= 0.
   const double tau = gains_.derivative_filter;
-  const S derivative = (tau * S(derivative_) + (scale.proportional * gains_.kd) * (e - last_error_)) / (tau + T);
+  const S derivative =
+      (tau * S(derivative_) + (scale.proportional * gains_.kd) * (e - last_error_)) / (tau + T);
   derivative_ = ValueOf(derivative);
   last_error_ = ValueOf(e);
 
   const S fixed = u_ff + (scale.proportional * gains_.kp) * e + derivative;
   const double u_max = gains_.u_max;
-  const S integral = IntegrateWithinLimit<S>(integral_, (scale.integral * gains_.ki * T) * e, fixed, u_max);
+  const S integral =
+      IntegrateWithinLimit<S>(integral_, (scale.integral * gains_.ki * T) * e, fixed, u_max);
   integral_ = ValueOf(integral);
   const S u = fixed + integral;
   saturated_ = u > u_max || u < -u_max;

@@ -31,12 +31,12 @@ struct PidNormalisation {
 };
 
 struct PressurePidGains {
-  double kp = 0;                 // V/Pa
-  double ki = 0;                 // V/(Pa s)
-  double kd = 0;                 // V s/Pa
-  double derivative_filter = 0;  // s, time constant of the derivative's first-order low-pass
+  double kp = 0;                    // V/Pa
+  double ki = 0;                    // V/(Pa s)
+  double kd = 0;                    // V s/Pa
+  double derivative_filter = 0;     // s, time constant of the derivative's first-order low-pass
   double velocity_feedforward = 0;  // k_v, V s/m
-  double u_max = 0;              // V
+  double u_max = 0;                 // V
 };
 
 class PressurePid {
@@ -53,7 +53,7 @@ class PressurePid {
   void Reset();
 
   double velocity_feedforward() const { return gains_.velocity_feedforward; }  // k_v, V s/m
-  double integral() const { return integral_; }  // V
+  double integral() const { return integral_; }                                // V
   bool saturated() const { return saturated_; }
 
  private:

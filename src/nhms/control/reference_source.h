@@ -1,8 +1,8 @@
 #pragma once
 // What the owner of a scenario computes each period (docs/control.md, trajectory initialisation):
 // the raw reference r(t) of the scenario through the Bessel filter. The same in the controller node
-// (nhms-ctrl, in process) and in nhms-sim --scenario, which publishes it for controllers outside the
-// project, so both give the same reference bit for bit.
+// (nhms-ctrl, in process) and in nhms-sim --scenario, which publishes it for controllers outside
+// the project, so both give the same reference bit for bit.
 
 #include <memory>
 

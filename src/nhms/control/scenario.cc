@@ -8,7 +8,8 @@
 namespace nhms {
 namespace {
 
-// docs/control.md "Scenarios": a 5 Hz sine, steps between -1 and 10 mm, then a low-load phase near 0.
+// docs/control.md "Scenarios": a 5 Hz sine, steps between -1 and 10 mm, then a low-load phase near
+// 0.
 class PaperScenario : public Scenario {
  public:
   const std::string& name() const override {
@@ -27,7 +28,7 @@ class PaperScenario : public Scenario {
   }
 
   double duration() const override { return 12.0; }
-  std::vector<TimeWindow> windows(double) const override { return PaperWindows(); }
+  std::vector<TimeWindow> own_windows() const override { return PaperWindows(); }
 };
 
 }  // namespace
@@ -41,7 +42,8 @@ bool IsScenarioFile(const std::string& name) {
 std::unique_ptr<Scenario> MakeScenario(const std::string& name, const ScenarioLimits& limits) {
   if (name == kPaperScenario) return std::make_unique<PaperScenario>();
   if (name == kSetpointScenario) return std::make_unique<SetpointScenario>(limits.setpoint_limit_m);
-  if (IsScenarioFile(name)) return std::make_unique<CsvScenario>(name, limits.period_s);
+  if (IsScenarioFile(name))
+    return std::make_unique<CsvScenario>(name, limits.period_s, limits.setpoint_limit_m);
   throw InputError("unknown scenario '" + name + "' (valid: " + kPaperScenario + ", " +
                    kSetpointScenario + ", FILE.csv)");
 }
@@ -56,12 +58,18 @@ const std::string& SetpointScenario::name() const {
 double SetpointScenario::RawReference(double) const { return target_; }
 
 bool SetpointScenario::Offer(double target_m) {
-  if (!(std::fabs(target_m) <= limit_)) {  // NaN fails this too
+  if (!Refusal(target_m).empty()) {
     ++refused_;
     return false;
   }
   target_ = target_m;
   return true;
+}
+
+std::string SetpointScenario::Refusal(double target_m) const {
+  if (!std::isfinite(target_m)) return "not finite";
+  if (!(std::fabs(target_m) <= limit_)) return "beyond the stroke less its margin";
+  return "";
 }
 
 }  // namespace nhms

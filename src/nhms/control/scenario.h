@@ -15,15 +15,14 @@ class Scenario {
   virtual const std::string& name() const = 0;
   virtual double RawReference(double t) const = 0;  // m
   virtual double duration() const = 0;              // s; 0 = open-ended
-  // Where its figures of merit are taken by default, for a run of duration_s: one window over
-  // the whole run unless the scenario has its own (paper: the seed's Table 2).
-  virtual std::vector<TimeWindow> windows(double duration_s) const {
-    return WholeRunWindow(duration_s);
-  }
+  // Its own windows of the figures of merit (paper: the seed's Table 2); none: a run takes one
+  // window over its whole span. A run takes those it covers (DefaultWindows).
+  virtual std::vector<TimeWindow> own_windows() const { return {}; }
 };
 
 // What scenarios are built with: the control period (a CSV scenario's last row must come at
-// least one period after the one before) and the largest |target| a setpoint may have.
+// least one period after the one before) and the largest |target| a setpoint, or a CSV
+// scenario's r, may have.
 // The config's, as ScenarioLimitsOf (control/control_node.h) reads them.
 struct ScenarioLimits {
   double period_s = 0;          // s
@@ -51,10 +50,14 @@ class SetpointScenario : public Scenario {
   double RawReference(double t) const override;
   double duration() const override { return 0.0; }
   bool Offer(double target_m);  // false: refused (and counted)
+  // Why Offer would refuse the target: "not finite", "beyond the stroke less its margin"; ""
+  // when it would take it.
+  std::string Refusal(double target_m) const;
   long refused() const { return refused_; }
+  double limit() const { return limit_; }  // m, the largest |target| taken
 
  private:
-  double limit_;   // m
+  double limit_;  // m
   double target_ = 0.0;
   long refused_ = 0;
 };

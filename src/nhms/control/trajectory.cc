@@ -1,9 +1,9 @@
 #include "nhms/control/trajectory.h"
 
-#include <unsupported/Eigen/MatrixFunctions>
-
 #include <cmath>
 #include <complex>
+
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "nhms/core/errors.h"
 
@@ -47,9 +47,9 @@ BesselTrajectory::BesselTrajectory(double cutoff_rad_s, double period_s)
   b_.setZero();
   b_(kN - 1) = cutoff_;
   c_.setZero();
-  c_(0, 0) = 1.0;                  // y_r
-  c_(1, 1) = cutoff_;              // dy_r/dt = C A x
-  c_(2, 2) = cutoff_ * cutoff_;    // d2y_r/dt2 = C A^2 x
+  c_(0, 0) = 1.0;                // y_r
+  c_(1, 1) = cutoff_;            // dy_r/dt = C A x
+  c_(2, 2) = cutoff_ * cutoff_;  // d2y_r/dt2 = C A^2 x
 
   // Exact discretisation with the input held: exp([[A, B], [0, 0]] T) = [[Ad, Bd], [0, 1]].
   Eigen::Matrix<double, kN + 1, kN + 1> augmented = Eigen::Matrix<double, kN + 1, kN + 1>::Zero();
@@ -65,8 +65,10 @@ Reference BesselTrajectory::output() const {
   const Eigen::Vector3d out = c_ * x_;
   // In the scaled companion form d^j y_r / dt^j = w0^j x_j exactly (j < 12).
   const double w = cutoff_;
-  return {out(0), out(1), out(2), {w * w * w * x_(3), w * w * w * w * x_(4),
-                                   w * w * w * w * w * x_(5)}};
+  return {out(0),
+          out(1),
+          out(2),
+          {w * w * w * x_(3), w * w * w * w * x_(4), w * w * w * w * w * x_(5)}};
 }
 
 void BesselTrajectory::Step(double raw_reference) { x_ = ad_ * x_ + bd_ * raw_reference; }

@@ -48,14 +48,14 @@ struct Reference {
 // controller does not have stay 0. Its estimates are listed once, in controller_state_fields.h.
 struct ControllerState {
   double t = 0;
-  Reference reference;           // y_r, dy_r/dt, d2y_r/dt2
-  double z1 = 0, z2 = 0;         // backstepping errors; pi: z1 = y - y_r
-  std::array<double, 2> theta_hat{};  // 1/s^2, 1/s
-  double rho_hat = 0;            // M*/A*, kg/m^2
+  Reference reference;                  // y_r, dy_r/dt, d2y_r/dt2
+  double z1 = 0, z2 = 0;                // backstepping errors; pi: z1 = y - y_r
+  std::array<double, 2> theta_hat{};    // 1/s^2, 1/s
+  double rho_hat = 0;                   // M*/A*, kg/m^2
   double beta0_hat = 0, beta1_hat = 0;  // sigma_0*/M* (1/s^2), sigma_1*/M* (1/s)
   double zf0_hat = 0, zf1_hat = 0;      // filtered bristle estimates, m
-  double p_l_desired = 0;        // Pa
-  double u = 0;                  // V
+  double p_l_desired = 0;               // Pa
+  double u = 0;                         // V
   // Setpoints the scenario refused so far (beyond the stroke less its margin, or not finite):
   // filled in by the ControlNode, not the control law.
   long setpoints_refused = 0;

@@ -37,8 +37,9 @@ std::int64_t RequirePeriodsIn(const std::string& what, double duration_s, double
   }
   // 2^53: the largest count a double holds exactly (and far below the range of llround).
   if (periods > 9007199254740992.0) {
-    throw InputError(what + " " + FormatNumber(duration_s) + " s is more than 2^53 control periods (" +
-                     FormatNumber(period_s) + " s, " + period_source + ")");
+    throw InputError(what + " " + FormatNumber(duration_s) +
+                     " s is more than 2^53 control periods (" + FormatNumber(period_s) + " s, " +
+                     period_source + ")");
   }
   return std::llround(periods);
 }

@@ -34,11 +34,12 @@ RunTrace RunClosedLoop(Plant& plant, ControlNode& node, const ClosedLoopOptions&
   TraceAssembler assembler("inproc");
   Subscription<sensor_t> sensors(transport, channels.sensor,
                                  [&](const sensor_t& m) { assembler.AddSensor(m); });
-  Subscription<controller_state_t> states(
-      transport, channels.controller_state, [&](const controller_state_t& m) {
-        assembler.AddControllerState(m);
-        if (options.on_progress) options.on_progress((m.seq + 1) / periods);
-      });
+  Subscription<controller_state_t> states(transport, channels.controller_state,
+                                          [&](const controller_state_t& m) {
+                                            assembler.AddControllerState(m);
+                                            if (options.on_progress)
+                                              options.on_progress((m.seq + 1) / periods);
+                                          });
   Subscription<sim_status_t> statuses(transport, channels.sim_status,
                                       [&](const sim_status_t& m) { assembler.AddSimStatus(m); });
   std::unique_ptr<RawSubscription> everything;

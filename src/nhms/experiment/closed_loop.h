@@ -7,8 +7,8 @@
 
 #include <functional>
 
-#include "nhms/nodes/control_node.h"
 #include "nhms/experiment/trace.h"
+#include "nhms/nodes/control_node.h"
 #include "nhms/plant/plant.h"
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/raw_subscription.h"

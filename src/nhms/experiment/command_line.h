@@ -1,8 +1,8 @@
 #pragma once
-// nhms-run --controller-command 'CMD ARGS': the words of a command line as a POSIX shell splits them
-// (blanks between words; '...' literal; "..." with \" \\ \$ \` escaped; \ outside quotes escapes
-// the next character), with no expansion of variables, globs or tildes: the program is started
-// directly, without a shell.
+// nhms-run --controller-command 'CMD ARGS': the words of a command line as a POSIX shell splits
+// them (blanks between words; '...' literal; "..." with \" \\ \$ \` escaped; \ outside quotes
+// escapes the next character), with no expansion of variables, globs or tildes: the program is
+// started directly, without a shell.
 
 #include <string>
 #include <vector>

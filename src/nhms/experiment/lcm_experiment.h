@@ -5,7 +5,8 @@
 // stopped when it is over. Lockstep makes the trace the in-process run's, bit for bit.
 //
 // An outside controller (nhms-run --controller-command) takes nhms-ctrl's place: any program, told
-// the URL and prefix in $LCM_DEFAULT_URL and $NHMS_CHANNEL_PREFIX; the sim then owns the scenario
+// the URL and prefix in $LCM_DEFAULT_URL and $NHMS_CHANNEL_PREFIX and given the run's key on the
+// descriptor $NHMS_KEY_FD; the sim then owns the scenario
 // (nhms-sim --scenario, NHMS_REFERENCE), and the trace comes from the sensors, the references and
 // the controller's commands (TraceAssembler).
 
@@ -17,6 +18,7 @@
 
 #include "nhms/control/scenario.h"
 #include "nhms/experiment/trace.h"
+#include "nhms/nodes/sim_node.h"
 #include "nhms/transport/channel_names.h"
 #include "nhms/transport/lcm_url.h"
 #include "nhms/transport/messages.h"
@@ -28,24 +30,29 @@ struct LcmExperimentOptions {
   std::string lcm_url = DefaultLcmUrl();
   std::string channel_prefix = kDefaultChannelPrefix;
   std::string scenario = kPaperScenario;
-  double duration_s = 0;          // simulated, s; > 0
-  double period_s = 0.005;        // control period (the controller config's): the sim's --rate
-  bool ideal_inner_loop = false;  // passed to nhms-sim
-  std::string model_path;         // nhms-sim --model; empty: its default
-  std::string config_path;        // nhms-ctrl --config; empty: its default
-  std::string program_dir;        // where nhms-sim and nhms-ctrl are; empty: beside this program
+  double duration_s = 0;                      // simulated, s; > 0
+  double period_s = SimOptions{}.period_s;    // control period (the config's): the sim's --period
+  bool ideal_inner_loop = false;              // passed to nhms-sim
+  std::string model_path;                     // nhms-sim --model; empty: its default
+  std::string config_path;                    // nhms-ctrl --config; empty: its default
+  std::vector<std::string> config_overrides;  // --set KEY=VALUE for nhms-ctrl and nhms-sim
+  std::string program_dir;  // where nhms-sim and nhms-ctrl are; empty: beside this program
   // The outside controller's program and arguments (a name without '/' is looked up on PATH);
   // empty: nhms-ctrl --controller CONTROLLER.
   std::vector<std::string> controller_command;
-  std::chrono::milliseconds stop_grace{2000};  // SIGTERM to SIGKILL
-  std::function<bool()> stop_requested;        // polled; true stops both children
+  // Each run draws a fresh message key, signs and checks with it and hands it to its children on
+  // a pipe ($NHMS_KEY_FD, transport/key_options.h); true: none, nothing signed or checked
+  // (nhms-sim and nhms-ctrl get --insecure, an outside controller $NHMS_INSECURE=1).
+  bool insecure = false;
+  std::chrono::milliseconds stop_grace{2000};         // SIGTERM to SIGKILL
+  std::function<bool()> stop_requested;               // polled; true stops both children
   std::function<void(double fraction)> on_progress;   // of the run's periods
   std::function<void(const RawMessage&)> on_message;  // every message on the channels (a log)
 };
 
 struct LcmRun {
-  RunTrace trace;                           // transport "lcm"
-  std::optional<sim_status_t> final_status; // the sim's last (finished) status, if it came
+  RunTrace trace;                            // transport "lcm"
+  std::optional<sim_status_t> final_status;  // the sim's last (finished) status, if it came
 };
 
 // controller: nhms-ctrl's --controller; with a controller_command, the name the trace gets ("": the

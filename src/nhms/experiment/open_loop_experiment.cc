@@ -7,15 +7,12 @@
 
 #include "nhms/core/errors.h"
 #include "nhms/core/message_text.h"
+#include "nhms/core/plant_state_fields.h"
 #include "nhms/core/whole_steps.h"
 #include "nhms/plant/model_names.h"
 
 namespace nhms {
 namespace {
-
-// The state columns of a cylinder, in kOpenLoopHeader's order.
-constexpr const char* kStateColumns[] = {"y",   "v",   "z",          "x_v",        "w_v",
-                                         "p_a", "p_b", "f_friction", "f_hydraulic"};
 
 // Shortest text that reads back to the same double: full precision, no noise digits. Every
 // cylinder's states after t.
@@ -24,10 +21,12 @@ void WriteRow(std::ostream& out, double t, const Plant& plant) {
   char* end = std::to_chars(line, line + sizeof line, t).ptr;
   for (int c = 0; c < plant.cylinders(); ++c) {
     const PlantState s = plant.Truth(c);
-    for (double x : {s.y, s.v, s.z, s.x_v, s.w_v, s.p_a, s.p_b, s.f_friction, s.f_hydraulic}) {
-      *end++ = ',';
-      end = std::to_chars(end, line + sizeof line, x).ptr;
-    }
+    ForEachPlantStateQuantity(
+        [&](const char* /*name*/, double x) {
+          *end++ = ',';
+          end = std::to_chars(end, line + sizeof line, x).ptr;
+        },
+        s);
     out.write(line, end - line);
     end = line;
   }
@@ -58,10 +57,15 @@ std::vector<std::string> VoltageColumns(const Plant& plant) {
 }
 
 std::string OpenLoopHeader(const Plant& plant) {
-  if (plant.cylinders() == 1) return kOpenLoopHeader;
   std::string header = "t";
+  const PlantState shape{};  // only its fields' names are read
   for (int c = 0; c < plant.cylinders(); ++c) {
-    for (const char* column : kStateColumns) header += "," + PartName(plant.cylinder_name(c), column);
+    ForEachPlantStateQuantity(
+        [&](const char* column, double /*value*/) {
+          header +=
+              "," + (plant.cylinders() == 1 ? column : PartName(plant.cylinder_name(c), column));
+        },
+        shape);
   }
   return header;
 }
@@ -90,7 +94,7 @@ void RunOpenLoopExperiment(Plant& plant, const VoltageSchedule& schedule,
   }
   out << OpenLoopHeader(plant) << '\n';
   WriteRow(out, 0.0, plant);
-  std::size_t next = 0;                                        // first row not yet in force
+  std::size_t next = 0;                                    // first row not yet in force
   const std::vector<double>* u = &schedule.VoltageAt(-1);  // V, 0 before the first row
   for (long long k = 0; k < periods; ++k) {
     long long step = k * n;

@@ -6,24 +6,24 @@
 #include <string>
 #include <vector>
 
+#include "nhms/core/control_period.h"
 #include "nhms/experiment/voltage_schedule.h"
 #include "nhms/plant/plant.h"
 
 namespace nhms {
 
 struct OpenLoopOptions {
-  double rate_hz = 200;   // output rows per second of simulated time
+  double rate_hz = 1 / kDefaultControlPeriodS;  // output rows per second of simulated time
   double duration_s = 0;  // s; 0: until the schedule's last t (whose u then holds for nothing)
 };
-
-// The CSV header of the output of a single-cylinder plant, SI: s, m, m/s, m, 1, 1/s, Pa, Pa, N, N.
-// With several cylinders each state column is there once per cylinder N, as "N/y", ...
-inline constexpr char kOpenLoopHeader[] = "t,y,v,z,x_v,w_v,p_a,p_b,f_friction,f_hydraulic";
 
 // The voltage columns the plant's schedule must have (VoltageSchedule): "u" for one cylinder, the
 // cylinders' names for several.
 std::vector<std::string> VoltageColumns(const Plant& plant);
-// The output header for the plant: kOpenLoopHeader for one cylinder, "t,N1/y,...,N2/y,..." else.
+// The output header for the plant, SI: t (s), then the state columns of PlantState by their one
+// list (core/plant_state_fields.h): "t,y,v,z,x_v,w_v,p_a,p_b,f_friction,f_hydraulic" (s, m, m/s,
+// m, 1, 1/s, Pa, Pa, N, N) for one cylinder; for several each state column once per cylinder N,
+// as "t,N1/y,...,N2/y,...".
 std::string OpenLoopHeader(const Plant& plant);
 
 // MuJoCo steps per control period. InputError unless the rate's period is a whole number of the

@@ -26,6 +26,15 @@ void RequireRunDuration(const std::string& flag, double duration_s, double perio
   RequirePeriodsIn(flag, duration_s, period_s, "control_period in " + period_source);
 }
 
+void RequireRunSteps(const std::string& flag, double duration_s, const Plant& plant) {
+  const double steps = duration_s / plant.timestep();
+  if (steps <= kMaxMujocoStepsPerRun) return;
+  throw InputError(flag + " " + FormatNumber(duration_s) + " s: " + FormatNumber(steps, 3) +
+                   " MuJoCo steps of " + FormatNumber(plant.timestep()) + " s (" + plant.source() +
+                   "), more than " + FormatNumber(kMaxMujocoStepsPerRun, 3) +
+                   ", the limit of one run");
+}
+
 RunPeriod RunPeriodOf(const ControllerConfig& config, const std::string& controller) {
   if (controller.empty()) return {config.period, "control_period"};
   return {config.PeriodOf(controller), config.PeriodKeyOf(controller)};
@@ -38,8 +47,9 @@ void CheckRunsAgainstModel(const ControllerConfig& config, const std::vector<Run
     RequireWholeTimesteps(config.source + ": " + run.key, run.period_s, plant.timestep(),
                           plant.source());
   }
-  // Only setpoints use the config's stroke: other scenarios run on any model.
-  if (scenario == kSetpointScenario) CheckSetpointStroke(config, plant.parameters().stroke, plant.source());
+  // Only setpoints and a CSV's r are bounded by the config's stroke: the paper runs on any model.
+  if (scenario == kSetpointScenario || IsScenarioFile(scenario))
+    CheckSetpointStroke(config, plant.parameters().stroke, plant.source());
 }
 
 }  // namespace nhms

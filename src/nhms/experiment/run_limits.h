@@ -20,6 +20,14 @@ inline constexpr std::int64_t kMaxPeriodsPerRun = 1000000;
 void RequireRunDuration(const std::string& flag, double duration_s, double period_s,
                         const std::string& period_source);
 
+// The MuJoCo steps one run may take: about an hour of this machine's stepping (a step of the
+// project's model takes a few microseconds), 250 000 s of simulated time at its 0.25 ms.
+inline constexpr double kMaxMujocoStepsPerRun = 1e9;
+
+// InputError "FLAG X s: N MuJoCo steps of H s (MODEL), more than 1e+09" when a run of
+// duration_s on `plant` would take more steps than kMaxMujocoStepsPerRun.
+void RequireRunSteps(const std::string& flag, double duration_s, const Plant& plant);
+
 // One run's control period and the config key it is read from, e.g. {0.005, "control_period"}.
 struct RunPeriod {
   double period_s = 0;

@@ -11,8 +11,8 @@
 namespace nhms {
 
 struct TraceSample {
-  SensorSample sensor;        // y, v, p_a, p_b at t_k
-  ControllerState controller; // reference, errors, estimates, p_Ld, u at t_k
+  SensorSample sensor;         // y, v, p_a, p_b at t_k
+  ControllerState controller;  // reference, errors, estimates, p_Ld, u at t_k
   double tracking_error() const { return sensor.y - controller.reference.y; }
 };
 
@@ -23,6 +23,8 @@ struct RunTrace {
   // The valve's range the plant ran with, V: the plant's in process, its sim's status otherwise
   // (0: no status came); saturation is judged against it.
   double u_max = 0;
+  // The sim's mode, "lockstep" or "realtime", where a log says it (its sim status); else empty.
+  std::string sim_mode;
   double wall_time_s = 0;
   std::vector<TraceSample> samples;
 };

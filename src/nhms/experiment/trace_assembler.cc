@@ -99,6 +99,7 @@ void TraceAssembler::AddSimStatus(const sim_status_t& message) {
   if (epochs_.size() <= sensor_stream_.epoch) epochs_.resize(sensor_stream_.epoch + 1);
   epochs_[sensor_stream_.epoch].ideal_inner_loop = message.ideal_inner_loop;
   epochs_[sensor_stream_.epoch].u_max = message.u_max;
+  epochs_[sensor_stream_.epoch].sim_mode = message.mode;
   epochs_[sensor_stream_.epoch].status_seen = true;
   if (message.finished) epochs_[sensor_stream_.epoch].finished = true;
 }
@@ -124,6 +125,7 @@ std::vector<RunTrace> TraceAssembler::Traces(std::vector<bool>* complete) const 
         run.transport = transport_;
         run.ideal_inner_loop = epoch.ideal_inner_loop;
         run.u_max = epoch.u_max;
+        run.sim_mode = epoch.sim_mode;
         open = true;
       }
       runs.back().samples.push_back({sensor.sample, state.state});

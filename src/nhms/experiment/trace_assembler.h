@@ -78,12 +78,13 @@ class TraceAssembler {
     std::int64_t receive_utime = 0;
   };
   struct Epoch {
-    std::map<std::int64_t, StampedSensor> sensors;  // by seq
-    std::map<std::int64_t, StampedState> states;    // by seq
+    std::map<std::int64_t, StampedSensor> sensors;    // by seq
+    std::map<std::int64_t, StampedState> states;      // by seq
     std::map<std::int64_t, StampedCommand> commands;  // by seq
     std::map<std::int64_t, Reference> references;     // by seq
     bool ideal_inner_loop = false;
     double u_max = 0;          // V, of its sim's status
+    std::string sim_mode;      // of its sim's status: "lockstep", "realtime"; empty: none came
     bool status_seen = false;  // a status of this epoch's sim came
     bool finished = false;     // its final one came
   };

@@ -1,12 +1,14 @@
 #include "nhms/experiment/voltage_schedule.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <sstream>
 
+#include "nhms/core/decimal_number.h"
 #include "nhms/core/errors.h"
+#include "nhms/core/excerpt.h"
+#include "nhms/core/input_file.h"
 #include "nhms/core/message_text.h"
 
 namespace nhms {
@@ -31,16 +33,14 @@ std::vector<std::string> SplitFields(const std::string& line) {
 }
 
 double ParseNumber(const std::string& field, const std::string& where, const char* column) {
-  errno = 0;
+  double value = 0;
+  if (ParseDecimalNumber(field, &value)) return value;
   char* end = nullptr;
-  const double value = std::strtod(field.c_str(), &end);
-  if (field.empty() || *end != '\0' || errno == ERANGE) {
-    throw InputError(where + ": " + column + " '" + field + "' is not a number");
+  if (!field.empty() && !std::isfinite(std::strtod(field.c_str(), &end)) && *end == '\0') {
+    throw InputError(where + ": " + column + " must be finite (got '" + Excerpt(field) + "')");
   }
-  if (!std::isfinite(value)) {
-    throw InputError(where + ": " + column + " must be finite (got '" + field + "')");
-  }
-  return value;
+  throw InputError(where + ": " + column + " '" + Excerpt(field) +
+                   "' is not a number (finite, decimal)");
 }
 
 std::string Bound(double value) { return FormatNumber(value, 6); }
@@ -65,8 +65,7 @@ std::vector<std::size_t> HeaderSlots(const std::vector<std::string>& fields,
 
 VoltageSchedule VoltageSchedule::FromFile(const std::string& path,
                                           const std::vector<std::string>& columns) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot read the voltage schedule");
+  std::istringstream in(ReadBoundedFile(path, "voltage schedule CSV", kMaxCsvBytes));
   return FromCsv(in, path, columns);
 }
 
@@ -89,10 +88,10 @@ VoltageSchedule VoltageSchedule::FromCsv(std::istream& in, const std::string& so
     if (!header) {
       slot = HeaderSlots(fields, columns);
       if (slot.empty()) {
-        throw InputError(where + ": the header must be '" + expected + "'" +
-                         (columns.size() > 1 ? " (one voltage column per cylinder, any order)"
-                                             : "") +
-                         " (got '" + Trim(line) + "')");
+        throw InputError(
+            where + ": the header must be '" + expected + "'" +
+            (columns.size() > 1 ? " (one voltage column per cylinder, any order)" : "") +
+            " (got '" + Excerpt(Trim(line)) + "')");
       }
       header = true;
       continue;

@@ -45,7 +45,7 @@ class VoltageSchedule {
 
  private:
   VoltageSchedule(std::vector<Row> rows, std::string source);
-  std::vector<Row> rows_;  // non-empty, t strictly increasing
+  std::vector<Row> rows_;             // non-empty, t strictly increasing
   std::vector<double> before_first_;  // 0 V for every column
   std::string source_;
 };

@@ -5,6 +5,7 @@ add_library(nhms_figures
   output_paths.cc
   run_report.cc
   run_summary.cc
+  stability_judgement.cc
   trace_csv.cc
 )
 target_link_libraries(nhms_figures PUBLIC nhms_experiment nlohmann_json::nlohmann_json)

@@ -1,24 +1,24 @@
 #include "nhms/figures/figures.h"
 
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>  // environ (_GNU_SOURCE)
+
+#include "nhms/control/controller_registry.h"
 #include "nhms/core/errors.h"
 #include "nhms/core/project_files.h"
-
-extern char** environ;
 
 namespace nhms {
 namespace {
 
 std::string PlotScript() {
   if (const char* env = std::getenv("NHMS_PLOT_SCRIPT")) return env;
-  const std::string script = ProjectFile("scripts/plot_run.py");
+  std::string script = ProjectFile("scripts/plot_run.py");
   if (!std::filesystem::exists(script)) {
     throw InputError(script + " not found (set NHMS_PLOT_SCRIPT)");
   }
@@ -35,6 +35,10 @@ void PlotFigures(const std::string& trace_csv, const std::string& out_dir) {
   const char* env_python = std::getenv("NHMS_PYTHON");
   const std::string python = env_python ? env_python : "/usr/bin/python3";
   std::vector<std::string> args = {python, script, trace_csv, out_dir};
+  // Each controller's colour is the registry's, the same in every plot.
+  for (const std::string& name : ControllerNames()) {
+    args.push_back("--colour=" + name + "=" + ControllerColour(name));
+  }
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -1,7 +1,11 @@
 #include "nhms/figures/output_paths.h"
 
+#include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <system_error>
+
+#include <unistd.h>
 
 #include "nhms/core/errors.h"
 
@@ -15,17 +19,45 @@ void PrepareOutputDirectory(const std::string& flag, const std::string& dir) {
     throw InputError(flag + " " + dir + ": exists and is not a directory");
   }
   fs::create_directories(dir, error);
-  if (error) throw InputError(flag + " " + dir + ": cannot create the directory: " + error.message());
+  if (error)
+    throw InputError(flag + " " + dir + ": cannot create the directory: " + error.message());
 }
 
-void RequireDistinctFiles(const std::string& input_flag, const std::string& input,
-                          const std::string& output_flag, const std::string& output) {
-  std::error_code error;
-  // equivalent() needs both to exist; a path to a file not there yet cannot be the input.
-  if (fs::equivalent(input, output, error) && !error) {
-    throw InputError(output_flag + " " + output + " is the " + input_flag +
-                     " file: writing it would destroy the input");
+std::vector<NamedPath> CheckTraceOutputs(const std::string& csv_path, const std::string& plot_dir,
+                                         const std::vector<NamedPath>& inputs,
+                                         std::vector<NamedPath> other_outputs) {
+  if (!plot_dir.empty()) PrepareOutputDirectory("--plot", plot_dir);
+  std::vector<NamedPath> outputs;
+  if (!csv_path.empty()) {
+    outputs.push_back({"--csv", csv_path});
+  } else if (!plot_dir.empty()) {
+    outputs.push_back({"--plot", (fs::path(plot_dir) / "trace.csv").string()});
   }
+  for (const NamedPath& output : outputs) {
+    CheckOutputPath(output, inputs, other_outputs);
+    other_outputs.push_back(output);
+  }
+  return other_outputs;
+}
+
+std::vector<NamedPath> CommandFileInputs(const std::string& flag,
+                                         const std::vector<std::string>& command) {
+  std::vector<NamedPath> inputs;
+  for (const std::string& word : command) {
+    std::error_code error;
+    if (fs::is_regular_file(word, error)) inputs.push_back({flag, word});
+  }
+  if (command.empty() || command.front().find('/') != std::string::npos) return inputs;
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path != nullptr ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const std::string candidate = (fs::path(dir.empty() ? "." : dir) / command.front()).string();
+    if (::access(candidate.c_str(), X_OK) == 0) {
+      inputs.push_back({flag, candidate});
+      break;
+    }
+  }
+  return inputs;
 }
 
 }  // namespace nhms

@@ -7,32 +7,55 @@
 #include "nhms/figures/trace_csv.h"
 
 namespace nhms {
+namespace {
+
+// yes, NO, or - (too short to judge).
+const char* StableText(const std::optional<bool>& stable) {
+  return !stable ? "-" : *stable ? "yes" : "NO";
+}
+
+}  // namespace
 
 std::string FormatSummaryTable(const std::vector<RunSummary>& runs) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof(line), "%-11s %-6s %-6s %-6s %10s %10s %10s %10s %7s %s\n",
-                "controller", "loop", "trans", "window", "MPA [m]", "APA [m]", "RMS [m]", "max [m]",
-                "|u|max", "stable");
+  std::snprintf(line, sizeof(line), "%-11s %-6s %-6s %-9s %-11s %10s %10s %10s %10s %7s %s\n",
+                "controller", "loop", "trans", "window", "covered [s]", "MPA [m]", "APA [m]",
+                "RMS [m]", "max [m]", "|u|max", "stable");
   out += line;
   for (const RunSummary& r : runs) {
     for (const auto& [window, m] : r.windows) {
-      // A window without samples has no figures: "-", never zeros.
+      // A window the run did not cover wholly has no figures: "-", never zeros.
       char figures[4][16];
       const double values[4] = {m.mpa, m.apa, m.rms, m.max};
       for (int i = 0; i < 4; ++i) {
-        if (m.samples > 0) {
+        if (m.computed) {
           std::snprintf(figures[i], sizeof figures[i], "%10.3e", values[i]);
         } else {
           std::snprintf(figures[i], sizeof figures[i], "%10s", "-");
         }
       }
-      std::snprintf(line, sizeof(line), "%-11s %-6s %-6s %-6s %s %s %s %s %7.2f %s\n",
+      const std::string covered = m.covered ? SpanLabel(*m.covered) : "none";
+      std::snprintf(line, sizeof(line), "%-11s %-6s %-6s %-9s %-11s %s %s %s %s %7.2f %s\n",
                     r.controller.c_str(), r.ideal_inner_loop ? "ideal" : "real",
-                    r.transport.c_str(), window.label.c_str(), figures[0], figures[1], figures[2],
-                    figures[3], r.u_max_abs, r.stable ? "yes" : "NO");
+                    r.transport.c_str(), window.label.c_str(), covered.c_str(), figures[0],
+                    figures[1], figures[2], figures[3], r.u_max_abs, StableText(r.stable));
       out += line;
     }
+  }
+  return out;
+}
+
+std::string FormatOpsLines(const std::vector<RunSummary>& runs) {
+  std::string out;
+  char line[256];
+  for (const RunSummary& r : runs) {
+    if (!r.ops_per_update) continue;
+    std::snprintf(line, sizeof(line),
+                  "%-11s ops per update: %.1f mul/div, %.1f add/sub, %.1f functions\n",
+                  r.controller.c_str(), r.ops_per_update->mul_div, r.ops_per_update->add_sub,
+                  r.ops_per_update->functions);
+    out += line;
   }
   return out;
 }

@@ -6,44 +6,21 @@
 namespace nhms {
 namespace {
 
-bool IsFinite(const TraceSample& s) {
-  const SensorSample& m = s.sensor;
-  const ControllerState& c = s.controller;
-  return std::isfinite(m.y) && std::isfinite(m.v) && std::isfinite(m.p_a) && std::isfinite(m.p_b) &&
-         std::isfinite(c.u) && std::isfinite(c.p_l_desired) && std::isfinite(c.reference.y);
-}
-
-// Peak-to-peak of a signal over a run of samples.
-class Swing {
- public:
-  void Add(double x) {
-    low_ = std::min(low_, x);
-    high_ = std::max(high_, x);
-  }
-  double value() const { return high_ >= low_ ? high_ - low_ : 0.0; }
-
- private:
-  double low_ = HUGE_VAL, high_ = -HUGE_VAL;
-};
-
-// docs/control.md "Stability, as judged", over the samples from `tail_begin` on (see StabilityTail).
-bool SettledInTail(const RunTrace& trace, std::size_t tail_begin, double u_max) {
-  double max_error = 0;
-  bool saturated = false;
-  Swing u, p_l_desired;
-  for (std::size_t k = tail_begin; k < trace.samples.size(); ++k) {
-    const TraceSample& s = trace.samples[k];
-    max_error = std::max(max_error, std::fabs(s.tracking_error()));
-    saturated = saturated || std::fabs(s.controller.u) >= u_max;
-    u.Add(s.controller.u);
-    p_l_desired.Add(s.controller.p_l_desired);
-  }
-  if (max_error > StabilityTail::kMaxError) return false;
-  if (trace.ideal_inner_loop) return p_l_desired.value() <= StabilityTail::kMaxPressureSwing;
-  return !saturated && u.value() <= StabilityTail::kMaxVoltageSwing;
+nlohmann::ordered_json SpanJson(const std::optional<TimeSpan>& span) {
+  if (!span) return nullptr;
+  return nlohmann::ordered_json::array({span->begin_s, span->end_s});
 }
 
 }  // namespace
+
+std::optional<TimeSpan> RunSpan(const RunTrace& trace) {
+  if (trace.samples.empty()) return std::nullopt;
+  const double t0 = trace.samples.front().sensor.t;
+  const double period = trace.samples.size() >= 2 ? trace.samples[1].sensor.t - t0 : 0.0;
+  // n periods, not their float sum.
+  return TimeSpan{std::round(t0 * 1e6) / 1e6,
+                  std::round((trace.samples.back().sensor.t + period) * 1e6) / 1e6};
+}
 
 RunSummary Summarize(const RunTrace& trace, double u_max, const std::vector<TimeWindow>& windows) {
   RunSummary summary;
@@ -51,59 +28,95 @@ RunSummary Summarize(const RunTrace& trace, double u_max, const std::vector<Time
   summary.transport = trace.transport;
   summary.ideal_inner_loop = trace.ideal_inner_loop;
   summary.wall_time_s = trace.wall_time_s;
+  summary.span = RunSpan(trace);
 
   FiguresOfMerit merit(windows);
-  bool finite = true;
-  long saturated = 0;
   for (const TraceSample& s : trace.samples) {
-    finite = finite && IsFinite(s);
     merit.Add(s.sensor.t, s.tracking_error());
-    const double u_abs = std::fabs(s.controller.u);
-    summary.u_max_abs = std::fmax(summary.u_max_abs, u_abs);
-    if (!trace.ideal_inner_loop && u_abs >= u_max) ++saturated;  // ideal: u reaches no valve
+    summary.u_max_abs = std::fmax(summary.u_max_abs, std::fabs(s.controller.u));
   }
-  const auto n = static_cast<double>(trace.samples.size());
-  summary.windows = merit.Result();
-  summary.saturated_share = n > 0 ? saturated / n : 0.0;
-  if (trace.samples.size() >= 2) {
-    const double t0 = trace.samples.front().sensor.t;
-    const double period = trace.samples[1].sensor.t - t0;
-    // Rounded to the microsecond (the resolution of utime): n periods, not their float sum.
-    summary.sim_time_s = std::round((trace.samples.back().sensor.t - t0 + period) * 1e6) / 1e6;
-    // The tail's samples: t_k >= end - 0.5 s, to the microsecond as the scenario is read.
-    const double tail_start = t0 + summary.sim_time_s - StabilityTail::kDuration;
-    const auto first_in_tail = std::find_if(
-        trace.samples.begin(), trace.samples.end(),
-        [&](const TraceSample& s) { return std::round(s.sensor.t * 1e6) >= std::round(tail_start * 1e6); });
-    summary.stable = finite && SettledInTail(trace, first_in_tail - trace.samples.begin(), u_max);
+  summary.windows = merit.Result(summary.span);
+  summary.stability = JudgeStability(trace, u_max);
+  summary.stable = summary.stability.stable;
+  summary.saturated_share = summary.stability.saturated_share;
+  summary.longest_saturation_s = summary.stability.longest_saturation_s;
+  if (summary.span) {
+    // n periods, to the microsecond (the resolution of utime), not their float sum.
+    summary.sim_time_s = std::round((summary.span->end_s - summary.span->begin_s) * 1e6) / 1e6;
   }
-  summary.realtime_factor = summary.wall_time_s > 0 ? summary.sim_time_s / summary.wall_time_s : 0.0;
+  const bool not_realtime_log = trace.transport == "log" && trace.sim_mode != "realtime";
+  if (summary.wall_time_s > 0 && !not_realtime_log) {
+    summary.realtime_factor = summary.sim_time_s / summary.wall_time_s;
+  }
   return summary;
 }
+
+namespace {
+
+nlohmann::ordered_json OptionalJson(const std::optional<double>& x) {
+  return x ? nlohmann::ordered_json(*x) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json StableJson(const std::optional<bool>& stable) {
+  return stable ? nlohmann::ordered_json(*stable) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json StabilityJson(const StabilityJudgement& j) {
+  nlohmann::ordered_json holds = nlohmann::ordered_json::array();
+  for (const HoldJudgement& h : j.holds) {
+    holds.push_back({{"hold_s", SpanJson(h.hold)},
+                     {"judged_s", SpanJson(h.judged)},
+                     {"y_r", h.y_r},
+                     {"max_error", h.max_error},
+                     {"error_swing", h.error_swing},
+                     {"u_swing", h.u_swing},
+                     {"p_l_desired_swing", h.p_l_desired_swing},
+                     {"saturated_samples", h.saturated_samples},
+                     {"settled", h.settled},
+                     {"failed", h.failed}});
+  }
+  return {{"reason", j.reason}, {"holds", holds}};
+}
+
+nlohmann::ordered_json WindowsJson(const WindowResults& windows) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const auto& [window, m] : windows) {
+    if (m.computed) {
+      out[window.label] = {{"mpa", m.mpa}, {"apa", m.apa}, {"rms", m.rms}, {"max", m.max}};
+    } else {
+      out[window.label] = nullptr;
+    }
+  }
+  return out;
+}
+
+nlohmann::ordered_json CoveredJson(const WindowResults& windows) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const auto& [window, m] : windows) out[window.label] = SpanJson(m.covered);
+  return out;
+}
+
+}  // namespace
 
 nlohmann::ordered_json ToJson(const std::string& scenario, const std::vector<RunSummary>& runs) {
   nlohmann::ordered_json out;
   out["scenario"] = scenario;
   out["runs"] = nlohmann::ordered_json::array();
   for (const RunSummary& r : runs) {
-    nlohmann::ordered_json windows = nlohmann::ordered_json::object();
-    for (const auto& [window, m] : r.windows) {
-      if (m.samples == 0) {
-        windows[window.label] = nullptr;
-      } else {
-        windows[window.label] = {{"mpa", m.mpa}, {"apa", m.apa}, {"rms", m.rms}, {"max", m.max}};
-      }
-    }
     nlohmann::ordered_json run = {{"controller", r.controller},
-                           {"transport", r.transport},
-                           {"ideal_inner_loop", r.ideal_inner_loop},
-                           {"windows", windows},
-                           {"u_max_abs", r.u_max_abs},
-                           {"saturated_share", r.saturated_share},
-                           {"stable", r.stable},
-                           {"sim_time_s", r.sim_time_s},
-                           {"wall_time_s", r.wall_time_s},
-                           {"realtime_factor", r.realtime_factor}};
+                                  {"transport", r.transport},
+                                  {"ideal_inner_loop", r.ideal_inner_loop},
+                                  {"span_s", SpanJson(r.span)},
+                                  {"windows", WindowsJson(r.windows)},
+                                  {"covered_s", CoveredJson(r.windows)},
+                                  {"u_max_abs", r.u_max_abs},
+                                  {"saturated_share", r.saturated_share},
+                                  {"longest_saturation_s", r.longest_saturation_s},
+                                  {"stable", StableJson(r.stable)},
+                                  {"stability", StabilityJson(r.stability)},
+                                  {"sim_time_s", r.sim_time_s},
+                                  {"wall_time_s", r.wall_time_s},
+                                  {"realtime_factor", OptionalJson(r.realtime_factor)}};
     if (r.ops_per_update) {
       run["ops_per_update"] = {{"mul_div", r.ops_per_update->mul_div},
                                {"add_sub", r.ops_per_update->add_sub},

@@ -1,15 +1,16 @@
 #pragma once
 // The figures of merit of a run and the JSON summary of docs/interfaces.md.
 
-#include <nlohmann/json.hpp>
-
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "nhms/control/figures_of_merit.h"
 #include "nhms/control/op_count.h"
 #include "nhms/experiment/trace.h"
+#include "nhms/figures/stability_judgement.h"
 
 namespace nhms {
 
@@ -17,35 +18,33 @@ struct RunSummary {
   std::string controller;
   std::string transport;
   bool ideal_inner_loop = false;
-  std::vector<std::pair<TimeWindow, WindowMetrics>> windows;
-  double u_max_abs = 0;          // V, largest |u| commanded
-  double saturated_share = 0;    // share of samples with |u| >= u_max (0 on an ideal inner loop,
-                                 // where u reaches no valve)
-  bool stable = false;           // docs/control.md "Stability, as judged": see StabilityTail
+  std::optional<TimeSpan> span;  // the time its samples cover (RunSpan); none: no samples
+  WindowResults windows;
+  double u_max_abs = 0;             // V, largest |u| commanded
+  double saturated_share = 0;       // share of samples with |u| >= u_max (0 on an ideal inner loop,
+                                    // where u reaches no valve)
+  double longest_saturation_s = 0;  // s, the longest stretch of saturated samples
+  // docs/control.md "Stability, as judged" (JudgeStability): none when too short to judge.
+  std::optional<bool> stable;
+  StabilityJudgement stability;  // the reason and every hold judged
   double sim_time_s = 0;
   double wall_time_s = 0;
-  double realtime_factor = 0;    // sim time / wall time
+  // sim time / wall time; none for a log of a sim that was not realtime (nhms-run --log in
+  // process stamps its events with simulation time, a lockstep sim runs as fast as it can).
+  std::optional<double> realtime_factor;
   std::optional<OpsPerUpdate> ops_per_update;  // nhms-run --count-ops: averaged over the run
 };
 
-// The tail of the run over which `stable` is judged, and its bounds (docs/control.md): every state
-// finite throughout and, over the last 0.5 s, max |e| <= 1 mm, peak-to-peak u <= 1 V and
-// |u| < u_max at every sample. On an ideal inner loop u reaches no valve: its tail is judged on
-// |e| and on the desired load pressure being steady instead, peak-to-peak p_Ld <= 1 bar (its
-// force, A * 1 bar = 95 N, would move the load's 65 kN/m spring 1.5 mm: a settled loop stays
-// far below, one that limit-cycles within 1 mm of error swings it by tens of bar).
-struct StabilityTail {
-  static constexpr double kDuration = 0.5;           // s, the last of the run
-  static constexpr double kMaxError = 1e-3;          // m, max |e|
-  static constexpr double kMaxVoltageSwing = 1.0;    // V, peak-to-peak u
-  static constexpr double kMaxPressureSwing = 1e5;   // Pa, peak-to-peak p_Ld (ideal inner loop)
-};
+// The time a run's samples cover: from its first sample to one period (the first two samples'
+// spacing) after its last, to the microsecond. None without samples.
+std::optional<TimeSpan> RunSpan(const RunTrace& trace);
 
 // u_max: the valve's input limit, V (saturation is judged against it); windows: where the
 // figures of merit are taken.
 RunSummary Summarize(const RunTrace& trace, double u_max, const std::vector<TimeWindow>& windows);
 
-// A window without samples is null, never zeros.
+// A window the run did not cover wholly is null, never zeros; "span_s" and "covered_s" say what
+// the run and each window covered (docs/interfaces.md, nhms-run).
 nlohmann::ordered_json ToJson(const std::string& scenario, const std::vector<RunSummary>& runs);
 
 }  // namespace nhms

@@ -9,7 +9,8 @@
 
 namespace nhms {
 
-// Throws InputError when the file cannot be written.
+// Written complete or not at all (core/output_file.h): RuntimeFault naming the file when a
+// write fails.
 void WriteTraceCsv(const std::string& path, const std::vector<RunTrace>& runs);
 
 }  // namespace nhms

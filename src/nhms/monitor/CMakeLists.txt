@@ -4,6 +4,7 @@ add_library(nhms_monitor
   channel_statistics.cc
   log_traces.cc
   message_fields.cc
+  count_progress.cc
   progress_line.cc
   spy_table.cc)
-target_link_libraries(nhms_monitor PUBLIC nhms_core nhms_transport nhms_experiment nhms_figures)
+target_link_libraries(nhms_monitor PUBLIC nhms_core nhms_transport nhms_experiment)

@@ -20,6 +20,7 @@ ChannelStatistics::ChannelStatistics(double window_s, const ChannelNames& projec
                      {project.plant_state, "nhms.plant_state_t"},
                      {project.sim_status, "nhms.sim_status_t"},
                      {project.setpoint, "nhms.setpoint_t"},
+                     {project.setpoint_answer, "nhms.setpoint_answer_t"},
                      {project.reference, "nhms.reference_t"}};
 }
 

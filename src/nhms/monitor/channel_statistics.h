@@ -15,14 +15,14 @@ namespace nhms {
 
 struct ChannelSnapshot {
   std::string channel;
-  std::string type;            // "nhms.sensor_t", ...; "?" when the newest message is none of them
-  std::int64_t count = 0;      // messages received
+  std::string type;        // "nhms.sensor_t", ...; "?" when the newest message is none of them
+  std::int64_t count = 0;  // messages received
   std::int64_t undecodable = 0;  // of those: unknown fingerprint, bytes that do not decode, or
                                  // a type other than the one the project channel carries
   // Over the periods (times between consecutive arrivals) that end within the window:
-  double rate_hz = 0;          // 1 / mean period; 0 without a period in the window
-  double period_ms = 0;        // mean period
-  double jitter_ms = 0;        // standard deviation of the period (0 with fewer than two)
+  double rate_hz = 0;                // 1 / mean period; 0 without a period in the window
+  double period_ms = 0;              // mean period
+  double jitter_ms = 0;              // standard deviation of the period (0 with fewer than two)
   std::vector<std::uint8_t> latest;  // the newest message, as received
 };
 

@@ -3,9 +3,10 @@
 #include <cmath>
 
 #include "nhms/core/errors.h"
-#include "nhms/transport/event_log_reader.h"
+#include "nhms/core/message_text.h"
 #include "nhms/monitor/message_fields.h"
 #include "nhms/transport/decode_exactly.h"
+#include "nhms/transport/event_log_reader.h"
 #include "nhms/transport/messages.h"
 
 namespace nhms {
@@ -26,15 +27,23 @@ std::int64_t MissingPeriods(const RunTrace& trace) {
   return missing;
 }
 
+std::string Place(const std::string& path, const LoggedEvent& event) {
+  return path + ": event " + std::to_string(event.eventnum) + " at byte " +
+         std::to_string(event.offset) + " on " + event.channel;
+}
+
+// The event as a Msg, or false after counting it in `out` (the first one described): a packet
+// the live programs skipped and counted (a stray sender, a forgery) does not void the log.
 template <class Msg>
-Msg DecodeLogged(const std::string& path, const LoggedEvent& event, const char* type) {
-  Msg message{};
-  if (!DecodeExactly(message, event.data, event.size)) {
-    throw InputError(path + ": event " + std::to_string(event.eventnum) + " at byte " +
-                     std::to_string(event.offset) + " on " + event.channel +
-                     " does not decode as " + type + " (" + std::to_string(event.size) + " bytes)");
+bool DecodeLogged(const std::string& path, const LoggedEvent& event, const char* type, Msg* message,
+                  LogTraces* out) {
+  *message = Msg{};
+  if (DecodeExactly(*message, event.data, event.size)) return true;
+  if (out->undecodable++ == 0) {
+    out->first_undecodable = Place(path, event) + " does not decode as " + type + " (" +
+                             std::to_string(event.size) + " bytes)";
   }
-  return message;
+  return false;
 }
 
 }  // namespace
@@ -44,21 +53,36 @@ LogTraces ReadLogTraces(const std::string& path, const ChannelNames& channels) {
   LogTraces out;
   const EventLogExtent extent = ReadEventLog(path, [&](const LoggedEvent& event) {
     if (event.channel == channels.sensor) {
-      assembler.AddSensor(DecodeLogged<sensor_t>(path, event, "nhms.sensor_t"), event.timestamp);
+      sensor_t sensor;
+      if (DecodeLogged(path, event, "nhms.sensor_t", &sensor, &out)) {
+        assembler.AddSensor(sensor, event.timestamp);
+      }
     } else if (event.channel == channels.controller_state) {
-      assembler.AddControllerState(
-          DecodeLogged<controller_state_t>(path, event, "nhms.controller_state_t"),
-          event.timestamp);
+      controller_state_t state;
+      if (DecodeLogged(path, event, "nhms.controller_state_t", &state, &out)) {
+        assembler.AddControllerState(state, event.timestamp);
+      }
     } else if (event.channel == channels.command) {
-      // Bytes there that are no command were refused by the sim too (counted in its status).
-      command_t command{};
-      if (DecodeExactly(command, event.data, event.size)) {
+      command_t command;  // refused by the sim too (counted in its status)
+      if (DecodeLogged(path, event, "nhms.command_t", &command, &out)) {
         assembler.AddCommand(command, event.timestamp);
       }
     } else if (event.channel == channels.reference) {
-      assembler.AddReference(DecodeLogged<reference_t>(path, event, "nhms.reference_t"));
+      reference_t reference;
+      if (DecodeLogged(path, event, "nhms.reference_t", &reference, &out)) {
+        assembler.AddReference(reference);
+      }
     } else if (event.channel == channels.sim_status) {
-      assembler.AddSimStatus(DecodeLogged<sim_status_t>(path, event, "nhms.sim_status_t"));
+      sim_status_t status;
+      if (!DecodeLogged(path, event, "nhms.sim_status_t", &status, &out)) return;
+      // The valve range the run's saturation is judged by: a sim never sends another.
+      if (!(std::isfinite(status.u_max) && status.u_max > 0)) {
+        throw InputError(Place(path, event) + ": the sim status has u_max " +
+                         FormatNumber(status.u_max, 6) +
+                         " V; a valve range must be finite and "
+                         "> 0");
+      }
+      assembler.AddSimStatus(status);
     }
   });
   out.events = extent.events;
@@ -69,11 +93,15 @@ LogTraces ReadLogTraces(const std::string& path, const ChannelNames& channels) {
   out.unpaired = assembler.CountUnpaired();
   out.assembled = assembler.stats();
   if (out.traces.empty()) {
-    throw InputError(path + ": no nhms closed-loop run in this LCM log (" +
-                     std::to_string(out.assembled.sensors) + " messages on " + channels.sensor +
-                     ", " + std::to_string(out.assembled.controller_states) + " on " +
-                     channels.controller_state + ", " + std::to_string(out.events) +
-                     " events in all)");
+    throw InputError(
+        path + ": no nhms closed-loop run in this LCM log (" +
+        std::to_string(out.assembled.sensors) + " messages on " + channels.sensor + ", " +
+        std::to_string(out.assembled.controller_states) + " on " + channels.controller_state +
+        ", " + std::to_string(out.events) + " events in all" +
+        (out.undecodable > 0 ? "; " + std::to_string(out.undecodable) +
+                                   " undecodable skipped, the first: " + out.first_undecodable
+                             : std::string()) +
+        ")");
   }
   return out;
 }

@@ -1,9 +1,9 @@
 #include "nhms/monitor/progress_line.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include <unistd.h>
 
 namespace nhms {
 namespace {

@@ -24,7 +24,8 @@ std::string Format(const char* format, ...) {
 
 std::string RenderSpyTable(const SpyView& view, const std::vector<ChannelSnapshot>& channels) {
   std::size_t channel_width = 7;  // "channel"
-  for (const ChannelSnapshot& c : channels) channel_width = std::max(channel_width, c.channel.size());
+  for (const ChannelSnapshot& c : channels)
+    channel_width = std::max(channel_width, c.channel.size());
   const int cw = static_cast<int>(channel_width);
 
   std::string out = Format("nhms-spy  %s  channels %s  %.1f s\n", view.url.c_str(),
@@ -37,17 +38,18 @@ std::string RenderSpyTable(const SpyView& view, const std::vector<ChannelSnapsho
                   c.count, c.undecodable, c.rate_hz, c.period_ms, c.jitter_ms);
   }
   if (channels.empty()) out += "  (no messages yet)\n";
-  out += Format("rate, period and jitter over the last %.3g s; jitter: standard deviation of the "
-                "time between arrivals\n",
-                view.window_s);
+  out += Format(
+      "rate, period and jitter over the last %.3g s; jitter: standard deviation of the "
+      "time between arrivals\n",
+      view.window_s);
 
-  const auto selected = std::find_if(channels.begin(), channels.end(), [&](const ChannelSnapshot& c) {
-    return c.channel == view.selected;
-  });
+  const auto selected =
+      std::find_if(channels.begin(), channels.end(),
+                   [&](const ChannelSnapshot& c) { return c.channel == view.selected; });
   if (selected == channels.end()) return out;
   out += "\n" + selected->channel + " (" + selected->type + "), latest message:\n";
-  const auto fields = DecodeMessageFields(selected->latest.data(),
-                                          static_cast<int>(selected->latest.size()));
+  const auto fields =
+      DecodeMessageFields(selected->latest.data(), static_cast<int>(selected->latest.size()));
   if (!fields) {
     out += Format("  %zu bytes that do not decode as an nhms type\n", selected->latest.size());
     return out;

@@ -7,10 +7,14 @@ add_library(nhms_nodes
   controller_pairing.cc
   control_responder.cc
   deadline_clock.cc
+  live_sim.cc
   lockstep_sim.cc
+  peer_announcer.cc
   realtime_priority.cc
   realtime_sim.cc
   reference_publisher.cc
-  sim_node.cc)
+  setpoint_answer.cc
+  sim_node.cc
+  unauthenticated_senders.cc)
 target_link_libraries(nhms_nodes PUBLIC nhms_core nhms_plant nhms_control nhms_transport
   PRIVATE Threads::Threads)

@@ -3,9 +3,20 @@
 #include <cmath>
 #include <string>
 
+#include "nhms/core/command_fields.h"
 #include "nhms/core/errors.h"
 
 namespace nhms {
+namespace {
+
+bool OutputsAreFinite(const command_t& command) {
+  bool finite = true;
+  ForEachControlOutput([&](const char* /*name*/, double x) { finite = finite && std::isfinite(x); },
+                       command);
+  return finite;
+}
+
+}  // namespace
 
 CommandGate::CommandGate(double u_max, std::int64_t sim_session, Clock::duration takeover_after)
     : u_max_(u_max), sim_session_(sim_session), pairing_(takeover_after) {
@@ -40,7 +51,7 @@ CommandVerdict CommandGate::Judge(const command_t& command, Clock::time_point no
     ++counts_.unpaired;
     return CommandVerdict::kUnpaired;
   }
-  if (!std::isfinite(command.u) || !std::isfinite(command.p_l_desired)) {
+  if (!OutputsAreFinite(command)) {
     ++counts_.non_finite;
     return CommandVerdict::kNonFinite;
   }

@@ -15,15 +15,15 @@
 namespace nhms {
 
 enum class CommandVerdict {
-  kForOtherSim, // answers a sensor message of another sim session
-  kUnpaired,    // from a controller other than the one this sim is paired with
-  kOnTime,      // answers the newest sensor message, first answer to it
-  kLate,        // first answer to the sensor message before the newest
-  kStale,       // a second answer to a sensor message, or one to an older message than that
-  kOutOfOrder,  // seq below that of a command already taken
-  kForeign,     // seq of a sensor message this sim has not published (negative or ahead)
-  kNonFinite,   // u or p_l_desired NaN or infinite
-  kOutOfRange,  // |u| > u_max
+  kForOtherSim,  // answers a sensor message of another sim session
+  kUnpaired,     // from a controller other than the one this sim is paired with
+  kOnTime,       // answers the newest sensor message, first answer to it
+  kLate,         // first answer to the sensor message before the newest
+  kStale,        // a second answer to a sensor message, or one to an older message than that
+  kOutOfOrder,   // seq below that of a command already taken
+  kForeign,      // seq of a sensor message this sim has not published (negative or ahead)
+  kNonFinite,    // u or p_l_desired NaN or infinite
+  kOutOfRange,   // |u| > u_max
 };
 
 // Taken: the verdicts whose command may be held and applied.

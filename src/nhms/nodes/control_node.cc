@@ -7,8 +7,10 @@
 #include <sstream>
 
 #include "nhms/control/controller_registry.h"
+#include "nhms/core/command_fields.h"
 #include "nhms/core/controller_state_fields.h"
 #include "nhms/core/errors.h"
+#include "nhms/core/sensor_fields.h"
 
 namespace nhms {
 namespace {
@@ -20,13 +22,24 @@ bool IsFinite(const std::array<double, N>& xs) {
 }
 
 bool IsFinite(const ControllerState& s) {
-  bool finite = IsFinite(s.reference.y) && IsFinite(s.reference.dy) &&
-                IsFinite(s.reference.ddy) && IsFinite(s.p_l_desired) && IsFinite(s.u);
-  ForEachControllerEstimate(
-      [&](const char* /*name*/, const char* /*unit*/, const auto& value) {
-        finite = finite && IsFinite(value);
-      },
-      s);
+  bool finite = IsFinite(s.reference.y) && IsFinite(s.reference.dy) && IsFinite(s.reference.ddy) &&
+                IsFinite(s.p_l_desired) && IsFinite(s.u);
+  ForEachControllerEstimate([&](const char* /*name*/, const char* /*unit*/,
+                                const auto& value) { finite = finite && IsFinite(value); },
+                            s);
+  return finite;
+}
+
+bool IsFinite(const SensorSample& s) {
+  bool finite = IsFinite(s.t);
+  ForEachSensorQuantity([&](const char* /*name*/, double x) { finite = finite && IsFinite(x); }, s);
+  return finite;
+}
+
+bool IsFinite(const ControlOutput& out) {
+  bool finite = true;
+  ForEachControlOutput([&](const char* /*name*/, double x) { finite = finite && IsFinite(x); },
+                       out);
   return finite;
 }
 
@@ -80,11 +93,17 @@ OpsPerUpdate ControlNode::ops_per_update() const {
 }
 
 ControlOutput ControlNode::Step(const SensorSample& sensor) {
-  if (!(std::isfinite(sensor.t) && std::isfinite(sensor.y) && std::isfinite(sensor.v) &&
-        std::isfinite(sensor.p_a) && std::isfinite(sensor.p_b))) {
+  if (!IsFinite(sensor)) {
     std::ostringstream what;
-    what << "sensor sample at t = " << sensor.t << " s is not finite (y = " << sensor.y
-         << ", v = " << sensor.v << ", p_a = " << sensor.p_a << ", p_b = " << sensor.p_b << ")";
+    what << "sensor sample at t = " << sensor.t << " s is not finite (";
+    const char* separator = "";
+    ForEachSensorQuantity(
+        [&](const char* name, double x) {
+          what << separator << name << " = " << x;
+          separator = ", ";
+        },
+        sensor);
+    what << ")";
     throw InputError(what.str());
   }
   const Reference reference = reference_.current();
@@ -92,13 +111,14 @@ ControlOutput ControlNode::Step(const SensorSample& sensor) {
   if (count_ops_) {
     const OpCount before = op_count_tally;
     out = controller_->CountedUpdate(sensor, reference);
-    ops_ += OpCount{op_count_tally.mul_div - before.mul_div, op_count_tally.add_sub - before.add_sub,
-                    op_count_tally.functions - before.functions};
+    ops_ +=
+        OpCount{op_count_tally.mul_div - before.mul_div, op_count_tally.add_sub - before.add_sub,
+                op_count_tally.functions - before.functions};
     ++counted_;
   } else {
     out = controller_->Update(sensor, reference);
   }
-  if (!(std::isfinite(out.u) && std::isfinite(out.p_l_desired) && IsFinite(controller_->state()))) {
+  if (!(IsFinite(out) && IsFinite(controller_->state()))) {
     std::ostringstream what;
     what << "controller " << controller_->name() << " went non-finite at t = " << sensor.t
          << " s (u = " << out.u << " V, p_l_desired = " << out.p_l_desired

@@ -49,8 +49,8 @@ class ControlNode {
   ControllerState state_;
   Reference tracked_;
   bool count_ops_ = false;
-  OpCount ops_;          // summed over the counted updates since Reset
-  long counted_ = 0;     // updates counted
+  OpCount ops_;       // summed over the counted updates since Reset
+  long counted_ = 0;  // updates counted
 };
 
 // The node of `nhms-ctrl --controller NAME --scenario NAME`, built from a config; InputError

@@ -6,14 +6,18 @@
 
 #include "nhms/core/errors.h"
 #include "nhms/core/message_text.h"
+#include "nhms/core/sensor_fields.h"
+#include "nhms/nodes/setpoint_answer.h"
 #include "nhms/transport/session_id.h"
 
 namespace nhms {
 namespace {
 
 bool IsFinite(const sensor_t& s) {
-  return std::isfinite(s.t) && std::isfinite(s.y) && std::isfinite(s.v) && std::isfinite(s.p_a) &&
-         std::isfinite(s.p_b);
+  bool finite = std::isfinite(s.t);
+  ForEachSensorQuantity(
+      [&](const char* /*name*/, double x) { finite = finite && std::isfinite(x); }, s);
+  return finite;
 }
 
 }  // namespace
@@ -31,6 +35,12 @@ ControlResponder::ControlResponder(Transport& transport, const ChannelNames& cha
       setpoints_(transport, channels.setpoint, [this](const setpoint_t& m) { OnSetpoint(m); }),
       sim_status_(transport, channels.sim_status,
                   [this](const sim_status_t& m) { OnSimStatus(m); }) {
+  const auto refused = [this](const std::string& channel, const auto& message) {
+    unauthenticated_.Refused(channel, message);
+  };
+  sensors_.OnUnauthenticated(refused);
+  setpoints_.OnUnauthenticated(refused);
+  sim_status_.OnUnauthenticated(refused);
   if (options_.ideal_inner_loop) node_.controller().BypassInnerLoop();
   if (options_.follow_setpoints) {
     if (node_.setpoint_scenario() == nullptr) {
@@ -60,7 +70,9 @@ void ControlResponder::OnSensor(const sensor_t& sensor) {
     Publish();
     return;
   }
-  const bool new_run = !answered_seq_ || sensor.seq == 0 || other_sim;
+  // A sim draws its session once per run: seq 0 again within the served session is a replay,
+  // never a new run (it would reset the controller mid-run).
+  const bool new_run = !answered_seq_ || other_sim;
   if (!new_run && sensor.seq < *answered_seq_) {
     ++stats_.sensors_old;
     return;
@@ -82,10 +94,20 @@ void ControlResponder::OnSensor(const sensor_t& sensor) {
   state_.controller_session = session_;
   state_.sim_session = served_sim_;
   state_.sensors_other_sim = stats_.sensors_other_sim;
+  state_.insecure = !transport_.authenticated();
+  state_.sensors_unauthenticated = sensors_.unauthenticated_count();
+  state_.sim_status_unauthenticated = sim_status_.unauthenticated_count();
+  state_.setpoints_unauthenticated = setpoints_.unauthenticated_count();
+  state_.unauthenticated_sender = unauthenticated_.newest();
   reference_ = ToReferenceMessage(node_.reference(), sensor.t, sensor.seq, served_sim_,
                                   node_.scenario().name());
   ++stats_.answered;
   Publish();
+}
+
+std::int64_t ControlResponder::unauthenticated() const {
+  return sensors_.unauthenticated_count() + sim_status_.unauthenticated_count() +
+         setpoints_.unauthenticated_count();
 }
 
 void ControlResponder::OnSimStatus(const sim_status_t& status) {
@@ -125,7 +147,8 @@ void ControlResponder::CheckPartner(const sensor_t& sensor) {
   if (paired_) {
     throw RuntimeFault(who + ": it let this one go after a silence past its watchdog");
   }
-  throw InputError(who + ": refusing to be a second controller on these channels "
+  throw InputError(who +
+                   ": refusing to be a second controller on these channels "
                    "(--channel-prefix)");
 }
 
@@ -138,11 +161,16 @@ void ControlResponder::Publish() {
 void ControlResponder::OnSetpoint(const setpoint_t& setpoint) {
   if (!options_.follow_setpoints) return;
   // The scenario refuses (and counts, for the controller state) what the stroke cannot take.
-  if (node_.setpoint_scenario()->Offer(setpoint.position)) {
+  const setpoint_answer_t answer =
+      OfferSetpoint(*node_.setpoint_scenario(), setpoint, "nhms-ctrl " + controller_);
+  if (answer.taken) {
     ++stats_.setpoints_taken;
+  } else if (answer.refusal == "not finite") {
+    ++stats_.setpoints_non_finite;
   } else {
-    ++stats_.setpoints_refused;
+    ++stats_.setpoints_beyond_stroke;
   }
+  transport_.Publish(channels_.setpoint_answer, answer);
 }
 
 }  // namespace nhms

@@ -1,14 +1,18 @@
 #pragma once
 // The controller end of the loop (nhms-ctrl; in process, closed_loop.h): each new sensor message
 // gets one ControlNode::Step, answered with the command (echoing its seq and utime), the controller
-// state and the reference it tracked (NHMS_REFERENCE: nhms-ctrl owns its scenario). A repeated seq (the sim's lockstep recovery) gets the same answer again from a cache, no
-// second Step, so a lost packet leaves no trace in the numbers. All the work happens in the
-// subscriptions' handlers: whoever handles the transport drives the responder.
+// state and the reference it tracked (NHMS_REFERENCE: nhms-ctrl owns its scenario). A repeated seq
+// (the sim's lockstep recovery) gets the same answer again from a cache, no second Step, so a lost
+// packet leaves no trace in the numbers. All the work happens in the subscriptions' handlers:
+// whoever handles the transport drives the responder.
 //
-// Isolation (docs/interfaces.md): the responder draws a session id and serves one sim session. A sensor
-// message that names another controller as the sim's partner is never answered: a newcomer is
-// refused (InputError), a partner the sim has let go after a silence is told so (RuntimeFault).
-// Sensor messages of another sim are counted, not answered, while the served one is alive.
+// Isolation (docs/interfaces.md): the responder draws a session id and serves one sim session. A
+// sensor message that names another controller as the sim's partner is never answered: a newcomer
+// is refused (InputError), a partner the sim has let go after a silence is told so (RuntimeFault).
+// Sensor messages of another sim are counted, not answered, while the served one is alive. On an
+// authenticated transport, sensor, status and setpoint messages whose MAC does not check are
+// counted and named in the controller state and never acted on (transport.h).
+// Following setpoints, it answers each at once on NHMS_SETPOINT_ANSWER (setpoint_answer.h).
 
 #include <chrono>
 #include <cstdint>
@@ -16,16 +20,17 @@
 #include <string>
 
 #include "nhms/nodes/control_node.h"
+#include "nhms/nodes/unauthenticated_senders.h"
 #include "nhms/transport/channel_names.h"
-#include "nhms/transport/transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/subscription.h"
+#include "nhms/transport/transport.h"
 
 namespace nhms {
 
 struct ControlResponderOptions {
-  double duration_s = 0;           // answer sensor messages with t < duration only; 0: all
-  bool follow_setpoints = false;   // the node's scenario is a SetpointScenario: follow NHMS_SETPOINT
+  double duration_s = 0;          // answer sensor messages with t < duration only; 0: all
+  bool follow_setpoints = false;  // the node's scenario is a SetpointScenario: follow NHMS_SETPOINT
   // The served sim's silence (wall time) after which another sim's sensor messages are answered,
   // as a new run.
   std::chrono::milliseconds takeover_after{500};
@@ -38,14 +43,15 @@ struct ControlResponderOptions {
 };
 
 struct ControlResponderStats {
-  std::int64_t answered = 0;         // sensor messages stepped and answered
-  std::int64_t repeats_answered = 0; // repeated seqs answered from the cache
-  std::int64_t sensors_old = 0;      // seq below the one answered last (not 0): ignored
-  std::int64_t sensors_refused = 0;  // not finite: ignored
-  std::int64_t runs = 0;             // sim runs served (seq back to 0 starts one)
+  std::int64_t answered = 0;          // sensor messages stepped and answered
+  std::int64_t repeats_answered = 0;  // repeated seqs answered from the cache
+  std::int64_t sensors_old = 0;       // seq below the one answered last (0 too): ignored
+  std::int64_t sensors_refused = 0;   // not finite: ignored
+  std::int64_t runs = 0;              // sim runs served (a new sim session starts one)
   std::int64_t setpoints_taken = 0;
-  std::int64_t setpoints_refused = 0;  // beyond the stroke less its margin, or not finite
-  std::int64_t sensors_other_sim = 0;  // of a sim other than the one served: not answered
+  std::int64_t setpoints_beyond_stroke = 0;  // refused: beyond the stroke less its margin
+  std::int64_t setpoints_non_finite = 0;     // refused: not finite
+  std::int64_t sensors_other_sim = 0;        // of a sim other than the one served: not answered
 };
 
 class ControlResponder {
@@ -70,6 +76,9 @@ class ControlResponder {
   std::int64_t served_sim() const { return served_sim_; }  // 0: none yet
   std::int64_t setpoints_undecodable() const { return setpoints_.undecodable_count(); }
   std::int64_t sensors_undecodable() const { return sensors_.undecodable_count(); }
+  // Messages whose MAC did not check, all channels; the newest one's claim.
+  std::int64_t unauthenticated() const;
+  const std::string& newest_unauthenticated() const { return unauthenticated_.newest(); }
 
  private:
   void OnSensor(const sensor_t& sensor);
@@ -93,10 +102,11 @@ class ControlResponder {
   bool paired_ = false;  // the served sim has named this controller as its partner
   bool finished_ = false;
   std::optional<std::int64_t> answered_seq_;
-  bool sim_checked_ = false;         // the served sim's status agreed with the controller
-  command_t command_{};              // the cached answer to answered_seq_
+  bool sim_checked_ = false;  // the served sim's status agreed with the controller
+  command_t command_{};       // the cached answer to answered_seq_
   controller_state_t state_{};
-  reference_t reference_{};          // what the update tracked: nhms-ctrl owns the scenario
+  reference_t reference_{};  // what the update tracked: nhms-ctrl owns the scenario
+  UnauthenticatedSenders unauthenticated_;
   Subscription<sensor_t> sensors_;
   Subscription<setpoint_t> setpoints_;
   Subscription<sim_status_t> sim_status_;

@@ -1,6 +1,6 @@
 #pragma once
-// Which controller a sim obeys (docs/interfaces.md, isolation). The first controller whose command the
-// sim takes becomes its partner; from then on commands of any other controller session are
+// Which controller a sim obeys (docs/interfaces.md, isolation). The first controller whose command
+// the sim takes becomes its partner; from then on commands of any other controller session are
 // refused, until the partner has been silent (no command taken) for longer than the takeover
 // time: then the pairing is released, the sensor messages say so (controller_session 0), and the
 // next controller to answer pairs, as a restarted one does after a crash.

@@ -1,9 +1,9 @@
 #include "nhms/nodes/deadline_clock.h"
 
-#include <time.h>
-
 #include <cerrno>
 #include <cmath>
+
+#include <time.h>
 
 namespace nhms {
 

@@ -1,6 +1,6 @@
 #pragma once
-// Absolute deadlines for a periodic loop: the k-th is start + k * period, computed afresh each time,
-// so the pacing never drifts however late one period runs. Sleeps with clock_nanosleep on
+// Absolute deadlines for a periodic loop: the k-th is start + k * period, computed afresh each
+// time, so the pacing never drifts however late one period runs. Sleeps with clock_nanosleep on
 // CLOCK_MONOTONIC (steady_clock's clock) and TIMER_ABSTIME.
 
 #include <chrono>

@@ -1,10 +1,10 @@
 #pragma once
-// Lockstep (docs/interfaces.md): the sim publishes sensor k, waits for the command that echoes k, holds
-// it over [t_k, t_k+1), steps and publishes sensor k+1. Simulated time runs as fast as the two
-// processes answer each other, and a run is deterministic: the same numbers as in process.
-// A lost message is recovered: after `timeout` without the answer the sim publishes sensor k
-// again; after `retries` repeats in a row it gives up. A command refused by the gate (not finite,
-// out of range, foreign, a repeat) is no answer, like a lost packet.
+// Lockstep (docs/interfaces.md): the sim publishes sensor k, waits for the command that echoes k,
+// holds it over [t_k, t_k+1), steps and publishes sensor k+1. Simulated time runs as fast as the
+// two processes answer each other, and a run is deterministic: the same numbers as in process. A
+// lost message is recovered: after `timeout` without the answer the sim publishes sensor k again;
+// after `retries` repeats in a row it gives up. A command refused by the gate (not finite, out of
+// range, foreign, a repeat) is no answer, like a lost packet.
 
 #include <chrono>
 

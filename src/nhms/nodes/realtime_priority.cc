@@ -1,14 +1,14 @@
 #include "nhms/nodes/realtime_priority.h"
 
-#include <sched.h>
-#include <sys/types.h>
-#include <sys/mman.h>
-
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <sched.h>
+#include <sys/mman.h>
+#include <sys/types.h>
 
 #include "nhms/core/errors.h"
 

@@ -1,7 +1,7 @@
 #pragma once
-// --realtime-priority N of nhms-sim and nhms-ctrl (docs/interfaces.md, Realtime protocol): the process runs
-// under SCHED_FIFO at priority N, ahead of every ordinary process, with all its memory locked so
-// that no page fault stalls a period.
+// --realtime-priority N of nhms-sim and nhms-ctrl (docs/interfaces.md, Realtime protocol): the
+// process runs under SCHED_FIFO at priority N, ahead of every ordinary process, with all its memory
+// locked so that no page fault stalls a period.
 //
 // Every thread counts: LCM's udpm provider receives on a thread of its own (started when the
 // transport opens), and a message waits for that thread before the main loop can see it. With

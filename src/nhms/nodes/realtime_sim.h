@@ -13,8 +13,9 @@
 namespace nhms {
 
 struct RealtimeOptions {
-  double realtime_factor = 1;              // simulated s per wall-clock s
-  std::chrono::milliseconds watchdog{50};  // wall time without a command taken: valve to 0 V
+  double realtime_factor = 1;  // simulated s per wall-clock s
+  // Wall time without a command taken: valve to 0 V; the takeover time is the same flag.
+  std::chrono::milliseconds watchdog = SimOptions{}.takeover_after;
 };
 
 // Runs `node` from Start() until its duration is simulated or a stop is requested; publishes the

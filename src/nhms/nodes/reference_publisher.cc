@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "nhms/nodes/setpoint_answer.h"
+
 namespace nhms {
 
 ReferencePublisher::ReferencePublisher(Transport& transport, const ChannelNames& channels,
@@ -10,10 +12,15 @@ ReferencePublisher::ReferencePublisher(Transport& transport, const ChannelNames&
     : transport_(transport),
       channel_(channels.reference),
       source_(std::move(scenario), period_s, bessel_cutoff_rad_s),
-      setpoints_(transport, channels.setpoint, [this](const setpoint_t& setpoint) {
-        SetpointScenario* setpoints = source_.setpoint_scenario();
-        if (setpoints != nullptr && !setpoints->Offer(setpoint.position)) ++refused_;
-      }) {}
+      setpoints_(transport, channels.setpoint,
+                 [this, answers = channels.setpoint_answer](const setpoint_t& setpoint) {
+                   SetpointScenario* setpoints = source_.setpoint_scenario();
+                   if (setpoints == nullptr)
+                     return;  // another scenario: whoever follows setpoints answers
+                   const setpoint_answer_t answer = OfferSetpoint(*setpoints, setpoint, "nhms-sim");
+                   if (!answer.taken) ++refused_;
+                   transport_.Publish(answers, answer);
+                 }) {}
 
 void ReferencePublisher::Publish(std::int64_t seq, double t_k, std::int64_t sim_session) {
   last_ = ToReferenceMessage(source_.current(), t_k, seq, sim_session, source_.scenario().name());

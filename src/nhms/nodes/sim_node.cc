@@ -1,10 +1,11 @@
 #include "nhms/nodes/sim_node.h"
 
 #include <cmath>
-#include <cstdio>
+#include <optional>
 #include <utility>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/program.h"
 #include "nhms/core/whole_steps.h"
 #include "nhms/transport/session_id.h"
 
@@ -24,8 +25,8 @@ std::int64_t LastSeq(double duration_s, double period_s) {
 
 }  // namespace
 
-SimNode::SimNode(Plant& plant, Transport& transport, const ChannelNames& channels,
-                 std::string mode, const SimOptions& options)
+SimNode::SimNode(Plant& plant, Transport& transport, const ChannelNames& channels, std::string mode,
+                 const SimOptions& options)
     : plant_(plant),
       transport_(transport),
       channels_(channels),
@@ -42,6 +43,18 @@ SimNode::SimNode(Plant& plant, Transport& transport, const ChannelNames& channel
                 }),
       sensor_channel_(transport, channels.sensor,
                       [this](const sensor_t& sensor) { OnOwnChannelSensor(sensor); }) {
+  commands_.OnUnauthenticated([this](const std::string& channel, const command_t& command) {
+    unauthenticated_.Refused(channel, command);
+  });
+  // Before the start, a sensor of another key still means another sim on these channels.
+  sensor_channel_.OnUnauthenticated([this](const std::string& channel, const sensor_t& sensor) {
+    if (started_) {
+      unauthenticated_.Refused(channel, sensor);
+    } else {
+      other_sim_heard_ = sensor;
+      ++other_sim_sensors_;
+    }
+  });
   if (options_.status_every < 1) {
     throw InputError("status interval must be at least one period (got " +
                      std::to_string(options_.status_every) + ")");
@@ -50,26 +63,37 @@ SimNode::SimNode(Plant& plant, Transport& transport, const ChannelNames& channel
 }
 
 void SimNode::RefuseIfAnotherSimIsLive(std::chrono::milliseconds listen) {
-  const auto end = std::chrono::steady_clock::now() + listen;
-  transport_.HandleUntil(
-      [&] { return other_sim_sensors_ > 0 || std::chrono::steady_clock::now() >= end; },
-      listen + std::chrono::milliseconds(1));
-  if (other_sim_sensors_ == 0) return;
-  const sensor_t& other = sensor_channel_.latest();
-  throw InputError(channels_.sensor + ": another sim publishes there (" +
-                   DescribeSession(other.sim_session) +
-                   (other.controller_session != 0
-                        ? ", paired with the controller " + DescribeSession(other.controller_session)
-                        : std::string(", no controller")) +
-                   "): refusing to start a second sim on these channels (--channel-prefix)");
+  // Heard already, before the listening: counted by the node's own subscription.
+  std::optional<sensor_t> other;
+  if (other_sim_sensors_ == 0) {
+    other = HearAnotherSim(
+        transport_, channels_.sensor,
+        [this](const sensor_t& m) { return m.sim_session == session_; }, listen);
+  } else {
+    other = other_sim_heard_;
+  }
+  if (!other) return;
+  throw InputError(DescribeLiveSim(channels_.sensor, *other) +
+                   ": refusing to start a second sim on these channels (--channel-prefix)");
+}
+
+void SimNode::PublishReferences(ReferencePublisher* publisher) {
+  references_ = publisher;
+  if (publisher == nullptr) return;
+  publisher->OnUnauthenticatedSetpoint(
+      [this](const std::string& channel, const setpoint_t& setpoint) {
+        unauthenticated_.Refused(channel, setpoint);
+      });
 }
 
 void SimNode::OnOwnChannelSensor(const sensor_t& sensor) {
   if (sensor.sim_session == session_) return;  // our own, looped back
   ++other_sim_sensors_;
-  if (started_ && sensor.sim_session != other_sim_named_) {
-    std::fprintf(stderr, "nhms-sim: %s: another sim publishes here too (%s): counted, ignored\n",
-                 channels_.sensor.c_str(), DescribeSession(sensor.sim_session).c_str());
+  other_sim_heard_ = sensor;
+  if (started_ && sensor.sim_session != other_sim_named_ && other_sim_lines_.Take()) {
+    PrintNotice(channels_.sensor + ": another sim publishes here too (" +
+                DescribeSession(sensor.sim_session) + "): counted, ignored" +
+                other_sim_lines_.LeftOutNote());
   }
   other_sim_named_ = sensor.sim_session;
 }
@@ -79,10 +103,10 @@ void SimNode::NameUnpaired(const command_t& command) {
       command.controller + " (" + DescribeSession(command.controller_session) + ")";
   if (command.controller_session == unpaired_named_) return;
   unpaired_named_ = command.controller_session;
-  std::fprintf(stderr,
-               "nhms-sim: %s: refusing the commands of controller %s: this sim obeys %s\n",
-               channels_.command.c_str(), unpaired_controller_.c_str(),
-               DescribeSession(gate_.partner()).c_str());
+  if (!unpaired_lines_.Take()) return;
+  PrintNotice(channels_.command + ": refusing the commands of controller " + unpaired_controller_ +
+              ": this sim obeys " + DescribeSession(gate_.partner()) +
+              unpaired_lines_.LeftOutNote());
 }
 
 void SimNode::StampSessions() {
@@ -190,6 +214,12 @@ void SimNode::PublishStatus(bool finished) {
   status.u_max = plant_.parameters().u_max;
   status.stroke = plant_.parameters().stroke;
   status.control_period = options_.period_s;
+  status.insecure = !transport_.authenticated();
+  status.commands_unauthenticated = commands_.unauthenticated_count();
+  status.sensors_unauthenticated = sensor_channel_.unauthenticated_count();
+  status.setpoints_unauthenticated =
+      references_ != nullptr ? references_->setpoints_unauthenticated() : 0;
+  status.unauthenticated_sender = unauthenticated_.newest();
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   status.realtime_factor = wall_s > 0 ? plant_.time() / wall_s : 0.0;

@@ -1,11 +1,14 @@
 #pragma once
 // The plant end of the loop (over LCM, or in process: closed_loop.h), what the lockstep and
 // realtime protocols share: the plant, the sensor, plant-state and status messages it publishes,
-// and the commands it takes through a CommandGate. The protocols (lockstep_sim.h, realtime_sim.h) decide when to wait, repeat and step.
+// and the commands it takes through a CommandGate. The protocols (lockstep_sim.h, realtime_sim.h)
+// decide when to wait, repeat and step.
 //
 // Isolation (docs/interfaces.md): the node draws a session id, carries it and the controller it is
 // paired with in every sensor message, obeys only that controller, and counts and names (status,
-// stderr) any other controller or sim it hears on its channels.
+// stderr) any other controller or sim it hears on its channels. On an authenticated transport a
+// message whose MAC does not check is counted and named as unauthenticated and never acted on: it
+// cannot pair, take over or be judged (authentication, transport.h).
 
 #include <chrono>
 #include <cstdint>
@@ -13,23 +16,27 @@
 #include <string>
 #include <utility>
 
+#include "nhms/core/control_period.h"
+#include "nhms/core/line_budget.h"
 #include "nhms/nodes/command_gate.h"
+#include "nhms/nodes/live_sim.h"
 #include "nhms/nodes/reference_publisher.h"
+#include "nhms/nodes/unauthenticated_senders.h"
 #include "nhms/plant/plant.h"
 #include "nhms/transport/channel_names.h"
-#include "nhms/transport/transport.h"
 #include "nhms/transport/messages.h"
 #include "nhms/transport/subscription.h"
+#include "nhms/transport/transport.h"
 
 namespace nhms {
 
 struct SimOptions {
-  double period_s = 0.005;        // control period T, s (1 / --rate): sensor to sensor
-  double duration_s = 0;          // simulated time, s; 0: until stopped
-  bool ideal_inner_loop = false;  // the plant takes command.p_l_desired, valve bypassed
-  int status_every = 10;          // periods between sim_status messages
+  double period_s = kDefaultControlPeriodS;  // control period T, s (1 / --rate): sensor to sensor
+  double duration_s = 0;                     // simulated time, s; 0: until stopped
+  bool ideal_inner_loop = false;             // the plant takes command.p_l_desired, valve bypassed
+  int status_every = 10;                     // periods between sim_status messages
   // The paired controller's silence (wall time) after which another may take over; nhms-sim:
-  // --watchdog-ms, the realtime watchdog's time.
+  // --watchdog-ms, the realtime watchdog's time (RealtimeOptions takes its default from here).
   std::chrono::milliseconds takeover_after{50};
   std::function<bool()> stop_requested;  // polled between waits; empty: never
 };
@@ -63,13 +70,14 @@ class SimNode {
   using CommandHandler = std::function<void(const command_t&, CommandVerdict)>;
   void OnCommand(CommandHandler handler) { on_command_ = std::move(handler); }
 
-  // Listens on the sensor channel for `listen` of wall time; InputError naming the channel and
-  // the other sim if another sim publishes there (a newcomer is refused, the live pair goes on).
-  void RefuseIfAnotherSimIsLive(std::chrono::milliseconds listen);
+  // Listens on the sensor channel for `listen` of wall time (live_sim.h); InputError naming the
+  // channel and the other sim if another sim publishes there (a newcomer is refused, the live
+  // pair goes on).
+  void RefuseIfAnotherSimIsLive(std::chrono::milliseconds listen = kListenForAnotherSim);
 
   // The sim owns the scenario: each sensor message goes out after its reference (nullptr: none,
   // the controller owns it). The publisher must outlive the runs.
-  void PublishReferences(ReferencePublisher* publisher) { references_ = publisher; }
+  void PublishReferences(ReferencePublisher* publisher);
 
   // A new run: plant, gate, counts and reference reset, seq 0, no partner. Publishes nothing yet.
   // `protocol`: the protocol's own counts, read whenever the status goes out; it must outlive the
@@ -89,9 +97,9 @@ class SimNode {
   // it ends, a fault included, so monitors and nhms-run see the end. Returns the steps simulated.
   std::int64_t RunToFinalStatus(const std::function<void()>& protocol);
 
-  std::int64_t seq() const { return seq_; }       // of the period now running
+  std::int64_t seq() const { return seq_; }  // of the period now running
   std::int64_t session() const { return session_; }
-  double time() const { return plant_.time(); }  // simulated, s
+  double time() const { return plant_.time(); }                     // simulated, s
   bool done() const { return last_seq_ >= 0 && seq_ > last_seq_; }  // the duration is simulated
   bool stop_requested() const { return options_.stop_requested && options_.stop_requested(); }
 
@@ -117,8 +125,14 @@ class SimNode {
   Subscription<sensor_t> sensor_channel_;  // to hear another sim on it
   bool started_ = false;                   // after RefuseIfAnotherSimIsLive: name on stderr
   std::int64_t other_sim_sensors_ = 0;
-  std::int64_t other_sim_named_ = 0;       // the session last named on stderr
-  std::int64_t unpaired_named_ = 0;        // the controller session last named on stderr
+  sensor_t other_sim_heard_{};  // the newest of another sim, authentic or not
+  UnauthenticatedSenders unauthenticated_;
+  std::int64_t other_sim_named_ = 0;  // the session last named on stderr
+  // A line per new session named, at most 10 a minute each: a forger's new session each
+  // message is counted in the status, not a flood on stderr.
+  LineBudget other_sim_lines_{10, std::chrono::minutes(1)};
+  LineBudget unpaired_lines_{10, std::chrono::minutes(1)};
+  std::int64_t unpaired_named_ = 0;  // the controller session last named on stderr
   CommandHandler on_command_;
   ReferencePublisher* references_ = nullptr;
   std::int64_t seq_ = 0;

@@ -4,10 +4,10 @@
 // is off (flag actuation="disable"), and CallbackRegistry has every plugin write its rates into
 // act_dot and add its force on the load in one mjcb_passive call per evaluation of the model.
 
-#include <mujoco/mujoco.h>
-
 #include <string>
 #include <vector>
+
+#include <mujoco/mujoco.h>
 
 namespace nhms {
 

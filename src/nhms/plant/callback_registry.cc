@@ -92,7 +92,8 @@ CallbackRegistry::Registration CallbackRegistry::Register(const mjModel* m,
         if (id < 0 || id >= m->nu) {
           throw std::logic_error("CallbackRegistry: actuator id out of range");
         }
-        if (claimed[id]) throw std::logic_error("CallbackRegistry: actuator claimed by two plugins");
+        if (claimed[id])
+          throw std::logic_error("CallbackRegistry: actuator claimed by two plugins");
         claimed[id] = true;
       }
     }

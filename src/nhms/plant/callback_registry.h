@@ -2,9 +2,9 @@
 // MuJoCo 2.2.2's user callbacks are process-global function pointers. CallbackRegistry owns
 // mjcb_passive and routes each call to the ActuatorPlugins registered for that model: they write
 // their states' rates into d->act_dot and their forces are added to the passive force of their
-// load's joint (one load per cylinder). Several plants can live in one process. Models nobody registered get no
-// answer (no rate written, no force): MuJoCo's own compiler steps a temporary mjData of every
-// model it builds, before any plugin is registered for it.
+// load's joint (one load per cylinder). Several plants can live in one process. Models nobody
+// registered get no answer (no rate written, no force): MuJoCo's own compiler steps a temporary
+// mjData of every model it builds, before any plugin is registered for it.
 //
 // The callback is installed during static initialisation (MuJoCo reads it unsynchronised, so it
 // must not change while any model steps); it does nothing for models not registered, so programs
@@ -15,9 +15,9 @@
 // generation counter that every registration change bumps: a hit costs one atomic load. A model
 // must not be stepped while its own Registration is being destroyed.
 
-#include <mujoco/mujoco.h>
-
 #include <vector>
+
+#include <mujoco/mujoco.h>
 
 #include "nhms/plant/actuator_plugin.h"
 

@@ -107,11 +107,10 @@ void CheckNumericsHaveCylinders(const mjModel* m, const std::string& source,
       throw InputError(source + ": custom numeric '" + name + "' names no cylinder (the model's " +
                        "cylinders are " + Quoted(cylinders) + ": N/" + name + ")");
     }
-    throw InputError(source + ": custom numeric '" + name + "' is of cylinder '" + cylinder +
-                     "', which has no actuators (the model's cylinders: " +
-                     (cylinders.front().name.empty() ? std::string("one, unnamed")
-                                                     : Quoted(cylinders)) +
-                     ")");
+    throw InputError(
+        source + ": custom numeric '" + name + "' is of cylinder '" + cylinder +
+        "', which has no actuators (the model's cylinders: " +
+        (cylinders.front().name.empty() ? std::string("one, unnamed") : Quoted(cylinders)) + ")");
   }
 }
 

@@ -2,11 +2,11 @@
 // Where each cylinder of a model sits (docs/model.md, "Cylinders"): its five state actuators and
 // the slide joint they act on. Found by name once, when the model loads; the plugins keep the ids.
 
-#include <mujoco/mujoco.h>
-
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <mujoco/mujoco.h>
 
 #include "nhms/plant/model_names.h"
 

@@ -83,9 +83,9 @@ std::unique_ptr<HydraulicActuator> HydraulicActuator::Create(const mjModel* m,
     throw InputError(source + ": actuator '" + parts.Part(kSpoolPositionActuator) +
                      "' must have ctrllimited=\"false\" (the valve saturates at u_max)");
   }
-  return std::unique_ptr<HydraulicActuator>(new HydraulicActuator(
-      m, p, parts.joint, parts.spool_position, parts.spool_rate, parts.pressure_a,
-      parts.pressure_b));
+  return std::unique_ptr<HydraulicActuator>(
+      new HydraulicActuator(m, p, parts.joint, parts.spool_position, parts.spool_rate,
+                            parts.pressure_a, parts.pressure_b));
 }
 
 HydraulicActuator::HydraulicActuator(const mjModel* m, const PlantParameters& p, int joint,

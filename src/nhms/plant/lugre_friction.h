@@ -22,7 +22,8 @@ class LuGreEquations {
   double StribeckForce(double v) const;
   // dz/dt = v - sigma_0 |v| z / G(v), m/s.
   double BristleRate(double v, double z) const;
-  // F_f = sigma_0 z + sigma_1 dz/dt + sigma_2 v, N, in the direction of v (acts on the load as -F_f).
+  // F_f = sigma_0 z + sigma_1 dz/dt + sigma_2 v, N, in the direction of v (acts on the load as
+  // -F_f).
   double Force(double v, double z) const { return ForceAt(v, z, BristleRate(v, z)); }
   // The same with dz/dt already known.
   double ForceAt(double v, double z, double bristle_rate) const {
@@ -51,8 +52,7 @@ class LuGreFriction final : public ActuatorPlugin {
   mjtNum Evaluate(const mjData* d, mjtNum* act_dot) const override;
 
  private:
-  LuGreFriction(const PlantParameters& p, int velocity_adr, int bristle_actuator,
-                int bristle_act);
+  LuGreFriction(const PlantParameters& p, int velocity_adr, int bristle_actuator, int bristle_act);
   LuGreEquations equations_;
   int velocity_adr_;      // qvel index of the cylinder's joint
   int bristle_actuator_;  // "[N/]lugre_bristle"

@@ -1,9 +1,9 @@
 #include "nhms/plant/mujoco_warnings.h"
 
-#include <mujoco/mujoco.h>
-
 #include <mutex>
 #include <utility>
+
+#include <mujoco/mujoco.h>
 
 namespace nhms {
 namespace {

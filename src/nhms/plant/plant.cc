@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <mutex>
 #include <random>
+#include <sstream>
 #include <vector>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/input_file.h"
 #include "nhms/core/message_text.h"
 #include "nhms/core/whole_steps.h"
 #include "nhms/plant/callback_registry.h"
@@ -19,6 +20,12 @@
 namespace nhms {
 namespace {
 
+// The MuJoCo timesteps a model may have, s (docs/interfaces.md, Input limits): the project's is
+// 2.5e-4. Below 1 us a simulated second takes over 10^6 steps; a step of a second is coarse
+// enough for a slow slide of the load alone (tests/plant/lugre_friction_test.cc: 0.5 s).
+constexpr double kMinTimestepS = 1e-6;
+constexpr double kMaxTimestepS = 1;
+
 // MuJoCo's error text, e.g. "Error: ...\nElement 'joint', line 5", as one line.
 std::string OneLine(std::string text) {
   if (text.rfind("Error: ", 0) == 0) text.erase(0, 7);
@@ -29,8 +36,8 @@ std::string OneLine(std::string text) {
 
 std::string Describe(const PlantState& s) {
   return "y=" + FormatNumber(s.y) + " m v=" + FormatNumber(s.v) + " m/s z=" + FormatNumber(s.z) +
-         " m x_v=" + FormatNumber(s.x_v) + " w_v=" + FormatNumber(s.w_v) + " 1/s p_a=" +
-         FormatNumber(s.p_a) + " Pa p_b=" + FormatNumber(s.p_b) + " Pa";
+         " m x_v=" + FormatNumber(s.x_v) + " w_v=" + FormatNumber(s.w_v) +
+         " 1/s p_a=" + FormatNumber(s.p_a) + " Pa p_b=" + FormatNumber(s.p_b) + " Pa";
 }
 
 bool AllFinite(const mjtNum* x, int n) {
@@ -88,7 +95,7 @@ struct Plant::Impl {
 
 std::unique_ptr<Plant> Plant::FromFile(const std::string& path, const PlantOverrides& overrides) {
   CaptureMujocoWarnings();
-  if (!std::ifstream(path)) throw InputError(path + ": cannot read the model file");
+  RequireBoundedRegularFile(path, "model file (MJCF)", kMaxModelBytes);
   char error[1024] = "";
   mjModel* m = nullptr;
   {
@@ -117,13 +124,21 @@ Plant::Plant(mjModel* model, const std::string& source) : model_(model) {
       throw InputError(source + ": option timestep must be a finite number of seconds > 0 (got " +
                        std::to_string(model_->opt.timestep) + ")");
     }
+    // And within what a run can step: 1e-12 s would take 10^12 MuJoCo steps a simulated second.
+    if (model_->opt.timestep < kMinTimestepS || model_->opt.timestep > kMaxTimestepS) {
+      throw InputError(source + ": option timestep " + FormatNumber(model_->opt.timestep, 6) +
+                       " s must be >= " + FormatNumber(kMinTimestepS) + " s and <= " +
+                       FormatNumber(kMaxTimestepS) + " s (a simulated second would take " +
+                       FormatNumber(1 / model_->opt.timestep, 3) + " MuJoCo steps)");
+    }
     // The plugins compute their states' rates and forces in mjcb_passive; MuJoCo's actuator
     // stage would overwrite those rates.
     if (model_->opt.disableflags & mjDSBL_PASSIVE) {
       throw InputError(source + ": option flag passive must stay enabled (the plugins run in it)");
     }
     if (!(model_->opt.disableflags & mjDSBL_ACTUATION)) {
-      throw InputError(source + ": option flag actuation must be \"disable\" (the plugins "
+      throw InputError(source +
+                       ": option flag actuation must be \"disable\" (the plugins "
                        "compute their states' rates themselves)");
     }
     impl_ = std::make_unique<Impl>();
@@ -230,6 +245,58 @@ void Plant::AdvanceVoltages(const std::vector<double>& u_volts, double duration)
   Step(n);
 }
 
+void Plant::SetExternalForce(int cylinder, double force_newtons) {
+  const Cylinder& c = impl_->cylinders.at(cylinder);
+  if (!std::isfinite(force_newtons)) {
+    throw InputError("plant: external force" +
+                     (c.parts.name.empty() ? "" : " on cylinder '" + c.parts.name + "'") +
+                     " must be finite (got " + std::to_string(force_newtons) + ")");
+  }
+  data_->qfrc_applied[c.velocity_adr] = force_newtons;
+}
+
+Plant::Snapshot Plant::Save() const {
+  Snapshot s;
+  s.steps = impl_->steps;
+  s.mujoco_time = data_->time;
+  s.qpos.assign(data_->qpos, data_->qpos + model_->nq);
+  s.qvel.assign(data_->qvel, data_->qvel + model_->nv);
+  s.act.assign(data_->act, data_->act + model_->na);
+  s.ctrl.assign(data_->ctrl, data_->ctrl + model_->nu);
+  s.qfrc_applied.assign(data_->qfrc_applied, data_->qfrc_applied + model_->nv);
+  s.qacc_warmstart.assign(data_->qacc_warmstart, data_->qacc_warmstart + model_->nv);
+  std::ostringstream noise;
+  noise << impl_->rng << ' ' << impl_->normal;
+  s.noise_generator = noise.str();
+  return s;
+}
+
+void Plant::Restore(const Snapshot& s) {
+  const auto size = [](const std::vector<mjtNum>& v) { return static_cast<int>(v.size()); };
+  if (size(s.qpos) != model_->nq || size(s.qvel) != model_->nv || size(s.act) != model_->na ||
+      size(s.ctrl) != model_->nu || size(s.qfrc_applied) != model_->nv ||
+      size(s.qacc_warmstart) != model_->nv || s.steps < 0) {
+    throw InputError(impl_->source + ": the plant snapshot is not one of this model");
+  }
+  std::mt19937_64 rng;
+  std::normal_distribution<double> normal;
+  std::istringstream noise(s.noise_generator);
+  noise >> rng >> normal;
+  if (!noise) {
+    throw InputError(impl_->source + ": the plant snapshot's noise generator is unreadable");
+  }
+  impl_->steps = s.steps;
+  data_->time = s.mujoco_time;
+  std::copy(s.qpos.begin(), s.qpos.end(), data_->qpos);
+  std::copy(s.qvel.begin(), s.qvel.end(), data_->qvel);
+  std::copy(s.act.begin(), s.act.end(), data_->act);
+  std::copy(s.ctrl.begin(), s.ctrl.end(), data_->ctrl);
+  std::copy(s.qfrc_applied.begin(), s.qfrc_applied.end(), data_->qfrc_applied);
+  std::copy(s.qacc_warmstart.begin(), s.qacc_warmstart.end(), data_->qacc_warmstart);
+  impl_->rng = rng;
+  impl_->normal = normal;
+}
+
 void Plant::UseVoltage(const Cylinder& c, double u_volts) {
   c.hydraulics->UseValve();
   data_->ctrl[c.hydraulics->spool_actuator()] = u_volts;
@@ -279,8 +346,8 @@ void Plant::Fault(bool mujoco_reset) {
   std::copy(s.last_act.begin(), s.last_act.end(), data_->act);
   for (mjWarningStat& warning : data_->warning) warning = mjWarningStat{};
   --s.steps;
-  throw RuntimeFault(what + "; last finite state at t=" + FormatNumber(time()) + " s: " +
-                     DescribeTruth());
+  throw RuntimeFault(what + "; last finite state at t=" + FormatNumber(time()) +
+                     " s: " + DescribeTruth());
 }
 
 std::string Plant::DescribeTruth() const {
@@ -298,10 +365,10 @@ SensorSample Plant::Sense() {
   const SensorNoise& n = s.noise;
   SensorSample sample;
   sample.t = time();
-  sample.y = Perturb(data_->qpos[c.position_adr], n.position_std, n.position_quantum, s.rng,
-                     s.normal);
-  sample.v = Perturb(data_->qvel[c.velocity_adr], n.velocity_std, n.velocity_quantum, s.rng,
-                     s.normal);
+  sample.y =
+      Perturb(data_->qpos[c.position_adr], n.position_std, n.position_quantum, s.rng, s.normal);
+  sample.v =
+      Perturb(data_->qvel[c.velocity_adr], n.velocity_std, n.velocity_quantum, s.rng, s.normal);
   const HydraulicActuator::State h = c.hydraulics->StateOf(data_);
   sample.p_a = Perturb(h.p_a, n.pressure_std, n.pressure_quantum, s.rng, s.normal);
   sample.p_b = Perturb(h.p_b, n.pressure_std, n.pressure_quantum, s.rng, s.normal);
@@ -337,6 +404,21 @@ void Plant::SetSensorNoise(const SensorNoise& noise) {
   CheckNoise(noise.position_quantum, "position_quantum");
   CheckNoise(noise.velocity_quantum, "velocity_quantum");
   CheckNoise(noise.pressure_quantum, "pressure_quantum");
+  // Within the scale of what is measured, as a model's sensor_* numerics (plant_parameters.cc).
+  const PlantParameters& p = parameters();
+  const auto check_scale = [](double value, double limit, const char* name, const char* of) {
+    if (value > limit) {
+      throw InputError(std::string("sensor noise: ") + name +
+                       " must be <= " + FormatNumber(limit, 6) + ", " + of + " (got " +
+                       FormatNumber(value, 6) + ")");
+    }
+  };
+  check_scale(noise.position_std, p.stroke, "position_std", "the stroke");
+  check_scale(noise.position_quantum, p.stroke, "position_quantum", "the stroke");
+  check_scale(noise.velocity_std, 100 * p.stroke, "velocity_std", "the stroke per 10 ms");
+  check_scale(noise.velocity_quantum, 100 * p.stroke, "velocity_quantum", "the stroke per 10 ms");
+  check_scale(noise.pressure_std, p.supply_pressure, "pressure_std", "the supply pressure");
+  check_scale(noise.pressure_quantum, p.supply_pressure, "pressure_quantum", "the supply pressure");
   impl_->noise = noise;
   impl_->rng.seed(noise.seed);
   impl_->normal.reset();

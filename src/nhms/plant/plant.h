@@ -7,16 +7,16 @@
 // one: Sense, Truth(), parameters(), AdvanceVoltage, AdvanceLoadPressure and SetState refuse a
 // model with several (InputError) rather than pick one. The per-cylinder calls take its index.
 
-#include <mujoco/mujoco.h>
-
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <mujoco/mujoco.h>
+
 #include "nhms/core/signals.h"
 #include "nhms/plant/cylinder_parts.h"
-#include "nhms/plant/plant_parameters.h"
 #include "nhms/plant/plant_overrides.h"
+#include "nhms/plant/plant_parameters.h"
 #include "nhms/plant/sensor_noise.h"
 
 namespace nhms {
@@ -46,6 +46,24 @@ class Plant {
   // The same for every cylinder at once: u_volts[i] to cylinder i (one voltage per cylinder).
   void AdvanceVoltages(const std::vector<double>& u_volts, double duration);
 
+  // An external force on cylinder i's load (N, along its joint, +y), held until changed; 0 after
+  // Reset. InputError if not finite.
+  void SetExternalForce(int cylinder, double force_newtons);
+
+  // What the coming steps depend on: MuJoCo's qpos, qvel, act, ctrl, qfrc_applied and the
+  // constraint solver's warm start, the step count and the sensor noise generator. A plant of the
+  // same model restored from it continues bit for bit (the inner-loop mode is not in it: every
+  // Advance call sets its own).
+  struct Snapshot {
+    long long steps = 0;
+    mjtNum mujoco_time = 0;  // d->time, s (summed step by step)
+    std::vector<mjtNum> qpos, qvel, act, ctrl, qfrc_applied, qacc_warmstart;
+    std::string noise_generator;  // the generator's and the normal distribution's text form
+  };
+  Snapshot Save() const;
+  // InputError if the snapshot's sizes are not this model's.
+  void Restore(const Snapshot& snapshot);
+
   // Ideal inner loop: the load pressure is held at p_l (Pa) over `duration`, valve and
   // chambers bypassed, to measure an outer loop alone. The chamber pressures are set to
   // mean +- p_l/2 (the sensors read p_L = p_l) and frozen with the spool.
@@ -63,9 +81,9 @@ class Plant {
   const PlantParameters& parameters(int cylinder) const;
   int cylinders() const;
   const std::string& cylinder_name(int cylinder) const;  // N; empty: the unnamed one
-  double timestep() const;                // MuJoCo's, s
-  double time() const;                    // since Reset, s (steps taken times timestep)
-  const std::string& source() const;      // the model file
+  double timestep() const;                               // MuJoCo's, s
+  double time() const;                             // since Reset, s (steps taken times timestep)
+  const std::string& source() const;               // the model file
   const mjModel* model() const { return model_; }  // registered: its callbacks route here
   const mjData* data() const { return data_; }
 

@@ -1,19 +1,20 @@
 #pragma once
 // Plant parameters changed from what the model file says, e.g. for the robustness cases of
 // docs/control.md: any custom numeric by its name, the load's "mass", the joint's "stiffness" and
-// "damping" (cylinder N's: "N/mass", ...), each as a factor (x the file's value) or as a value. They edit the loaded mjModel
-// before the parameters are read and validated, so an override is checked like the file is.
-
-#include <mujoco/mujoco.h>
+// "damping" (cylinder N's: "N/mass", ...), each as a factor (x the file's value) or as a value.
+// They edit the loaded mjModel before the parameters are read and validated, so an override is
+// checked like the file is.
 
 #include <string>
 #include <vector>
+
+#include <mujoco/mujoco.h>
 
 namespace nhms {
 
 struct ParameterOverride {
   enum class Kind { kFactor, kValue };
-  std::string name;   // "bulk_modulus", "mass", ...
+  std::string name;  // "bulk_modulus", "mass", ...
   Kind kind = Kind::kFactor;
   double amount = 1;  // the factor, or the value in the parameter's unit (SI)
 };

@@ -150,8 +150,8 @@ void ReadLoad(const mjModel* m, const CylinderParts& cylinder, const std::string
   const double lower = m->jnt_range[2 * joint];
   const double upper = m->jnt_range[2 * joint + 1];
   if (!(lower < 0 && upper > 0)) {
-    throw InputError(source + ": " + what + " range must contain 0 (got " +
-                     FormatNumber(lower, 6) + " " + FormatNumber(upper, 6) + ")");
+    throw InputError(source + ": " + what + " range must contain 0 (got " + FormatNumber(lower, 6) +
+                     " " + FormatNumber(upper, 6) + ")");
   }
   p.stroke = 0.5 * (upper - lower);
   p.mass = m->body_subtreemass[m->jnt_bodyid[joint]];
@@ -177,6 +177,33 @@ void ReadLoad(const mjModel* m, const CylinderParts& cylinder, const std::string
   }
 }
 
+// Sensor noise within the scale of what it measures: a position error up to the stroke, a
+// velocity one up to the stroke per 10 ms, a pressure one up to the supply pressure. Beyond,
+// the readings are noise alone (and 1e308 overflows the controllers' arithmetic).
+void CheckNoiseScale(const CylinderParts& cylinder, const std::string& source,
+                     const PlantParameters& p) {
+  const SensorNoise& n = p.sensor_noise;
+  const struct {
+    const char* name;
+    double value, limit;
+    const char* of;
+  } scales[] = {
+      {"sensor_position_std", n.position_std, p.stroke, "the stroke"},
+      {"sensor_position_quantum", n.position_quantum, p.stroke, "the stroke"},
+      {"sensor_velocity_std", n.velocity_std, 100 * p.stroke, "the stroke per 10 ms"},
+      {"sensor_velocity_quantum", n.velocity_quantum, 100 * p.stroke, "the stroke per 10 ms"},
+      {"sensor_pressure_std", n.pressure_std, p.supply_pressure, "the supply pressure"},
+      {"sensor_pressure_quantum", n.pressure_quantum, p.supply_pressure, "the supply pressure"},
+  };
+  for (const auto& s : scales) {
+    if (s.value > s.limit) {
+      throw InputError(source + ": custom numeric '" + cylinder.Part(s.name) +
+                       "' must be <= " + FormatNumber(s.limit, 6) + ", " + s.of + " (got " +
+                       FormatNumber(s.value, 6) + ")");
+    }
+  }
+}
+
 }  // namespace
 
 PlantParameters PlantParameters::FromModel(const mjModel* m, const CylinderParts& cylinder,
@@ -186,10 +213,11 @@ PlantParameters PlantParameters::FromModel(const mjModel* m, const CylinderParts
   if (p.supply_pressure <= p.tank_pressure) {
     throw InputError(source + ": custom numeric '" + cylinder.Part("supply_pressure") +
                      "' must exceed '" + cylinder.Part("tank_pressure") + "' (got " +
-                     FormatNumber(p.supply_pressure, 6) + " <= " +
-                     FormatNumber(p.tank_pressure, 6) + ")");
+                     FormatNumber(p.supply_pressure, 6) +
+                     " <= " + FormatNumber(p.tank_pressure, 6) + ")");
   }
   ReadLoad(m, cylinder, source, p);
+  CheckNoiseScale(cylinder, source, p);
   return p;
 }
 

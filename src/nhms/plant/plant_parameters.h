@@ -4,9 +4,9 @@
 // cylinder's joint and its body; the rest from <custom><numeric name="[N/]..."/></custom>, all
 // required but the sensor imperfections.
 
-#include <mujoco/mujoco.h>
-
 #include <string>
+
+#include <mujoco/mujoco.h>
 
 #include "nhms/plant/cylinder_parts.h"
 #include "nhms/plant/sensor_noise.h"
@@ -28,22 +28,22 @@ struct PlantParameters {
   double leakage = 0;       // C_l, m^3/(s Pa)
 
   // Servo valve.
-  double u_max = 0;         // V
-  double spool_omega = 0;   // w_sp, rad/s
-  double spool_zeta = 0;    // zeta_sp
-  double overlap = 0;       // x_ov, normalised spool stroke
-  double flow_gain = 0;     // K_v, m^3/(s sqrt(Pa))
+  double u_max = 0;                // V
+  double spool_omega = 0;          // w_sp, rad/s
+  double spool_zeta = 0;           // zeta_sp
+  double overlap = 0;              // x_ov, normalised spool stroke
+  double flow_gain = 0;            // K_v, m^3/(s sqrt(Pa))
   double supply_pressure = 0;      // p_S, Pa (gauge)
   double tank_pressure = 0;        // p_T, Pa (gauge)
   double transition_pressure = 0;  // p_tr, Pa (laminar region)
 
   // LuGre friction.
-  double sigma0 = 0;  // N/m
-  double sigma1 = 0;  // N s/m
-  double sigma2 = 0;  // N s/m
-  double f_coulomb = 0;  // F_c, N
-  double f_static = 0;   // F_s, N
-  double v_stribeck = 0; // v_s, m/s
+  double sigma0 = 0;      // N/m
+  double sigma1 = 0;      // N s/m
+  double sigma2 = 0;      // N s/m
+  double f_coulomb = 0;   // F_c, N
+  double f_static = 0;    // F_s, N
+  double v_stribeck = 0;  // v_s, m/s
 
   // Sensors: the optional custom numerics sensor_*; absent means off (seed 1).
   SensorNoise sensor_noise;

@@ -1,13 +1,5 @@
 #include "nhms/process/child_process.h"
 
-#include <poll.h>
-#include <signal.h>
-#include <fcntl.h>
-#include <sys/prctl.h>
-#include <sys/syscall.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
@@ -15,10 +7,16 @@
 #include <filesystem>
 #include <utility>
 
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "nhms/core/errors.h"
 #include "nhms/core/stop_signal.h"
-
-extern char** environ;
 
 namespace nhms {
 namespace {
@@ -68,19 +66,29 @@ std::string Resolve(const std::string& program) {
   while (begin <= dirs.size()) {
     const std::size_t end = std::min(dirs.find(':', begin), dirs.size());
     const std::string dir = dirs.substr(begin, end - begin);
-    const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + program;
+    std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + program;
     if (access(candidate.c_str(), X_OK) == 0) return candidate;
     begin = end + 1;
   }
   return "";
 }
 
+// Every descriptor from 3 up closed at exec: the child gets stdin, stdout and stderr (and the one
+// it is handed), not the parent's LCM sockets (opened by LCM without close-on-exec) nor another
+// child's pipes.
+void CloseOnExecFrom3() {
+  if (close_range(3, ~0U, CLOSE_RANGE_CLOEXEC) == 0) return;
+  const long open_max = sysconf(_SC_OPEN_MAX);  // a kernel before 5.11: one by one
+  for (int fd = 3; fd < (open_max > 0 ? open_max : 1024); ++fd) fcntl(fd, F_SETFD, FD_CLOEXEC);
+}
+
 // In the child between fork and exec (async-signal-safe calls only): its own process group,
 // SIGINT/SIGTERM/SIGPIPE at their defaults and unblocked, stdout to our stderr (or both to
-// `output`, when >= 0), SIGTERM when the parent dies (even by SIGKILL); exec's errno, if it fails,
-// down `report` and exit 127.
-[[noreturn]] void ExecChild(const char* program, char* const* argv, char* const* envp,
-                            pid_t parent, int report, int output) {
+// `output`, when >= 0), no other descriptor but `inherited_fd` (as `inherited_as`), SIGTERM when
+// the parent dies (even by SIGKILL); exec's errno, if it fails, down `report` (itself closed at
+// exec) and exit 127.
+[[noreturn]] void ExecChild(const char* program, char* const* argv, char* const* envp, pid_t parent,
+                            int report, int output, int inherited_fd, int inherited_as) {
   setpgid(0, 0);
   for (const int signal_number : {SIGINT, SIGTERM, SIGPIPE}) signal(signal_number, SIG_DFL);
   sigset_t none;
@@ -88,6 +96,10 @@ std::string Resolve(const std::string& program) {
   sigprocmask(SIG_SETMASK, &none, nullptr);
   if (output >= 0) dup2(output, STDERR_FILENO);
   dup2(STDERR_FILENO, STDOUT_FILENO);
+  CloseOnExecFrom3();
+  // After the output's: it may have had the number. dup2 leaves the copy open across exec.
+  if (inherited_fd >= 0 && inherited_fd != inherited_as) dup2(inherited_fd, inherited_as);
+  if (inherited_fd >= 0 && inherited_fd == inherited_as) fcntl(inherited_as, F_SETFD, 0);
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (getppid() != parent) _exit(127);  // it died before the request took effect
   execve(program, argv, envp);
@@ -104,10 +116,12 @@ std::string ExitStatus::Describe() const {
 
 ChildProcess::ChildProcess(std::string name, const std::string& program,
                            const std::vector<std::string>& args,
-                           const std::vector<std::string>& environment, ChildOutput output)
+                           const std::vector<std::string>& environment, ChildOutput output,
+                           int inherited_fd, int inherited_as)
     : name_(std::move(name)) {
   const std::string path = Resolve(program);
-  if (path.empty()) throw RuntimeFault("cannot start " + name_ + ": " + program + " is not on PATH");
+  if (path.empty())
+    throw RuntimeFault("cannot start " + name_ + ": " + program + " is not on PATH");
   std::vector<std::string> argv_strings{program};
   argv_strings.insert(argv_strings.end(), args.begin(), args.end());
   std::vector<std::string> env_strings = ChildEnvironment(environment);
@@ -127,7 +141,10 @@ ChildProcess::ChildProcess(std::string name, const std::string& program,
   }
   const pid_t parent = getpid();
   pid_ = fork();
-  if (pid_ == 0) ExecChild(path.c_str(), argv.data(), envp.data(), parent, report[1], captured[1]);
+  if (pid_ == 0) {
+    ExecChild(path.c_str(), argv.data(), envp.data(), parent, report[1], captured[1], inherited_fd,
+              inherited_as);
+  }
   const int fork_error = errno;
   close(report[1]);
   if (captured[1] >= 0) close(captured[1]);
@@ -141,8 +158,8 @@ ChildProcess::ChildProcess(std::string name, const std::string& program,
   close(report[0]);
   if (pid_ < 0) {
     if (output_fd_ >= 0) close(output_fd_);
-    throw RuntimeFault("cannot start " + name_ + " (" + program + "): fork: " +
-                       std::strerror(fork_error));
+    throw RuntimeFault("cannot start " + name_ + " (" + program +
+                       "): fork: " + std::strerror(fork_error));
   }
   if (got == sizeof exec_error) {  // exec failed: the child has exited 127
     int status = 0;
@@ -221,14 +238,15 @@ bool ChildProcess::WaitForAny(const std::vector<ChildProcess*>& children,
   }
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
-    const auto left = std::chrono::ceil<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     const int wait_ms = static_cast<int>(std::max<std::chrono::milliseconds::rep>(left.count(), 0));
     const int ready = poll(fds.data(), fds.size(), wait_ms);
     if (ready > 0) break;
     if (ready == 0) return false;
     if (errno != EINTR) {
-      throw RuntimeFault(std::string("waiting for a child process failed: ") + std::strerror(errno));
+      throw RuntimeFault(std::string("waiting for a child process failed: ") +
+                         std::strerror(errno));
     }
   }
   bool any = false;

@@ -2,16 +2,16 @@
 // A program that nhms-run starts and owns (nhms-sim, nhms-ctrl, an outside controller). Started in
 // its own process group (a Ctrl-C at the terminal reaches nhms-run only, which stops its children
 // in order), with SIGINT/SIGTERM unblocked and at their defaults, its stdout sent to our stderr (so
-// `nhms-run --json` keeps stdout to itself) or both captured, and sent SIGTERM when we die, even by SIGKILL
-// (PR_SET_PDEATHSIG, set before its exec; $NHMS_EXIT_WITH_PARENT tells the nhms programs the same,
-// nodes/stop_signal.h). The destructor stops it: no child outlives its owner.
-
-#include <sys/types.h>
+// `nhms-run --json` keeps stdout to itself) or both captured, and sent SIGTERM when we die, even by
+// SIGKILL (PR_SET_PDEATHSIG, set before its exec; $NHMS_EXIT_WITH_PARENT tells the nhms programs
+// the same, nodes/stop_signal.h). The destructor stops it: no child outlives its owner.
 
 #include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <sys/types.h>
 
 namespace nhms {
 
@@ -31,9 +31,13 @@ class ChildProcess {
   // name: how messages call it, e.g. "nhms-ctrl (casc-lugre)". program: a path, or a name looked up
   // on PATH. environment: NAME=VALUE entries added to ours (replacing ours of the same name).
   // RuntimeFault naming it and why if it cannot start (not found, not executable, exec failed).
+  // inherited_fd >= 0: a descriptor of ours the child gets as its descriptor `inherited_as` (e.g.
+  // the read end of a pipe with a secret, transport/key_options.h); no other is passed on by this
+  // call.
   ChildProcess(std::string name, const std::string& program, const std::vector<std::string>& args,
                const std::vector<std::string>& environment = {},
-               ChildOutput output = ChildOutput::kOurStderr);
+               ChildOutput output = ChildOutput::kOurStderr, int inherited_fd = -1,
+               int inherited_as = -1);
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

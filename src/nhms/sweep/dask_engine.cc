@@ -1,9 +1,9 @@
 #include "nhms/sweep/dask_engine.h"
 
-#include <stdlib.h>
-
 #include <filesystem>
 #include <fstream>
+
+#include <stdlib.h>
 
 #include "nhms/core/errors.h"
 #include "nhms/core/project_files.h"
@@ -35,7 +35,7 @@ class ScratchDir {
 };
 
 std::string DriverScript() {
-  const std::string script = ProjectFile("scripts/sweep_dask.py");
+  std::string script = ProjectFile("scripts/sweep_dask.py");
   if (!std::filesystem::exists(script)) throw InputError(script + " not found (--engine dask)");
   return script;
 }
@@ -53,8 +53,9 @@ std::vector<SweepRow> RunOnDask(const std::vector<SweepRun>& runs, const DaskOpt
     for (const SweepRun& run : runs) out << ToJson(run).dump() << "\n";
     if (!out) throw RuntimeFault("cannot write " + runs_path);
   }
-  std::vector<std::string> args = {"--binary", options.sweep_binary, "--runs", runs_path,
-                                   "--rows", rows_path,
+  std::vector<std::string> args = {"--binary",  options.sweep_binary,
+                                   "--runs",    runs_path,
+                                   "--rows",    rows_path,
                                    "--workers", std::to_string(options.local_workers)};
   if (!options.scheduler.empty()) {
     args.push_back("--scheduler");

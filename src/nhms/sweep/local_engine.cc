@@ -9,7 +9,7 @@
 namespace nhms {
 
 std::vector<SweepRow> RunLocally(const std::vector<SweepRun>& runs, const ControllerConfig& config,
-                                 int jobs) {
+                                 int jobs, const std::function<void()>& on_run_done) {
   std::vector<std::optional<SweepRow>> rows(runs.size());
   std::vector<std::exception_ptr> errors(runs.size());
   std::atomic<std::size_t> next{0};
@@ -18,6 +18,7 @@ std::vector<SweepRow> RunLocally(const std::vector<SweepRun>& runs, const Contro
     for (std::size_t i = next++; i < runs.size() && !failed; i = next++) {
       try {
         rows[i] = RunSweepRun(runs[i], config);
+        if (on_run_done) on_run_done();
       } catch (...) {
         errors[i] = std::current_exception();
         failed = true;

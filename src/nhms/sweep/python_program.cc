@@ -1,15 +1,14 @@
 #include "nhms/sweep/python_program.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <fstream>
 
-#include "nhms/core/errors.h"
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>  // environ (_GNU_SOURCE)
 
-extern char** environ;
+#include "nhms/core/errors.h"
 
 namespace nhms {
 

@@ -1,35 +1,38 @@
 #include "nhms/sweep/sweep_outputs.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/output_file.h"
 #include "nhms/core/project_files.h"
 #include "nhms/sweep/python_program.h"
 
 namespace nhms {
+
 namespace {
 
-std::ofstream OpenForWriting(const std::string& path) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path + ": cannot write");
-  return out;
+// yes, NO, NO (fault), or - (too short to judge).
+const char* StableText(const SweepRow& r) {
+  if (!r.fault.empty()) return "NO (fault)";
+  return !r.stable ? "-" : *r.stable ? "yes" : "NO";
 }
 
 }  // namespace
 
 void WriteSweepCsv(const std::string& path, const std::vector<SweepRow>& rows) {
-  std::ofstream out = OpenForWriting(path);
-  if (!rows.empty()) out << CsvHeader(rows.front());
-  for (const SweepRow& row : rows) out << CsvLine(row);
-  if (!out) throw InputError(path + ": cannot write");
+  OutputFile out(path);
+  const std::vector<std::string> labels = WindowLabels(rows);
+  if (!rows.empty()) std::fputs(CsvHeader(rows.front(), labels).c_str(), out.stream());
+  for (const SweepRow& row : rows) std::fputs(CsvLine(row, labels).c_str(), out.stream());
+  out.Commit();
 }
 
 void WriteSweepJsonl(const std::string& path, const std::vector<SweepRow>& rows) {
-  std::ofstream out = OpenForWriting(path);
-  for (const SweepRow& row : rows) out << ToJson(row).dump() << "\n";
-  if (!out) throw InputError(path + ": cannot write");
+  OutputFile out(path);
+  for (const SweepRow& row : rows) std::fputs((ToJson(row).dump() + "\n").c_str(), out.stream());
+  out.Commit();
 }
 
 void PlotSweepHeatmaps(const std::string& csv_path, const std::string& out_dir,
@@ -47,27 +50,34 @@ void PlotSweepHeatmaps(const std::string& csv_path, const std::string& out_dir,
 }
 
 std::string FormatSweepTable(const std::vector<SweepRow>& rows) {
+  const std::vector<std::string> labels = WindowLabels(rows);
   std::string out;
   char line[512];
   std::string windows;
-  if (!rows.empty()) {
-    for (const auto& w : rows.front().windows) {
-      std::snprintf(line, sizeof line, " %12s", ("MPA " + w.first + " [m]").c_str());
-      windows += line;
-    }
+  for (const std::string& label : labels) {
+    std::snprintf(line, sizeof line, " %12s", ("MPA " + label + " [m]").c_str());
+    windows += line;
   }
-  std::snprintf(line, sizeof line, "%-36s %-11s %-8s%s %7s %s\n", "case", "controller",
-                "scenario", windows.c_str(), "|u|max", "stable");
+  std::snprintf(line, sizeof line, "%-36s %-11s %-8s %-11s%s %7s %s\n", "case", "controller",
+                "scenario", "run [s]", windows.c_str(), "|u|max", "stable");
   out += line;
   for (const SweepRow& r : rows) {
     std::string figures;
-    for (const auto& w : r.windows) {
-      std::snprintf(line, sizeof line, " %12.3e", w.second.mpa);
+    for (const std::string& label : labels) {
+      const auto w = std::find_if(r.windows.begin(), r.windows.end(),
+                                  [&](const auto& window) { return window.first == label; });
+      // A window not computed (not reached, or not this row's) is "-", never zeros.
+      if (w != r.windows.end() && w->second.computed) {
+        std::snprintf(line, sizeof line, " %12.3e", w->second.mpa);
+      } else {
+        std::snprintf(line, sizeof line, " %12s", "-");
+      }
       figures += line;
     }
-    std::snprintf(line, sizeof line, "%-36s %-11s %-8s%s %7.2f %s\n", r.case_name.c_str(),
-                  r.controller.c_str(), r.scenario.c_str(), figures.c_str(), r.u_max_abs,
-                  r.stable ? "yes" : (r.fault.empty() ? "NO" : "NO (fault)"));
+    const std::string span = r.span ? SpanLabel(*r.span) : "-";
+    std::snprintf(line, sizeof line, "%-36s %-11s %-8s %-11s%s %7.2f %s\n", r.case_name.c_str(),
+                  r.controller.c_str(), r.scenario.c_str(), span.c_str(), figures.c_str(),
+                  r.u_max_abs, StableText(r));
     out += line;
   }
   return out;

@@ -2,11 +2,13 @@
 
 #include <filesystem>
 
-#include "nhms/nodes/control_node.h"
+#include "nhms/control/config_overrides.h"
 #include "nhms/control/controller_config.h"
 #include "nhms/control/controller_registry.h"
 #include "nhms/control/scenario.h"
 #include "nhms/core/errors.h"
+#include "nhms/experiment/run_limits.h"
+#include "nhms/nodes/control_node.h"
 #include "nhms/plant/plant.h"
 #include "nhms/sweep/sweep_cases.h"
 
@@ -25,16 +27,25 @@ void Checked(const SweepSpec& spec, const std::string& what, Check check) {
 
 }  // namespace
 
-std::vector<SweepRun> PlanRuns(const SweepSpec& spec, double duration_s) {
+std::vector<SweepRun> PlanRuns(const SweepSpec& spec, double duration_s,
+                               const std::vector<std::string>& config_overrides) {
   const double duration = duration_s > 0 ? duration_s : spec.duration_s;
   for (const std::string& controller : spec.controllers) {
     Checked(spec, "controllers", [&] { RequireControllerName(controller); });
   }
-  const ControllerConfig config_read = LoadControllerConfig(spec.controller_config_path);
+  const ControllerConfig config_read =
+      LoadControllerConfig(spec.controller_config_path, config_overrides);
+  if (duration > 0) {  // within what one run may take, at each controller's period
+    for (const std::string& controller : spec.controllers) {
+      Checked(spec, "duration", [&] {
+        RequireRunDuration("duration", duration, RunPeriodOf(config_read, controller).period_s,
+                           config_read.source);
+      });
+    }
+  }
   for (const std::string& scenario : spec.scenarios) {
     Checked(spec, "scenarios", [&] {
-      if (MakeScenario(scenario, ScenarioLimitsOf(config_read))->duration() <= 0 &&
-          duration <= 0) {
+      if (MakeScenario(scenario, ScenarioLimitsOf(config_read))->duration() <= 0 && duration <= 0) {
         throw InputError("scenario " + scenario + " is open-ended: give a duration");
       }
     });
@@ -49,7 +60,8 @@ std::vector<SweepRun> PlanRuns(const SweepSpec& spec, double duration_s) {
             [&] { Plant::FromFile(model, c.overrides)->parameters(); });
     for (const std::string& controller : spec.controllers) {
       for (const std::string& scenario : spec.scenarios) {
-        runs.push_back({c.name, c.overrides, reported, controller, scenario, duration, model, config});
+        runs.push_back({c.name, c.overrides, reported, controller, scenario, duration, model,
+                        config, config_overrides});
       }
     }
   }

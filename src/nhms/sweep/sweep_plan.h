@@ -9,9 +9,11 @@
 
 namespace nhms {
 
-// duration_s > 0 replaces the spec's duration. InputError naming the spec file and what is
+// duration_s > 0 replaces the spec's duration; config_overrides (--set KEY=VALUE) change the
+// spec's controller config for every run. InputError naming the spec file and what is
 // wrong: an unknown controller or scenario, an open-ended scenario without a duration, a case
 // whose plant the model refuses (unknown parameter, value out of range).
-std::vector<SweepRun> PlanRuns(const SweepSpec& spec, double duration_s);
+std::vector<SweepRun> PlanRuns(const SweepSpec& spec, double duration_s,
+                               const std::vector<std::string>& config_overrides = {});
 
 }  // namespace nhms

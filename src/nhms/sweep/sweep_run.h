@@ -3,10 +3,10 @@
 // `nhms-run --transport inproc`), summarised by the same Summarize. A run is self-contained so
 // that a worker process can do it from its JSON alone (`nhms-sweep --run-case JSON`).
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "nhms/control/controller_config.h"
 #include "nhms/plant/plant_overrides.h"
@@ -20,9 +20,10 @@ struct SweepRun {
   std::vector<std::string> reported;  // parameters whose values the row shows
   std::string controller;
   std::string scenario;
-  double duration_s = 0;              // 0: the scenario's own
-  std::string model_path;             // absolute, so that any worker finds it
+  double duration_s = 0;   // 0: the scenario's own
+  std::string model_path;  // absolute, so that any worker finds it
   std::string controller_config_path;
+  std::vector<std::string> config_overrides;  // nhms-sweep --set KEY=VALUE, in order
 };
 
 // Runs it. A plant that diverges gives a row with `fault` set and stable false; bad input

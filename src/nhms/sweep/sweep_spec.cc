@@ -1,16 +1,17 @@
 #include "nhms/sweep/sweep_spec.h"
 
-#include <yaml-cpp/yaml.h>
-
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
+
+#include <yaml-cpp/yaml.h>
 
 #include "nhms/control/controller_config.h"
 #include "nhms/control/scenario.h"
 #include "nhms/core/errors.h"
+#include "nhms/core/input_file.h"
 #include "nhms/core/message_text.h"
 #include "nhms/core/project_files.h"
 
@@ -62,8 +63,9 @@ class SpecReader {
                   long long hi) const {
     const double x = Number(node, path);
     if (x != std::floor(x) || x < static_cast<double>(lo) || x > static_cast<double>(hi)) {
-      Fail(path, "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                     "]" + Got(node),
+      Fail(path,
+           "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]" +
+               Got(node),
            node);
     }
     return static_cast<long long>(x);
@@ -96,9 +98,9 @@ class SpecReader {
     RequireMap(node, path, {"factor", "value"});
     if (node.size() != 1) Fail(path, "must hold exactly one of factor, value", node);
     const std::string kind = node.begin()->first.Scalar();
-    return std::make_pair(kind == "factor" ? ParameterOverride::Kind::kFactor
-                                           : ParameterOverride::Kind::kValue,
-                          read(node.begin()->second, Join(path, kind)));
+    return std::make_pair(
+        kind == "factor" ? ParameterOverride::Kind::kFactor : ParameterOverride::Kind::kValue,
+        read(node.begin()->second, Join(path, kind)));
   }
 
   static std::string Join(const std::string& path, const std::string& key) {
@@ -126,10 +128,8 @@ PlantOverrides ReadOverrides(const SpecReader& r, const YAML::Node& node, const 
   for (const auto& item : node) {
     const std::string name = item.first.Scalar();
     const std::string at = SpecReader::Join(path, name);
-    const auto [kind, amount] =
-        r.Amount(item.second, at, [&](const YAML::Node& n, const std::string& p) {
-          return r.Number(n, p);
-        });
+    const auto [kind, amount] = r.Amount(
+        item.second, at, [&](const YAML::Node& n, const std::string& p) { return r.Number(n, p); });
     overrides.push_back({name, kind, amount});
   }
   return overrides;
@@ -148,7 +148,8 @@ std::vector<NamedCase> ReadCases(const SpecReader& r, const YAML::Node& node) {
     if (!names.insert(c.name).second) {
       r.Fail(SpecReader::Join(path, "name"), "repeats case '" + c.name + "'", node[i]["name"]);
     }
-    if (node[i]["set"]) c.overrides = ReadOverrides(r, node[i]["set"], SpecReader::Join(path, "set"));
+    if (node[i]["set"])
+      c.overrides = ReadOverrides(r, node[i]["set"], SpecReader::Join(path, "set"));
     cases.push_back(std::move(c));
   }
   return cases;
@@ -161,9 +162,9 @@ std::vector<GridAxis> ReadGrid(const SpecReader& r, const YAML::Node& node) {
   for (const auto& item : node) {
     GridAxis axis;
     axis.name = item.first.Scalar();
-    std::tie(axis.kind, axis.amounts) = r.Amount(
-        item.second, SpecReader::Join("grid", axis.name),
-        [&](const YAML::Node& n, const std::string& p) { return r.Numbers(n, p); });
+    std::tie(axis.kind, axis.amounts) =
+        r.Amount(item.second, SpecReader::Join("grid", axis.name),
+                 [&](const YAML::Node& n, const std::string& p) { return r.Numbers(n, p); });
     grid.push_back(std::move(axis));
   }
   return grid;
@@ -175,7 +176,7 @@ RandomDraws ReadRandom(const SpecReader& r, const YAML::Node& node) {
     if (!node[key]) r.Fail(std::string("random.") + key, "is missing", node);
   }
   RandomDraws draws;
-  draws.count = static_cast<int>(r.Whole(node["count"], "random.count", 1, 1000000));
+  draws.count = static_cast<int>(r.Whole(node["count"], "random.count", 1, kMaxSweepRuns));
   draws.seed = static_cast<std::uint64_t>(r.Whole(node["seed"], "random.seed", 0, 1LL << 53));
   r.RequireMap(node["box"], "random.box", {});
   if (node["box"].size() == 0) r.Fail("random.box", "must name at least one parameter", node);
@@ -208,14 +209,15 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const std::string& source
     }
   }();
   const SpecReader r(source);
-  r.RequireMap(root, "", {"model", "controller_config", "controllers", "scenarios", "duration",
-                          "cases", "grid", "random"});
+  r.RequireMap(root, "",
+               {"model", "controller_config", "controllers", "scenarios", "duration", "cases",
+                "grid", "random"});
   SweepSpec spec;
   spec.source = source;
   spec.model_path = Resolve(root["model"] ? r.String(root["model"], "model") : "models/nhms.xml");
-  spec.controller_config_path = root["controller_config"]
-                                    ? Resolve(r.String(root["controller_config"], "controller_config"))
-                                    : DefaultControllerConfigPath();
+  spec.controller_config_path =
+      root["controller_config"] ? Resolve(r.String(root["controller_config"], "controller_config"))
+                                : DefaultControllerConfigPath();
   if (!root["controllers"]) r.Fail("controllers", "is missing", root);
   spec.controllers = r.Strings(root["controllers"], "controllers");
   spec.scenarios = root["scenarios"] ? r.Strings(root["scenarios"], "scenarios")
@@ -227,18 +229,27 @@ SweepSpec ParseSweepSpec(const std::string& yaml_text, const std::string& source
   if (root["cases"]) spec.cases = ReadCases(r, root["cases"]);
   if (root["grid"]) spec.grid = ReadGrid(r, root["grid"]);
   if (root["random"]) {
-    if (root["grid"]) r.Fail("random", "cannot be combined with grid (one or the other)", root["random"]);
+    if (root["grid"])
+      r.Fail("random", "cannot be combined with grid (one or the other)", root["random"]);
     spec.random = ReadRandom(r, root["random"]);
+  }
+  // The runs are planned before any starts: bounded like random.count, not by the memory a
+  // 100^5 grid would take.
+  double points = spec.random.count > 0 ? spec.random.count : 1;
+  for (const GridAxis& axis : spec.grid) points *= static_cast<double>(axis.amounts.size());
+  const double runs = points * static_cast<double>(std::max<std::size_t>(1, spec.cases.size()) *
+                                                   spec.controllers.size() * spec.scenarios.size());
+  if (runs > kMaxSweepRuns) {
+    throw InputError(source + ": the sweep has " + FormatNumber(runs, 6) +
+                     " runs (cases x grid points or draws x controllers x scenarios), more than "
+                     "the limit of " +
+                     std::to_string(kMaxSweepRuns));
   }
   return spec;
 }
 
 SweepSpec LoadSweepSpec(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot read the sweep spec");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseSweepSpec(text.str(), path);
+  return ParseSweepSpec(ReadBoundedFile(path, "sweep spec (YAML)", kMaxYamlBytes), path);
 }
 
 }  // namespace nhms

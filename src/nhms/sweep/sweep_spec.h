@@ -1,7 +1,7 @@
 #pragma once
-// What `nhms-sweep SPEC.yaml` runs (docs/interfaces.md): plant variations x controllers x scenarios.
-// Strict YAML: unknown keys, missing or malformed values are one InputError line naming the
-// file and the key. The format, with every key but `controllers` optional:
+// What `nhms-sweep SPEC.yaml` runs (docs/interfaces.md): plant variations x controllers x
+// scenarios. Strict YAML: unknown keys, missing or malformed values are one InputError line naming
+// the file and the key. The format, with every key but `controllers` optional:
 //
 //   model: models/nhms.xml              # default: the project's model
 //   controller_config: config/controllers.yaml
@@ -27,6 +27,10 @@
 #include "nhms/plant/plant_overrides.h"
 
 namespace nhms {
+
+// The most runs a sweep may plan (random.count, and cases x grid points x controllers x
+// scenarios): each run's row is kept in memory.
+inline constexpr std::int64_t kMaxSweepRuns = 1000000;
 
 struct NamedCase {
   std::string name;
@@ -54,15 +58,15 @@ struct RandomDraws {
 };
 
 struct SweepSpec {
-  std::string source;       // the spec file, for messages
-  std::string model_path;   // resolved (project files as the other programs find them)
+  std::string source;      // the spec file, for messages
+  std::string model_path;  // resolved (project files as the other programs find them)
   std::string controller_config_path;
   std::vector<std::string> controllers;
   std::vector<std::string> scenarios;
-  double duration_s = 0;    // 0: each scenario's
+  double duration_s = 0;  // 0: each scenario's
   std::vector<NamedCase> cases;
   std::vector<GridAxis> grid;
-  RandomDraws random;       // count 0: none
+  RandomDraws random;  // count 0: none
 };
 
 // Parses YAML text; `source` names it in messages.

@@ -1,6 +1,6 @@
 # nhms_transport: a small message-bus interface (transport.h) over LCM or within one process, the
 # nhms message types and the conversions from the signal structs of core (core/signals.h): no
-# MuJoCo, no Eigen.
+# MuJoCo, no Eigen. The messages are signed and checked with OpenSSL's HMAC-SHA-256.
 add_library(nhms_transport
   channel_filter.cc
   channel_names.cc
@@ -8,8 +8,11 @@ add_library(nhms_transport
   event_log_reader.cc
   event_log_writer.cc
   in_process_transport.cc
+  key_options.cc
   lcm_transport.cc
   lcm_url.cc
+  message_authenticator.cc
+  message_key.cc
   messages.cc
   multicast_route.cc
   raw_subscription.cc
@@ -18,4 +21,5 @@ add_library(nhms_transport
   transport.cc
   udp_sockets.cc)
 target_link_libraries(nhms_transport
-  PUBLIC nhms_core nhms_lcm_types lcm::lcm)
+  PUBLIC nhms_core nhms_lcm_types lcm::lcm
+  PRIVATE OpenSSL::Crypto CLI11::CLI11)

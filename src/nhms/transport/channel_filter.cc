@@ -1,9 +1,9 @@
 #include "nhms/transport/channel_filter.h"
 
+#include <cstdint>
+
 #include <linux/filter.h>
 #include <sys/socket.h>
-
-#include <cstdint>
 
 namespace nhms {
 namespace {
@@ -36,7 +36,8 @@ bool AppendChannelBlock(std::vector<sock_filter>& program, const std::string& ch
       value = (value << 8) | static_cast<std::uint8_t>(name[at + i]);  // BPF loads big-endian
     }
     const std::uint16_t size = width == 4 ? BPF_W : width == 2 ? BPF_H : BPF_B;
-    block.push_back(Statement(BPF_LD | size | BPF_ABS, kChannelOffset + static_cast<std::uint32_t>(at)));
+    block.push_back(
+        Statement(BPF_LD | size | BPF_ABS, kChannelOffset + static_cast<std::uint32_t>(at)));
     block.push_back(Jump(BPF_JMP | BPF_JEQ | BPF_K, value, 0, 0));
     at += width;
   }

@@ -21,10 +21,10 @@ ChannelNames::ChannelNames(const std::string& channel_prefix)
       plant_state(channel_prefix + "PLANT_STATE"),
       sim_status(channel_prefix + "SIM_STATUS"),
       setpoint(channel_prefix + "SETPOINT"),
+      setpoint_answer(channel_prefix + "SETPOINT_ANSWER"),
       reference(channel_prefix + "REFERENCE") {
-  const bool valid_chars = std::all_of(prefix.begin(), prefix.end(), [](unsigned char c) {
-    return std::isalnum(c) || c == '_';
-  });
+  const bool valid_chars = std::all_of(prefix.begin(), prefix.end(),
+                                       [](unsigned char c) { return std::isalnum(c) || c == '_'; });
   if (!valid_chars) {
     throw InputError("channel prefix '" + prefix + "': use letters, digits and '_' only");
   }
@@ -36,7 +36,8 @@ ChannelNames::ChannelNames(const std::string& channel_prefix)
 }
 
 std::vector<std::string> ChannelNames::all() const {
-  return {sensor, command, controller_state, plant_state, sim_status, setpoint, reference};
+  return {sensor,     command,  controller_state, plant_state,
+          sim_status, setpoint, setpoint_answer,  reference};
 }
 
 }  // namespace nhms

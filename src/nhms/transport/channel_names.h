@@ -1,6 +1,7 @@
 #pragma once
-// The LCM channels of one experiment: a common prefix (default "NHMS_", docs/interfaces.md) and a fixed
-// suffix per message type, so two experiments on one machine can keep apart with two prefixes.
+// The LCM channels of one experiment: a common prefix (default "NHMS_", docs/interfaces.md) and a
+// fixed suffix per message type, so two experiments on one machine can keep apart with two
+// prefixes.
 
 #include <string>
 #include <vector>
@@ -14,7 +15,7 @@ struct ChannelNames {
   // makes a channel name longer than LCM allows.
   explicit ChannelNames(const std::string& prefix = kDefaultChannelPrefix);
 
-  std::vector<std::string> all() const;  // the seven channels, in the order declared below
+  std::vector<std::string> all() const;  // the eight channels, in the order declared below
 
   std::string prefix;
   std::string sensor;            // sensor_t, sim -> ctrl
@@ -23,7 +24,8 @@ struct ChannelNames {
   std::string plant_state;       // plant_state_t, sim -> monitors
   std::string sim_status;        // sim_status_t, sim -> monitors
   std::string setpoint;          // setpoint_t, user -> ctrl
-  std::string reference;         // reference_t, the scenario's owner (sim or ctrl) -> ctrl, monitors
+  std::string setpoint_answer;   // setpoint_answer_t, the setpoints' follower -> user
+  std::string reference;  // reference_t, the scenario's owner (sim or ctrl) -> ctrl, monitors
 };
 
 }  // namespace nhms

@@ -54,15 +54,13 @@ DropFilterConfig DropFilterConfig::FromEnvironment() {
   return config;
 }
 
-DropFilter::DropFilter(const DropFilterConfig& config)
-    : config_(config), generator_(config.seed) {
+DropFilter::DropFilter(const DropFilterConfig& config) : config_(config), generator_(config.seed) {
   RequireRate("drop filter", config_.rate);
 }
 
 bool DropFilter::Filters(const std::string& channel) const {
-  return config_.channels.empty() ||
-         std::find(config_.channels.begin(), config_.channels.end(), channel) !=
-             config_.channels.end();
+  return config_.channels.empty() || std::find(config_.channels.begin(), config_.channels.end(),
+                                               channel) != config_.channels.end();
 }
 
 bool DropFilter::ShouldDrop(const std::string& channel) {

@@ -5,8 +5,8 @@
 //
 // Environment (read by LcmTransport, so every nhms program honours it):
 //   NHMS_TEST_DROP_RATE      probability in [0, 1] that a publish is dropped (unset or 0: off)
-//   NHMS_TEST_DROP_SEED      unsigned integer seed (default 1); the same seed drops the same messages
-//   NHMS_TEST_DROP_CHANNELS  comma-separated channels to filter (default: every channel)
+//   NHMS_TEST_DROP_SEED      unsigned integer seed (default 1); the same seed drops the same
+//   messages NHMS_TEST_DROP_CHANNELS  comma-separated channels to filter (default: every channel)
 
 #include <cstdint>
 #include <random>

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nhms/core/errors.h"
+#include "nhms/core/input_file.h"
 
 namespace nhms {
 namespace {
@@ -86,8 +87,8 @@ class LogReader {
 
   [[noreturn]] void Corrupt(const std::string& what) const {
     if (events_ == 0) {
-      throw InputError(path_ + ": not an LCM log (no event at byte 0 of " +
-                       std::to_string(size_) + ")");
+      throw InputError(path_ + ": not an LCM log (no event at byte 0 of " + std::to_string(size_) +
+                       ")");
     }
     throw InputError(path_ + ": corrupt LCM log: " + what + EventsBefore());
   }
@@ -111,9 +112,7 @@ class LogReader {
 
 EventLogExtent ReadEventLog(const std::string& path,
                             const std::function<void(const LoggedEvent&)>& on_event) {
-  std::error_code error;
-  const auto size = static_cast<std::int64_t>(std::filesystem::file_size(path, error));
-  if (error) throw InputError(path + ": cannot read LCM log: " + error.message());
+  const std::int64_t size = RequireBoundedRegularFile(path, "LCM event log", kMaxEventLogBytes);
   if (size == 0) throw InputError(path + ": empty file, not an LCM log");
   return LogReader(path, size).ReadAll(on_event);
 }

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "nhms/core/output_file.h"
+
 namespace lcm {
 class LogFile;
 }
@@ -15,13 +17,15 @@ namespace nhms {
 
 class EventLogWriter {
  public:
-  // Creates (or truncates) the file; InputError naming it if that fails.
+  // Writes under a temporary name beside `path` (core/output_file.h); InputError naming the
+  // path if that cannot be created.
   explicit EventLogWriter(const std::string& path);
+  // Without Close(), the temporary file is removed: a run that fails leaves what was at path.
   ~EventLogWriter();
   EventLogWriter(const EventLogWriter&) = delete;
   EventLogWriter& operator=(const EventLogWriter&) = delete;
 
-  // timestamp_us: the event's time (lcm-logger: wall clock at receipt). InputError naming the
+  // timestamp_us: the event's time (lcm-logger: wall clock at receipt). RuntimeFault naming the
   // file if the write fails (e.g. disk full).
   void WriteBytes(const std::string& channel, std::int64_t timestamp_us, const void* data,
                   int size);
@@ -33,14 +37,18 @@ class EventLogWriter {
     WriteBytes(channel, timestamp_us, buffer_.data(), size);
   }
 
-  // Flushes what was written to the file; InputError naming it if that fails.
+  // Flushes what was written to the file; RuntimeFault naming it if that fails.
   void Flush();
+
+  // Flushes and renames the log onto its path. RuntimeFault naming it if that fails.
+  void Close();
 
   const std::string& path() const { return path_; }
   std::int64_t events() const { return events_; }
 
  private:
   std::string path_;
+  OutputFile output_;  // the temporary file lcm::LogFile writes by its name
   std::unique_ptr<lcm::LogFile> log_;
   std::vector<std::uint8_t> buffer_;  // reused encode buffer
   std::int64_t events_ = 0;

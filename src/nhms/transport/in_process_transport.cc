@@ -1,9 +1,9 @@
 #include "nhms/transport/in_process_transport.h"
 
-#include <glib.h>
-
 #include <thread>
 #include <utility>
+
+#include <glib.h>
 
 #include "nhms/core/errors.h"
 
@@ -51,11 +51,10 @@ const std::vector<internal::SubscriptionBase*>& InProcessTransport::SubscribersO
   std::vector<internal::SubscriptionBase*>& takers = by_channel_[channel];
   for (internal::SubscriptionBase* subscription : subscriptions_) {
     const auto regex = regexes_.find(subscription);
-    const bool takes =
-        regex == regexes_.end()
-            ? ExactChannelOf(*subscription) == channel
-            : g_regex_match(static_cast<GRegex*>(regex->second), channel.c_str(),
-                            static_cast<GRegexMatchFlags>(0), nullptr);
+    const bool takes = regex == regexes_.end()
+                           ? ExactChannelOf(*subscription) == channel
+                           : g_regex_match(static_cast<GRegex*>(regex->second), channel.c_str(),
+                                           static_cast<GRegexMatchFlags>(0), nullptr);
     if (takes) takers.push_back(subscription);
   }
   return takers;

@@ -1,15 +1,15 @@
 #include "nhms/transport/lcm_transport.h"
 
-#include <lcm/lcm-cpp.hpp>
-#include <sys/socket.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <iostream>
 #include <iterator>
 #include <memory>
-#include <iostream>
 #include <utility>
+
+#include <lcm/lcm-cpp.hpp>
+#include <sys/socket.h>
 
 #include "nhms/core/errors.h"
 #include "nhms/transport/channel_filter.h"
@@ -141,10 +141,10 @@ int LcmTransport::HandleFor(std::chrono::milliseconds timeout) {
   for (;;) {
     // Up to the deadline for the first message, then what is queued without waiting.
     const milliseconds left =
-        handled > 0 ? milliseconds(0)
-                    : std::max(std::chrono::ceil<milliseconds>(
-                                   deadline - std::chrono::steady_clock::now()),
-                               milliseconds(0));
+        handled > 0
+            ? milliseconds(0)
+            : std::max(std::chrono::ceil<milliseconds>(deadline - std::chrono::steady_clock::now()),
+                       milliseconds(0));
     errno = 0;  // LCM returns -1 for other failures too: only select's EINTR is waited through
     const int result = lcm_->handleTimeout(static_cast<int>(left.count()));
     if (result < 0) {

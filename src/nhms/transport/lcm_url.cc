@@ -1,9 +1,9 @@
 #include "nhms/transport/lcm_url.h"
 
-#include <arpa/inet.h>
-
 #include <algorithm>
 #include <cstdlib>
+
+#include <arpa/inet.h>
 
 #include "nhms/core/errors.h"
 

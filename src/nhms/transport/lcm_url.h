@@ -26,6 +26,6 @@ std::string ResolveLcmUrl(const std::string& url);
 
 // Parses and applies the stay-on-this-machine rule; throws a one-line InputError naming the URL
 // on a malformed URL, an unsupported provider, a non-multicast group or ttl > 0.
-LcmUrl ParseLcmUrl(const std::string& url);
+LcmUrl ParseLcmUrl(const std::string& text);
 
 }  // namespace nhms

@@ -6,7 +6,10 @@
 #include <cstring>
 #include <utility>
 
+#include "nhms/core/command_fields.h"
 #include "nhms/core/controller_state_fields.h"
+#include "nhms/core/plant_state_fields.h"
+#include "nhms/core/sensor_fields.h"
 
 namespace nhms {
 namespace {
@@ -22,6 +25,9 @@ void CopyValue(std::array<double, N>& to, const double (&from)[N]) {
   std::copy(from, from + N, to.begin());
 }
 
+// A quantity two structs share by name (core/*_fields.h), from the second to the first.
+const auto kCopy = [](const char* /*name*/, double& to, double from) { to = from; };
+
 const auto kCopyEstimate = [](const char* /*name*/, const char* /*unit*/, auto& to,
                               const auto& from) { CopyValue(to, from); };
 
@@ -34,20 +40,14 @@ sensor_t ToSensorMessage(const SensorSample& sample, std::int64_t seq) {
   message.utime = ToUtime(sample.t);
   message.seq = seq;
   message.t = sample.t;
-  message.y = sample.y;
-  message.v = sample.v;
-  message.p_a = sample.p_a;
-  message.p_b = sample.p_b;
+  ForEachSensorQuantity(kCopy, message, sample);
   return message;
 }
 
 SensorSample ToSensorSample(const sensor_t& message) {
   SensorSample sample;
   sample.t = message.t;
-  sample.y = message.y;
-  sample.v = message.v;
-  sample.p_a = message.p_a;
-  sample.p_b = message.p_b;
+  ForEachSensorQuantity(kCopy, sample, message);
   return sample;
 }
 
@@ -58,16 +58,14 @@ command_t ToCommandMessage(const ControlOutput& output, const sensor_t& answered
   message.seq = answered.seq;
   message.controller_session = controller_session;
   message.sim_session = answered.sim_session;
-  message.u = output.u;
-  message.p_l_desired = output.p_l_desired;
+  ForEachControlOutput(kCopy, message, output);
   message.controller = controller;
   return message;
 }
 
 ControlOutput ToControlOutput(const command_t& message) {
   ControlOutput output;
-  output.u = message.u;
-  output.p_l_desired = message.p_l_desired;
+  ForEachControlOutput(kCopy, output, message);
   return output;
 }
 
@@ -106,30 +104,14 @@ plant_state_t ToPlantStateMessage(const PlantState& state, std::int64_t seq) {
   message.utime = ToUtime(state.t);
   message.seq = seq;
   message.t = state.t;
-  message.y = state.y;
-  message.v = state.v;
-  message.z = state.z;
-  message.x_v = state.x_v;
-  message.w_v = state.w_v;
-  message.p_a = state.p_a;
-  message.p_b = state.p_b;
-  message.f_friction = state.f_friction;
-  message.f_hydraulic = state.f_hydraulic;
+  ForEachPlantStateQuantity(kCopy, message, state);
   return message;
 }
 
 PlantState ToPlantState(const plant_state_t& message) {
   PlantState state;
   state.t = message.t;
-  state.y = message.y;
-  state.v = message.v;
-  state.z = message.z;
-  state.x_v = message.x_v;
-  state.w_v = message.w_v;
-  state.p_a = message.p_a;
-  state.p_b = message.p_b;
-  state.f_friction = message.f_friction;
-  state.f_hydraulic = message.f_hydraulic;
+  ForEachPlantStateQuantity(kCopy, state, message);
   return state;
 }
 
@@ -151,21 +133,21 @@ reference_t ToReferenceMessage(const Reference& reference, double t, std::int64_
 }
 
 Reference ToReference(const reference_t& message) {
-  return {message.y_r, message.dy_r, message.ddy_r,
-          {message.d3y_r, message.d4y_r, message.d5y_r}};
+  return {message.y_r, message.dy_r, message.ddy_r, {message.d3y_r, message.d4y_r, message.d5y_r}};
 }
 
 std::string_view IdentifyMessageType(const void* data, int size) {
   if (size < 8) return {};
   std::int64_t fingerprint = 0;
   if (__int64_t_decode_array(data, 0, size, &fingerprint, 1) != 8) return {};
-  static const std::array<std::pair<std::int64_t, std::string_view>, 7> kTypes = {{
+  static const std::array<std::pair<std::int64_t, std::string_view>, 8> kTypes = {{
       {sensor_t::getHash(), "nhms.sensor_t"},
       {command_t::getHash(), "nhms.command_t"},
       {controller_state_t::getHash(), "nhms.controller_state_t"},
       {plant_state_t::getHash(), "nhms.plant_state_t"},
       {sim_status_t::getHash(), "nhms.sim_status_t"},
       {setpoint_t::getHash(), "nhms.setpoint_t"},
+      {setpoint_answer_t::getHash(), "nhms.setpoint_answer_t"},
       {reference_t::getHash(), "nhms.reference_t"},
   }};
   for (const auto& [hash, name] : kTypes) {

@@ -7,12 +7,13 @@
 #include <string>
 #include <string_view>
 
-#include "nhms/core/signals.h"
 #include "nhms/command_t.hpp"
 #include "nhms/controller_state_t.hpp"
+#include "nhms/core/signals.h"
 #include "nhms/plant_state_t.hpp"
 #include "nhms/reference_t.hpp"
 #include "nhms/sensor_t.hpp"
+#include "nhms/setpoint_answer_t.hpp"
 #include "nhms/setpoint_t.hpp"
 #include "nhms/sim_status_t.hpp"
 

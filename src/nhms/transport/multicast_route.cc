@@ -1,5 +1,9 @@
 #include "nhms/transport/multicast_route.h"
 
+#include <array>
+#include <cerrno>
+#include <cstring>
+
 #include <arpa/inet.h>
 #include <linux/netlink.h>
 #include <linux/rtnetlink.h>
@@ -7,10 +11,6 @@
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
-
-#include <array>
-#include <cerrno>
-#include <cstring>
 
 #include "nhms/core/errors.h"
 
@@ -70,7 +70,13 @@ int RouteInterfaceIndex(const in_addr& group) {
   if (length < 0) Fail("netlink reply");
 
   int remaining = static_cast<int>(length);
-  for (auto* message = reinterpret_cast<nlmsghdr*>(reply.data()); NLMSG_OK(message, remaining);
+  // NLMSG_OK spelled out: glibc's macro compares the unsigned length with an int, which Clang's
+  // -Wsign-compare reports.
+  const auto fits = [](const nlmsghdr* message, int bytes) {
+    return bytes >= static_cast<int>(sizeof(nlmsghdr)) && message->nlmsg_len >= sizeof(nlmsghdr) &&
+           message->nlmsg_len <= static_cast<unsigned>(bytes);
+  };
+  for (auto* message = reinterpret_cast<nlmsghdr*>(reply.data()); fits(message, remaining);
        message = NLMSG_NEXT(message, remaining)) {
     if (message->nlmsg_type == NLMSG_ERROR) return 0;  // e.g. ENETUNREACH: no route at all
     if (message->nlmsg_type != RTM_NEWROUTE) continue;

@@ -6,15 +6,15 @@
 #include <functional>
 #include <string>
 
-#include "nhms/transport/transport.h"
 #include "nhms/transport/subscription_base.h"
+#include "nhms/transport/transport.h"
 
 namespace nhms {
 
 struct RawMessage {
   const std::string& channel;
-  const std::uint8_t* data;  // valid during the handler call only
-  int size;                  // bytes
+  const std::uint8_t* data;    // valid during the handler call only
+  int size;                    // bytes
   std::int64_t receive_utime;  // LCM's wall-clock timestamp at receipt, us
 };
 

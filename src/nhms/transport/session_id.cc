@@ -1,10 +1,10 @@
 #include "nhms/transport/session_id.h"
 
-#include <unistd.h>
-
 #include <cinttypes>
 #include <cstdio>
 #include <random>
+
+#include <unistd.h>
 
 namespace nhms {
 

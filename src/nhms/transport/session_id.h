@@ -1,9 +1,9 @@
 #pragma once
-// Session ids (docs/interfaces.md, isolation): each sim and controller draws one at start and carries
-// it in its messages, so that the two ends of a loop can pair up and tell a second publisher on
-// their channels from their partner. The id holds the process id in its upper 32 bits, to name the
-// other party in a message, and 32 random bits below, so that a restarted process with a reused
-// pid is still a new party.
+// Session ids (docs/interfaces.md, isolation): each sim and controller draws one at start and
+// carries it in its messages, so that the two ends of a loop can pair up and tell a second
+// publisher on their channels from their partner. The id holds the process id in its upper 32 bits,
+// to name the other party in a message, and 32 random bits below, so that a restarted process with
+// a reused pid is still a new party.
 
 #include <cstdint>
 #include <string>

@@ -1,10 +1,10 @@
 #include "nhms/transport/subscription_base.h"
 
-#include <glib.h>
-
 #include <algorithm>
 #include <memory>
 #include <utility>
+
+#include <glib.h>
 
 namespace nhms::internal {
 
@@ -26,6 +26,12 @@ SubscriptionBase::~SubscriptionBase() {
   auto& registered = transport_->subscriptions_;
   registered.erase(std::remove(registered.begin(), registered.end(), this), registered.end());
   transport_->Unsubscribe(*this);
+}
+
+bool SubscriptionBase::Authentic(const std::string& channel, const std::uint8_t* data,
+                                 int size) const {
+  if (transport_ == nullptr || !transport_->authenticator_) return true;
+  return transport_->authenticator_->Verifies(channel, data, size);
 }
 
 std::string ExactChannelRegex(const std::string& channel) {

@@ -25,6 +25,9 @@ class SubscriptionBase {
   virtual void OnReceive(const std::string& channel, const std::uint8_t* data, int size,
                          std::int64_t receive_utime) = 0;
 
+  // The received message carries the MAC of the transport's key, or the transport has none.
+  bool Authentic(const std::string& channel, const std::uint8_t* data, int size) const;
+
  private:
   friend class nhms::Transport;
   void Detach() { transport_ = nullptr; }  // the transport is going away

@@ -6,13 +6,21 @@
 //
 // Single-threaded: publish, handle and read subscriptions from one thread. Subscriptions hold a
 // reference to their transport; one that outlives it goes quiet instead of dangling.
+//
+// Authenticated (Authenticate): every message of a type that carries a mac
+// (message_authenticator.h) is signed as it is published, and one received that does not check
+// is counted by its subscription and never delivered. Without a key (--insecure) nothing is
+// signed or checked.
 
 #include <chrono>
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "nhms/transport/message_authenticator.h"
 
 namespace nhms {
 namespace internal {
@@ -39,6 +47,9 @@ class Transport {
   void Publish(const std::string& channel, const Msg& message) {
     buffer_.resize(static_cast<std::size_t>(message.getEncodedSize()));
     const int size = message.encode(buffer_.data(), 0, static_cast<int>(buffer_.size()));
+    if constexpr (kCarriesMac<Msg>) {
+      if (authenticator_) authenticator_->Sign(channel, buffer_.data(), size);
+    }
     PublishBytes(channel, buffer_.data(), size);
   }
   virtual void PublishBytes(const std::string& channel, const void* data, int size) = 0;
@@ -54,6 +65,12 @@ class Transport {
 
   // Handles messages until `done()` holds or `timeout` has passed; returns done().
   bool HandleUntil(const std::function<bool()>& done, std::chrono::milliseconds timeout);
+
+  // From now on the messages that carry a mac are signed and checked under `key`.
+  void Authenticate(const MessageKey& key) {
+    authenticator_ = std::make_unique<MessageAuthenticator>(key);
+  }
+  bool authenticated() const { return authenticator_ != nullptr; }
 
   const TransportStats& stats() const { return stats_; }
 
@@ -77,8 +94,9 @@ class Transport {
   std::vector<internal::SubscriptionBase*> subscriptions_;  // in the order they started
 
  private:
-  std::vector<std::uint8_t> buffer_;  // reused encode buffer
-  std::exception_ptr handler_error_;  // first error of a handler, to rethrow
+  std::vector<std::uint8_t> buffer_;                     // reused encode buffer
+  std::unique_ptr<MessageAuthenticator> authenticator_;  // null: insecure
+  std::exception_ptr handler_error_;                     // first error of a handler, to rethrow
 };
 
 }  // namespace nhms

@@ -1,0 +1,49 @@
+#pragma once
+// The cascades' hold at rest (docs/control.md "Quiet at rest"): once the reference stands still
+// and the position error is inside a small zone, every integrating state of the outer loop (the
+// adapted estimates, the bias, the LuGre bristle observers) holds, so nothing ramps the load
+// pressure through the spool's overlap and the Stribeck drop; the hold releases when the error
+// leaves a wider zone or the reference moves. The pressure loop runs on (its integral holds p_L
+// against the leakage), slowed by `integral_share`.
+
+#include <cmath>
+
+namespace nhms {
+
+struct RestHoldSettings {
+  double zone = 0;            // m: |z1| within which the hold engages (0: never)
+  double release = 0;         // m: |z1| beyond which it releases (>= zone)
+  double reference_rate = 0;  // m/s: |dy_r| at or below which the reference stands still
+  double approach = 0;        // m: |z1| within which, standing still, the PID steps the overlap
+  double integral_share = 1;  // the pressure PID's K_I factor while holding
+};
+
+class RestHold {
+ public:
+  explicit RestHold(const RestHoldSettings& settings) : settings_(settings) {}
+
+  // One sample: the position error z1 (m) and the reference's rate dy_r (m/s); true while
+  // holding.
+  bool Update(double z1, double reference_rate) {
+    const bool still = std::fabs(reference_rate) <= settings_.reference_rate;
+    near_ = still && std::fabs(z1) <= settings_.approach;
+    if (!still || std::fabs(z1) > settings_.release) {
+      holding_ = false;
+    } else if (std::fabs(z1) <= settings_.zone) {
+      holding_ = true;
+    }
+    return holding_;
+  }
+  void Reset() { near_ = holding_ = false; }
+  // The reference stands still and the load is within `approach` of it.
+  bool near() const { return near_; }
+  bool holding() const { return holding_; }
+  double integral_share() const { return holding_ ? settings_.integral_share : 1.0; }
+
+ private:
+  RestHoldSettings settings_;
+  bool near_ = false;
+  bool holding_ = false;
+};
+
+}  // namespace nhms

@@ -1,0 +1,199 @@
+// The cascades' inner loop (control/adaptive_pressure_loop.h) on the pressure loop's design model
+// (control/pressure_design_model.h) at known gains: each command is the PID with K_P, K_D and K_I
+// scaled by what the estimator has learnt, by docs/control.md "Inner loop: the gain it knows",
+//     K_P, K_D / (g (1 + lag / 10 ms)),  K_I / (max(theta_q, 1) (1 + lag / 2.5 ms)),
+//     g = theta_q for theta_q >= 1, theta_q^0.5 below,
+// K_I also times the rest hold's share; the estimate holds when bypassed, beyond the stroke and
+// while the command saturated.
+#include "nhms/control/adaptive_pressure_loop.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "control/pressure_design_model.h"
+
+namespace nhms {
+namespace {
+
+using test::NominalHydraulics;
+using test::NominalSpool;
+using test::PressureDesignModel;
+
+constexpr double kPeriod = 0.005;  // s
+constexpr double kStroke = 0.048;  // m, the adaptation's
+
+PressurePidGains Gains() {
+  PressurePidGains g;
+  g.kp = 1e-6;
+  g.ki = 2e-5;
+  g.kd = 2e-9;
+  g.derivative_filter = 0.002;
+  g.velocity_feedforward = 11.88;  // A u_max / (K_v sqrt(p_S / 2))
+  g.u_max = 10;
+  return g;
+}
+
+PressureLoopGainEstimator Estimator() {
+  PressureGainEstimatorSettings settings;
+  settings.filter_rate = 50;
+  settings.forgetting_time = 2;
+  settings.initial_covariance = 1e4;
+  settings.box = Interval{0.3, 3};
+  settings.lag_box = Interval{-0.005, 0.02};
+  settings.min_opening = 0.05;
+  return PressureLoopGainEstimator(settings, NominalHydraulics(), NominalSpool(), kPeriod);
+}
+
+// config/controllers.yaml's casc.pressure_gain_estimator keys.
+PidNormalisation Normalisation() { return {0.5, 100, 400}; }
+
+AdaptivePressureLoop Loop() {
+  return AdaptivePressureLoop(PressurePid(Gains(), kPeriod), Estimator(), Normalisation(), kStroke);
+}
+
+// docs/control.md's scale, written out from its formula.
+PidGainScale DocumentedScale(double theta_q, double lag_s, double integral_share) {
+  const double lag = std::max(lag_s, 0.0);
+  const double g = theta_q >= 1 ? theta_q : std::sqrt(theta_q);
+  return {1 / (g * (1 + lag / 0.010)),
+          integral_share / (std::max(theta_q, 1.0) * (1 + lag / 0.0025))};
+}
+
+struct TrackedRun {
+  double gain_ratio;      // the estimate at the end
+  double worst_mismatch;  // V: the loop's command against the PID at the documented scale
+  int holding_steps;      // commands given while the rest hold held
+};
+
+// `seconds` of a pressure swing on the design model at theta_q (theta_b = 1), the load moving
+// sinusoidally at y(t) + `offset`; the rest hold holds (K_I x 0.25) in the second half. Beside
+// the loop, a PressurePid fed the same errors runs at DocumentedScale of the loop's estimates.
+TrackedRun Track(double theta_q, double seconds, double offset = 0) {
+  AdaptivePressureLoop loop = Loop();
+  PressurePid reference(Gains(), kPeriod);
+  PressureDesignModel plant(theta_q, 1.0);
+  RestHoldSettings hold_settings;
+  hold_settings.zone = 1e-3;
+  hold_settings.release = 2e-3;
+  hold_settings.reference_rate = 1;
+  hold_settings.integral_share = 0.25;
+  RestHold hold(hold_settings);
+  const auto y_of = [&](double t) { return offset + 0.004 * (1 - std::cos(20 * t)); };
+  const auto v_of = [](double t) { return 0.08 * std::sin(20 * t); };
+  TrackedRun run{0, 0, 0};
+  double t = 0;
+  for (int k = 0; k * kPeriod < seconds; ++k) {
+    const double p = plant.p_l();
+    loop.Observe<double>(p, y_of(t), !loop.saturated());
+    // In the second half the hold engages (z1 = 0, the reference "still"): K_I x its share.
+    hold.Update(2 * k * kPeriod < seconds ? 1.0 : 0.0, 0.0);
+    if (hold.holding()) ++run.holding_steps;
+    const double p_ref = 20e5 * std::sin(7 * t) + 10e5 * std::sin(31 * t);
+    const double u_ff = loop.velocity_feedforward() * v_of(t);
+    const PidGainScale scale = DocumentedScale(loop.estimator().gain_ratio(),
+                                               loop.estimator().lag(), hold.integral_share());
+    const double expected = reference.UpdateScaled<double>(p_ref, p, u_ff, scale);
+    const double u = loop.Command<double>(p_ref, p, u_ff, hold);
+    run.worst_mismatch = std::max(run.worst_mismatch, std::fabs(u - expected));
+    plant.Advance(u, t, kPeriod, v_of);
+    t += kPeriod;
+  }
+  run.gain_ratio = loop.estimator().gain_ratio();
+  return run;
+}
+
+// A loop gain twice the nominal: the estimate finds it and the PID runs at about half its
+// gains; half the nominal: K_P, K_D raised by the square root only, K_I not at all.
+TEST(AdaptivePressureLoop, ScalesThePidByTheDocumentedFormulaOfItsEstimates) {
+  for (const double theta_q : {2.0, 0.5}) {
+    const TrackedRun run = Track(theta_q, 8.0);
+    // The estimate moved well away from 1, so a wrong scale would show in the commands.
+    EXPECT_NEAR(run.gain_ratio, theta_q, 0.1 * theta_q) << "theta_q " << theta_q;
+    EXPECT_LE(run.worst_mismatch, 1e-12) << "theta_q " << theta_q;
+    EXPECT_GT(run.holding_steps, 700) << "the hold's share was exercised";
+  }
+}
+
+// The same swing with the load beyond the adaptation stroke: the estimate holds at its prior and
+// the PID runs at its own gains.
+TEST(AdaptivePressureLoop, HoldsTheEstimateBeyondTheAdaptationStroke) {
+  const TrackedRun run = Track(2.0, 4.0, kStroke + 1e-3);
+  EXPECT_EQ(run.gain_ratio, 1.0);
+  EXPECT_LE(run.worst_mismatch, 1e-12);
+}
+
+// With the valve bypassed (--ideal-inner-loop) the estimates hold for good, also after Reset;
+// the commands are the PID's at the config's gains.
+TEST(AdaptivePressureLoop, BypassedItNeverAdapts) {
+  AdaptivePressureLoop loop = Loop();
+  loop.Bypass();
+  PressurePid reference(Gains(), kPeriod);
+  PressureDesignModel plant(2.0, 1.0);
+  const RestHold moving(RestHoldSettings{});
+  const auto v_of = [](double t) { return 0.08 * std::sin(20 * t); };
+  double worst = 0;
+  for (int k = 0; k < 800; ++k) {
+    const double t = k * kPeriod;
+    if (k == 400) {
+      loop.Reset();
+      reference.Reset();
+    }
+    const double p = plant.p_l();
+    loop.Observe<double>(p, 0.004 * (1 - std::cos(20 * t)), true);
+    const double p_ref = 20e5 * std::sin(7 * t);
+    const double u_ff = loop.velocity_feedforward() * v_of(t);
+    const double expected = reference.UpdateScaled<double>(p_ref, p, u_ff, {});
+    const double u = loop.Command<double>(p_ref, p, u_ff, moving);
+    worst = std::max(worst, std::fabs(u - expected));
+    plant.Advance(u, t, kPeriod, v_of);
+  }
+  EXPECT_EQ(loop.estimator().gain_ratio(), 1.0);
+  EXPECT_EQ(loop.estimator().bulk_ratio(), 1.0);
+  EXPECT_EQ(worst, 0.0);
+}
+
+// Reset forgets the estimate and the PID's state: the next command is a fresh loop's.
+TEST(AdaptivePressureLoop, ResetGivesAFreshLoop) {
+  AdaptivePressureLoop loop = Loop();
+  PressureDesignModel plant(2.0, 1.0);
+  const RestHold moving(RestHoldSettings{});
+  const auto v_of = [](double t) { return 0.08 * std::sin(20 * t); };
+  for (int k = 0; k < 1200; ++k) {
+    const double t = k * kPeriod;
+    loop.Observe<double>(plant.p_l(), 0.004 * (1 - std::cos(20 * t)), true);
+    const double u = loop.Command<double>(20e5 * std::sin(7 * t), plant.p_l(),
+                                          loop.velocity_feedforward() * v_of(t), moving);
+    plant.Advance(u, t, kPeriod, v_of);
+  }
+  ASSERT_GT(std::fabs(loop.estimator().gain_ratio() - 1.0), 0.3) << "it had learnt something";
+  loop.Reset();
+  EXPECT_EQ(loop.estimator().gain_ratio(), 1.0);
+  AdaptivePressureLoop fresh = Loop();
+  loop.Observe<double>(5e5, 0.0, true);
+  fresh.Observe<double>(5e5, 0.0, true);
+  EXPECT_EQ(loop.Command<double>(20e5, 5e5, 0.3, moving),
+            fresh.Command<double>(20e5, 5e5, 0.3, moving));
+}
+
+// The clamp at +-u_max is reported, and a saturated command holds the estimate (the caller passes
+// !saturated() as `adapt`, as the cascades do).
+TEST(AdaptivePressureLoop, ReportsSaturation) {
+  AdaptivePressureLoop loop = Loop();
+  const RestHold moving(RestHoldSettings{});
+  loop.Observe<double>(0.0, 0.0, true);
+  EXPECT_EQ(loop.Command<double>(1e9, 0.0, 0.0, moving), 10.0);
+  EXPECT_TRUE(loop.saturated());
+  loop.Observe<double>(0.0, 0.0, true);
+  EXPECT_EQ(loop.Command<double>(-1e9, 0.0, 0.0, moving), -10.0);
+  EXPECT_TRUE(loop.saturated());
+  AdaptivePressureLoop inside = Loop();
+  inside.Observe<double>(0.0, 0.0, true);
+  EXPECT_NEAR(inside.Command<double>(1e5, 0.0, 0.0, moving), 1e5 * (1e-6 + 2e-5 * kPeriod), 1e-12);
+  EXPECT_FALSE(inside.saturated());
+  EXPECT_EQ(inside.velocity_feedforward(), 11.88);
+}
+
+}  // namespace
+}  // namespace nhms
