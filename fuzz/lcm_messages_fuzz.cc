@@ -81,17 +81,11 @@ struct Harness {
 
   Harness() {
     transport.SetDropFilter({});
-    types.push_back(std::make_unique<TypeCheckOf<nhms::sensor_t>>(transport, "nhms.sensor_t"));
-    types.push_back(std::make_unique<TypeCheckOf<nhms::command_t>>(transport, "nhms.command_t"));
-    types.push_back(std::make_unique<TypeCheckOf<nhms::controller_state_t>>(
-        transport, "nhms.controller_state_t"));
-    types.push_back(
-        std::make_unique<TypeCheckOf<nhms::plant_state_t>>(transport, "nhms.plant_state_t"));
-    types.push_back(
-        std::make_unique<TypeCheckOf<nhms::sim_status_t>>(transport, "nhms.sim_status_t"));
-    types.push_back(std::make_unique<TypeCheckOf<nhms::setpoint_t>>(transport, "nhms.setpoint_t"));
-    types.push_back(
-        std::make_unique<TypeCheckOf<nhms::reference_t>>(transport, "nhms.reference_t"));
+    nhms::ForEachMessageType(*this);
+  }
+  template <class Msg>
+  void Visit(std::string_view name) {
+    types.push_back(std::make_unique<TypeCheckOf<Msg>>(transport, name));
   }
 };
 

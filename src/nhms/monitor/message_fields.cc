@@ -61,28 +61,36 @@ void List(FieldList& l, const reference_t& m) { ForEachReferenceMessageField(l, 
 void List(FieldList& l, const setpoint_t& m) { ForEachSetpointMessageField(l, m); }
 void List(FieldList& l, const setpoint_answer_t& m) { ForEachSetpointAnswerMessageField(l, m); }
 
-template <class Msg>
-std::optional<std::vector<MessageField>> DecodeAs(const std::uint8_t* data, int size) {
-  Msg message{};
-  if (!DecodeExactly(message, data, size)) return std::nullopt;
-  FieldList list;
-  List(list, message);
-  return list.Take();
-}
+// Decodes the bytes as the type their fingerprint names.
+class FieldsDecoder {
+ public:
+  FieldsDecoder(const std::uint8_t* data, int size)
+      : data_(data), size_(size), type_(IdentifyMessageType(data, size)) {}
+
+  template <class Msg>
+  void Visit(std::string_view name) {
+    if (name != type_) return;
+    Msg message{};
+    if (!DecodeExactly(message, data_, size_)) return;
+    FieldList list;
+    List(list, message);
+    fields_ = list.Take();
+  }
+  std::optional<std::vector<MessageField>> Take() { return std::move(fields_); }
+
+ private:
+  const std::uint8_t* data_;
+  int size_;
+  std::string_view type_;
+  std::optional<std::vector<MessageField>> fields_;
+};
 
 }  // namespace
 
 std::optional<std::vector<MessageField>> DecodeMessageFields(const std::uint8_t* data, int size) {
-  const std::string_view type = IdentifyMessageType(data, size);
-  if (type == "nhms.sensor_t") return DecodeAs<sensor_t>(data, size);
-  if (type == "nhms.command_t") return DecodeAs<command_t>(data, size);
-  if (type == "nhms.controller_state_t") return DecodeAs<controller_state_t>(data, size);
-  if (type == "nhms.plant_state_t") return DecodeAs<plant_state_t>(data, size);
-  if (type == "nhms.sim_status_t") return DecodeAs<sim_status_t>(data, size);
-  if (type == "nhms.setpoint_t") return DecodeAs<setpoint_t>(data, size);
-  if (type == "nhms.setpoint_answer_t") return DecodeAs<setpoint_answer_t>(data, size);
-  if (type == "nhms.reference_t") return DecodeAs<reference_t>(data, size);
-  return std::nullopt;
+  FieldsDecoder decoder(data, size);
+  ForEachMessageType(decoder);
+  return decoder.Take();
 }
 
 }  // namespace nhms

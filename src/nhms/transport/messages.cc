@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <utility>
+#include <vector>
 
 #include "nhms/core/command_fields.h"
 #include "nhms/core/controller_state_fields.h"
@@ -136,24 +137,38 @@ Reference ToReference(const reference_t& message) {
   return {message.y_r, message.dy_r, message.ddy_r, {message.d3y_r, message.d4y_r, message.d5y_r}};
 }
 
+namespace {
+
+// Each type's fingerprint and name.
+class FingerprintTable {
+ public:
+  template <class Msg>
+  void Visit(std::string_view name) {
+    types_.emplace_back(Msg::getHash(), name);
+  }
+  std::string_view NameOf(std::int64_t fingerprint) const {
+    for (const auto& [hash, name] : types_) {
+      if (hash == fingerprint) return name;
+    }
+    return {};
+  }
+
+ private:
+  std::vector<std::pair<std::int64_t, std::string_view>> types_;
+};
+
+}  // namespace
+
 std::string_view IdentifyMessageType(const void* data, int size) {
   if (size < 8) return {};
   std::int64_t fingerprint = 0;
   if (__int64_t_decode_array(data, 0, size, &fingerprint, 1) != 8) return {};
-  static const std::array<std::pair<std::int64_t, std::string_view>, 8> kTypes = {{
-      {sensor_t::getHash(), "nhms.sensor_t"},
-      {command_t::getHash(), "nhms.command_t"},
-      {controller_state_t::getHash(), "nhms.controller_state_t"},
-      {plant_state_t::getHash(), "nhms.plant_state_t"},
-      {sim_status_t::getHash(), "nhms.sim_status_t"},
-      {setpoint_t::getHash(), "nhms.setpoint_t"},
-      {setpoint_answer_t::getHash(), "nhms.setpoint_answer_t"},
-      {reference_t::getHash(), "nhms.reference_t"},
-  }};
-  for (const auto& [hash, name] : kTypes) {
-    if (hash == fingerprint) return name;
-  }
-  return {};
+  static const FingerprintTable kTypes = [] {
+    FingerprintTable table;
+    ForEachMessageType(table);
+    return table;
+  }();
+  return kTypes.NameOf(fingerprint);
 }
 
 }  // namespace nhms

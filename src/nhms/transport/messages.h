@@ -49,6 +49,21 @@ reference_t ToReferenceMessage(const Reference& reference, double t, std::int64_
                                std::int64_t sim_session, const std::string& scenario);
 Reference ToReference(const reference_t& message);
 
+// Every nhms message type, once, for whatever must know them all (IdentifyMessageType, the
+// monitors' DecodeMessageFields, the fuzz target): calls visitor.Visit<Msg>(name) for each, name
+// as lcm-spy shows it.
+template <class Visitor>
+void ForEachMessageType(Visitor& visitor) {
+  visitor.template Visit<sensor_t>("nhms.sensor_t");
+  visitor.template Visit<command_t>("nhms.command_t");
+  visitor.template Visit<controller_state_t>("nhms.controller_state_t");
+  visitor.template Visit<plant_state_t>("nhms.plant_state_t");
+  visitor.template Visit<sim_status_t>("nhms.sim_status_t");
+  visitor.template Visit<setpoint_t>("nhms.setpoint_t");
+  visitor.template Visit<setpoint_answer_t>("nhms.setpoint_answer_t");
+  visitor.template Visit<reference_t>("nhms.reference_t");
+}
+
 // The nhms type an encoded LCM message carries, told by its fingerprint (the first 8 bytes), as
 // lcm-spy tells it: "nhms.sensor_t", ..., or "" when it is none of them.
 std::string_view IdentifyMessageType(const void* data, int size);
