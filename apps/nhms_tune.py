@@ -36,9 +36,12 @@ SWEEP_BINARY = HERE / "nhms-sweep"
 METRICS = ("mpa", "apa", "rms", "max")
 AGGREGATES = ("worst", "mean", "quantile")
 # The objective of a candidate that is not feasible (docs/control.md): above any feasible figure
-# (errors in metres, far below 1 m on a cylinder of this stroke), and lower the fewer cases fail,
-# so that CMA-ES is led back towards the feasible region.
+# (errors in metres, far below 1 m on a cylinder of this stroke), lower the fewer cases fail, and
+# among as many failing the lower the better their own figures, so that CMA-ES is led back
+# towards the feasible region even where every candidate near it fails the same case.
 INFEASIBLE_BASE = 1.0
+# The failing runs' metric is capped below 1 m so that it never outweighs one more failing run.
+INFEASIBLE_TIE_CAP = 0.999
 
 
 class InputError(Exception):
@@ -336,8 +339,8 @@ def overrides(keys, values):
 def score(spec, rows, refused, cases):
     """(objective, feasible, violations, per-case figures) of one evaluation's rows."""
     if rows is None:
-        return INFEASIBLE_BASE + cases, False, [f"config refused: {refused}"], []
-    figures, violations, values = [], [], []
+        return INFEASIBLE_BASE + cases + INFEASIBLE_TIE_CAP, False, [f"config refused: {refused}"], []
+    figures, violations, values, failing = [], [], [], []
     for row in rows:
         window = (row.get("windows") or {}).get(spec.window)
         problems = []
@@ -360,10 +363,12 @@ def score(spec, rows, refused, cases):
                         "stable": row.get("stable"), "problems": problems})
         if problems:
             violations.append(f"{row['case']} x {row['scenario']}: {'; '.join(problems)}")
+            failing.append(INFEASIBLE_TIE_CAP if value is None else min(value, INFEASIBLE_TIE_CAP))
         else:
             values.append(value)
     if violations:
-        return INFEASIBLE_BASE + len(violations), False, violations, figures
+        tie = math.fsum(failing) / len(failing)
+        return INFEASIBLE_BASE + len(violations) + tie, False, violations, figures
     return aggregate(spec, values), True, [], figures
 
 
@@ -605,7 +610,8 @@ def report(spec, out_dir, first, best, held, history, journal):
 
     out = [f"# {PROGRAM}: {spec.controller} on {spec.sweep}", "",
            f"Objective: {spec.objective_text()}; infeasible (a case faulted, not stable, or "
-           f"saturated beyond {spec.saturated_share:g}): {INFEASIBLE_BASE:g} + cases failing. "
+           f"saturated beyond {spec.saturated_share:g}): {INFEASIBLE_BASE:g} + cases failing "
+           f"+ the failing runs' mean metric (below 1 m). "
            f"Seed {spec.seed}, {len(history)} evaluations after the start "
            f"({journal.reused} taken from the journal).", "",
            "| key | start | tuned | bounds |", "| --- | --- | --- | --- |"]

@@ -3,7 +3,9 @@
 
 Usage: paper_table.py REAL.json [IDEAL.json]
 
-MPA = mean |e|, APA = |mean e| of e = y - y_r over the window (docs/control.md).
+MPA = mean |e|, APA = |mean e| of e = y - y_r over the window (docs/control.md). Our APA is
+shown only where it is a bias to speak of, at least a tenth of the RMS error (~0 otherwise), and
+an APA ratio only between two such.
 """
 import json
 import sys
@@ -13,6 +15,12 @@ import sys
 SEED = {("BS2", "0-9"): (7.88e-4, 1.71e-4), ("BS2", "9-11"): (2.10e-3, 1.59e-4),
         ("CASC", "0-9"): (3.90e-4, 7.10e-5), ("CASC", "9-11"): (8.77e-4, 3.64e-5)}
 WINDOWS = ("0-9", "9-11")
+# kApaMeaningfulShareOfRms of src/nhms/control/figures_of_merit.h.
+APA_MEANINGFUL_SHARE_OF_RMS = 0.1
+
+
+def apa_meaningful(w):
+    return w["apa"] >= APA_MEANINGFUL_SHARE_OF_RMS * w["rms"]
 
 
 def load(path):
@@ -31,12 +39,18 @@ def main():
     print("|---|---|---|---|---|---|---|---|")
     for (name, window), (mpa, apa) in SEED.items():
         print(f"| {name} (seed) | perfect | seed's | {window} s | {mpa:.2e} | {apa:.2e} | | |")
+    near_zero = False
     for name, loop, run in rows:
         for window in WINDOWS:
             w = run["windows"][window]
-            print(f"| {name} | {loop} | nhms | {window} s | {w['mpa']:.2e} | {w['apa']:.2e} "
+            apa = f"{w['apa']:.2e}" if apa_meaningful(w) else "~0"
+            near_zero |= not apa_meaningful(w)
+            print(f"| {name} | {loop} | nhms | {window} s | {w['mpa']:.2e} | {apa} "
                   f"| {w['rms']:.2e} | {w['max']:.2e} |")
     print()
+    if near_zero:
+        print("APA ~0: the mean error is below a tenth of its RMS, no bias to speak of.")
+        print()
     by = {(name, loop): run for name, loop, run in rows}
     for loop in ("real", "ideal"):
         lugre = by.get(("casc-lugre", loop))
@@ -45,9 +59,13 @@ def main():
             parts = []
             for other, label in others:
                 if lugre and other:
-                    m = other["windows"][window]["mpa"] / lugre["windows"][window]["mpa"]
-                    a = other["windows"][window]["apa"] / lugre["windows"][window]["apa"]
-                    parts.append(f"{label}/casc-lugre MPA x{m:.2f}, APA x{a:.2f}")
+                    ours, theirs = lugre["windows"][window], other["windows"][window]
+                    m = theirs["mpa"] / ours["mpa"]
+                    if apa_meaningful(ours) and apa_meaningful(theirs):
+                        apa = f"APA x{theirs['apa'] / ours['apa']:.2f}"
+                    else:
+                        apa = "APA not compared (~0)"
+                    parts.append(f"{label}/casc-lugre MPA x{m:.2f}, {apa}")
             if parts:
                 print(f"- {loop} inner loop, {window} s: " + "; ".join(parts))
 

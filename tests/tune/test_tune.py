@@ -8,6 +8,7 @@ step held for 2 s, on the nominal plant and on twice the mass; 12 evaluations of
 tuning L1 and L2 for the worst MPA; the held-out case, 1.5 times the mass.
 """
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -138,7 +139,7 @@ def test_resumes_from_its_journal_without_running_again(case):
 
 def test_a_candidate_the_config_refuses_is_infeasible_not_an_error(case):
     # L1 down to 20 1/s: below l1_schedule.l1_low (60) the config refuses the candidate, which
-    # then scores 1 + every run (two here) and the tuning goes on.
+    # then scores 1 + every run (two here) + 0.999 (no figures) and the tuning goes on.
     spec = (case / "tune.yaml").read_text().replace("lo: 60, hi: 200", "lo: 20, hi: 200")
     (case / "low.yaml").write_text(spec)
     tune(case / "low.yaml", case / "low")
@@ -147,8 +148,28 @@ def test_a_candidate_the_config_refuses_is_infeasible_not_an_error(case):
                r["violations"][0].startswith("config refused")]
     assert refused, "seed 3 asks for L1 below 60 at least once"
     for r in refused:
-        assert r["values"][0] < 60 and not r["feasible"] and r["objective"] == 1.0 + 2
+        assert r["values"][0] < 60 and not r["feasible"] and r["objective"] == 1.0 + 2 + 0.999
         assert "l1_low" in r["violations"][0]
+    assert min(r["objective"] for r in records) < records[0]["objective"]
+
+
+def test_where_every_candidate_fails_the_failing_runs_figures_lead(case):
+    # A 0.5 s hold is too short to judge (stable null), so every run of every candidate fails:
+    # each scores 1 + its two failing runs + their mean MPA, and CMA-ES still improves on the
+    # start by that last term.
+    (case / "short.csv").write_text("t,r\n0,0\n0.2,1e-3\n0.7,1e-3\n")
+    for name in ("sweep.yaml", "held_out.yaml"):
+        text = (case / name).read_text().replace(str(case / "step.csv"), str(case / "short.csv"))
+        (case / name).write_text(text)
+    spec = (case / "tune.yaml").read_text().replace("window: 0-2", "window: 0-0.7")
+    (case / "short.yaml").write_text(spec)
+    tune(case / "short.yaml", case / "short")
+    records = [r for r in journal(case / "short")[1:] if r["which"] == "tuning"]
+    assert records and not any(r["feasible"] for r in records)
+    for r in records:
+        mpas = [c["window"]["mpa"] for c in r["cases"]]
+        assert len(r["violations"]) == 2
+        assert r["objective"] == 1.0 + 2 + math.fsum(mpas) / 2
     assert min(r["objective"] for r in records) < records[0]["objective"]
 
 

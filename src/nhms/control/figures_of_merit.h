@@ -34,6 +34,15 @@ struct WindowMetrics {
   std::optional<TimeSpan> covered;
 };
 
+// APA is a bias, |mean e|. Below a tenth of the RMS error it is the residue of an error that swings
+// both ways, and its size and any ratio of two of them say nothing (issue 25: bs2/casc-lugre APA
+// 511 on the paper scenario, 2-12 on another trajectory); tables show it as ~0 there
+// (docs/control.md "Figures of merit").
+constexpr double kApaMeaningfulShareOfRms = 0.1;
+inline bool ApaIsMeaningful(const WindowMetrics& m) {
+  return m.computed && m.apa >= kApaMeaningfulShareOfRms * m.rms;
+}
+
 // Each window with its figures, in the order the windows were given.
 using WindowResults = std::vector<std::pair<TimeWindow, WindowMetrics>>;
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "nhms/control/figures_of_merit.h"
 #include "nhms/figures/figures.h"
 #include "nhms/figures/trace_csv.h"
 
@@ -23,6 +24,7 @@ std::string FormatSummaryTable(const std::vector<RunSummary>& runs) {
                 "controller", "loop", "trans", "window", "covered [s]", "MPA [m]", "APA [m]",
                 "RMS [m]", "max [m]", "|u|max", "stable");
   out += line;
+  bool apa_near_zero = false;
   for (const RunSummary& r : runs) {
     for (const auto& [window, m] : r.windows) {
       // A window the run did not cover wholly has no figures: "-", never zeros.
@@ -35,6 +37,10 @@ std::string FormatSummaryTable(const std::vector<RunSummary>& runs) {
           std::snprintf(figures[i], sizeof figures[i], "%10s", "-");
         }
       }
+      if (m.computed && !ApaIsMeaningful(m)) {
+        std::snprintf(figures[1], sizeof figures[1], "%10s", "~0");
+        apa_near_zero = true;
+      }
       const std::string covered = m.covered ? SpanLabel(*m.covered) : "none";
       std::snprintf(line, sizeof(line), "%-11s %-6s %-6s %-9s %-11s %s %s %s %s %7.2f %s\n",
                     r.controller.c_str(), r.ideal_inner_loop ? "ideal" : "real",
@@ -42,6 +48,11 @@ std::string FormatSummaryTable(const std::vector<RunSummary>& runs) {
                     figures[1], figures[2], figures[3], r.u_max_abs, StableText(r.stable));
       out += line;
     }
+  }
+  if (apa_near_zero) {
+    out +=
+        "APA ~0: the mean error is below a tenth of its RMS, no bias to speak of (its value is in "
+        "--json)\n";
   }
   return out;
 }
