@@ -1,10 +1,12 @@
-# Robust tuning of bs2's five step gains and its Lyapunov rate (docs/control.md "Robust tuning:
-# nhms-tune"): the worst MPA 0-9 s of the paper scenario over six cases, three of which the shipped
-# gains lose, every run stable and never saturated; checked on the 16 robustness cases.
+# Robust tuning of bs2 (docs/control.md "Robust tuning: nhms-tune"): its five step gains and the
+# rate of its Lyapunov weights, for the worst MPA 0-9 s of the paper scenario over the thirteen
+# cases of config/tune/cases.yaml, every run stable and never saturated, checked on the fourteen
+# held-out cases of config/tune/held_out.yaml. The same cases, objective, constraints and seed for
+# every controller; only the keys differ.
 # Run: nice -n 10 build/bin/nhms-tune config/tune/bs2.yaml --out results/tune/bs2 --jobs 2
 controller: bs2
-sweep: config/tune/bs2_tuning.yaml
-held_out: config/sweeps/robustness.yaml
+sweep: config/tune/cases.yaml
+held_out: config/tune/held_out.yaml
 keys:
   bs2.gains.l1: {lo: 20, hi: 200, scale: log}             # 1/s
   bs2.gains.l2: {lo: 20, hi: 200, scale: log}             # 1/s
