@@ -11,3 +11,12 @@ if(NHMS_TUNE_PYTHON AND NOT NHMS_SANITIZE)
     "NHMS_TUNE=${CMAKE_BINARY_DIR}/bin/nhms-tune;NHMS_SWEEP=$<TARGET_FILE:nhms-sweep>"
     ENVIRONMENT_MODIFICATION "PATH=set:${NHMS_TEST_PATH}")
 endif()
+# The tuned configs of config/tuned/: stable on the tuning and held-out cases, better than the
+# shipped config on both.
+if(NHMS_TUNE_PYTHON AND NOT NHMS_SANITIZE)
+  add_test(NAME tuned_configs
+    COMMAND ${NHMS_TUNE_PYTHON} -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/test_tuned_configs.py)
+  set_tests_properties(tuned_configs PROPERTIES TIMEOUT 600 PROCESSORS 2 ENVIRONMENT
+    "NHMS_SWEEP=$<TARGET_FILE:nhms-sweep>" ENVIRONMENT_MODIFICATION "PATH=set:${NHMS_TEST_PATH}")
+endif()
