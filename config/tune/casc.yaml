@@ -1,6 +1,6 @@
 # Robust tuning of casc (docs/control.md "Robust tuning: nhms-tune"): its outer loop's L1, L2 and
-# its pressure PID's K_P, K_I, for the worst MPA 0-9 s of the paper scenario over the fourteen cases
-# of config/tune/cases.yaml, every run stable and never saturated, checked on the thirteen held-out
+# its pressure PID's K_P, K_I, for the worst MPA 0-9 s of the paper scenario over the fifteen cases
+# of config/tune/cases.yaml, every run stable and never saturated, checked on the twelve held-out
 # cases of config/tune/held_out.yaml. The same cases, objective, constraints and seed for every
 # controller; only the keys differ.
 # Run: nice -n 10 build/bin/nhms-tune config/tune/casc.yaml --out results/tune/casc --jobs 2

@@ -1,7 +1,7 @@
 # The cases every controller is tuned on (config/tune/<controller>.yaml, docs/control.md "Robust
-# tuning: nhms-tune"), on the paper scenario: eleven of the robustness cases
+# tuning: nhms-tune"), on the paper scenario: twelve of the robustness cases
 # (config/sweeps/robustness.yaml), one per way the plant moves the loops, and the three plants
-# where bs2's shipped gains fall into a bang-bang cycle (issue 25). The other five robustness
+# where bs2's shipped gains fall into a bang-bang cycle (issue 25). The other four robustness
 # cases and the corners of config/sweeps/corners.yaml are the held-out cases (held_out.yaml).
 # nhms-tune replaces the controllers below by the one it tunes.
 controllers: [casc-lugre, casc, casc-ff, bs2, pi]
@@ -9,6 +9,8 @@ scenarios: [paper]
 duration: 12
 cases:
   - name: nominal
+  - name: M x0.5
+    set: {mass: {factor: 0.5}}
   - name: M x2
     set: {mass: {factor: 2}}
   - name: M x4

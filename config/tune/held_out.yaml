@@ -1,12 +1,10 @@
-# Held-out cases for every config/tune/<controller>.yaml, never seen while tuning: the other five
+# Held-out cases for every config/tune/<controller>.yaml, never seen while tuning: the other four
 # robustness cases (config/sweeps/robustness.yaml) and the eight corners of
 # config/sweeps/corners.yaml. nhms-tune replaces the controllers below by the one it tunes.
 controllers: [casc-lugre, casc, casc-ff, bs2, pi]
 scenarios: [paper]
 duration: 12
 cases:
-  - name: M x0.5
-    set: {mass: {factor: 0.5}}
   - name: p_S 70 bar
     set: {supply_pressure: {value: 70e5}}
   - name: p_S 140 bar

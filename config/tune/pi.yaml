@@ -1,7 +1,7 @@
 # Robust tuning of pi (docs/control.md "Robust tuning: nhms-tune"): its K_P and K_I, for the worst
-# MPA 0-9 s of the paper scenario over the fourteen cases of config/tune/cases.yaml, every run
-# stable and never saturated, checked on the thirteen held-out cases of config/tune/held_out.yaml.
-# The same cases, objective, constraints and seed for every controller; only the keys differ.
+# MPA 0-9 s of the paper scenario over the fifteen cases of config/tune/cases.yaml, every run stable
+# and never saturated, checked on the twelve held-out cases of config/tune/held_out.yaml. The same
+# cases, objective, constraints and seed for every controller; only the keys differ.
 # Run: nice -n 10 build/bin/nhms-tune config/tune/pi.yaml --out results/tune/pi --jobs 2
 controller: pi
 sweep: config/tune/cases.yaml

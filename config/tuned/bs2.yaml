@@ -1,5 +1,5 @@
 # nhms-tune config/tune/bs2.yaml: bs2, worst MPA 0-9 over the cases, seed 1, 96 evaluations after the start;
-# best objective 0.0009306217480582143 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
+# best objective 0.0006420645536801014 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
 # Controller configuration for nhms-ctrl / nhms-run (docs/control.md). SI units throughout.
 # Every key is required; an unknown, missing, non-numeric, non-finite or out-of-range value is
 # refused with one line naming the key (exit code 2).
@@ -70,6 +70,8 @@ casc:
     reference_rate: 1.0e-5    # m/s: the Bessel-filtered reference counts as still
     approach: 1.0e-4          # m: observers hold within 0.1 mm (zf0 integrates -L1 z1 at v = 0)
     integral_share: 0         # K_I x 0 holding: the valve rests in its overlap, nothing ramps
+    overlap_blend: 2000       # Pa: within approach, not holding, u steps the overlap's rest by
+                              # tanh((p_Ld - p_L) / 2 kPa) instead of K_I ramping through it
   # Adaptation, gains normalised by the regressors' scales (docs/control.md "Adaptation as built")
   adaptation:
     scales:                   # what "large" is for each regressor and for z2
@@ -130,12 +132,12 @@ bs2:
   control_period: 0.005       # s, its own (nhms-run and nhms-ctrl run it at this period)
   sign_width: 0.01            # eps of the smooth sign tanh(x_v / eps) in the flow (spool units)
   gains:                      # 1/s; L1 = L2 = 70 as the seed, L3..L5 near the hydraulic and
-    l1: 51.73992191062898  # nhms-tune (was 70); spool scales (docs/bs2.md)
-    l2: 106.58148505031832  # nhms-tune (was 70)
-    l3: 47.10600963452142  # nhms-tune (was 150)
-    l4: 111.59904024806424  # nhms-tune (was 300)
-    l5: 843.5079818691435  # nhms-tune (was 500)
-    lyapunov_rate: 140.4773852091432  # nhms-tune (was 200); 1/s, lambda of the weights c3 = (b / lambda)^2, ... (docs/bs2.md)
+    l1: 198.91541778193252  # nhms-tune (was 70); spool scales (docs/bs2.md)
+    l2: 88.40526995909983  # nhms-tune (was 70)
+    l3: 78.03087064316921  # nhms-tune (was 150)
+    l4: 423.87196969098216  # nhms-tune (was 300)
+    l5: 184.22186059041192  # nhms-tune (was 500)
+    lyapunov_rate: 135.09453316213094  # nhms-tune (was 200); 1/s, lambda of the weights c3 = (b / lambda)^2, ... (docs/bs2.md)
   # theta = k/M by Krstic's tuning functions, the gain normalised as CASC's: the SI gain is
   # theta x (k*/M*) / (position_scale velocity_scale).
   adaptation:

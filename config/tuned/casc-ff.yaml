@@ -1,5 +1,5 @@
 # nhms-tune config/tune/casc-ff.yaml: casc-ff, worst MPA 0-9 over the cases, seed 1, 80 evaluations after the start;
-# best objective 0.00046606414230651735 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
+# best objective 0.0004886201361115396 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
 # Controller configuration for nhms-ctrl / nhms-run (docs/control.md). SI units throughout.
 # Every key is required; an unknown, missing, non-numeric, non-finite or out-of-range value is
 # refused with one line naming the key (exit code 2).
@@ -70,6 +70,8 @@ casc:
     reference_rate: 1.0e-5    # m/s: the Bessel-filtered reference counts as still
     approach: 1.0e-4          # m: observers hold within 0.1 mm (zf0 integrates -L1 z1 at v = 0)
     integral_share: 0         # K_I x 0 holding: the valve rests in its overlap, nothing ramps
+    overlap_blend: 2000       # Pa: within approach, not holding, u steps the overlap's rest by
+                              # tanh((p_Ld - p_L) / 2 kPa) instead of K_I ramping through it
   # Adaptation, gains normalised by the regressors' scales (docs/control.md "Adaptation as built")
   adaptation:
     scales:                   # what "large" is for each regressor and for z2
@@ -149,13 +151,13 @@ bs2:
 casc_ff:
   backstepping:
     # 1/s, scheduled on theta_b as casc's
-    l1: 150.51098334708118  # nhms-tune (was 140)
-    l2: 94.70314782063295  # nhms-tune (was 70); 1/s
+    l1: 134.00118300774358  # nhms-tune (was 140)
+    l2: 106.20625712767499  # nhms-tune (was 70); 1/s
     l1_schedule:              # as casc's (its comment); l1_low 80: 1 of the 64 corners lost
-      l1_low: 73.51751459831343  # nhms-tune (was 70); 1/s
+      l1_low: 68.34859143146754  # nhms-tune (was 70); 1/s
       bulk_ratio: [0.6, 0.9]
   pid:                        # e = p_Ld - p_L, Pa; no k_v v: u_ff carries the load flow
-    kp: 1.3182906615654723e-06  # nhms-tune (was 1.35e-6); V/Pa
-    ki: 6.842551195285039e-05  # nhms-tune (was 1.0e-4); V/(Pa s)
+    kp: 1.5188356870243869e-06  # nhms-tune (was 1.35e-6); V/Pa
+    ki: 4.917448742822181e-05  # nhms-tune (was 1.0e-4); V/(Pa s)
     kd: 0                     # V s/Pa
     derivative_filter: 0.0025 # s

@@ -70,6 +70,8 @@ casc:
     reference_rate: 1.0e-5    # m/s: the Bessel-filtered reference counts as still
     approach: 1.0e-4          # m: observers hold within 0.1 mm (zf0 integrates -L1 z1 at v = 0)
     integral_share: 0         # K_I x 0 holding: the valve rests in its overlap, nothing ramps
+    overlap_blend: 2000       # Pa: within approach, not holding, u steps the overlap's rest by
+                              # tanh((p_Ld - p_L) / 2 kPa) instead of K_I ramping through it
   # Adaptation, gains normalised by the regressors' scales (docs/control.md "Adaptation as built")
   adaptation:
     scales:                   # what "large" is for each regressor and for z2

@@ -3,8 +3,8 @@
 // scaled by what the estimator has learnt, by docs/control.md "Inner loop: the gain it knows",
 //     K_P, K_D / (g (1 + lag / 10 ms)),  K_I / (max(theta_q, 1) (1 + lag / 2.5 ms)),
 //     g = theta_q for theta_q >= 1, theta_q^0.5 below,
-// K_I also times the rest hold's share; the estimate holds when bypassed, beyond the stroke and
-// while the command saturated.
+// K_I also times the rest hold's share, plus the overlap's step near rest; the estimate holds when
+// bypassed, beyond the stroke and while the command saturated.
 #include "nhms/control/adaptive_pressure_loop.h"
 
 #include <algorithm>
@@ -193,6 +193,50 @@ TEST(AdaptivePressureLoop, ReportsSaturation) {
   EXPECT_NEAR(inside.Command<double>(1e5, 0.0, 0.0, moving), 1e5 * (1e-6 + 2e-5 * kPeriod), 1e-12);
   EXPECT_FALSE(inside.saturated());
   EXPECT_EQ(inside.velocity_feedforward(), 11.88);
+}
+
+// Near its target (within approach, not holding) the command steps what is left of the overlap
+// to the last command, x_ov u_max - |u|, in the direction of p_Ld - p_L, blended by tanh over
+// overlap_blend: the same loop without the step gives the command less exactly that.
+TEST(AdaptivePressureLoop, NearRestItStepsWhatIsLeftOfTheOverlap) {
+  RestHoldSettings settings;
+  settings.zone = 5e-6;
+  settings.release = 1e-5;
+  settings.reference_rate = 1e-5;
+  settings.approach = 1e-4;
+  settings.integral_share = 0;
+  settings.overlap_step = 0.2;    // V
+  settings.overlap_blend = 2000;  // Pa
+  RestHoldSettings no_step = settings;
+  no_step.overlap_blend = 0;
+  const double p_ld = 1000, p = 0;  // Pa
+  // z1: far (beyond approach), near (within approach, not holding), holding (within zone).
+  constexpr double kFar = 1e-3, kNear = 5e-5, kHolding = 0;
+  // Two commands: the first far from the target with u_ff (V), the second at z1.
+  const auto difference = [&](double u_ff, double z1, double* first_u) {
+    AdaptivePressureLoop with = Loop(), without = Loop();
+    RestHold hold_with(settings), hold_without(no_step);
+    hold_with.Update(kFar, 0);
+    hold_without.Update(kFar, 0);
+    *first_u = with.Command<double>(p_ld, p, u_ff, hold_with);
+    EXPECT_EQ(*first_u, without.Command<double>(p_ld, p, u_ff, hold_without));
+    hold_with.Update(z1, 0);
+    hold_without.Update(z1, 0);
+    return with.Command<double>(p_ld, p, 0.0, hold_with) -
+           without.Command<double>(p_ld, p, 0.0, hold_without);
+  };
+  double u1 = 0;
+  // Inside the overlap (|u1| < 0.2 V): the rest of it, towards p_Ld.
+  const double stepped = difference(0.05, kNear, &u1);
+  ASSERT_LT(std::fabs(u1), 0.2);
+  EXPECT_NEAR(stepped, (0.2 - std::fabs(u1)) * std::tanh(p_ld / 2000), 1e-12);
+  EXPECT_GT(stepped, 0.05);
+  // A last command past the overlap's edge, as a held load's: nothing left to step.
+  EXPECT_EQ(difference(0.3, kNear, &u1), 0.0);
+  ASSERT_GE(std::fabs(u1), 0.2);
+  // Holding, or away from the target: no step.
+  EXPECT_EQ(difference(0.05, kHolding, &u1), 0.0);
+  EXPECT_EQ(difference(0.05, kFar, &u1), 0.0);
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
 // The cascades at rest (issue 25, docs/control.md "Quiet at rest"): a load held 20 s at 5 mm and
-// at -20 mm, the return to r = 0 after a 0.2 mm step, and a hold at r = 0 with the realistic
-// sensors, each judged from 2 s after the reference stopped: u peak to peak and max |y - r|, in
-// process on the real plant. Before the hold (config casc.rest_hold) casc stopped 33 um off at 5
-// and -20 mm and 20 um off after the return, and with the realistic sensors every cascade moved
-// u by 0.44-0.49 V at r = 0.
+// at -20 mm, the return to r = 0 after a step of 0.1, 0.2 or 0.5 mm, and a hold at and a return
+// to r = 0 with the realistic sensors, each judged from 2 s after the reference stopped: u peak to
+// peak and max |y - r|, in process on the real plant. Before the hold (config casc.rest_hold) casc
+// stopped 33 um off at 5 and -20 mm and 20 um off after the return, and with the realistic sensors
+// every cascade moved u by 0.44-0.49 V at r = 0; before the overlap's step (rest_hold.
+// overlap_blend) casc-lugre and casc-ff stick-slipped after the return, 0.42 V and 14-19 um.
 
 #include <algorithm>
 #include <cmath>
@@ -68,10 +69,26 @@ TEST_P(RestHold, HoldsFiveAndMinusTwentyMillimetresStill) {
   }
 }
 
-TEST_P(RestHold, HoldsZeroStillWithRealisticSensors) {
-  const AtRest rest = RunAtRest(GetParam(), "0,0\n22,0\n", 2, kRealisticSensors);
-  EXPECT_LE(rest.u_peak_to_peak, 0.2) << GetParam();
-  EXPECT_LE(rest.max_error, 30e-6) << GetParam();
+TEST_P(RestHold, ReturnsToZeroAfterASmallStepAndRests) {
+  for (const char* step : {"1e-4", "2e-4", "5e-4"}) {
+    const AtRest rest = RunAtRest(GetParam(), std::string("0,0\n1,") + step + "\n3,0\n25,0\n", 5);
+    EXPECT_LE(rest.u_peak_to_peak, 0.1) << GetParam() << " after " << step << " m";
+    EXPECT_LE(rest.max_error, 10e-6) << GetParam() << " after " << step << " m";
+  }
+}
+
+// With the realistic sensors at r = 0 (the spool rests inside its overlap); a load held off zero
+// still wanders ~50 um (docs/control.md "Quiet at rest": the pressure sensor's noise).
+TEST_P(RestHold, HoldsAndReturnsToZeroWithRealisticSensors) {
+  struct Case {
+    const char* rows;
+    double from;  // s, 2 s after the reference stopped
+  };
+  for (const Case& c : {Case{"0,0\n22,0\n", 2}, Case{"0,0\n1,2e-4\n3,0\n25,0\n", 5}}) {
+    const AtRest rest = RunAtRest(GetParam(), c.rows, c.from, kRealisticSensors);
+    EXPECT_LE(rest.u_peak_to_peak, 0.2) << GetParam() << " on " << c.rows;
+    EXPECT_LE(rest.max_error, 30e-6) << GetParam() << " on " << c.rows;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryCascade, RestHold, ::testing::Values("casc-lugre", "casc", "casc-ff"),
@@ -80,14 +97,6 @@ INSTANTIATE_TEST_SUITE_P(EveryCascade, RestHold, ::testing::Values("casc-lugre",
                            std::replace(name.begin(), name.end(), '-', '_');
                            return name;
                          });
-
-// casc returns to r = 0 after a 0.2 mm step and rests there (casc-lugre and casc-ff do not yet:
-// docs/control.md "Quiet at rest").
-TEST(RestHoldCasc, ReturnsToZeroAndRests) {
-  const AtRest rest = RunAtRest("casc", "0,0\n1,2e-4\n3,0\n25,0\n", 5);
-  EXPECT_LE(rest.u_peak_to_peak, 0.1);
-  EXPECT_LE(rest.max_error, 10e-6);
-}
 
 }  // namespace
 }  // namespace nhms

@@ -67,10 +67,10 @@ struct ResultsFigures {
   double mpa_0_9, apa_0_9, mpa_9_11, apa_9_11;  // m
 };
 constexpr ResultsFigures kResults[] = {
-    {"casc-lugre", false, 1.664e-04, 5.750e-07, 2.126e-05, 3.148e-06},
-    {"casc", false, 1.781e-04, 4.450e-06, 2.380e-05, 1.250e-05},
+    {"casc-lugre", false, 1.664e-04, 5.750e-07, 1.777e-05, 2.212e-06},
+    {"casc", false, 1.781e-04, 4.450e-06, 2.112e-05, 1.088e-05},
     {"pi", false, 1.470e-03, 6.836e-06, 1.148e-04, 2.810e-06},
-    {"casc-ff", false, 9.827e-05, 1.957e-06, 1.706e-05, 3.740e-06},
+    {"casc-ff", false, 9.825e-05, 1.968e-06, 1.771e-05, 2.030e-06},
     {"casc-lugre", true, 9.438e-05, 2.563e-06, 1.023e-05, 9.869e-06},
     {"casc", true, 1.491e-04, 3.768e-06, 1.398e-05, 1.306e-05},
 };

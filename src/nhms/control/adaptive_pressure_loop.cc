@@ -1,5 +1,6 @@
 #include "nhms/control/adaptive_pressure_loop.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "nhms/control/op_count.h"
@@ -18,6 +19,7 @@ AdaptivePressureLoop::AdaptivePressureLoop(const PressurePid& pid,
 void AdaptivePressureLoop::Reset() {
   pid_.Reset();
   estimator_.Reset();
+  last_command_ = 0;
 }
 
 template <typename S>
@@ -32,7 +34,18 @@ S AdaptivePressureLoop::Command(const S& p_l_desired, const S& p_l, const S& u_f
   // for a spool that lags the model's.
   PidGainScale scale = normalisation_.For(estimator_.gain_ratio(), estimator_.lag());
   scale.integral *= hold.integral_share();
-  const S u = pid_.UpdateScaled<S>(p_l_desired, p_l, u_ff, scale);
+  // The step is what is left of the overlap to the last command (none for a command at or past
+  // its edge, as when a held load needs flow against the leakage), in the direction of the
+  // pressure error, blended in over overlap_blend.
+  S step(0.0);
+  if (hold.steps_overlap()) {
+    using std::tanh;
+    const RestHoldSettings& h = hold.settings();
+    const double left = std::max(0.0, h.overlap_step - std::fabs(last_command_));
+    step = left * tanh((p_l_desired - p_l) / h.overlap_blend);
+  }
+  const S u = pid_.UpdateScaled<S>(p_l_desired, p_l, u_ff + step, scale);
+  last_command_ = ValueOf(u - step);
   estimator_.Command<S>(u, p_l);
   return u;
 }

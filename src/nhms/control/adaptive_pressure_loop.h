@@ -24,7 +24,8 @@ class AdaptivePressureLoop {
   template <typename S>
   void Observe(const S& p_l, double y, bool adapt);
   // The voltage (V) for p_Ld from the PID scaled by the estimates, plus `u_ff` (V), K_I also by
-  // the share the outer loop's `hold` gives it at rest. The estimator is told it.
+  // the share the outer loop's `hold` gives it at rest, plus the overlap's step when `hold` says
+  // so (docs/control.md "Quiet at rest"). The estimator is told it.
   template <typename S>
   S Command(const S& p_l_desired, const S& p_l, const S& u_ff, const RestHold& hold);
 
@@ -38,6 +39,7 @@ class AdaptivePressureLoop {
   PidNormalisation normalisation_;
   double adaptation_stroke_;  // m
   bool bypassed_ = false;
+  double last_command_ = 0;  // V, the last command less its overlap step
 };
 
 }  // namespace nhms

@@ -156,14 +156,16 @@ void ReadAdaptation(MapReader map, const LoadModel& design, double adaptation_st
   map.Finish();
 }
 
-// The cascades' hold at rest (rest_hold.h).
-RestHoldSettings ReadRestHold(MapReader map, double stroke) {
+// The cascades' hold at rest (rest_hold.h); the overlap's step is the valve's overlap in volts.
+RestHoldSettings ReadRestHold(MapReader map, double stroke, const HydraulicDesign& hydraulics) {
   RestHoldSettings h;
   h.zone = map.Number("zone", 0, kInclusive, stroke);
   h.release = map.Number("release", h.zone, kInclusive, stroke);
   h.reference_rate = map.Number("reference_rate", 0, kInclusive);
   h.approach = map.Number("approach", 0, kInclusive, stroke);
   h.integral_share = map.Number("integral_share", 0, kInclusive, 1);
+  h.overlap_blend = map.Number("overlap_blend", 0, kInclusive);
+  h.overlap_step = hydraulics.overlap * hydraulics.u_max;
   map.Finish();
   return h;
 }
@@ -350,7 +352,8 @@ ControllerConfig ReadControllerConfig(const YAML::Node& root, const std::string&
     if (key == "casc") {
       MapReader casc = top.Map("casc");
       ReadErrorGains(casc.Map("backstepping"), &c.backstepping);
-      c.backstepping.rest_hold = ReadRestHold(casc.Map("rest_hold"), c.setpoint.stroke);
+      c.backstepping.rest_hold =
+          ReadRestHold(casc.Map("rest_hold"), c.setpoint.stroke, c.hydraulics);
       ReadAdaptation(casc.Map("adaptation"), c.DesignModel(), c.setpoint.limit(), &c.backstepping,
                      &c.estimate_bounds);
       c.pressure_pid = ReadPressurePid(casc.Map("pid"), c.hydraulics.u_max);

@@ -4,7 +4,9 @@
 // adapted estimates, the bias, the LuGre bristle observers) holds, so nothing ramps the load
 // pressure through the spool's overlap and the Stribeck drop; the hold releases when the error
 // leaves a wider zone or the reference moves. The pressure loop runs on (its integral holds p_L
-// against the leakage), slowed by `integral_share`.
+// against the leakage), slowed by `integral_share`. Near the target but not holding, the pressure
+// PID's command steps across what is left of the spool's overlap in the direction p_L must go
+// (AdaptivePressureLoop::Command), instead of its integral ramping through it.
 
 #include <cmath>
 
@@ -16,6 +18,8 @@ struct RestHoldSettings {
   double reference_rate = 0;  // m/s: |dy_r| at or below which the reference stands still
   double approach = 0;        // m: |z1| within which, standing still, the PID steps the overlap
   double integral_share = 1;  // the pressure PID's K_I factor while holding
+  double overlap_step = 0;    // V: the valve's overlap x_ov u_max (nominal_hydraulics), near
+  double overlap_blend = 0;   // Pa: p_Ld - p_L over which the step blends in (0: no step)
 };
 
 class RestHold {
@@ -39,6 +43,9 @@ class RestHold {
   bool near() const { return near_; }
   bool holding() const { return holding_; }
   double integral_share() const { return holding_ ? settings_.integral_share : 1.0; }
+  // Near the target, not holding, and a step configured: the overlap is stepped.
+  bool steps_overlap() const { return near_ && !holding_ && settings_.overlap_blend > 0; }
+  const RestHoldSettings& settings() const { return settings_; }
 
  private:
   RestHoldSettings settings_;
