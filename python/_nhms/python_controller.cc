@@ -60,13 +60,16 @@ void PythonController::Read(const py::handle& out) {
     state_.p_l_desired = d["p_l_desired"].cast<double>();
     ++known;
   }
-  ForEachControllerEstimate(
-      [&](const char* name, const char* /*unit*/, auto& value) {
-        if (!d.contains(name)) return;
-        value = d[name].template cast<std::remove_reference_t<decltype(value)>>();
-        ++known;
-      },
-      state_);
+  // Estimates only where the dict has more: each lookup builds a Python string, every period.
+  if (known < static_cast<int>(d.size())) {
+    ForEachControllerEstimate(
+        [&](const char* name, const char* /*unit*/, auto& value) {
+          if (!d.contains(name)) return;
+          value = d[name].template cast<std::remove_reference_t<decltype(value)>>();
+          ++known;
+        },
+        state_);
+  }
   if (known != static_cast<int>(d.size())) {
     std::string names = "u, p_l_desired";
     ForEachControllerEstimate([&](const char* name, const char* /*unit*/,

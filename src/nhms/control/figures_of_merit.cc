@@ -9,15 +9,13 @@
 
 #include "nhms/core/errors.h"
 #include "nhms/core/message_text.h"
+#include "nhms/core/microseconds.h"
 
 namespace nhms {
 
 namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-
-// Times to the microsecond, the resolution of utime: 9 s and 8.999999999 s are one time.
-double Microseconds(double t) { return std::round(t * 1e6); }
 
 // Whether `text` is exactly one finite number >= 0, written without a sign.
 bool ParseSeconds(const std::string& text, double* seconds) {

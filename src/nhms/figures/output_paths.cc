@@ -1,13 +1,10 @@
 #include "nhms/figures/output_paths.h"
 
-#include <cstdlib>
 #include <filesystem>
-#include <sstream>
 #include <system_error>
 
-#include <unistd.h>
-
 #include "nhms/core/errors.h"
+#include "nhms/process/child_process.h"
 
 namespace nhms {
 
@@ -47,16 +44,10 @@ std::vector<NamedPath> CommandFileInputs(const std::string& flag,
     std::error_code error;
     if (fs::is_regular_file(word, error)) inputs.push_back({flag, word});
   }
+  // The program as ChildProcess will start it.
   if (command.empty() || command.front().find('/') != std::string::npos) return inputs;
-  const char* path = std::getenv("PATH");
-  std::istringstream dirs(path != nullptr ? path : "");
-  for (std::string dir; std::getline(dirs, dir, ':');) {
-    const std::string candidate = (fs::path(dir.empty() ? "." : dir) / command.front()).string();
-    if (::access(candidate.c_str(), X_OK) == 0) {
-      inputs.push_back({flag, candidate});
-      break;
-    }
-  }
+  const std::string program = ResolveProgram(command.front());
+  if (!program.empty()) inputs.push_back({flag, program});
   return inputs;
 }
 

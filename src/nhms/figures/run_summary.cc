@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "nhms/core/microseconds.h"
+
 namespace nhms {
 namespace {
 
@@ -18,8 +20,8 @@ std::optional<TimeSpan> RunSpan(const RunTrace& trace) {
   const double t0 = trace.samples.front().sensor.t;
   const double period = trace.samples.size() >= 2 ? trace.samples[1].sensor.t - t0 : 0.0;
   // n periods, not their float sum.
-  return TimeSpan{std::round(t0 * 1e6) / 1e6,
-                  std::round((trace.samples.back().sensor.t + period) * 1e6) / 1e6};
+  return TimeSpan{RoundedToMicroseconds(t0),
+                  RoundedToMicroseconds(trace.samples.back().sensor.t + period)};
 }
 
 RunSummary Summarize(const RunTrace& trace, double u_max, const std::vector<TimeWindow>& windows) {
@@ -42,7 +44,7 @@ RunSummary Summarize(const RunTrace& trace, double u_max, const std::vector<Time
   summary.longest_saturation_s = summary.stability.longest_saturation_s;
   if (summary.span) {
     // n periods, to the microsecond (the resolution of utime), not their float sum.
-    summary.sim_time_s = std::round((summary.span->end_s - summary.span->begin_s) * 1e6) / 1e6;
+    summary.sim_time_s = RoundedToMicroseconds(summary.span->end_s - summary.span->begin_s);
   }
   const bool not_realtime_log = trace.transport == "log" && trace.sim_mode != "realtime";
   if (summary.wall_time_s > 0 && !not_realtime_log) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "nhms/core/message_text.h"
+#include "nhms/core/microseconds.h"
 #include "nhms/core/sensor_fields.h"
 
 namespace nhms {
@@ -30,10 +31,6 @@ class Swing {
  private:
   double low_ = HUGE_VAL, high_ = -HUGE_VAL;
 };
-
-// Times to the microsecond, the resolution of utime.
-double Microseconds(double t) { return std::round(t * 1e6); }
-double RoundedToMicroseconds(double t) { return Microseconds(t) / 1e6; }
 
 std::string Mm(double metres) { return FormatNumber(metres * 1e3, 3) + " mm"; }
 

@@ -10,5 +10,6 @@ add_library(nhms_plant
   plant.cc
   plant_overrides.cc
   plant_parameters.cc
+  sensor_noise.cc
 )
 target_link_libraries(nhms_plant PUBLIC nhms_core mujoco::mujoco PRIVATE Threads::Threads)

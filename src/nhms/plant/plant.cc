@@ -404,21 +404,13 @@ void Plant::SetSensorNoise(const SensorNoise& noise) {
   CheckNoise(noise.position_quantum, "position_quantum");
   CheckNoise(noise.velocity_quantum, "velocity_quantum");
   CheckNoise(noise.pressure_quantum, "pressure_quantum");
-  // Within the scale of what is measured, as a model's sensor_* numerics (plant_parameters.cc).
+  // Within the scale of what is measured, as a model's sensor_* numerics (sensor_noise.h).
   const PlantParameters& p = parameters();
-  const auto check_scale = [](double value, double limit, const char* name, const char* of) {
-    if (value > limit) {
-      throw InputError(std::string("sensor noise: ") + name +
-                       " must be <= " + FormatNumber(limit, 6) + ", " + of + " (got " +
-                       FormatNumber(value, 6) + ")");
-    }
-  };
-  check_scale(noise.position_std, p.stroke, "position_std", "the stroke");
-  check_scale(noise.position_quantum, p.stroke, "position_quantum", "the stroke");
-  check_scale(noise.velocity_std, 100 * p.stroke, "velocity_std", "the stroke per 10 ms");
-  check_scale(noise.velocity_quantum, 100 * p.stroke, "velocity_quantum", "the stroke per 10 ms");
-  check_scale(noise.pressure_std, p.supply_pressure, "pressure_std", "the supply pressure");
-  check_scale(noise.pressure_quantum, p.supply_pressure, "pressure_quantum", "the supply pressure");
+  if (const auto beyond = FirstNoiseBeyondScale(noise, p.stroke, p.supply_pressure)) {
+    throw InputError(std::string("sensor noise: ") + beyond->name +
+                     " must be <= " + FormatNumber(beyond->limit, 6) + ", " + beyond->of +
+                     " (got " + FormatNumber(beyond->value, 6) + ")");
+  }
   impl_->noise = noise;
   impl_->rng.seed(noise.seed);
   impl_->normal.reset();

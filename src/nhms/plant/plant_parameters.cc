@@ -177,31 +177,15 @@ void ReadLoad(const mjModel* m, const CylinderParts& cylinder, const std::string
   }
 }
 
-// Sensor noise within the scale of what it measures: a position error up to the stroke, a
-// velocity one up to the stroke per 10 ms, a pressure one up to the supply pressure. Beyond,
-// the readings are noise alone (and 1e308 overflows the controllers' arithmetic).
+// Sensor noise within the scale of what it measures (sensor_noise.h).
 void CheckNoiseScale(const CylinderParts& cylinder, const std::string& source,
                      const PlantParameters& p) {
-  const SensorNoise& n = p.sensor_noise;
-  const struct {
-    const char* name;
-    double value, limit;
-    const char* of;
-  } scales[] = {
-      {"sensor_position_std", n.position_std, p.stroke, "the stroke"},
-      {"sensor_position_quantum", n.position_quantum, p.stroke, "the stroke"},
-      {"sensor_velocity_std", n.velocity_std, 100 * p.stroke, "the stroke per 10 ms"},
-      {"sensor_velocity_quantum", n.velocity_quantum, 100 * p.stroke, "the stroke per 10 ms"},
-      {"sensor_pressure_std", n.pressure_std, p.supply_pressure, "the supply pressure"},
-      {"sensor_pressure_quantum", n.pressure_quantum, p.supply_pressure, "the supply pressure"},
-  };
-  for (const auto& s : scales) {
-    if (s.value > s.limit) {
-      throw InputError(source + ": custom numeric '" + cylinder.Part(s.name) +
-                       "' must be <= " + FormatNumber(s.limit, 6) + ", " + s.of + " (got " +
-                       FormatNumber(s.value, 6) + ")");
-    }
-  }
+  const auto beyond = FirstNoiseBeyondScale(p.sensor_noise, p.stroke, p.supply_pressure);
+  if (!beyond) return;
+  throw InputError(source + ": custom numeric '" +
+                   cylinder.Part(std::string("sensor_") + beyond->name) +
+                   "' must be <= " + FormatNumber(beyond->limit, 6) + ", " + beyond->of + " (got " +
+                   FormatNumber(beyond->value, 6) + ")");
 }
 
 }  // namespace

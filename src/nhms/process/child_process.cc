@@ -57,22 +57,6 @@ std::vector<char*> Pointers(std::vector<std::string>& strings) {
   return pointers;
 }
 
-// A program named without a '/' is looked up on PATH, as a shell would; "" if it is not there.
-std::string Resolve(const std::string& program) {
-  if (program.find('/') != std::string::npos) return program;
-  const char* path = std::getenv("PATH");
-  std::string dirs = path != nullptr ? path : "/usr/bin:/bin";
-  std::size_t begin = 0;
-  while (begin <= dirs.size()) {
-    const std::size_t end = std::min(dirs.find(':', begin), dirs.size());
-    const std::string dir = dirs.substr(begin, end - begin);
-    std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + program;
-    if (access(candidate.c_str(), X_OK) == 0) return candidate;
-    begin = end + 1;
-  }
-  return "";
-}
-
 // Every descriptor from 3 up closed at exec: the child gets stdin, stdout and stderr (and the one
 // it is handed), not the parent's LCM sockets (opened by LCM without close-on-exec) nor another
 // child's pipes.
@@ -110,6 +94,21 @@ void CloseOnExecFrom3() {
 
 }  // namespace
 
+std::string ResolveProgram(const std::string& program) {
+  if (program.find('/') != std::string::npos) return program;
+  const char* path = std::getenv("PATH");
+  std::string dirs = path != nullptr ? path : "/usr/bin:/bin";
+  std::size_t begin = 0;
+  while (begin <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', begin), dirs.size());
+    const std::string dir = dirs.substr(begin, end - begin);
+    std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + program;
+    if (access(candidate.c_str(), X_OK) == 0) return candidate;
+    begin = end + 1;
+  }
+  return "";
+}
+
 std::string ExitStatus::Describe() const {
   return (signaled ? "signal " : "exit code ") + std::to_string(code);
 }
@@ -119,7 +118,7 @@ ChildProcess::ChildProcess(std::string name, const std::string& program,
                            const std::vector<std::string>& environment, ChildOutput output,
                            int inherited_fd, int inherited_as)
     : name_(std::move(name)) {
-  const std::string path = Resolve(program);
+  const std::string path = ResolveProgram(program);
   if (path.empty())
     throw RuntimeFault("cannot start " + name_ + ": " + program + " is not on PATH");
   std::vector<std::string> argv_strings{program};

@@ -69,6 +69,11 @@ class ChildProcess {
   std::optional<ExitStatus> status_;
 };
 
+// The file a program named without a '/' is, looked up on PATH as a shell would (PATH unset:
+// /usr/bin:/bin; an empty entry: the working directory); "" if it is not there. A name with a '/'
+// is itself.
+std::string ResolveProgram(const std::string& program);
+
 // `program` in the directory of the running executable (/proc/self/exe), as the build puts all
 // nhms programs in one bin/. InputError naming both if it is not there or not executable.
 std::string ProgramBesideThisOne(const std::string& program);
