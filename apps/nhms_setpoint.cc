@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "nhms/core/decimal_number.h"
 #include "nhms/core/errors.h"
 #include "nhms/core/message_text.h"
 #include "nhms/core/program.h"
@@ -42,6 +43,13 @@ TypedPosition ParsePosition(const std::string& text) {
                            "0.005m; a bare number is millimetres)");
   }
   if (!std::isfinite(number)) throw nhms::InputError("POSITION '" + text + "' is not finite");
+  // strtod also reads "0x10" and leading blanks; a position is typed in decimal.
+  double decimal = 0;
+  if (!nhms::ParseDecimalNumber(text.substr(0, end - text.c_str()), &decimal)) {
+    throw nhms::InputError("POSITION '" + text +
+                           "' is not a number with a unit (e.g. 5mm, "
+                           "0.005m; a bare number is millimetres)");
+  }
   TypedPosition p;
   // Millimetres divided, not multiplied by 1e-3: the double nearest the decimal in m.
   p.metres = unit == "m" ? number : number / 1000;

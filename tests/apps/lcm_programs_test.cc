@@ -556,6 +556,7 @@ INSTANTIATE_TEST_SUITE_P(
                       "not a number with a unit (e.g. 5mm, 0.005m; a "
                       "bare number is millimetres)"},
         BadInvocation{"nhms-setpoint", {"mm"}, "not a number with a unit"},
+        BadInvocation{"nhms-setpoint", {"0x10"}, "not a number with a unit"},
         BadInvocation{"nhms-setpoint", {"5", "--wait", "0"}, "--wait"},
         BadInvocation{"nhms-ctrl",
                       {"--set", "pi.k_p=500"},
