@@ -80,6 +80,7 @@ class BacksteppingController {
   const OuterLoopEstimates& estimates() const { return estimates_; }
   // Whether the last update held at rest (rest_hold.h), and the pressure PID's K_I factor.
   const RestHold& rest_hold() const { return hold_; }
+  double period() const { return period_; }  // s
 
  private:
   LoadModel model_;

@@ -215,6 +215,7 @@ FeedforwardCascadeSettings ReadFeedforwardCascade(MapReader map,
   s.backstepping = casc_adaptation;
   ReadErrorGains(map.Map("backstepping"), &s.backstepping);
   s.pid = ReadPressurePid(map.Map("pid"), u_max);
+  s.feedforward_lead = map.Number("feedforward_lead", 0, kInclusive);
   map.Finish();
   return s;
 }

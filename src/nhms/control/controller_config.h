@@ -39,6 +39,7 @@ struct SetpointRange {
 struct FeedforwardCascadeSettings {
   BacksteppingGains backstepping;  // l1, l2 its own; adaptation gains copied from casc's
   PressurePidGains pid;            // no velocity feed-forward; u_max the nominal valve's
+  double feedforward_lead = 0;     // s, u_ff asks for the flow needed this long ahead
 };
 
 struct ControllerConfig {

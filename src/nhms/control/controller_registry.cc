@@ -77,7 +77,7 @@ std::vector<ControllerSpec> BuiltIn() {
                          BacksteppingController(c.DesignModel(), ff.backstepping, c.estimate_bounds,
                                                 BacksteppingController::Friction::kLuGre, c.period),
                          AdaptivePressureLoopOf(c, PressurePid(ff.pid, c.period)),
-                         ValveFlowInverse(c.hydraulics));
+                         ValveFlowInverse(c.hydraulics), ff.feedforward_lead);
                    },
                    {},
                    "tab:orange"});

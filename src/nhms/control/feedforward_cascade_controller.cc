@@ -1,5 +1,6 @@
 #include "nhms/control/feedforward_cascade_controller.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "nhms/control/op_count.h"
@@ -9,14 +10,20 @@ namespace nhms {
 FeedforwardCascadeController::FeedforwardCascadeController(std::string name,
                                                            const BacksteppingController& outer,
                                                            const AdaptivePressureLoop& inner,
-                                                           const ValveFlowInverse& valve)
-    : name_(std::move(name)), outer_(outer), inner_(inner), valve_(valve) {
+                                                           const ValveFlowInverse& valve,
+                                                           double feedforward_lead_s)
+    : name_(std::move(name)),
+      outer_(outer),
+      inner_(inner),
+      valve_(valve),
+      lead_(feedforward_lead_s) {
   Reset();
 }
 
 void FeedforwardCascadeController::Reset() {
   outer_.Reset();
   inner_.Reset();
+  last_rate_ = 0;
   state_ = ControllerState{};
 }
 
@@ -43,11 +50,19 @@ ControlOutput FeedforwardCascadeController::UpdateOn(const SensorSample& sensor,
   const auto [p_l_desired, p_l_desired_rate] =
       outer_.UpdateWithRate<S>(sensor, reference, adapt, &state_);
   inner_.Observe<S>(p_l, sensor.y, adapt);
-  const S v(sensor.v);
+  // The flow needed a lead ahead, when the spool will have passed this command on: the velocity
+  // along the reference's acceleration, dp_Ld/dt along its slope over the last period. Both are
+  // the reference's, so the lead adds no feedback to the pressure loop (the measured
+  // acceleration's does, and is unstable).
+  const double rate_slope = (ValueOf(p_l_desired_rate) - last_rate_) / outer_.period();
+  last_rate_ = ValueOf(p_l_desired_rate);
+  const double lead = std::max(0.0, lead_ + estimate.lag());
+  const S v = S(sensor.v) + lead * reference.ddy;
+  const S p_l_rate = p_l_desired_rate + lead * rate_slope;
   // The inverse on the estimated valve and chambers: the compressibility flow over beta's ratio,
   // the voltage per flow over K_v's (theta_q / theta_b).
   const double gain = estimate.gain_ratio(), bulk = estimate.bulk_ratio();
-  const S u_ff = (bulk / gain) * valve_.Voltage<S>(v, p_l_desired_rate / bulk, p_l);
+  const S u_ff = (bulk / gain) * valve_.Voltage<S>(v, p_l_rate / bulk, p_l);
   const S u = inner_.Command<S>(p_l_desired, p_l, u_ff, outer_.rest_hold());
   state_.u = ValueOf(u);
   return {state_.u, ValueOf(p_l_desired)};

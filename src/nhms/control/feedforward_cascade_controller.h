@@ -4,7 +4,8 @@
 // follow it: dp_Ld/dt from the outer loop's law (one more backstepping derivative) through the
 // valve's inverse flow characteristic, added to the PID, which corrects the rest. As casc, the
 // PID follows the pressure loop's estimated gain and spool lag, and the inverse the estimated
-// beta and K_v (pressure_loop_gain_estimator.h).
+// beta and K_v (pressure_loop_gain_estimator.h). The flow it asks for is the one needed a lead
+// ahead, the time the spool takes to pass a command on.
 
 #include <string>
 
@@ -18,7 +19,8 @@ namespace nhms {
 class FeedforwardCascadeController : public Controller {
  public:
   FeedforwardCascadeController(std::string name, const BacksteppingController& outer,
-                               const AdaptivePressureLoop& inner, const ValveFlowInverse& valve);
+                               const AdaptivePressureLoop& inner, const ValveFlowInverse& valve,
+                               double feedforward_lead_s);
 
   const PressureLoopGainEstimator& gain_estimator() const { return inner_.estimator(); }
 
@@ -38,6 +40,8 @@ class FeedforwardCascadeController : public Controller {
   BacksteppingController outer_;
   AdaptivePressureLoop inner_;
   ValveFlowInverse valve_;
+  double lead_;           // s
+  double last_rate_ = 0;  // Pa/s, dp_Ld/dt along the reference at the last update
   ControllerState state_;
 };
 
