@@ -7,6 +7,7 @@
 #include <cstring>
 #include <map>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 #include "nhms/control/config_overrides.h"
 #include "nhms/control/controller_config.h"
 #include "nhms/control/controller_registry.h"
+#include "nhms/control/figures_of_merit.h"
 #include "nhms/figures/run_summary.h"
 #include "nhms/plant/plant.h"
 
@@ -59,20 +61,24 @@ const WindowMetrics& Window(const RunSummary& run, const std::string& label) {
   return none;
 }
 
-// docs/results.md's table (scripts/run-paper --results), each figure within 10 % either way: a
-// change that makes any controller better or worse by more than that must regenerate it.
+// docs/results.md's table (scripts/run-paper --results), each MPA within 10 % either way, and
+// each APA where the table gives one; where it shows ~0 (below a tenth of the RMS,
+// figures_of_merit.h) the run's APA must stay there: a mean that small is the residue of an
+// error swinging both ways, and 10 % of it says nothing. A change that makes any controller
+// better or worse by more than that must regenerate the table.
+constexpr double kNoBias = 0;  // the table's ~0
 struct ResultsFigures {
   const char* controller;
   bool ideal_inner_loop;
   double mpa_0_9, apa_0_9, mpa_9_11, apa_9_11;  // m
 };
 constexpr ResultsFigures kResults[] = {
-    {"casc-lugre", false, 1.664e-04, 5.750e-07, 1.777e-05, 2.212e-06},
-    {"casc", false, 1.781e-04, 4.450e-06, 2.112e-05, 1.088e-05},
-    {"pi", false, 1.470e-03, 6.836e-06, 1.148e-04, 2.810e-06},
-    {"casc-ff", false, 9.825e-05, 1.968e-06, 1.771e-05, 2.030e-06},
-    {"casc-lugre", true, 9.438e-05, 2.563e-06, 1.023e-05, 9.869e-06},
-    {"casc", true, 1.491e-04, 3.768e-06, 1.398e-05, 1.306e-05},
+    {"casc-lugre", false, 1.620e-04, kNoBias, 1.724e-05, kNoBias},
+    {"casc", false, 1.684e-04, kNoBias, 2.123e-05, 1.102e-05},
+    {"pi", false, 1.470e-03, kNoBias, 1.148e-04, kNoBias},
+    {"casc-ff", false, 5.681e-05, kNoBias, 1.767e-05, kNoBias},
+    {"casc-lugre", true, 6.294e-05, kNoBias, 7.890e-06, 7.356e-06},
+    {"casc", true, 1.169e-04, kNoBias, 1.415e-05, 1.321e-05},
 };
 
 TEST(PaperScenario, EveryControllerMatchesTheResultsWithin10Percent) {
@@ -80,12 +86,15 @@ TEST(PaperScenario, EveryControllerMatchesTheResultsWithin10Percent) {
     const RunSummary& run = Paper(f.controller, f.ideal_inner_loop);
     const std::string which =
         std::string(f.controller) + (f.ideal_inner_loop ? " (ideal inner loop)" : "");
-    const std::pair<double, double> checks[] = {{Window(run, "0-9").mpa, f.mpa_0_9},
-                                                {Window(run, "0-9").apa, f.apa_0_9},
-                                                {Window(run, "9-11").mpa, f.mpa_9_11},
-                                                {Window(run, "9-11").apa, f.apa_9_11}};
-    for (const auto& [measured, published] : checks) {
-      EXPECT_NEAR(measured, published, 0.1 * published) << which;
+    for (const auto& [label, mpa, apa] :
+         {std::tuple{"0-9", f.mpa_0_9, f.apa_0_9}, std::tuple{"9-11", f.mpa_9_11, f.apa_9_11}}) {
+      const WindowMetrics& measured = Window(run, label);
+      EXPECT_NEAR(measured.mpa, mpa, 0.1 * mpa) << which << " " << label;
+      if (apa == kNoBias) {
+        EXPECT_FALSE(ApaIsMeaningful(measured)) << which << " " << label << ": " << measured.apa;
+      } else {
+        EXPECT_NEAR(measured.apa, apa, 0.1 * apa) << which << " " << label;
+      }
     }
     EXPECT_EQ(Window(run, "0-9").samples, 1800) << which;
     EXPECT_EQ(Window(run, "9-11").samples, 400) << which;
@@ -99,13 +108,14 @@ TEST(PaperScenario, CascLugreMeetsTheAccuracyOfIssue9) {
   EXPECT_LT(run.u_max_abs, 10.0);  // never saturated on the nominal plant
 }
 
-// casc-ff's feed-forward (docs/control.md "casc-ff") closes part of the inner-loop lag: with
-// it the outer loop runs at L1 = 140 (scheduled down on soft oil) and tracks within issue 13's
-// MPA 0-9 <= 1.0e-4 m at 200 Hz on the real inner loop, better than casc-lugre, never saturated.
-TEST(PaperScenario, CascFfMeetsTheAccuracyOfIssue13) {
+// casc-ff's feed-forward (docs/control.md "casc-ff") closes most of the inner-loop lag: it asks
+// for the flow needed a spool lag ahead, and tracks within issue 25's MPA 0-9 <= 6.0e-5 m at
+// 200 Hz on the real inner loop (issue 13's was 1.0e-4), below casc-lugre on its ideal inner
+// loop, never saturated. Without the lead (casc_ff.feedforward_lead 0) it is 9.2e-5 m.
+TEST(PaperScenario, CascFfMeetsTheAccuracyOfIssue25) {
   const RunSummary& ff = Paper("casc-ff", false);
-  EXPECT_LE(Window(ff, "0-9").mpa, 1.0e-4);
-  EXPECT_LE(Window(ff, "0-9").mpa, 0.9 * Window(Paper("casc-lugre", false), "0-9").mpa);
+  EXPECT_LE(Window(ff, "0-9").mpa, 6.0e-5);
+  EXPECT_LE(Window(ff, "0-9").mpa, Window(Paper("casc-lugre", true), "0-9").mpa);
   EXPECT_LT(ff.u_max_abs, 10.0);
   EXPECT_EQ(ff.saturated_share, 0.0);
 }
@@ -114,9 +124,9 @@ TEST(PaperScenario, CascFfMeetsTheAccuracyOfIssue13) {
 // variants both means are near zero and their ratio is noise (docs/control.md "The bias"; the
 // casc/casc-lugre APA ratio the tuning history records met its bound by chance), so what is
 // asserted is each controller's APA 0-9 against its own MPA, with a margin on either side: the
-// shipped config measures casc-lugre 0.35 % (5.75e-7 of 1.664e-4 m) and casc 2.5 % (4.45e-6 of
-// 1.781e-4 m), 3x and 2x inside their bounds; with the bias estimate off
-// (--set casc.adaptation.gains.bias=0) they read 34 % and 53 %, 30x and 10x beyond them.
+// shipped config measures casc-lugre 0.008 % (1.2e-8 of 1.620e-4 m) and casc 0.63 % (1.06e-6
+// of 1.684e-4 m), far and 8x inside their bounds; with the bias estimate off
+// (--set casc.adaptation.gains.bias=0) they read 23 % and 42 %, 23x and 8x beyond them.
 struct BiasBound {
   const char* controller;
   double apa_share;  // of MPA 0-9
