@@ -1,5 +1,5 @@
 # nhms-tune config/tune/casc-ff.yaml: casc-ff, worst MPA 0-9 over the cases, seed 1, 80 evaluations after the start;
-# best objective 0.0004886201361115396 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
+# best objective 0.0005377386226743038 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
 # Controller configuration for nhms-ctrl / nhms-run (docs/control.md). SI units throughout.
 # Every key is required; an unknown, missing, non-numeric, non-finite or out-of-range value is
 # refused with one line naming the key (exit code 2).
@@ -151,15 +151,15 @@ bs2:
 casc_ff:
   backstepping:
     # 1/s, scheduled on theta_b as casc's
-    l1: 134.00118300774358  # nhms-tune (was 140)
-    l2: 106.20625712767499  # nhms-tune (was 70); 1/s
+    l1: 119.20470513394804  # nhms-tune (was 140)
+    l2: 87.32184544050486  # nhms-tune (was 70); 1/s
     l1_schedule:              # as casc's (its comment); l1_low 80: 1 of the 64 corners lost
-      l1_low: 68.34859143146754  # nhms-tune (was 70); 1/s
+      l1_low: 46.95849706078573  # nhms-tune (was 70); 1/s
       bulk_ratio: [0.6, 0.9]
   pid:                        # e = p_Ld - p_L, Pa; no k_v v: u_ff carries the load flow
-    kp: 1.5188356870243869e-06  # nhms-tune (was 1.35e-6); V/Pa
-    ki: 4.917448742822181e-05  # nhms-tune (was 1.0e-4); V/(Pa s)
+    kp: 9.703352819696893e-07  # nhms-tune (was 1.35e-6); V/Pa
+    ki: 7.102030999240094e-05  # nhms-tune (was 1.0e-4); V/(Pa s)
     kd: 0                     # V s/Pa
     derivative_filter: 0.0025 # s
   # s: u_ff asks for the flow needed this long ahead, ~ the spool's lag 2 zeta_sp / w_sp (2.8 ms)
-  feedforward_lead: 0.003
+  feedforward_lead: 0.005947194699577485  # nhms-tune (was 0.003)
