@@ -81,8 +81,9 @@ casc:
     gains:                    # normalised, 1/s
       # theta: 3 and more drift (the inner loop's lag looks like a stiffness)
       theta: [0.05, 0.03]
-      # rho: 3.5e4 in SI (0.28: rho_hat took the paper scenario's 9 s from its prior to M/A)
-      rho: 1
+      # rho: 2.1e4 in SI (0.28: rho_hat took the paper scenario's 9 s from its prior to M/A; 0.7
+      # and more: casc-lugre loses two 45 mm holds of steps.csv)
+      rho: 0.6
       beta0: 3                # 0.3 .. 3 alike within 1 %
       beta1: 1.42             # 500 in SI (the seed's 50: 0.14); 0.14 .. 14 within 5 % MPA
       # bias: F_bias/M*, a constant force (friction's mean, load offsets), from 0
@@ -159,5 +160,6 @@ casc_ff:
     ki: 1.0e-4                # V/(Pa s)
     kd: 0                     # V s/Pa
     derivative_filter: 0.0025 # s
-  # s: u_ff asks for the flow needed this long ahead, ~ the spool's lag 2 zeta_sp / w_sp (2.8 ms)
-  feedforward_lead: 0.003
+  # s: u_ff asks for the flow needed this long ahead (docs/control.md "One spool lag ahead"), plus
+  # the spool lag the gain estimator sees beyond the model's; the nominal spool's is 2.8 ms
+  feedforward_lead: 0.0035

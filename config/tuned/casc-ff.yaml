@@ -1,5 +1,5 @@
 # nhms-tune config/tune/casc-ff.yaml: casc-ff, worst MPA 0-9 over the cases, seed 1, 80 evaluations after the start;
-# best objective 0.0005377386226743038 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
+# best objective 0.00042195224922623054 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
 # Controller configuration for nhms-ctrl / nhms-run (docs/control.md). SI units throughout.
 # Every key is required; an unknown, missing, non-numeric, non-finite or out-of-range value is
 # refused with one line naming the key (exit code 2).
@@ -83,8 +83,9 @@ casc:
     gains:                    # normalised, 1/s
       # theta: 3 and more drift (the inner loop's lag looks like a stiffness)
       theta: [0.05, 0.03]
-      # rho: 3.5e4 in SI (0.28: rho_hat took the paper scenario's 9 s from its prior to M/A)
-      rho: 1
+      # rho: 2.1e4 in SI (0.28: rho_hat took the paper scenario's 9 s from its prior to M/A; 0.7
+      # and more: casc-lugre loses two 45 mm holds of steps.csv)
+      rho: 0.6
       beta0: 3                # 0.3 .. 3 alike within 1 %
       beta1: 1.42             # 500 in SI (the seed's 50: 0.14); 0.14 .. 14 within 5 % MPA
       # bias: F_bias/M*, a constant force (friction's mean, load offsets), from 0
@@ -151,15 +152,16 @@ bs2:
 casc_ff:
   backstepping:
     # 1/s, scheduled on theta_b as casc's
-    l1: 119.20470513394804  # nhms-tune (was 140)
-    l2: 87.32184544050486  # nhms-tune (was 70); 1/s
+    l1: 141.9364870344559  # nhms-tune (was 140)
+    l2: 109.59755564600759  # nhms-tune (was 70); 1/s
     l1_schedule:              # as casc's (its comment); l1_low 80: 1 of the 64 corners lost
-      l1_low: 46.95849706078573  # nhms-tune (was 70); 1/s
+      l1_low: 52.46961881249833  # nhms-tune (was 70); 1/s
       bulk_ratio: [0.6, 0.9]
   pid:                        # e = p_Ld - p_L, Pa; no k_v v: u_ff carries the load flow
-    kp: 9.703352819696893e-07  # nhms-tune (was 1.35e-6); V/Pa
-    ki: 7.102030999240094e-05  # nhms-tune (was 1.0e-4); V/(Pa s)
+    kp: 1.3001140573635414e-06  # nhms-tune (was 1.35e-6); V/Pa
+    ki: 3.422733603203992e-05  # nhms-tune (was 1.0e-4); V/(Pa s)
     kd: 0                     # V s/Pa
     derivative_filter: 0.0025 # s
-  # s: u_ff asks for the flow needed this long ahead, ~ the spool's lag 2 zeta_sp / w_sp (2.8 ms)
-  feedforward_lead: 0.005947194699577485  # nhms-tune (was 0.003)
+  # s: u_ff asks for the flow needed this long ahead (docs/control.md "One spool lag ahead"), plus
+  # the spool lag the gain estimator sees beyond the model's; the nominal spool's is 2.8 ms
+  feedforward_lead: 0.004664101640359333  # nhms-tune (was 0.0035)

@@ -1,5 +1,5 @@
 # nhms-tune config/tune/casc-lugre.yaml: casc-lugre, worst MPA 0-9 over the cases, seed 1, 64 evaluations after the start;
-# best objective 0.00048094930710190054 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
+# best objective 0.0005325447395597264 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
 # Controller configuration for nhms-ctrl / nhms-run (docs/control.md). SI units throughout.
 # Every key is required; an unknown, missing, non-numeric, non-finite or out-of-range value is
 # refused with one line naming the key (exit code 2).
@@ -57,8 +57,8 @@ model_error:
 # scenario and the robustness cases (docs/control.md "Tuning history": methods, scans, numbers).
 casc:
   backstepping:
-    l1: 138.54993207021653  # nhms-tune (was 100); 1/s (seed: 70); 110 with L2 85 loses beta x0.5
-    l2: 108.58430036199587  # nhms-tune (was 70); 1/s, seed section 4
+    l1: 126.14457640420244  # nhms-tune (was 100); 1/s (seed: 70); 110 with L2 85 loses beta x0.5
+    l2: 108.30248601527806  # nhms-tune (was 70); 1/s, seed section 4
     # L1 scheduled on the estimated beta ratio theta_b (docs/control.md "L1 on the estimated beta")
     l1_schedule:
       l1_low: 60              # 1/s
@@ -83,8 +83,9 @@ casc:
     gains:                    # normalised, 1/s
       # theta: 3 and more drift (the inner loop's lag looks like a stiffness)
       theta: [0.05, 0.03]
-      # rho: 3.5e4 in SI (0.28: rho_hat took the paper scenario's 9 s from its prior to M/A)
-      rho: 1
+      # rho: 2.1e4 in SI (0.28: rho_hat took the paper scenario's 9 s from its prior to M/A; 0.7
+      # and more: casc-lugre loses two 45 mm holds of steps.csv)
+      rho: 0.6
       beta0: 3                # 0.3 .. 3 alike within 1 %
       beta1: 1.42             # 500 in SI (the seed's 50: 0.14); 0.14 .. 14 within 5 % MPA
       # bias: F_bias/M*, a constant force (friction's mean, load offsets), from 0
@@ -101,8 +102,8 @@ casc:
     bias_dead_zone: 1.0e-5    # m: with rest_hold (60 um before it: casc stopped 20 um off)
   # Inner loop: u = k_v v + K_P e + K_I int e + K_D de/dt, e = p_Ld - p_L (Pa); k_v derived
   pid:
-    kp: 1.3063343438371505e-06  # nhms-tune (was 1.35e-6); V/Pa (was 1e-6: pressure-loop crossover ~125 rad/s)
-    ki: 7.570645447307503e-05  # nhms-tune (was 1.0e-4); V/(Pa s) (was 1.5e-4; 1.5e-4 loses beta x1.5 and spool x0.5)
+    kp: 1.3638753875880356e-06  # nhms-tune (was 1.35e-6); V/Pa (was 1e-6: pressure-loop crossover ~125 rad/s)
+    ki: 6.653053946980826e-05  # nhms-tune (was 1.0e-4); V/(Pa s) (was 1.5e-4; 1.5e-4 loses beta x1.5 and spool x0.5)
     kd: 0                      # V s/Pa
     derivative_filter: 0.0025  # s, time constant of the derivative's low-pass (with kd > 0)
   # The pressure loop's gain and the spool's lag estimated online (docs/control.md "Inner loop:
@@ -161,5 +162,6 @@ casc_ff:
     ki: 1.0e-4                # V/(Pa s)
     kd: 0                     # V s/Pa
     derivative_filter: 0.0025 # s
-  # s: u_ff asks for the flow needed this long ahead, ~ the spool's lag 2 zeta_sp / w_sp (2.8 ms)
-  feedforward_lead: 0.003
+  # s: u_ff asks for the flow needed this long ahead (docs/control.md "One spool lag ahead"), plus
+  # the spool lag the gain estimator sees beyond the model's; the nominal spool's is 2.8 ms
+  feedforward_lead: 0.0035

@@ -73,12 +73,12 @@ struct ResultsFigures {
   double mpa_0_9, apa_0_9, mpa_9_11, apa_9_11;  // m
 };
 constexpr ResultsFigures kResults[] = {
-    {"casc-lugre", false, 1.620e-04, kNoBias, 1.724e-05, kNoBias},
-    {"casc", false, 1.684e-04, kNoBias, 2.123e-05, 1.102e-05},
+    {"casc-lugre", false, 1.627e-04, kNoBias, 1.760e-05, kNoBias},
+    {"casc", false, 1.706e-04, kNoBias, 2.117e-05, 1.105e-05},
     {"pi", false, 1.470e-03, kNoBias, 1.148e-04, kNoBias},
-    {"casc-ff", false, 5.681e-05, kNoBias, 1.767e-05, kNoBias},
-    {"casc-lugre", true, 6.294e-05, kNoBias, 7.890e-06, 7.356e-06},
-    {"casc", true, 1.169e-04, kNoBias, 1.415e-05, 1.321e-05},
+    {"casc-ff", false, 5.794e-05, kNoBias, 1.907e-05, kNoBias},
+    {"casc-lugre", true, 7.232e-05, kNoBias, 7.509e-06, 6.957e-06},
+    {"casc", true, 1.272e-04, kNoBias, 1.408e-05, 1.315e-05},
 };
 
 TEST(PaperScenario, EveryControllerMatchesTheResultsWithin10Percent) {
@@ -111,7 +111,7 @@ TEST(PaperScenario, CascLugreMeetsTheAccuracyOfIssue9) {
 // casc-ff's feed-forward (docs/control.md "casc-ff") closes most of the inner-loop lag: it asks
 // for the flow needed a spool lag ahead, and tracks within issue 25's MPA 0-9 <= 6.0e-5 m at
 // 200 Hz on the real inner loop (issue 13's was 1.0e-4), below casc-lugre on its ideal inner
-// loop, never saturated. Without the lead (casc_ff.feedforward_lead 0) it is 9.2e-5 m.
+// loop, never saturated. With casc_ff.feedforward_lead 0 it is 9.3e-5 m.
 TEST(PaperScenario, CascFfMeetsTheAccuracyOfIssue25) {
   const RunSummary& ff = Paper("casc-ff", false);
   EXPECT_LE(Window(ff, "0-9").mpa, 6.0e-5);
@@ -124,9 +124,9 @@ TEST(PaperScenario, CascFfMeetsTheAccuracyOfIssue25) {
 // variants both means are near zero and their ratio is noise (docs/control.md "The bias"; the
 // casc/casc-lugre APA ratio the tuning history records met its bound by chance), so what is
 // asserted is each controller's APA 0-9 against its own MPA, with a margin on either side: the
-// shipped config measures casc-lugre 0.008 % (1.2e-8 of 1.620e-4 m) and casc 0.63 % (1.06e-6
-// of 1.684e-4 m), far and 8x inside their bounds; with the bias estimate off
-// (--set casc.adaptation.gains.bias=0) they read 23 % and 42 %, 23x and 8x beyond them.
+// shipped config measures casc-lugre 0.0005 % (8.7e-10 of 1.627e-4 m) and casc 1.9 % (3.16e-6
+// of 1.706e-4 m), far and 2.7x inside their bounds; with the bias estimate off
+// (--set casc.adaptation.gains.bias=0) they read 28 % and 46 %, 28x and 9x beyond them.
 struct BiasBound {
   const char* controller;
   double apa_share;  // of MPA 0-9
