@@ -72,6 +72,12 @@ casc:
     integral_share: 0         # K_I x 0 holding: the valve rests in its overlap, nothing ramps
     overlap_blend: 2000       # Pa: within approach, not holding, u steps the overlap's rest by
                               # tanh((p_Ld - p_L) / 2 kPa) instead of K_I ramping through it
+    # Settled (within approach for settle_time), the velocity from the position's difference over
+    # the period (its share) and the PID's p_L from an observer on the chamber model: with the
+    # realistic sensors their noise, not the load, had moved a held load 40-60 um
+    settle_time: 0.2          # s
+    difference_velocity: 1
+    pressure_observer_rate: 10  # 1/s: the estimate's error decays as exp(-10 t)
   # Adaptation, gains normalised by the regressors' scales (docs/control.md "Adaptation as built")
   adaptation:
     scales:                   # what "large" is for each regressor and for z2

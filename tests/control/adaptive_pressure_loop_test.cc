@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -49,8 +50,11 @@ PressureLoopGainEstimator Estimator() {
 // config/controllers.yaml's casc.pressure_gain_estimator keys.
 PidNormalisation Normalisation() { return {0.5, 100, 400}; }
 
-AdaptivePressureLoop Loop() {
-  return AdaptivePressureLoop(PressurePid(Gains(), kPeriod), Estimator(), Normalisation(), kStroke);
+// observer_rate 0: the PID always takes the sensor's p_L.
+AdaptivePressureLoop Loop(double observer_rate = 0) {
+  return AdaptivePressureLoop(PressurePid(Gains(), kPeriod), Estimator(),
+                              LoadPressureObserver(observer_rate, kPeriod), Normalisation(),
+                              kStroke);
 }
 
 // docs/control.md's scale, written out from its formula.
@@ -237,6 +241,51 @@ TEST(AdaptivePressureLoop, NearRestItStepsWhatIsLeftOfTheOverlap) {
   // Holding, or away from the target: no step.
   EXPECT_EQ(difference(0.05, kHolding, &u1), 0.0);
   EXPECT_EQ(difference(0.05, kFar, &u1), 0.0);
+}
+
+// Settled at a still target (rest_hold.h) the PID takes p_L from the observer, so the sensor's
+// noise moves the command less: on the design model holding 10 bar against 7 kPa of noise, the
+// command's swing with the observer at 10/s is a tenth of the sensor-fed one's (bound: a fifth);
+// until settled (the first settle_periods updates near) both loops command alike.
+TEST(AdaptivePressureLoop, SettledItTakesTheObserversPressure) {
+  RestHoldSettings settings;
+  settings.zone = 0;  // never holds: K_I runs on
+  settings.reference_rate = 1;
+  settings.approach = 1;
+  settings.settle_periods = 40;
+  const auto still = [](double) { return 0.0; };
+  const auto run = [&](double observer_rate, double* first_difference) {
+    AdaptivePressureLoop loop = Loop(observer_rate), sensor_fed = Loop(0);
+    PressureDesignModel plant(1.0, 1.0);
+    RestHold hold(settings);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> noise(0, 7e3);
+    double sum = 0, sum_sq = 0, worst_before = 0;
+    const int n = 2000;
+    for (int k = 0; k < n; ++k) {
+      const double p = plant.p_l() + noise(rng);
+      loop.Observe<double>(p, 0.0, true);
+      sensor_fed.Observe<double>(p, 0.0, true);
+      hold.Update(0.0, 0.0);
+      const double u = loop.Command<double>(10e5, p, 0.0, hold);
+      const double u_sensor = sensor_fed.Command<double>(10e5, p, 0.0, hold);
+      if (!hold.settled()) worst_before = std::max(worst_before, std::fabs(u - u_sensor));
+      plant.Advance(u, k * kPeriod, kPeriod, still);
+      if (k >= n / 2) {
+        sum += u;
+        sum_sq += u * u;
+      }
+    }
+    *first_difference = worst_before;
+    const int kept = n - n / 2;  // the second half
+    const double samples = kept;
+    const double m = sum / samples;
+    return std::sqrt(sum_sq / samples - m * m);
+  };
+  double before_observed = 0, before_sensor = 0;
+  const double observed = run(10, &before_observed), sensor = run(0, &before_sensor);
+  EXPECT_LT(observed, 0.2 * sensor);
+  EXPECT_EQ(before_observed, 0.0);
 }
 
 }  // namespace

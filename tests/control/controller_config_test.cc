@@ -190,6 +190,25 @@ TEST(ControllerConfig, ThePressureGainEstimatorIsReadStrictly) {
                   "casc.pressure_gain_estimator.filter_rate");
 }
 
+// What the cascades feed back once settled at rest (rest_hold.h): the settle time in whole
+// periods, the difference velocity's share within [0, 1], the observer's rate >= 0.
+TEST(ControllerConfig, TheRestEstimatesAreReadStrictly) {
+  const ControllerConfig c = LoadControllerConfig(kShippedConfig);
+  const RestHoldSettings& h = c.backstepping.rest_hold;
+  EXPECT_EQ(h.settle_periods, 40);  // 0.2 s at 200 Hz
+  EXPECT_EQ(h.difference_velocity, 1.0);
+  EXPECT_EQ(h.pressure_observer_rate, 10.0);
+  EXPECT_EQ(c.casc_ff.backstepping.rest_hold.settle_periods, 40);  // casc's
+  EXPECT_CONTAINS(
+      ErrorOf(Edited(R"(\n    difference_velocity: [^\n]*)", "\n    difference_velocity: 1.5")),
+      "key 'casc.rest_hold.difference_velocity' must be >= 0 and <= 1 (got 1.5)");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    pressure_observer_rate: [^\n]*)",
+                                 "\n    pressure_observer_rate: -1")),
+                  "casc.rest_hold.pressure_observer_rate");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    settle_time: [^\n]*)", "")),
+                  "key 'casc.rest_hold.settle_time' is missing");
+}
+
 // L1's schedule on the estimated beta: optional per cascade, read strictly when there.
 TEST(ControllerConfig, TheL1ScheduleIsOptionalAndReadStrictly) {
   const ControllerConfig c = LoadControllerConfig(kShippedConfig);

@@ -73,12 +73,12 @@ struct ResultsFigures {
   double mpa_0_9, apa_0_9, mpa_9_11, apa_9_11;  // m
 };
 constexpr ResultsFigures kResults[] = {
-    {"casc-lugre", false, 1.627e-04, kNoBias, 1.760e-05, kNoBias},
-    {"casc", false, 1.706e-04, kNoBias, 2.117e-05, 1.105e-05},
+    {"casc-lugre", false, 1.631e-04, kNoBias, 1.743e-05, kNoBias},
+    {"casc", false, 1.707e-04, kNoBias, 2.099e-05, 1.104e-05},
     {"pi", false, 1.470e-03, kNoBias, 1.148e-04, kNoBias},
-    {"casc-ff", false, 5.794e-05, kNoBias, 1.907e-05, kNoBias},
-    {"casc-lugre", true, 7.232e-05, kNoBias, 7.509e-06, 6.957e-06},
-    {"casc", true, 1.272e-04, kNoBias, 1.408e-05, 1.315e-05},
+    {"casc-ff", false, 5.847e-05, kNoBias, 1.890e-05, kNoBias},
+    {"casc-lugre", true, 7.232e-05, kNoBias, 7.513e-06, 6.960e-06},
+    {"casc", true, 1.272e-04, kNoBias, 1.409e-05, 1.315e-05},
 };
 
 TEST(PaperScenario, EveryControllerMatchesTheResultsWithin10Percent) {
@@ -124,8 +124,8 @@ TEST(PaperScenario, CascFfMeetsTheAccuracyOfIssue25) {
 // variants both means are near zero and their ratio is noise (docs/control.md "The bias"; the
 // casc/casc-lugre APA ratio the tuning history records met its bound by chance), so what is
 // asserted is each controller's APA 0-9 against its own MPA, with a margin on either side: the
-// shipped config measures casc-lugre 0.0005 % (8.7e-10 of 1.627e-4 m) and casc 1.9 % (3.16e-6
-// of 1.706e-4 m), far and 2.7x inside their bounds; with the bias estimate off
+// shipped config measures casc-lugre 0.01 % (1.8e-8 of 1.631e-4 m) and casc 1.9 % (3.19e-6 of
+// 1.707e-4 m), far and 2.7x inside their bounds; with the bias estimate off
 // (--set casc.adaptation.gains.bias=0) they read 28 % and 46 %, 28x and 9x beyond them.
 struct BiasBound {
   const char* controller;

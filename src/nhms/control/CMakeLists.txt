@@ -2,6 +2,7 @@
 # figures of merit. No plant, no transport.
 add_library(nhms_control
   adaptive_pressure_loop.cc
+  load_pressure_observer.cc
   backstepping_controller.cc
   cascade_controller.cc
   config_section.cc

@@ -9,27 +9,37 @@ namespace nhms {
 
 AdaptivePressureLoop::AdaptivePressureLoop(const PressurePid& pid,
                                            const PressureLoopGainEstimator& estimator,
+                                           const LoadPressureObserver& observer,
                                            const PidNormalisation& normalisation,
                                            double adaptation_stroke)
     : pid_(pid),
       estimator_(estimator),
+      observer_(observer),
       normalisation_(normalisation),
       adaptation_stroke_(adaptation_stroke) {}
 
 void AdaptivePressureLoop::Reset() {
   pid_.Reset();
   estimator_.Reset();
+  observer_.Reset();
   last_command_ = 0;
+  was_settled_ = false;
 }
 
 template <typename S>
 void AdaptivePressureLoop::Observe(const S& p_l, double y, bool adapt) {
   estimator_.Observe<S>(p_l, S(y), adapt && !bypassed_ && std::fabs(y) <= adaptation_stroke_);
+  observer_.Update<S>(p_l, S(estimator_.predicted_rise()));
 }
 
 template <typename S>
-S AdaptivePressureLoop::Command(const S& p_l_desired, const S& p_l, const S& u_ff,
+S AdaptivePressureLoop::Command(const S& p_l_desired, const S& p_l_measured, const S& u_ff,
                                 const RestHold& hold) {
+  // Settled at a still target the PID takes the observer's p_L, restarted from the sensor: what
+  // the model missed while the load moved is not the rest's.
+  if (hold.settled() && !was_settled_) observer_.Restart(ValueOf(p_l_measured));
+  was_settled_ = hold.settled();
+  const S p_l = hold.settled() ? S(observer_.estimate()) : p_l_measured;
   // The PID over the loop's gain beta K_v, so every plant sees the nominal crossover, and lower
   // for a spool that lags the model's.
   PidGainScale scale = normalisation_.For(estimator_.gain_ratio(), estimator_.lag());

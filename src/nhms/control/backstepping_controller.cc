@@ -44,12 +44,23 @@ BacksteppingController::BacksteppingController(const LoadModel& model,
 void BacksteppingController::Reset() {
   l1_ = gains_.l1;
   hold_.Reset();
+  last_y_ = 0;
+  first_ = true;
   const BacksteppingEstimates prior = BacksteppingEstimates::Prior(model_);
   estimates_ = OuterLoopEstimates{};
   estimates_.theta = prior.theta;
   estimates_.rho = prior.rho;
   estimates_.beta0 = prior.beta0;
   estimates_.beta1 = prior.beta1;
+}
+
+SensorSample BacksteppingController::AtRest(const SensorSample& sensor) const {
+  SensorSample at_rest = sensor;
+  const double share = gains_.rest_hold.difference_velocity;
+  if (hold_.settled() && !first_ && share > 0) {
+    at_rest.v = (1 - share) * sensor.v + share * (sensor.y - last_y_) / period_;
+  }
+  return at_rest;
 }
 
 void BacksteppingController::ScheduleOn(double bulk_ratio) {
@@ -79,6 +90,8 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
   const bool lugre = friction_ == Friction::kLuGre;
   OuterLoopEstimates& e = estimates_;
   const OuterLoopEstimates at_sample = e;
+  last_y_ = sensor.y;
+  first_ = false;
 
   const OuterLawTerms<S> law = EvaluateOuterLaw<S>(model_, l1_, gains_.l2, lugre, x1, x2, ref, e);
   const S& r_g = law.r_g;

@@ -81,6 +81,10 @@ class BacksteppingController {
   // Whether the last update held at rest (rest_hold.h), and the pressure PID's K_I factor.
   const RestHold& rest_hold() const { return hold_; }
   double period() const { return period_; }  // s
+  // The sensor sample the cascade feeds back: as measured, but settled at a still target (at the
+  // last update) with rest_hold's difference_velocity share of v from (y_k - y_k-1) / T, where a
+  // position quantum of 1 um is 0.2 mm/s and the velocity sensor's noise is more (rest_hold.h).
+  SensorSample AtRest(const SensorSample& sensor) const;
 
  private:
   LoadModel model_;
@@ -97,6 +101,8 @@ class BacksteppingController {
 
   OuterLoopEstimates estimates_;
   RestHold hold_;
+  double last_y_ = 0;  // m, y at the last update
+  bool first_ = true;
 };
 
 }  // namespace nhms

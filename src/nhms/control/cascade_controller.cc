@@ -28,7 +28,9 @@ ControlOutput CascadeController::CountedUpdate(const SensorSample& sensor,
 }
 
 template <typename S>
-ControlOutput CascadeController::UpdateOn(const SensorSample& sensor, const Reference& reference) {
+ControlOutput CascadeController::UpdateOn(const SensorSample& measured,
+                                          const Reference& reference) {
+  const SensorSample sensor = outer_.AtRest(measured);
   state_.t = sensor.t;
   state_.reference = reference;
   // The last command's saturation pauses the adaptation: the error it leaves is the valve's.

@@ -29,7 +29,7 @@ class CascadeController : public Controller {
 
  private:
   template <typename S>
-  ControlOutput UpdateOn(const SensorSample& sensor, const Reference& reference);
+  ControlOutput UpdateOn(const SensorSample& measured, const Reference& reference);
 
   std::string name_;
   BacksteppingController outer_;

@@ -22,6 +22,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr bool kInclusive = ConfigSection::kInclusive;
 constexpr bool kExclusive = ConfigSection::kExclusive;
+// s: the longest settle_time of rest_hold taken (a minute of standing still is not a hold).
+constexpr double kMaxSettleTime = 60;
 using MapReader = ConfigSection;
 
 LoadModel ReadNominal(MapReader map) {
@@ -157,7 +159,8 @@ void ReadAdaptation(MapReader map, const LoadModel& design, double adaptation_st
 }
 
 // The cascades' hold at rest (rest_hold.h); the overlap's step is the valve's overlap in volts.
-RestHoldSettings ReadRestHold(MapReader map, double stroke, const HydraulicDesign& hydraulics) {
+RestHoldSettings ReadRestHold(MapReader map, double stroke, const HydraulicDesign& hydraulics,
+                              double period) {
   RestHoldSettings h;
   h.zone = map.Number("zone", 0, kInclusive, stroke);
   h.release = map.Number("release", h.zone, kInclusive, stroke);
@@ -165,6 +168,10 @@ RestHoldSettings ReadRestHold(MapReader map, double stroke, const HydraulicDesig
   h.approach = map.Number("approach", 0, kInclusive, stroke);
   h.integral_share = map.Number("integral_share", 0, kInclusive, 1);
   h.overlap_blend = map.Number("overlap_blend", 0, kInclusive);
+  h.settle_periods = static_cast<int>(
+      std::ceil(map.Number("settle_time", 0, kInclusive, kMaxSettleTime) / period));
+  h.difference_velocity = map.Number("difference_velocity", 0, kInclusive, 1);
+  h.pressure_observer_rate = map.Number("pressure_observer_rate", 0, kInclusive);
   h.overlap_step = hydraulics.overlap * hydraulics.u_max;
   map.Finish();
   return h;
@@ -354,7 +361,7 @@ ControllerConfig ReadControllerConfig(const YAML::Node& root, const std::string&
       MapReader casc = top.Map("casc");
       ReadErrorGains(casc.Map("backstepping"), &c.backstepping);
       c.backstepping.rest_hold =
-          ReadRestHold(casc.Map("rest_hold"), c.setpoint.stroke, c.hydraulics);
+          ReadRestHold(casc.Map("rest_hold"), c.setpoint.stroke, c.hydraulics, c.period);
       ReadAdaptation(casc.Map("adaptation"), c.DesignModel(), c.setpoint.limit(), &c.backstepping,
                      &c.estimate_bounds);
       c.pressure_pid = ReadPressurePid(casc.Map("pid"), c.hydraulics.u_max);

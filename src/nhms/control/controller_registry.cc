@@ -20,6 +20,7 @@ AdaptivePressureLoop AdaptivePressureLoopOf(const ControllerConfig& config,
       pid,
       PressureLoopGainEstimator(config.pressure_gain_estimator, config.hydraulics, config.spool,
                                 config.period),
+      LoadPressureObserver(config.backstepping.rest_hold.pressure_observer_rate, config.period),
       config.pid_normalisation, config.estimate_bounds.adaptation_stroke);
 }
 

@@ -38,8 +38,9 @@ ControlOutput FeedforwardCascadeController::CountedUpdate(const SensorSample& se
 }
 
 template <typename S>
-ControlOutput FeedforwardCascadeController::UpdateOn(const SensorSample& sensor,
+ControlOutput FeedforwardCascadeController::UpdateOn(const SensorSample& measured,
                                                      const Reference& reference) {
+  const SensorSample sensor = outer_.AtRest(measured);
   state_.t = sensor.t;
   state_.reference = reference;
   const S p_l = S(sensor.p_a) - S(sensor.p_b);

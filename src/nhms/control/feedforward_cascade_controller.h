@@ -34,7 +34,7 @@ class FeedforwardCascadeController : public Controller {
 
  private:
   template <typename S>
-  ControlOutput UpdateOn(const SensorSample& sensor, const Reference& reference);
+  ControlOutput UpdateOn(const SensorSample& measured, const Reference& reference);
 
   std::string name_;
   BacksteppingController outer_;

@@ -56,6 +56,7 @@ void PressureLoopGainEstimator::Reset() {
   last_flow_ = 0;
   p_l_mean_ = last_p_l_ = last_y_ = 0;
   opening_ = 0;
+  predicted_rise_ = 0;
   first_ = true;
 }
 
@@ -68,9 +69,11 @@ void PressureLoopGainEstimator::Observe(const S& p_l, const S& y, bool adapt) {
   }
   // The load and leakage flow over the period just ended: A (y_k - y_k-1) is the exact integral
   // of A v, the leakage takes p_L's mean over the period.
+  predicted_rise_ = 0;
   if (!first_) {
     phi_[kBulk] = ValueOf(-rate_scale_ * (design_.area / period_ * (y - last_y_) +
                                           design_.leakage * 0.5 * (p_l + last_p_l_)));
+    for (int i = 0; i < kParameters; ++i) predicted_rise_ += pressure_scale_ * theta_[i] * phi_[i];
   }
   first_ = false;
   const double c = c_;

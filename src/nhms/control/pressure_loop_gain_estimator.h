@@ -57,6 +57,9 @@ class PressureLoopGainEstimator {
   double bulk_ratio() const { return theta_[kBulk]; }
   // The spool's lag behind the model's, s: theta_l T / theta_q.
   double lag() const { return theta_[kLag] / theta_[kGain] * period_; }
+  // What the chamber model, on the estimates, says p_L rose over the period the last Observe
+  // ended (Pa): pressure_scale theta' Phi; 0 at the first.
+  double predicted_rise() const { return predicted_rise_; }
 
  private:
   static constexpr int kGain = 0, kLag = 1, kBulk = 2, kParameters = 3;
@@ -81,16 +84,17 @@ class PressureLoopGainEstimator {
 
   Interval box_[kParameters];
 
-  Vector theta_;              // [theta_q, theta_l, theta_b]
-  Matrix p_;                  // covariance
-  double spool_[2] = {0, 0};  // x_v, w (1/s) of the nominal spool
-  Vector phi_{};              // Phi_k-1, in pressure_scale
-  Vector psi_{};              // filtered Phi
-  double last_flow_ = 0;      // the flow regressor of the period before
-  double p_l_mean_ = 0;       // filtered p_L, Pa
-  double last_p_l_ = 0;       // p_L,k-1, Pa
-  double last_y_ = 0;         // y_k-1, m
-  double opening_ = 0;        // filtered |x_v| over the period
+  Vector theta_;               // [theta_q, theta_l, theta_b]
+  Matrix p_;                   // covariance
+  double spool_[2] = {0, 0};   // x_v, w (1/s) of the nominal spool
+  Vector phi_{};               // Phi_k-1, in pressure_scale
+  Vector psi_{};               // filtered Phi
+  double last_flow_ = 0;       // the flow regressor of the period before
+  double p_l_mean_ = 0;        // filtered p_L, Pa
+  double last_p_l_ = 0;        // p_L,k-1, Pa
+  double last_y_ = 0;          // y_k-1, m
+  double opening_ = 0;         // filtered |x_v| over the period
+  double predicted_rise_ = 0;  // Pa
   bool first_ = true;
 };
 

@@ -6,7 +6,10 @@
 // leaves a wider zone or the reference moves. The pressure loop runs on (its integral holds p_L
 // against the leakage), slowed by `integral_share`. Near the target but not holding, the pressure
 // PID's command steps across what is left of the spool's overlap in the direction p_L must go
-// (AdaptivePressureLoop::Command), instead of its integral ramping through it.
+// (AdaptivePressureLoop::Command), instead of its integral ramping through it. And near it the
+// loop, once settled there, feeds back what the sensors' noise moves least: the velocity from
+// the position's difference over the period, the load pressure from an observer on the chamber
+// model (load_pressure_observer.h).
 
 #include <cmath>
 
@@ -20,6 +23,12 @@ struct RestHoldSettings {
   double integral_share = 1;  // the pressure PID's K_I factor while holding
   double overlap_step = 0;    // V: the valve's overlap x_ov u_max (nominal_hydraulics), near
   double overlap_blend = 0;   // Pa: p_Ld - p_L over which the step blends in (0: no step)
+  // Settled (near for settle_periods updates in a row): the share of the velocity taken from
+  // the position's difference over the period (the rest the velocity sensor's), and how fast
+  // the PID's p_L estimate follows its sensor.
+  int settle_periods = 0;
+  double difference_velocity = 0;     // 0 .. 1
+  double pressure_observer_rate = 0;  // 1/s (load_pressure_observer.h; 0: the sensor as is)
 };
 
 class RestHold {
@@ -31,6 +40,7 @@ class RestHold {
   bool Update(double z1, double reference_rate) {
     const bool still = std::fabs(reference_rate) <= settings_.reference_rate;
     near_ = still && std::fabs(z1) <= settings_.approach;
+    near_for_ = near_ ? near_for_ + 1 : 0;
     if (!still || std::fabs(z1) > settings_.release) {
       holding_ = false;
     } else if (std::fabs(z1) <= settings_.zone) {
@@ -38,10 +48,16 @@ class RestHold {
     }
     return holding_;
   }
-  void Reset() { near_ = holding_ = false; }
+  void Reset() {
+    near_ = holding_ = false;
+    near_for_ = 0;
+  }
   // The reference stands still and the load is within `approach` of it.
   bool near() const { return near_; }
   bool holding() const { return holding_; }
+  // Near for settle_periods updates in a row: what is left is the sensors' noise, not a motion
+  // still ringing out (a load that swings through the approach zone never settles).
+  bool settled() const { return near_ && near_for_ >= settings_.settle_periods; }
   double integral_share() const { return holding_ ? settings_.integral_share : 1.0; }
   // Near the target, not holding, and a step configured: the overlap is stepped.
   bool steps_overlap() const { return near_ && !holding_ && settings_.overlap_blend > 0; }
@@ -51,6 +67,7 @@ class RestHold {
   RestHoldSettings settings_;
   bool near_ = false;
   bool holding_ = false;
+  int near_for_ = 0;  // updates near in a row
 };
 
 }  // namespace nhms
