@@ -1,5 +1,5 @@
 # nhms-tune config/tune/casc.yaml: casc, worst MPA 0-9 over the cases, seed 1, 64 evaluations after the start;
-# best objective 0.0005050282231412529 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
+# best objective 0.0005050458529892897 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
 # Controller configuration for nhms-ctrl / nhms-run (docs/control.md). SI units throughout.
 # Every key is required; an unknown, missing, non-numeric, non-finite or out-of-range value is
 # refused with one line naming the key (exit code 2).
