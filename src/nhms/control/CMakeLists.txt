@@ -2,7 +2,6 @@
 # figures of merit. No plant, no transport.
 add_library(nhms_control
   adaptive_pressure_loop.cc
-  load_pressure_observer.cc
   backstepping_controller.cc
   cascade_controller.cc
   config_section.cc
@@ -13,6 +12,7 @@ add_library(nhms_control
   feedforward_cascade_controller.cc
   figures_of_merit.cc
   full_backstepping_controller.cc
+  load_pressure_observer.cc
   pi_position_controller.cc
   pressure_loop_gain_estimator.cc
   pressure_pid.cc

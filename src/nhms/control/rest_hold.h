@@ -11,6 +11,7 @@
 // the position's difference over the period, the load pressure from an observer on the chamber
 // model (load_pressure_observer.h).
 
+#include <algorithm>
 #include <cmath>
 
 namespace nhms {
@@ -40,7 +41,8 @@ class RestHold {
   bool Update(double z1, double reference_rate) {
     const bool still = std::fabs(reference_rate) <= settings_.reference_rate;
     near_ = still && std::fabs(z1) <= settings_.approach;
-    near_for_ = near_ ? near_for_ + 1 : 0;
+    // Counted up to the settle time only: a rig at rest for months does not overflow it.
+    near_for_ = near_ ? std::min(near_for_ + 1, settings_.settle_periods) : 0;
     if (!still || std::fabs(z1) > settings_.release) {
       holding_ = false;
     } else if (std::fabs(z1) <= settings_.zone) {
@@ -67,7 +69,7 @@ class RestHold {
   RestHoldSettings settings_;
   bool near_ = false;
   bool holding_ = false;
-  int near_for_ = 0;  // updates near in a row
+  int near_for_ = 0;  // updates near in a row, up to settle_periods
 };
 
 }  // namespace nhms
