@@ -169,3 +169,10 @@ casc_ff:
   # s: u_ff asks for the flow needed this long ahead (docs/control.md "One spool lag ahead"), plus
   # the spool lag the gain estimator sees beyond the model's; the nominal spool's is 2.8 ms
   feedforward_lead: 0.0035
+  # L2 raised on a load heavier than the model's, from a mass estimated on the measured p_L, and
+  # not on soft oil: gated by L1's schedule on theta_b (docs/control.md "A heavy load")
+  heavy_load:
+    l2: 110                 # 1/s, L2 from mass_ratio's upper end (the paper's M x4: 5.6e-4 m at 70)
+    mass_ratio: [1.5, 3.5]  # M_hat / M*: where L2 leaves casc_ff's l2, where it reaches this
+    filter_rate: 30         # 1/s, lambda of the estimate's filter lambda^2 / (s + lambda)^2
+    forgetting_time: 5      # s

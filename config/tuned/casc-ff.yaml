@@ -1,5 +1,5 @@
 # nhms-tune config/tune/casc-ff.yaml: casc-ff, worst MPA 0-9 over the cases, seed 1, 80 evaluations after the start;
-# best objective 0.0004220114468333265 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
+# best objective 0.0003625797677650285 (feasible). Use: nhms-run --config THIS, nhms-sweep with controller_config: THIS.
 # Controller configuration for nhms-ctrl / nhms-run (docs/control.md). SI units throughout.
 # Every key is required; an unknown, missing, non-numeric, non-finite or out-of-range value is
 # refused with one line naming the key (exit code 2).
@@ -158,16 +158,23 @@ bs2:
 casc_ff:
   backstepping:
     # 1/s, scheduled on theta_b as casc's
-    l1: 141.9364870344559  # nhms-tune (was 140)
-    l2: 109.59755564600759  # nhms-tune (was 70); 1/s
+    l1: 145.8328194361987  # nhms-tune (was 140)
+    l2: 85.61990588538833  # nhms-tune (was 70); 1/s
     l1_schedule:              # as casc's (its comment); l1_low 80: 1 of the 64 corners lost
-      l1_low: 52.46961881249833  # nhms-tune (was 70); 1/s
+      l1_low: 40.01219419643263  # nhms-tune (was 70); 1/s
       bulk_ratio: [0.6, 0.9]
   pid:                        # e = p_Ld - p_L, Pa; no k_v v: u_ff carries the load flow
-    kp: 1.3001140573635414e-06  # nhms-tune (was 1.35e-6); V/Pa
-    ki: 3.422733603203992e-05  # nhms-tune (was 1.0e-4); V/(Pa s)
+    kp: 1.4095441315827355e-06  # nhms-tune (was 1.35e-6); V/Pa
+    ki: 5.528189635096107e-05  # nhms-tune (was 1.0e-4); V/(Pa s)
     kd: 0                     # V s/Pa
     derivative_filter: 0.0025 # s
   # s: u_ff asks for the flow needed this long ahead (docs/control.md "One spool lag ahead"), plus
   # the spool lag the gain estimator sees beyond the model's; the nominal spool's is 2.8 ms
-  feedforward_lead: 0.004664101640359333  # nhms-tune (was 0.0035)
+  feedforward_lead: 0.005674139416941136  # nhms-tune (was 0.0035)
+  # L2 raised on a load heavier than the model's, from a mass estimated on the measured p_L, and
+  # not on soft oil: gated by L1's schedule on theta_b (docs/control.md "A heavy load")
+  heavy_load:
+    l2: 110                 # 1/s, L2 from mass_ratio's upper end (the paper's M x4: 5.6e-4 m at 70)
+    mass_ratio: [1.5, 3.5]  # M_hat / M*: where L2 leaves casc_ff's l2, where it reaches this
+    filter_rate: 30         # 1/s, lambda of the estimate's filter lambda^2 / (s + lambda)^2
+    forgetting_time: 5      # s

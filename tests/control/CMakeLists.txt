@@ -8,6 +8,7 @@ nhms_add_test(control_test
     controller_config_test.cc
     figures_of_merit_test.cc
     full_backstepping_controller_test.cc
+    load_mass_estimator_test.cc
     load_pressure_observer_test.cc
     op_count_test.cc
     pi_position_controller_test.cc

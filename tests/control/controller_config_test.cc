@@ -209,6 +209,22 @@ TEST(ControllerConfig, TheRestEstimatesAreReadStrictly) {
                   "key 'casc.rest_hold.settle_time' is missing");
 }
 
+// casc-ff's L2 on a heavy load and the mass estimate behind it (docs/control.md "A heavy load").
+TEST(ControllerConfig, TheHeavyLoadScheduleIsReadStrictly) {
+  const ControllerConfig c = LoadControllerConfig(kShippedConfig);
+  ASSERT_TRUE(c.casc_ff.backstepping.heavy_load.has_value());
+  EXPECT_EQ(c.casc_ff.backstepping.heavy_load->l2_heavy, 110.0);
+  EXPECT_EQ(c.casc_ff.backstepping.heavy_load->mass_ratio_low, 1.5);
+  EXPECT_EQ(c.casc_ff.mass_estimator.filter_rate, 30.0);
+  EXPECT_FALSE(c.backstepping.heavy_load.has_value());  // casc's own: none
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    l2: 110 [^\n]*)", "\n    l2: 50")),
+                  "key 'casc_ff.heavy_load.l2' must be >= 70");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(mass_ratio: \[1.5, 3.5\])", "mass_ratio: [3.5, 1.5]")),
+                  "casc_ff.heavy_load.mass_ratio");
+  EXPECT_CONTAINS(ErrorOf(Edited(R"(\n    filter_rate: 30 [^\n]*)", "\n    filter_rate: 500")),
+                  "key 'casc_ff.heavy_load.filter_rate' must be > 0 and <= 100");
+}
+
 // L1's schedule on the estimated beta: optional per cascade, read strictly when there.
 TEST(ControllerConfig, TheL1ScheduleIsOptionalAndReadStrictly) {
   const ControllerConfig c = LoadControllerConfig(kShippedConfig);

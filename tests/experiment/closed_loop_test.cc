@@ -15,6 +15,7 @@
 #include "nhms/control/config_overrides.h"
 #include "nhms/control/controller_config.h"
 #include "nhms/control/controller_registry.h"
+#include "nhms/control/feedforward_cascade_controller.h"
 #include "nhms/control/figures_of_merit.h"
 #include "nhms/figures/run_summary.h"
 #include "nhms/plant/plant.h"
@@ -76,7 +77,7 @@ constexpr ResultsFigures kResults[] = {
     {"casc-lugre", false, 1.631e-04, kNoBias, 1.743e-05, kNoBias},
     {"casc", false, 1.707e-04, kNoBias, 2.099e-05, 1.104e-05},
     {"pi", false, 1.470e-03, kNoBias, 1.148e-04, kNoBias},
-    {"casc-ff", false, 5.847e-05, kNoBias, 1.890e-05, kNoBias},
+    {"casc-ff", false, 5.848e-05, kNoBias, 1.899e-05, kNoBias},
     {"casc-lugre", true, 7.232e-05, kNoBias, 7.513e-06, 6.960e-06},
     {"casc", true, 1.272e-04, kNoBias, 1.409e-05, 1.315e-05},
 };
@@ -194,6 +195,31 @@ TEST(PaperScenario, CascEstimatesAHigherPressureLoopGainAndStaysStable) {
 
 // pi on twice the mass limit-cycles at 6-8.5 V (it does from M x1.6 on) without saturating the
 // valve: a run that is not stable, though its |u| stays below u_max.
+// casc-ff's mass estimate (load_mass_estimator.h) on four times the mass: it finds the load
+// heavy, raises L2 to its heavy_load value, and tracks within issue 25's worst-case bound of
+// 4.0e-4 m (5.6e-4 with L2 at 70). The estimate is of M A* / A over M*, on the controller's area
+// 1.1 A and mass 0.9 M: 4 x 1.1 / 0.9 = 4.89 here (4.66 as built), 1.22 on the nominal plant
+// (1.03 as built: friction the model's tanh does not fit weighs more on a light load), which
+// stays below the schedule's 1.5.
+TEST(PaperScenario, CascFfFindsAHeavyLoadAndRaisesL2) {
+  const PlantOverrides heavy = {{"mass", ParameterOverride::Kind::kFactor, 4}};
+  const auto plant = Plant::FromFile(kModel, heavy);
+  const auto node = MakeControlNode("casc-ff", "paper", LoadControllerConfig(kConfig));
+  ClosedLoopOptions options;
+  options.duration_s = 12.0;
+  const RunSummary run =
+      Summarize(RunClosedLoop(*plant, *node, options), plant->parameters().u_max, PaperWindows());
+  EXPECT_EQ(run.stable, true);
+  EXPECT_LE(Window(run, "0-9").mpa, 4.0e-4);
+  const auto& ff = dynamic_cast<const FeedforwardCascadeController&>(node->controller());
+  EXPECT_NEAR(ff.mass_estimator().mass_ratio(), 4 * 1.1 / 0.9, 0.1 * 4 * 1.1 / 0.9);
+  const auto nominal_plant = Plant::FromFile(kModel);
+  const auto nominal = MakeControlNode("casc-ff", "paper", LoadControllerConfig(kConfig));
+  RunClosedLoop(*nominal_plant, *nominal, options);
+  const auto& ff_nominal = dynamic_cast<const FeedforwardCascadeController&>(nominal->controller());
+  EXPECT_LT(ff_nominal.mass_estimator().mass_ratio(), 1.5);
+}
+
 TEST(PaperScenario, PiOnTwiceTheMassLimitCyclesAndIsNotStable) {
   const test::TempDir dir;
   const auto heavy = Plant::FromFile(dir.Write(

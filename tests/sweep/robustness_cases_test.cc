@@ -1,7 +1,8 @@
 // The robustness cases of docs/control.md (config/sweeps/robustness.yaml: the 15 public ones and
 // realistic sensors), run for casc-lugre, casc and casc-ff with the shipped config: every run
 // stable as docs/control.md defines it, none worse over 0-9 s than the worst case before the
-// projection (M x4, 1.19e-3 m), and pi's known limit cycle from M x2 on reported as unstable; the
+// projection (M x4, 1.19e-3 m), casc-ff none worse than 4.0e-4 m (issue 25), and pi's known limit
+// cycle from M x2 on reported as unstable; the
 // corners of the box, two at a time and all six at once (config/sweeps/box_corners.yaml).
 
 #include <algorithm>
@@ -48,6 +49,11 @@ TEST(RobustnessCases, TheCascadesAreStableOnEveryCaseAndPiSaysWhereItIsNot) {
     EXPECT_EQ(row.saturated_share, 0.0) << which;
     EXPECT_LE(Mpa(row, "0-9"), 1.19e-3) << which;
     EXPECT_LE(Mpa(row, "9-11"), 1.2e-4) << which;
+    // Issue 25's worst case for the variant that tracks within 6.0e-5 m: casc-ff, its L2 raised
+    // on a heavy load (M x4: 3.7e-4 m as built, 5.6e-4 with L2 at 70).
+    if (row.controller == "casc-ff") {
+      EXPECT_LE(Mpa(row, "0-9"), 4.0e-4) << which;
+    }
   }
 }
 

@@ -12,6 +12,7 @@ add_library(nhms_control
   feedforward_cascade_controller.cc
   figures_of_merit.cc
   full_backstepping_controller.cc
+  load_mass_estimator.cc
   load_pressure_observer.cc
   pi_position_controller.cc
   pressure_loop_gain_estimator.cc

@@ -43,6 +43,7 @@ BacksteppingController::BacksteppingController(const LoadModel& model,
 
 void BacksteppingController::Reset() {
   l1_ = gains_.l1;
+  l2_ = gains_.l2;
   hold_.Reset();
   last_y_ = 0;
   first_ = true;
@@ -63,8 +64,12 @@ SensorSample BacksteppingController::AtRest(const SensorSample& sensor) const {
   return at_rest;
 }
 
-void BacksteppingController::ScheduleOn(double bulk_ratio) {
+void BacksteppingController::ScheduleOn(double bulk_ratio, double mass_ratio) {
   if (gains_.l1_schedule) l1_ = gains_.l1_schedule->L1(gains_.l1, bulk_ratio);
+  if (gains_.heavy_load) {
+    const double gate = gains_.l1_schedule ? gains_.l1_schedule->Share(bulk_ratio) : 1.0;
+    l2_ = gains_.heavy_load->L2(gains_.l2, mass_ratio, gate);
+  }
 }
 
 template <typename S>
@@ -93,7 +98,7 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
   last_y_ = sensor.y;
   first_ = false;
 
-  const OuterLawTerms<S> law = EvaluateOuterLaw<S>(model_, l1_, gains_.l2, lugre, x1, x2, ref, e);
+  const OuterLawTerms<S> law = EvaluateOuterLaw<S>(model_, l1_, l2_, lugre, x1, x2, ref, e);
   const S& r_g = law.r_g;
   const S& z2 = law.z2;
   const S& demand = law.demand;
@@ -159,8 +164,8 @@ S BacksteppingController::Advance(const SensorSample& sensor, const Reference& r
     // Along the reference: x1 = y_r, x2 = dy_r, dx2/dt = ddy_r (docs/control.md "casc-ff").
     const S y(ref.y), dy(ref.dy), ddy(ref.ddy);
     const OuterLawTerms<S> on_reference =
-        EvaluateOuterLaw<S>(model_, l1_, gains_.l2, lugre, y, dy, ref, at_sample);
-    *rate = DesiredPressureRate<S>(model_, l1_, gains_.l2, lugre, y, dy, ddy, ref, at_sample, rates,
+        EvaluateOuterLaw<S>(model_, l1_, l2_, lugre, y, dy, ref, at_sample);
+    *rate = DesiredPressureRate<S>(model_, l1_, l2_, lugre, y, dy, ddy, ref, at_sample, rates,
                                    on_reference);
   }
   return law.p_l_desired;

@@ -8,6 +8,7 @@
 #include "nhms/control/backstepping_law.h"
 #include "nhms/control/controller.h"
 #include "nhms/control/estimate_bounds.h"
+#include "nhms/control/heavy_load_schedule.h"
 #include "nhms/control/load_model.h"
 #include "nhms/control/position_gain_schedule.h"
 #include "nhms/control/rest_hold.h"
@@ -27,6 +28,7 @@ struct BacksteppingGains {
   double gamma_beta0 = 50, gamma_beta1 = 50;        // gamma_0 1/(m^2 s), gamma_1 1/m^2
   double gamma_bias = 0;                            // gamma_b, adaptation of F_bias/M, 1/s
   std::optional<PositionGainSchedule> l1_schedule;  // none: L1 = l1 throughout
+  std::optional<HeavyLoadSchedule> heavy_load;      // none: L2 = l2 throughout
   RestHoldSettings rest_hold;                       // zone 0: never holds
 };
 
@@ -71,9 +73,10 @@ class BacksteppingController {
                                   bool adapt, ControllerState* state);
   void Reset();
   // L1 for the next updates from the pressure loop's estimated beta ratio theta_b, by the
-  // gains' schedule (none: l1). It moves as slowly as theta_b does, so the law keeps
-  // dalpha1/dt = -L1 (x2 - dy_r) and leaves out dL1/dt z1.
-  void ScheduleOn(double bulk_ratio);
+  // gains' schedule (none: l1), and L2 from the estimated mass ratio M_hat / M* (none: l2),
+  // gated by the same theta_b. They move as slowly as the estimates do, so the law keeps
+  // dalpha1/dt = -L1 (x2 - dy_r) and leaves out dL1/dt z1 and dL2/dt z2.
+  void ScheduleOn(double bulk_ratio, double mass_ratio = 1);
 
   // The estimates the next Update starts from (its law uses them; ControllerState reports all
   // but the bias).
@@ -93,6 +96,7 @@ class BacksteppingController {
   Friction friction_;
   double period_;
   double l1_;  // 1/s, the position gain in use: gains_.l1, or scheduled
+  double l2_;  // 1/s, the velocity gain in use: gains_.l2, or scheduled
 
   // The law at t_k, then the update laws. With rate given, *rate gets dp_Ld/dt.
   template <typename S>

@@ -217,12 +217,23 @@ PressureGainEstimatorSettings ReadPressureGainEstimator(MapReader map,
 // velocity feed-forward: u_ff carries the load flow.
 FeedforwardCascadeSettings ReadFeedforwardCascade(MapReader map,
                                                   const BacksteppingGains& casc_adaptation,
-                                                  double u_max) {
+                                                  double u_max, double period) {
   FeedforwardCascadeSettings s;
   s.backstepping = casc_adaptation;
   ReadErrorGains(map.Map("backstepping"), &s.backstepping);
   s.pid = ReadPressurePid(map.Map("pid"), u_max);
   s.feedforward_lead = map.Number("feedforward_lead", 0, kInclusive);
+  MapReader heavy = map.Map("heavy_load");
+  HeavyLoadSchedule h;
+  h.l2_heavy = heavy.Number("l2", s.backstepping.l2, kInclusive);
+  const std::array<double, 2> ratio = heavy.IncreasingPair("mass_ratio", 0, kExclusive);
+  h.mass_ratio_low = ratio[0];
+  h.mass_ratio_high = ratio[1];
+  // The filter is Euler-stepped at the control period: lambda T up to a half.
+  s.mass_estimator.filter_rate = heavy.Number("filter_rate", 0, kExclusive, 0.5 / period);
+  s.mass_estimator.forgetting_time = heavy.Number("forgetting_time", 0, kExclusive);
+  heavy.Finish();
+  s.backstepping.heavy_load = h;
   map.Finish();
   return s;
 }
@@ -375,7 +386,8 @@ ControllerConfig ReadControllerConfig(const YAML::Node& root, const std::string&
       c.bs2 = ReadFullBackstepping(top.Map("bs2"), c.DesignModel(), c.hydraulics, c.spool,
                                    c.setpoint.limit());
     } else if (key == "casc_ff") {
-      c.casc_ff = ReadFeedforwardCascade(top.Map("casc_ff"), c.backstepping, c.hydraulics.u_max);
+      c.casc_ff =
+          ReadFeedforwardCascade(top.Map("casc_ff"), c.backstepping, c.hydraulics.u_max, c.period);
     }
   }
   top.Finish();

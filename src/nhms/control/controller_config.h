@@ -13,6 +13,7 @@
 #include "nhms/control/backstepping_controller.h"
 #include "nhms/control/config_section.h"
 #include "nhms/control/full_backstepping_controller.h"
+#include "nhms/control/load_mass_estimator.h"
 #include "nhms/control/load_model.h"
 #include "nhms/control/pi_position_controller.h"
 #include "nhms/control/pressure_loop_gain_estimator.h"
@@ -37,9 +38,10 @@ struct SetpointRange {
 // casc-ff: its own error gains and PID (the adaptation is casc's); the feed-forward inverts the
 // config's nominal hydraulics (docs/control.md "casc-ff").
 struct FeedforwardCascadeSettings {
-  BacksteppingGains backstepping;  // l1, l2 its own; adaptation gains copied from casc's
-  PressurePidGains pid;            // no velocity feed-forward; u_max the nominal valve's
-  double feedforward_lead = 0;     // s, u_ff asks for the flow needed this long ahead
+  BacksteppingGains backstepping;            // l1, l2 its own; adaptation gains copied from casc's
+  PressurePidGains pid;                      // no velocity feed-forward; u_max the nominal valve's
+  double feedforward_lead = 0;               // s, u_ff asks for the flow needed this long ahead
+  LoadMassEstimatorSettings mass_estimator;  // for backstepping.heavy_load
 };
 
 struct ControllerConfig {

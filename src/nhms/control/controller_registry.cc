@@ -78,7 +78,8 @@ std::vector<ControllerSpec> BuiltIn() {
                          BacksteppingController(c.DesignModel(), ff.backstepping, c.estimate_bounds,
                                                 BacksteppingController::Friction::kLuGre, c.period),
                          AdaptivePressureLoopOf(c, PressurePid(ff.pid, c.period)),
-                         ValveFlowInverse(c.hydraulics), ff.feedforward_lead);
+                         ValveFlowInverse(c.hydraulics), ff.feedforward_lead,
+                         LoadMassEstimator(ff.mass_estimator, c.DesignModel(), c.period));
                    },
                    {},
                    "tab:orange"});

@@ -7,15 +7,14 @@
 
 namespace nhms {
 
-FeedforwardCascadeController::FeedforwardCascadeController(std::string name,
-                                                           const BacksteppingController& outer,
-                                                           const AdaptivePressureLoop& inner,
-                                                           const ValveFlowInverse& valve,
-                                                           double feedforward_lead_s)
+FeedforwardCascadeController::FeedforwardCascadeController(
+    std::string name, const BacksteppingController& outer, const AdaptivePressureLoop& inner,
+    const ValveFlowInverse& valve, double feedforward_lead_s, const LoadMassEstimator& mass)
     : name_(std::move(name)),
       outer_(outer),
       inner_(inner),
       valve_(valve),
+      mass_(mass),
       lead_(feedforward_lead_s) {
   Reset();
 }
@@ -23,6 +22,7 @@ FeedforwardCascadeController::FeedforwardCascadeController(std::string name,
 void FeedforwardCascadeController::Reset() {
   outer_.Reset();
   inner_.Reset();
+  mass_.Reset();
   last_rate_ = 0;
   state_ = ControllerState{};
 }
@@ -47,7 +47,8 @@ ControlOutput FeedforwardCascadeController::UpdateOn(const SensorSample& measure
   // As CASC: the last command's saturation pauses the adaptation.
   const bool adapt = !inner_.saturated();
   const PressureLoopGainEstimator& estimate = inner_.estimator();
-  outer_.ScheduleOn(estimate.bulk_ratio());
+  mass_.Update<S>(S(sensor.y), S(sensor.v), p_l, adapt);
+  outer_.ScheduleOn(estimate.bulk_ratio(), mass_.mass_ratio());
   const auto [p_l_desired, p_l_desired_rate] =
       outer_.UpdateWithRate<S>(sensor, reference, adapt, &state_);
   inner_.Observe<S>(p_l, sensor.y, adapt);

@@ -14,9 +14,12 @@ struct PositionGainSchedule {
 
   // L1 (1/s) at the estimate `bulk_ratio`, the design's `l1` at and above bulk_ratio_high.
   double L1(double l1, double bulk_ratio) const {
-    const double share =
-        std::clamp((bulk_ratio - bulk_ratio_low) / (bulk_ratio_high - bulk_ratio_low), 0.0, 1.0);
-    return l1_low + share * (l1 - l1_low);
+    return l1_low + Share(bulk_ratio) * (l1 - l1_low);
+  }
+  // How far theta_b is from the soft end to the design's: 0 at bulk_ratio_low, 1 from
+  // bulk_ratio_high.
+  double Share(double bulk_ratio) const {
+    return std::clamp((bulk_ratio - bulk_ratio_low) / (bulk_ratio_high - bulk_ratio_low), 0.0, 1.0);
   }
 };
 
