@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <string>
 #include <tuple>
 
@@ -176,25 +177,34 @@ TEST(PaperScenario, IdealInnerLoopGivesTheOuterLoopAlone) {
 // casc's gain estimator (docs/control.md "Inner loop: the gain it knows") on the real plant at
 // beta x1.5 with K_v x1.4, where the pressure loop's gain is 2.1 x nominal and the fixed PID
 // limit-cycles: the estimate lands near the true gain and the run is stable.
-TEST(PaperScenario, CascEstimatesAHigherPressureLoopGainAndStaysStable) {
-  const PlantOverrides stiff = {{"bulk_modulus", ParameterOverride::Kind::kFactor, 1.5},
-                                {"flow_gain", ParameterOverride::Kind::kFactor, 1.4}};
-  const auto plant = Plant::FromFile(kModel, stiff);
-  const auto node = MakeControlNode("casc-lugre", "paper", LoadControllerConfig(kConfig));
+// The paper scenario, 12 s in process, on the plant with `overrides`; the node is kept, so that a
+// test can look into its controller.
+struct PaperRun {
+  std::unique_ptr<ControlNode> node;
+  RunSummary summary;
+};
+PaperRun PaperOn(const std::string& controller, const PlantOverrides& overrides) {
+  const auto plant = Plant::FromFile(kModel, overrides);
+  PaperRun run{MakeControlNode(controller, "paper", LoadControllerConfig(kConfig)), {}};
   ClosedLoopOptions options;
   options.duration_s = 12.0;
-  const RunSummary run =
-      Summarize(RunClosedLoop(*plant, *node, options), plant->parameters().u_max, PaperWindows());
-  EXPECT_EQ(run.stable, true);
-  EXPECT_EQ(run.saturated_share, 0.0);
-  const auto& casc = dynamic_cast<const CascadeController&>(node->controller());
+  run.summary = Summarize(RunClosedLoop(*plant, *run.node, options), plant->parameters().u_max,
+                          PaperWindows());
+  return run;
+}
+
+TEST(PaperScenario, CascEstimatesAHigherPressureLoopGainAndStaysStable) {
+  const PaperRun stiff =
+      PaperOn("casc-lugre", {{"bulk_modulus", ParameterOverride::Kind::kFactor, 1.5},
+                             {"flow_gain", ParameterOverride::Kind::kFactor, 1.4}});
+  EXPECT_EQ(stiff.summary.stable, true);
+  EXPECT_EQ(stiff.summary.saturated_share, 0.0);
+  const auto& casc = dynamic_cast<const CascadeController&>(stiff.node->controller());
   // 2.03 and 1.45 as built: within 10 % of beta K_v x2.1 and beta x1.5.
   EXPECT_NEAR(casc.gain_estimator().gain_ratio(), 2.1, 0.1 * 2.1);
   EXPECT_NEAR(casc.gain_estimator().bulk_ratio(), 1.5, 0.1 * 1.5);
 }
 
-// pi on twice the mass limit-cycles at 6-8.5 V (it does from M x1.6 on) without saturating the
-// valve: a run that is not stable, though its |u| stays below u_max.
 // casc-ff's mass estimate (load_mass_estimator.h) on four times the mass: it finds the load
 // heavy, raises L2 to its heavy_load value, and tracks within issue 25's worst-case bound of
 // 4.0e-4 m (5.6e-4 with L2 at 70). The estimate is of M A* / A over M*, on the controller's area
@@ -202,24 +212,20 @@ TEST(PaperScenario, CascEstimatesAHigherPressureLoopGainAndStaysStable) {
 // (1.03 as built: friction the model's tanh does not fit weighs more on a light load), which
 // stays below the schedule's 1.5.
 TEST(PaperScenario, CascFfFindsAHeavyLoadAndRaisesL2) {
-  const PlantOverrides heavy = {{"mass", ParameterOverride::Kind::kFactor, 4}};
-  const auto plant = Plant::FromFile(kModel, heavy);
-  const auto node = MakeControlNode("casc-ff", "paper", LoadControllerConfig(kConfig));
-  ClosedLoopOptions options;
-  options.duration_s = 12.0;
-  const RunSummary run =
-      Summarize(RunClosedLoop(*plant, *node, options), plant->parameters().u_max, PaperWindows());
-  EXPECT_EQ(run.stable, true);
-  EXPECT_LE(Window(run, "0-9").mpa, 4.0e-4);
-  const auto& ff = dynamic_cast<const FeedforwardCascadeController&>(node->controller());
-  EXPECT_NEAR(ff.mass_estimator().mass_ratio(), 4 * 1.1 / 0.9, 0.1 * 4 * 1.1 / 0.9);
-  const auto nominal_plant = Plant::FromFile(kModel);
-  const auto nominal = MakeControlNode("casc-ff", "paper", LoadControllerConfig(kConfig));
-  RunClosedLoop(*nominal_plant, *nominal, options);
-  const auto& ff_nominal = dynamic_cast<const FeedforwardCascadeController&>(nominal->controller());
-  EXPECT_LT(ff_nominal.mass_estimator().mass_ratio(), 1.5);
+  const PaperRun heavy = PaperOn("casc-ff", {{"mass", ParameterOverride::Kind::kFactor, 4}});
+  EXPECT_EQ(heavy.summary.stable, true);
+  EXPECT_LE(Window(heavy.summary, "0-9").mpa, 4.0e-4);
+  const auto mass_ratio = [](const PaperRun& run) {
+    return dynamic_cast<const FeedforwardCascadeController&>(run.node->controller())
+        .mass_estimator()
+        .mass_ratio();
+  };
+  EXPECT_NEAR(mass_ratio(heavy), 4 * 1.1 / 0.9, 0.1 * 4 * 1.1 / 0.9);
+  EXPECT_LT(mass_ratio(PaperOn("casc-ff", {})), 1.5);
 }
 
+// pi on twice the mass limit-cycles at 6-8.5 V (it does from M x1.6 on) without saturating the
+// valve: a run that is not stable, though its |u| stays below u_max.
 TEST(PaperScenario, PiOnTwiceTheMassLimitCyclesAndIsNotStable) {
   const test::TempDir dir;
   const auto heavy = Plant::FromFile(dir.Write(
