@@ -168,8 +168,9 @@ RestHoldSettings ReadRestHold(MapReader map, double stroke, const HydraulicDesig
   h.approach = map.Number("approach", 0, kInclusive, stroke);
   h.integral_share = map.Number("integral_share", 0, kInclusive, 1);
   h.overlap_blend = map.Number("overlap_blend", 0, kInclusive);
+  // In whole periods, to the nearest: 0.2 s / 0.005 s is 40 whatever its last bit.
   h.settle_periods = static_cast<int>(
-      std::ceil(map.Number("settle_time", 0, kInclusive, kMaxSettleTime) / period));
+      std::lround(map.Number("settle_time", 0, kInclusive, kMaxSettleTime) / period));
   h.difference_velocity = map.Number("difference_velocity", 0, kInclusive, 1);
   h.pressure_observer_rate = map.Number("pressure_observer_rate", 0, kInclusive);
   h.overlap_step = hydraulics.overlap * hydraulics.u_max;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "nhms/control/forgetting_least_squares.h"
+
 namespace nhms {
 
 // P_0 on the normalised parameters; its trace is capped at kParameters times it (no wind-up
@@ -64,32 +66,12 @@ void LoadMassEstimator::Update(const S& y, const S& v, const S& p_l, bool adapt)
   Advance(&force_, SecondDerivative(force_, force));
   Advance(&friction_, SecondDerivative(friction_, friction));
   if (!adapt) return;
-  // RLS with forgetting on the normalised parameters: K = P phi / (f + phi' P phi).
-  std::array<S, kParameters> scaled, p_phi;
-  S denominator(forgetting_);
-  S error = filtered_force;
+  std::array<S, kParameters> scaled;
   for (int i = 0; i < kParameters; ++i) scaled[i] = phi[i] * scale_[i];
-  for (int i = 0; i < kParameters; ++i) {
-    p_phi[i] = S(0.0);
-    for (int j = 0; j < kParameters; ++j) p_phi[i] += covariance_[i][j] * scaled[j];
-    denominator += scaled[i] * p_phi[i];
-    error -= scaled[i] * theta_[i];
-  }
-  double trace = 0;
-  for (int i = 0; i < kParameters; ++i) {
-    theta_[i] = ValueOf(theta_[i] + p_phi[i] / denominator * error);
-    for (int j = 0; j < kParameters; ++j) {
-      covariance_[i][j] =
-          ValueOf((covariance_[i][j] - p_phi[i] * p_phi[j] / denominator) / forgetting_);
-    }
-    trace += covariance_[i][i];
-  }
-  const double cap = kParameters * kInitialCovariance;
-  if (trace > cap) {
-    for (Vector& row : covariance_) {
-      for (double& x : row) x *= cap / trace;
-    }
-  }
+  const LeastSquaresStep<kParameters> step = ForgettingLeastSquaresStep<S, kParameters>(
+      theta_, covariance_, scaled, filtered_force, forgetting_, kParameters * kInitialCovariance);
+  theta_ = step.theta;
+  covariance_ = step.covariance;
   theta_[kMass] = std::clamp(theta_[kMass], kLowest, kHighest);
 }
 

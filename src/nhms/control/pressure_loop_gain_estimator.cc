@@ -7,6 +7,8 @@
 #include <Eigen/Dense>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "nhms/control/forgetting_least_squares.h"
+
 namespace nhms {
 
 // Where |p_L| nears p_S the flow per unit opening goes to zero: the drop is held at 1 % of p_S,
@@ -91,40 +93,12 @@ void PressureLoopGainEstimator::Observe(const S& p_l, const S& y, bool adapt) {
   last_y_ = ValueOf(y);
 
   if (!adapt || settings_.initial_covariance == 0 || opening_ < settings_.min_opening) return;
-  // RLS with forgetting: K = P psi / (f + psi' P psi), theta += K (y - psi' theta),
-  // P = (P - K psi' P) / f, its trace capped at P_0's (no wind-up while the excitation is
-  // poor).
-  std::array<S, kParameters> p_psi;
-  S denominator(forgetting_);
-  S error = rise;
-  for (int i = 0; i < kParameters; ++i) {
-    p_psi[i] = S(0.0);
-    for (int j = 0; j < kParameters; ++j) p_psi[i] += p_[i][j] * psi[j];
-    denominator += psi[i] * p_psi[i];
-    error -= psi[i] * theta_[i];
-  }
-  Vector candidate;
-  std::array<S, kParameters> gain;
-  for (int i = 0; i < kParameters; ++i) {
-    gain[i] = p_psi[i] / denominator;
-    candidate[i] = ValueOf(theta_[i] + gain[i] * error);
-  }
-  theta_ = ProjectOntoBox(candidate);
-  Matrix next;
-  double trace = 0;
-  for (int i = 0; i < kParameters; ++i) {
-    for (int j = 0; j < kParameters; ++j) {
-      next[i][j] = ValueOf((p_[i][j] - gain[i] * p_psi[j]) / forgetting_);
-    }
-    trace += next[i][i];
-  }
-  const double cap = kParameters * settings_.initial_covariance;
-  if (trace > cap) {
-    for (auto& row : next) {
-      for (double& x : row) x *= cap / trace;
-    }
-  }
-  p_ = next;
+  // RLS with forgetting (forgetting_least_squares.h) on y = psi' theta, the trace capped at P_0's.
+  const LeastSquaresStep<kParameters> step = ForgettingLeastSquaresStep<S, kParameters>(
+      theta_, p_, psi, rise, forgetting_, kParameters * settings_.initial_covariance);
+  // Projected in the metric of the P the step was taken with.
+  theta_ = ProjectOntoBox(step.theta);
+  p_ = step.covariance;
 }
 
 template <typename S>
